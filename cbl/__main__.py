@@ -1,0 +1,3 @@
+from cbl.cli.main import main
+
+raise SystemExit(main())

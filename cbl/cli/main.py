@@ -1,0 +1,78 @@
+"""Entry point of the ``cbl`` command.
+
+Each subcommand lives in its own module under ``cbl.cli`` and exposes ``add_arguments(parser)``
+and ``run(args) -> int``. Modules are imported only when their subcommand is chosen, so that
+``cbl check`` never pays for importing pybullet. Exit codes: 0 success, 1 the input has errors,
+2 bad usage or an internal error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+import traceback
+
+from cbl.errors import CblError
+
+# (subcommand, module, one-line help). Order is the order `cbl --help` lists them.
+SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
+    ("check", "cbl.cli.check", "type-check .cbl files or one controller expression"),
+    ("fmt", "cbl.cli.fmt", "rewrite .cbl files in canonical form"),
+    ("robot", "cbl.cli.robot", "describe the simulated Dexter"),
+    ("scene", "cbl.cli.scene", "validate and render scene files"),
+)
+
+EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse exits 2 on bad usage already; keep its message but never a traceback."""
+
+
+def build_parser(selected: str | None = None) -> argparse.ArgumentParser:
+    parser = _Parser(prog="cbl", description="The control basis language.")
+    parser.add_argument("--version", action="version", version=_version())
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, module_name, help_text in SUBCOMMANDS:
+        sp = sub.add_parser(name, help=help_text, description=help_text)
+        if selected is None or selected == name:
+            module = importlib.import_module(module_name)
+            module.add_arguments(sp)
+            sp.set_defaults(_module=module)
+    return parser
+
+
+def _version() -> str:
+    from cbl import __version__
+
+    return f"cbl {__version__}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    selected = next((a for a in argv if not a.startswith("-")), None)
+    known = {name for name, _, _ in SUBCOMMANDS}
+    parser = build_parser(selected if selected in known else None)
+    args = parser.parse_args(argv)
+    if getattr(args, "_module", None) is None:
+        parser.print_help(sys.stderr)
+        return EXIT_USAGE
+    try:
+        return int(args._module.run(args))
+    except CblError as exc:
+        print(f"cbl {args.command}: error: {exc}", file=sys.stderr)
+        return getattr(exc, "exit_code", EXIT_USAGE)
+    except KeyboardInterrupt:
+        return 130
+    except Exception:  # noqa: BLE001 - the one place internal errors are caught
+        print(f"cbl {args.command}: internal error (a bug in cbl, please report it); "
+              "set CBL_DEBUG=1 for the traceback", file=sys.stderr)
+        if os.environ.get("CBL_DEBUG"):
+            traceback.print_exc(file=sys.stderr)
+        return EXIT_USAGE
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

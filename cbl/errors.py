@@ -1,0 +1,41 @@
+"""One exception root for cbl, one subclass per stage (sqlglot ``errors.py`` style)."""
+
+from __future__ import annotations
+
+
+class CblError(Exception):
+    """Root of every error cbl raises on purpose; the CLI turns these into exit codes."""
+
+
+class UsageError(CblError):
+    """Bad command-line usage or a missing file (exit 2)."""
+
+
+class CompileError(CblError):
+    """The front end found errors; ``diagnostics`` holds them."""
+
+    def __init__(self, diagnostics):
+        self.diagnostics = list(diagnostics)
+        super().__init__("; ".join(d.message for d in self.diagnostics[:3]))
+
+
+class RobotModelError(CblError):
+    """The robot parameter table or generated model is inconsistent."""
+
+
+class SceneError(CblError):
+    """A scene file is malformed or describes an impossible scene.
+
+    Attributes:
+        path: the scene file.
+        field: dotted path of the offending field, when known.
+    """
+
+    def __init__(self, message: str, path: str | None = None, field: str | None = None):
+        self.path = path
+        self.field = field
+        super().__init__(message)
+
+
+class SimulationError(CblError):
+    """The simulator failed or was driven outside its contract."""
