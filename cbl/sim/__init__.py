@@ -1,0 +1,1 @@
+"""PyBullet simulation of Dexter: world, joint servo, load cells, cameras, ground truth."""

@@ -1,0 +1,190 @@
+"""Joint-level PD servo of Dexter: libbarrett-like gains, gravity compensation, joint limits,
+and the Barrett finger coupling with its breakaway clutch.
+
+Each physics step the servo turns actuated targets (by DOF name, see
+:func:`cbl.robot.coupling.actuated_dofs`) into joint targets, then applies
+tau = clip(kp (q_ref - q) - kd dq, +-effort) + g(q) as joint torques. The coupling is done here,
+not with PyBullet gear constraints, because a gear constraint spoils the fingertip load-cell
+readings (shared/DEXTER.md).
+
+Finger clutch: the proximal joint can only take ``breakaway_torque_nm``; when it sits saturated
+and still for ``breakaway_time_s`` while the motor asks it to close further, the clutch breaks
+away: the proximal target freezes where the link stopped and the distal joint alone keeps
+following the motor (q_dist = m / 3). Opening the motor below the stop re-engages the clutch.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from cbl.errors import SimulationError
+from cbl.robot import names
+from cbl.robot.coupling import FingerClutch, actuated_dofs, actuated_from_full, finger_dof
+from cbl.robot.kinematics import Kinematics
+
+
+@dataclass
+class _FingerTrack:
+    clutch: FingerClutch
+    stuck_s: float = 0.0
+
+
+class JointServo:
+    """PD servo on every actuated DOF of a :class:`~cbl.sim.world.World`.
+
+    Args:
+        world: the world to drive; the servo registers itself as a pre-step hook.
+        kinematics: Pinocchio model for gravity compensation (built if not given).
+        finger_rate_rad_s: maximum speed of the finger and spread references [rad/s].
+        breakaway_time_s: how long the proximal joint must be saturated and still to break away.
+    """
+
+    def __init__(self, world, kinematics: Kinematics | None = None, *,
+                 finger_rate_rad_s: float = 1.5, breakaway_time_s: float = 0.02):
+        self.world = world
+        p = world.params
+        self.kin = kinematics or Kinematics(urdf_path=world.urdf_path)
+        self.dofs = actuated_dofs()
+        self.finger_rate = finger_rate_rad_s
+        self.breakaway_time_s = breakaway_time_s
+        self.ratio = p.hand.distal_per_proximal
+        self.breakaway_torque = p.hand.breakaway_torque_nm
+        joints = world.movable_joints
+        self._row = {n: i for i, n in enumerate(joints)}
+        self._pin_order = np.array([self.kin.index(n) for n in joints])
+        kp, kd, effort, lo, hi = (np.zeros(len(joints)) for _ in range(5))
+        for side in names.SIDES:
+            for i in range(7):
+                r = self._row[names.arm_joint(side, i + 1)]
+                kp[r], kd[r] = p.wam.gains[i].kp, p.wam.gains[i].kd
+                effort[r] = p.wam.limits[i].effort_nm
+                lo[r], hi[r] = p.wam.limits[i].lower_rad, p.wam.limits[i].upper_rad
+            for f in ("f1", "f2"):
+                r = self._row[names.spread_joint(side, f)]
+                kp[r], kd[r] = p.hand.spread_gains.kp, p.hand.spread_gains.kd
+                effort[r] = p.hand.spread_limit.effort_nm
+                lo[r], hi[r] = p.hand.spread_limit.lower_rad, p.hand.spread_limit.upper_rad
+            for f in names.FINGERS:
+                for joint, lim in ((names.proximal_joint(side, f), p.hand.proximal_limit),
+                                   (names.distal_joint(side, f), p.hand.distal_limit)):
+                    r = self._row[joint]
+                    kp[r], kd[r] = p.hand.finger_gains.kp, p.hand.finger_gains.kd
+                    effort[r], lo[r], hi[r] = lim.effort_nm, lim.lower_rad, lim.upper_rad
+        head = {"head_pan": (p.head.gains, p.head.pan_limit),
+                "head_tilt": (p.head.gains, p.head.tilt_limit),
+                "cam_l_verge": (p.head.vergence_gains, p.head.vergence_limit),
+                "cam_r_verge": (p.head.vergence_gains, p.head.vergence_limit)}
+        for joint, (gains, lim) in head.items():
+            r = self._row[joint]
+            kp[r], kd[r], effort[r] = gains.kp, gains.kd, lim.effort_nm
+            lo[r], hi[r] = lim.lower_rad, lim.upper_rad
+        self.kp, self.kd, self.effort, self.lower, self.upper = kp, kd, effort, lo, hi
+        self._fingers = {finger_dof(s, f): (self._row[names.proximal_joint(s, f)],
+                                            self._row[names.distal_joint(s, f)])
+                         for s in names.SIDES for f in names.FINGERS}
+        self._spreads = {f"{s}_spread": (self._row[names.spread_joint(s, "f1")],
+                                         self._row[names.spread_joint(s, "f2")])
+                         for s in names.SIDES}
+        self._direct = {d: self._row[d] for d in self.dofs
+                        if d not in self._fingers and d not in self._spreads}
+        self._dof_limits = self._actuated_limits()
+        self.hold_current()
+        world.add_pre_step(self._apply, stateful=self)
+
+    # -- commands ------------------------------------------------------------------------------
+    def _actuated_limits(self) -> dict[str, tuple[float, float]]:
+        lim = {d: (self.lower[r], self.upper[r]) for d, r in self._direct.items()}
+        for d, (a, _) in self._spreads.items():
+            lim[d] = (self.lower[a], self.upper[a])
+        for d, (prox, dist) in self._fingers.items():
+            lim[d] = (0.0, self.upper[dist] / self.ratio)
+        return lim
+
+    def hold_current(self) -> None:
+        """Make the current joint positions the targets (and re-engage every clutch)."""
+        q, _ = self.world.joint_state()
+        full = dict(zip(self.world.movable_joints, q.tolist()))
+        self.target = {d: float(v) for d, v in actuated_from_full(full).items()}
+        for d, (a, _) in self._spreads.items():
+            self.target[d] = float(q[a])
+        self.reference = dict(self.target)
+        self._tracks = {d: _FingerTrack(FingerClutch()) for d in self._fingers}
+
+    def command(self, targets: Mapping[str, float]) -> None:
+        """Set absolute targets [rad] by actuated DOF name; clipped to the joint limits."""
+        for dof, value in targets.items():
+            if dof not in self._dof_limits:
+                raise SimulationError(f"no actuated DOF named {dof!r}")
+            lo, hi = self._dof_limits[dof]
+            self.target[dof] = float(np.clip(value, lo, hi))
+
+    def command_delta(self, deltas: Mapping[str, float]) -> None:
+        """Move targets by displacements [rad] by actuated DOF name."""
+        self.command({d: self.target[d] + v for d, v in deltas.items()})
+
+    def clutches(self) -> dict[str, FingerClutch]:
+        """Clutch state of every finger DOF (for :func:`cbl.robot.coupling.coupling_matrix`)."""
+        return {d: t.clutch for d, t in self._tracks.items()}
+
+    # -- the control law -----------------------------------------------------------------------
+    def _joint_reference(self, q: np.ndarray) -> np.ndarray:
+        ref = q.copy()
+        for d, r in self._direct.items():
+            ref[r] = self.reference[d]
+        for d, (a, b) in self._spreads.items():
+            ref[a] = ref[b] = self.reference[d]
+        for d, (prox, dist) in self._fingers.items():
+            m = self.reference[d]
+            clutch = self._tracks[d].clutch
+            ref[prox] = min(m, clutch.proximal_hold_rad) if clutch.broken else m
+            ref[dist] = self.ratio * m
+        return np.clip(ref, self.lower, self.upper)
+
+    def _apply(self) -> None:
+        dt = self.world.timestep_s
+        step = self.finger_rate * dt
+        for d in self.reference:
+            if d in self._direct:
+                self.reference[d] = self.target[d]
+            else:  # fingers and spread move at a bounded speed
+                self.reference[d] += float(np.clip(self.target[d] - self.reference[d],
+                                                   -step, step))
+        q, dq = self.world.joint_state()
+        ref = self._joint_reference(q)
+        tau = np.clip(self.kp * (ref - q) - self.kd * dq, -self.effort, self.effort)
+        for d, (prox, _) in self._fingers.items():
+            track = self._tracks[d]
+            limit = self.breakaway_torque
+            saturated = tau[prox] >= limit and abs(dq[prox]) < 0.05
+            tau[prox] = min(tau[prox], limit)
+            if track.clutch.broken:
+                if self.reference[d] < track.clutch.proximal_hold_rad - 1e-3:
+                    track.clutch, track.stuck_s = FingerClutch(), 0.0
+            elif saturated:
+                track.stuck_s += dt
+                if track.stuck_s >= self.breakaway_time_s:
+                    track.clutch = FingerClutch(True, float(q[prox]))
+            else:
+                track.stuck_s = 0.0
+        q_pin = np.zeros(self.kin.nq)
+        q_pin[self._pin_order] = q
+        tau += self.kin.gravity_torques(q_pin)[self._pin_order]
+        pb = self.world.pb
+        pb.setJointMotorControlArray(self.world.robot_id, self.world.movable_indices,
+                                     pb.TORQUE_CONTROL, forces=tau.tolist(),
+                                     physicsClientId=self.world.cid)
+
+    # -- snapshot support ----------------------------------------------------------------------
+    def get_state(self):
+        """Controller state for :meth:`World.snapshot`."""
+        return (dict(self.target), dict(self.reference),
+                {d: (t.clutch, t.stuck_s) for d, t in self._tracks.items()})
+
+    def set_state(self, state) -> None:
+        """Restore a state from :meth:`get_state`."""
+        target, reference, tracks = state
+        self.target, self.reference = dict(target), dict(reference)
+        self._tracks = {d: _FingerTrack(c, s) for d, (c, s) in tracks.items()}

@@ -1,0 +1,1 @@
+"""Objects Dexter works with and the scene files that place them."""
