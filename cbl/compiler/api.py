@@ -1,0 +1,106 @@
+"""The Python API of the front end: what ``cbl check`` and ``cbl fmt`` call, and what the
+runtime compiles from."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from cbl.compiler import ast
+from cbl.compiler.check import CheckResult, Ctx, check_module
+from cbl.compiler.diagnostics import Diagnostic, error, sort_key
+from cbl.compiler.expand import expand
+from cbl.compiler.format import ASCII, fmt, tokens
+from cbl.compiler.names import did_you_mean
+from cbl.compiler.parse import ParseFailed, parse, parse_expr
+from cbl.compiler.vocabulary import available, load_scope
+
+DEFAULT_USES = ("dexter",)
+
+
+def check_source(text: str, path: str = "<input>") -> CheckResult:
+    """Parse and check one file's text. Never raises on bad input: see ``diagnostics``."""
+    try:
+        module = parse(text, path)
+    except ParseFailed as exc:
+        return CheckResult(None, None, sorted(exc.diagnostics, key=sort_key))
+    diags: list[Diagnostic] = []
+    uses = []
+    vocabularies = available()
+    for st in module.statements:
+        if isinstance(st, ast.Use):
+            if st.name in vocabularies:
+                uses.append(st.name)
+            else:
+                diags.append(error("unknown-name", f"unknown vocabulary '{st.name}'", st.span,
+                                   did_you_mean(st.name, vocabularies) or f"available: {', '.join(vocabularies)}"))
+    return check_module(module, load_scope(tuple(uses)), {path}, diags)
+
+
+def check_file(path: str | Path) -> CheckResult:
+    """Check a file on disk. Raises OSError if it cannot be read; UnicodeDecodeError is reported."""
+    p = Path(path)
+    data = p.read_bytes()
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        span = ast.Span(str(path), line, col, line, col + 1)
+        return CheckResult(None, None, [error("stray-char", f"the file is not UTF-8 (byte 0x{data[exc.start]:02x})",
+                                              span, "save the file as UTF-8")])
+    return check_source(text, str(path))
+
+
+@dataclass
+class ExprResult:
+    """One checked controller expression (``cbl check --expr``)."""
+
+    text: str
+    expr: object | None
+    expanded: object | None
+    typed: object | None
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not any(d.is_error for d in self.diagnostics)
+
+
+def check_expr(text: str, uses: tuple[str, ...] = DEFAULT_USES, path: str = "<expr>") -> ExprResult:
+    """Check one controller or objective with the prelude and ``uses`` in scope."""
+    try:
+        expr = parse_expr(text, path)
+    except ParseFailed as exc:
+        return ExprResult(text, None, None, None, sorted(exc.diagnostics, key=sort_key))
+    scope = load_scope(tuple(uses))
+    diags: list[Diagnostic] = []
+    ctx = Ctx(scope, diags, {path})
+    for name, decl in scope.consts.items():
+        from cbl.compiler import refs
+
+        t = refs.infer(decl.value, ctx)
+        if t is not None and t.value is not None:
+            ctx.constants[name] = (t.value, t.type)
+    expanded = expand(expr, scope, diags)
+    typed = ctx.controller(expanded) if expanded is not None else None
+    return ExprResult(text, expr, expanded, typed, sorted(diags, key=sort_key))
+
+
+def canonical(text: str, style: str = ASCII) -> str:
+    """The canonical form of one controller expression. Raises ParseFailed on a syntax error."""
+    return fmt(parse_expr(text), style)
+
+
+def expanded_tokens(text: str, uses: tuple[str, ...] = DEFAULT_USES) -> list[str]:
+    """The token sequence over Xi of a controller's canonical, fully expanded form."""
+    r = check_expr(text, uses)
+    if r.expanded is None:
+        raise ValueError(f"cannot expand {text!r}: {r.diagnostics[0].message if r.diagnostics else ''}")
+    return tokens(r.expanded)
+
+
+def classes_of(controller: str, classes: dict) -> list[str]:
+    """Names of the compiled classes (``CheckResult.classes``) a controller belongs to."""
+    toks = expanded_tokens(controller)
+    return [n for n, p in classes.items() if p.match_tokens(toks)]

@@ -1,0 +1,134 @@
+"""Diagnostics: one record, one registry of codes, one renderer (mypy ``errors.py``, rustc).
+
+Every message the front end emits has a code registered in ``CODES`` with a one-line summary,
+so ``cbl check --explain`` style documentation and tests can enumerate them.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+
+from cbl.compiler.ast import Span
+
+ERROR, WARNING, NOTE = "error", "warning", "note"
+
+# code -> what it means. Codes are stable: tests and users match on them.
+CODES: dict[str, str] = {
+    "syntax": "the text does not follow the grammar",
+    "unbalanced": "an opening bracket is never closed, or a closing one was never opened",
+    "stray-char": "a character that is not part of the language",
+    "unknown-name": "a name that is not declared in scope",
+    "wrong-category": "a name of the wrong category in this position (e.g. a sensor where a potential goes)",
+    "duplicate": "a name declared twice",
+    "missing-sensor": "a controller without a sensor transform",
+    "sensor-mismatch": "the sensor's range does not match the potential's domain (eq. 3.2)",
+    "effector-mismatch": "the effector's row space does not match the potential's domain (eq. 3.4)",
+    "reference-mismatch": "the reference does not match the potential's domain (eq. 3.5, 3.27, 3.29)",
+    "output-mismatch": "terms of a subject-to list have different output spaces (section 3.3)",
+    "resource-kind": "a resource of the wrong kind for this transform (section 4.4.2)",
+    "virtual-contact": "a virtual contact whose members are not all of one kind",
+    "arity": "a definition called with the wrong number of resource lists or references",
+    "recursive": "a definition that refers to itself",
+    "non-finite": "a constant that is not a finite number",
+    "type": "an operation on values whose types do not agree",
+    "not-controller": "an expression used as a controller that is not one",
+    "not-objective": "an expression used as an objective that is not one",
+    "not-executable": "a controller whose output is not an actuator space, run on its own",
+    "pattern": "a malformed class pattern",
+    "class-overlap": "two classes of one file share a controller (eq. 6.15 wants them disjoint)",
+    "vocabulary": "an inconsistent vocabulary declaration",
+    "unused-param": "a definition parameter that the body never uses",
+    "internal": "a bug in cbl",
+}
+
+
+@dataclass(frozen=True)
+class Label:
+    """A secondary span with a short message ("defined here")."""
+
+    span: Span
+    message: str
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    """One finding: severity, code, message in the user's terms, span, and how to fix it."""
+
+    severity: str
+    code: str
+    message: str
+    span: Span
+    hint: str | None = None
+    labels: tuple[Label, ...] = ()
+    notes: tuple[str, ...] = field(default=())
+
+    def __post_init__(self):
+        if self.code not in CODES:
+            raise ValueError(f"unregistered diagnostic code {self.code!r}")
+
+    @property
+    def is_error(self) -> bool:
+        return self.severity == ERROR
+
+    def to_json(self) -> dict:
+        """mypy's field names: file, line, column, end_line, end_column, severity, code, message, hint."""
+        s = self.span
+        return {
+            "file": s.file, "line": s.line, "column": s.column, "end_line": s.end_line,
+            "end_column": s.end_column, "severity": self.severity, "code": self.code,
+            "message": self.message, "hint": self.hint,
+        }
+
+
+def error(code: str, message: str, span: Span, hint: str | None = None, **kw) -> Diagnostic:
+    return Diagnostic(ERROR, code, message, span, hint, **kw)
+
+
+def warning(code: str, message: str, span: Span, hint: str | None = None, **kw) -> Diagnostic:
+    return Diagnostic(WARNING, code, message, span, hint, **kw)
+
+
+def sort_key(d: Diagnostic):
+    return (d.span.file, d.span.line, d.span.column, d.code)
+
+
+def render(diag: Diagnostic, sources: dict[str, str]) -> str:
+    """Render like a compiler: location, message, the source line, a caret, help and notes."""
+    s = diag.span
+    out = [f"{s.file}:{s.line}:{s.column}: {diag.severity}[{diag.code}]: {diag.message}"]
+    out += _excerpt(s, sources)
+    for label in diag.labels:
+        ls = label.span
+        out.append(f"  {ls.file}:{ls.line}:{ls.column}: note: {label.message}")
+        out += _excerpt(ls, sources)
+    for note in diag.notes:
+        out.append(f"  note: {note}")
+    if diag.hint:
+        out.append(f"  help: {diag.hint}")
+    return "\n".join(out)
+
+
+def _excerpt(s: Span, sources: dict[str, str]) -> list[str]:
+    text = sources.get(s.file)
+    if text is None or s.line <= 0:
+        return []
+    lines = text.splitlines()
+    if s.line > len(lines):
+        return []
+    line = lines[s.line - 1]
+    gutter = f"{s.line:>4} | "
+    width = (s.end_column - s.column) if s.end_line == s.line else len(line) - s.column + 1
+    width = max(1, width)
+    caret = " " * (len(gutter) - 2) + "| " + _pad(line, s.column - 1) + "^" * width
+    return [gutter + line, caret]
+
+
+def _pad(line: str, n: int) -> str:
+    # Keep tabs so the caret lines up under tab-indented source.
+    return "".join("\t" if ch == "\t" else " " for ch in line[:n])
+
+
+def to_json(diagnostics: list[Diagnostic]) -> str:
+    ok = not any(d.is_error for d in diagnostics)
+    return json.dumps({"ok": ok, "diagnostics": [d.to_json() for d in diagnostics]}, indent=2)

@@ -1,0 +1,324 @@
+"""Canonical text of the AST: ASCII (the canonical form), Unicode (the thesis's Greek letters),
+LaTeX (for papers), and the token sequence over the alphabet Xi that patterns match (eq. 3.33).
+
+Parenthesisation follows precedence: ``&`` < ``<|`` < ``+-`` < ``+ -`` < ``* /`` < unary minus,
+so a subject-to list nested in another is printed in parentheses and ``A <| B <| C`` is not.
+"""
+
+from __future__ import annotations
+
+import re
+
+from cbl.compiler import ast
+from cbl.compiler.expand import Expansion
+
+ASCII, UNICODE, LATEX = "ascii", "unicode", "latex"
+
+_PREC = {ast.Conj: 0, ast.SubjectTo: 1, ast.PlusMinus: 2}
+_BIN_PREC = {"+": 3, "-": 3, "*": 4, "/": 4}
+
+_UNICODE_PREFIX = (("phi_", "φ_"), ("sigma_", "σ_"), ("tau_", "τ_"), ("pi_", "π_"))
+_UNICODE_WORDS = (("theta", "θ"), ("kappa", "κ"), ("Xi", "Ξ"))
+_LATEX_PREFIX = {"phi": r"\phi", "sigma": r"\sigma", "tau": r"\tau", "pi": r"\pi",
+                 "kappa": r"\kappa", "theta": r"\theta", "gamma": r"\gamma"}
+
+
+def number_text(v: float) -> str:
+    """Shortest text that reads back as the same float: ``0.55``, ``2.0``, ``1e-06``."""
+    return repr(float(v))
+
+
+def fmt(node, style: str = ASCII) -> str:
+    """Canonical text of an expression or statement.
+
+    >>> from cbl.compiler.parse import parse_expr
+    >>> fmt(parse_expr("φ_p | τ_p(r1) ^ σ_p(r1) ( [0.55,-0.25, 0.12] )"))
+    'phi_p|tau_p(r1)^sigma_p(r1)([0.55, -0.25, 0.12])'
+    """
+    return _Printer(style).stmt(node) if _is_statement(node) else _Printer(style).expr(node, 0)
+
+
+def fmt_module(module: ast.Module, style: str = ASCII) -> str:
+    """The whole file in canonical form, keeping comments and blank lines between statements."""
+    p = _Printer(style)
+    out: list[str] = []
+    src = module.source
+    pos = 0
+    for st in module.statements:
+        between = src[pos:st.span.start] if src else ""
+        out.append(_comments_and_blanks(between, first=not out))
+        out.append(p.stmt(st))
+        pos = st.span.end
+        # a trailing comment on the same line stays on that line
+        rest = src[pos:].split("\n", 1)[0] if src else ""
+        m = re.match(r"[ \t]*(#.*)$", rest)
+        if m:
+            out.append("  " + m.group(1).rstrip())
+            pos += len(rest)
+        out.append("\n")
+    out.append(_comments_and_blanks(src[pos:] if src else "", first=not out, trailing=True))
+    text = "".join(out)
+    return text.rstrip("\n") + "\n" if text.strip() else ""
+
+
+def _comments_and_blanks(between: str, first: bool, trailing: bool = False) -> str:
+    lines = between.split("\n")
+    kept: list[str] = []
+    blank = False
+    for line in lines:
+        s = line.strip()
+        if s.startswith("#"):
+            if blank and (kept or not first):
+                kept.append("")
+            kept.append(s)
+            blank = False
+        elif not s:
+            blank = True
+    text = ""
+    # one blank line between statements when the user had at least one
+    leading_blank = between.count("\n") >= 2 and not first and _starts_with_blank(between)
+    if leading_blank:
+        text += "\n"
+    if kept:
+        text += "\n".join(kept) + "\n"
+    return text
+
+
+def _starts_with_blank(between: str) -> bool:
+    head = between.split("#", 1)[0]
+    return head.count("\n") >= 2
+
+
+def _is_statement(node) -> bool:
+    return type(node).__name__ in _STATEMENT_NAMES
+
+
+_STATEMENT_NAMES = {"Use", "SceneDecl", "ConstDecl", "ContactDecl", "DefDecl", "ClassDecl",
+                    "ObjectiveDecl", "RunStep", "KindDecl", "SpaceDecl", "ResourceDecl", "SetDecl",
+                    "PotentialDecl", "SensorDecl", "EffectorDecl"}
+
+
+class _Printer:
+    def __init__(self, style: str):
+        self.style = style
+
+    # names -----------------------------------------------------------------------------------
+    def name(self, name: str) -> str:
+        if self.style == UNICODE:
+            for a, u in _UNICODE_PREFIX:
+                if name.startswith(a):
+                    name = u + name[len(a):]
+                    break
+            for a, u in _UNICODE_WORDS:
+                name = name.replace(a, u)
+            return name
+        if self.style == LATEX:
+            return _latex_name(name)
+        return name
+
+    def resource(self, name: str) -> str:
+        if self.style == LATEX:
+            return r"\gamma_{%s}" % _latex_escape(name)
+        return name
+
+    def op(self, text: str) -> str:
+        if self.style == UNICODE:
+            return {"<|": "◁", "+-": "±", "&": "∧"}.get(text, text)
+        if self.style == LATEX:
+            return {"<|": r"\triangleleft", "+-": r"\pm", "&": r"\wedge", "*": r"\,"}.get(text, text)
+        return text
+
+    # expressions -----------------------------------------------------------------------------
+    def expr(self, e, need: int) -> str:
+        text, prec = self._expr(e)
+        return f"({text})" if prec < need else text
+
+    def _expr(self, e) -> tuple[str, int]:
+        if isinstance(e, Expansion):
+            return self._expr(e.call)
+        if isinstance(e, ast.Conj):
+            return f" {self.op('&')} ".join(self.expr(t, 1) for t in e.terms), 0
+        if isinstance(e, ast.SubjectTo):
+            return f" {self.op('<|')} ".join(self.expr(t, 2) for t in e.terms), 1
+        if isinstance(e, ast.PlusMinus):
+            return f"{self.expr(e.center, 3)} {self.op('+-')} {self.expr(e.offset, 3)}", 2
+        if isinstance(e, ast.BinOp):
+            p = _BIN_PREC[e.op]
+            return f"{self.expr(e.left, p)} {self.op(e.op)} {self.expr(e.right, p + 1)}", p
+        if isinstance(e, ast.Neg):
+            return "-" + self.expr(e.operand, 5), 5
+        if isinstance(e, ast.Number):
+            return number_text(e.value), 6
+        if isinstance(e, ast.Vector):
+            inner = ", ".join(self.expr(x, 1) for x in e.items)
+            return (r"\left[%s\right]" % inner if self.style == LATEX else f"[{inner}]"), 6
+        if isinstance(e, ast.RefSet):
+            inner = ", ".join(self.expr(x, 1) for x in e.members)
+            return (r"\{%s\}" % inner if self.style == LATEX else "{" + inner + "}"), 6
+        if isinstance(e, ast.Name):
+            return self.name(e.name), 6
+        if isinstance(e, ast.Func):
+            fname = r"\mathrm{%s}" % e.name if self.style == LATEX else e.name
+            return f"{fname}({', '.join(self.expr(a, 1) for a in e.args)})", 6
+        if isinstance(e, ast.Transform):
+            return self.transform(e), 6
+        if isinstance(e, ast.Primitive):
+            return self.primitive(e), 6
+        if isinstance(e, ast.Call):
+            return self.call(e), 6
+        raise TypeError(f"cannot format {type(e).__name__}")
+
+    def resources(self, items) -> str:
+        return ", ".join(self.res_arg(r) for r in items)
+
+    def res_arg(self, r) -> str:
+        if isinstance(r, ast.VirtualContact):
+            inner = self.resources(r.members)
+            return r"\{%s\}" % inner if self.style == LATEX else "{" + inner + "}"
+        return self.resource(r.name)
+
+    def transform(self, t: ast.Transform) -> str:
+        return f"{self.name(t.name)}({self.resources(t.resources)})"
+
+    def refs(self, refs) -> str:
+        return "(" + ", ".join(self.expr(r, 1) for r in refs) + ")" if refs else ""
+
+    def primitive(self, p: ast.Primitive) -> str:
+        if self.style == LATEX:
+            sub = "_{%s}" % self.transform(p.effector) if p.effector else ""
+            sup = "^{%s}" % self.transform(p.sensor) if p.sensor else ""
+            return f"{self.name(p.potential)}|{sub}{sup}{self.refs(p.references)}"
+        text = self.name(p.potential)
+        if p.effector:
+            text += "|" + self.transform(p.effector)
+        if p.sensor:
+            text += "^" + self.transform(p.sensor)
+        return text + self.refs(p.references)
+
+    def group(self, g: ast.ResourceGroup | None) -> str:
+        if g is None:
+            return ""
+        if self.style == LATEX:
+            return self.resources(g.items)
+        if not g.parenthesized and len(g.items) == 1 and isinstance(g.items[0], ast.ResourceName):
+            return self.resource(g.items[0].name)
+        return f"({self.resources(g.items)})"
+
+    def call(self, c: ast.Call) -> str:
+        hat = c.hat if c.hat is not None and c.bar is not None and c.hat.items != c.bar.items else None
+        if self.style == LATEX:
+            text = self.name(c.name)
+            if c.bar is not None:
+                text += "|_{%s}" % self.group(c.bar)
+            if hat is not None:
+                text += "^{%s}" % self.group(hat)
+            return text + self.refs(c.references)
+        text = self.name(c.name)
+        if c.bar is not None:
+            text += "|" + self.group(c.bar)
+        if hat is not None:
+            text += "^" + self.group(hat)
+        return text + self.refs(c.references)
+
+    # statements ------------------------------------------------------------------------------
+    def stmt(self, st) -> str:
+        e = lambda x: self.expr(x, 0)  # noqa: E731
+        k = type(st).__name__
+        if k == "Use":
+            return f"use {st.name}"
+        if k == "SceneDecl":
+            return f'scene "{st.path}"'
+        if k == "ConstDecl":
+            return f"const {self.name(st.name)} = {e(st.value)}"
+        if k == "ContactDecl":
+            return f"contact {st.name} = {{{self.resources(st.members)}}}"
+        if k == "DefDecl":
+            head = self.name(st.name)
+            if st.bar:
+                head += f"|{st.bar}"
+            if st.hat:
+                head += f"^{st.hat}"
+            if st.params:
+                head += "(" + ", ".join(self.name(p) for p in st.params) + ")"
+            return f"def {head} = {e(st.body)}"
+        if k == "ClassDecl":
+            return f"class {st.name} = {st.pattern}"
+        if k == "ObjectiveDecl":
+            return f"objective {st.name} = {e(st.objective)}"
+        if k == "RunStep":
+            text = f"run {self.expr(st.controller, 1)}"
+            if st.until is not None:
+                text += " until " + e(st.until)
+            if st.timeout_s is not None:
+                text += f" timeout {number_text(st.timeout_s)}"
+            return text
+        if k == "KindDecl":
+            return " ".join(("kind", st.name) + st.flags)
+        if k == "SpaceDecl":
+            text = f"space {st.name}({st.dim})"
+            if st.actuator:
+                text += " actuator"
+            if st.tangent_of:
+                text += f" tangent {st.tangent_of}"
+            return text
+        if k == "ResourceDecl":
+            items = [n if d is None else f"{n}({d})" for n, d in zip(st.names, st.dims)]
+            return f"resource {st.kind} " + " ".join(items)
+        if k == "SetDecl":
+            return f"set {st.name} = {{{self.resources(st.members)}}}"
+        if k == "PotentialDecl":
+            return f"potential {self.name(st.name)} : " + " | ".join(st.domains)
+        if k == "SensorDecl":
+            return f"sensor {self.name(st.name)}({_params(st.params)}) -> {_space(st.range)}"
+        if k == "EffectorDecl":
+            return f"effector {self.name(st.name)}({_params(st.params)}) : {_space(st.rows)} -> {_space(st.output)}"
+        raise TypeError(f"cannot format {k}")
+
+
+def _params(params) -> str:
+    return ", ".join("|".join(p.kinds) + p.quantifier for p in params)
+
+
+def _space(s) -> str:
+    return s.name + (" each" if s.each else "")
+
+
+def _latex_escape(s: str) -> str:
+    return s.replace("_", r"\_")
+
+
+def _latex_name(name: str) -> str:
+    head, _, sub = name.partition("_")
+    if head in _LATEX_PREFIX and sub:
+        sub = sub.replace("theta", r"\theta").replace("kappa", r"\kappa")
+        return "%s_{%s}" % (_LATEX_PREFIX[head], sub) if len(sub) > 1 else f"{_LATEX_PREFIX[head]}_{sub}"
+    if name in _LATEX_PREFIX:
+        return _LATEX_PREFIX[name]
+    return r"\mathit{%s}" % _latex_escape(name) if len(name) > 1 else name
+
+
+# ---- tokens of the canonical, fully expanded form (the alphabet Xi of eq. 3.33) --------------
+
+_TOKEN_RE = re.compile(r"<\||\+-|[A-Za-z_][A-Za-z0-9_]*|\d+\.?\d*(?:e[+-]?\d+)?|\S")
+
+
+def tokens(expanded) -> list[str]:
+    """The token sequence of an expanded controller: calls replaced by their bodies.
+
+    >>> from cbl.compiler.parse import parse_expr
+    >>> tokens(parse_expr("phi_p|tau_p(r1)^sigma_p(r1)"))
+    ['phi_p', '|', 'tau_p', '(', 'r1', ')', '^', 'sigma_p', '(', 'r1', ')']
+    """
+    return _TOKEN_RE.findall(expanded_text(expanded))
+
+
+def expanded_text(node) -> str:
+    """Canonical ASCII text with every defined controller replaced by its body."""
+    return _ExpandedPrinter(ASCII).expr(node, 0)
+
+
+class _ExpandedPrinter(_Printer):
+    def _expr(self, e):
+        if isinstance(e, Expansion):
+            return self._expr(e.body)
+        return super()._expr(e)

@@ -1,0 +1,146 @@
+"""Well-typed controllers generated from a vocabulary: witnesses for class overlaps, inputs for
+property tests and the benchmark.
+
+Generation is deterministic: the same scope gives the same candidates in the same order.
+"""
+
+from __future__ import annotations
+
+import itertools
+import random
+
+from cbl.compiler.expand import expand
+from cbl.compiler.names import Scope
+from cbl.compiler.parse import ParseFailed, parse_expr
+
+
+def resource_lists(scope: Scope) -> dict[str, list[str]]:
+    """Resource-list texts by the kind of their resources: singles, pairs, a few triples."""
+    by_kind: dict[str, list[str]] = {}
+    for kind in scope.kinds:
+        names = [r.name for r in scope.resources.values() if r.kind == kind]
+        lists = [f"({n})" for n in names]
+        plain = [r.name for r in scope.resources.values() if r.kind == kind and not r.is_virtual]
+        lists += [f"({a}, {b})" for a, b in itertools.combinations(names, 2)][:40]
+        lists += [f"({', '.join(plain[i:i + 3])})" for i in range(0, max(0, len(plain) - 2), 3)]
+        lists += ["({" + ", ".join(r.members) + "})" for r in scope.resources.values()
+                  if r.kind == kind and r.is_virtual]
+        by_kind[kind] = lists
+    return by_kind
+
+
+def _constant(count: int, dim: int, rng: random.Random) -> str:
+    def vec():
+        return "[" + ", ".join(f"{rng.uniform(-0.5, 0.5):.2f}" for _ in range(dim)) + "]"
+
+    return ", ".join(vec() for _ in range(count)) if dim > 1 else ", ".join(f"{rng.uniform(0, 1):.2f}"
+                                                                          for _ in range(count))
+
+
+class _Checker:
+    """Type-checks candidate texts against a scope without keeping diagnostics."""
+
+    def __init__(self, scope: Scope):
+        from cbl.compiler.check import Ctx
+
+        self.scope = scope
+        self.ctx = Ctx(scope, [], {"<generated>"})
+        for name, decl in scope.consts.items():
+            from cbl.compiler import refs
+
+            t = refs.infer(decl.value, self.ctx)
+            if t is not None and t.value is not None:
+                self.ctx.constants[name] = (t.value, t.type)
+
+    def typed(self, text: str):
+        try:
+            e = parse_expr(text, "<generated>")
+        except ParseFailed:
+            return None
+        self.ctx.diags = []
+        x = expand(e, self.scope, self.ctx.diags)
+        if x is None:
+            return None
+        t = self.ctx.controller(x)
+        if t is None or self.ctx.diags:
+            return None
+        return x, t
+
+
+def _reference_pool(scope: Scope, lists: dict[str, list[str]], rng) -> list[str]:
+    pool = ["0.5", "0.1, 0.2", "[0.45, -0.2, 0.1]", "[0.45, -0.2, 0.1], [0.45, -0.1, 0.1]",
+            "[0.4, -0.2, 0.1], [0.4, -0.1, 0.1], [0.5, -0.1, 0.1]", "[0.0, 1.0]", "pi / 2"]
+    cams = lists.get("camera", [])
+    for sname, decls in scope.sensors.items():
+        for d in decls:
+            kinds = {k for p in d.params for k in p.kinds}
+            for kind in kinds:
+                for lst in lists.get(kind, [])[:3]:
+                    pool.append(f"{sname}{lst}")
+    if cams:
+        pool.append("sigma_cent3(cam_l, cam_r) +- 0.5 * sigma_maj3(cam_l, cam_r)" if "cam_l" in scope.resources
+                    else pool[0])
+    return pool
+
+
+def candidate_controllers(scope: Scope, budget: int = 4000, seed: int = 0):
+    """Yield (canonical text, expanded tree) for up to ``budget`` well-typed controllers."""
+    rng = random.Random(seed)
+    checker = _Checker(scope)
+    lists = resource_lists(scope)
+    contact_lists = lists.get("contact", [])
+    grav = [r.name for r in scope.resources.values() if r.kind in scope.sensor_only_kinds()]
+    pool = _reference_pool(scope, lists, rng)
+    made: list[tuple[str, object, object]] = []
+    seen: set[str] = set()
+
+    def offer(text):
+        if text in seen or len(made) >= budget:
+            return None
+        seen.add(text)
+        r = checker.typed(text)
+        if r is not None:
+            made.append((text, r[0], r[1]))
+        return r
+
+    # defined controllers with every fitting resource list and reference
+    for name, d in scope.defs.items():
+        bars = [lst for kind_lists in lists.values() for lst in kind_lists] if d.bar else [""]
+        for bar in bars[:80]:
+            hats = [None]
+            if d.hat and grav and bar:
+                hats.append(bar[:-1] + f", {grav[0]})")
+            for hat in hats:
+                head = name + (f"|{bar}" if bar else "") + (f"^{hat}" if hat else "")
+                if not d.params:
+                    offer(head)
+                    continue
+                refs = pool + ([f"pi_gx|{bar}"] if "pi_gx" in scope.defs and bar else [])
+                for ref in refs:
+                    offer(f"{head}({ref})")
+    # primitives: potential, matching sensor and effector over one resource list
+    for pot, domains in scope.potentials.items():
+        for sname, sdecls in scope.sensors.items():
+            if not any(sd.range.name in domains for sd in sdecls):
+                continue
+            for ename in scope.effectors:
+                for lst in (contact_lists[:12] + lists.get("head", []) + lists.get("joints", [])[:2]):
+                    base = f"{pot}|{ename}{lst}^{sname}{lst}"
+                    if offer(base) is None:
+                        continue
+                    for ref in pool[:8]:
+                        offer(f"{base}({ref})")
+    # subject-to pairs of executable controllers
+    executable = [(t, x, typed) for t, x, typed in made
+                  if typed.output is not None and scope.spaces[typed.output.kind].actuator]
+    rng.shuffle(executable)
+    sample = executable[:40]
+    for (a, _, _), (b, _, _) in itertools.product(sample, sample):
+        if a != b:
+            offer(f"{_group(a)} <| {_group(b)}")
+    for text, x, _ in made:
+        yield text, x
+
+
+def _group(text: str) -> str:
+    return f"({text})" if "<|" in text else text

@@ -1,0 +1,503 @@
+"""Source text -> AST. Lark LALR with cached tables, a transformer to frozen dataclasses, and
+syntax errors turned into located diagnostics (never raw Lark exceptions).
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from importlib import resources
+
+from lark import Lark, Token, Transformer, v_args
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken, VisitError
+
+from cbl.compiler import ast
+from cbl.compiler.diagnostics import Diagnostic, error
+
+# Unicode spellings of the thesis's notation and their ASCII tokens.
+_GREEK = {"φ": "phi", "ϕ": "phi", "σ": "sigma", "τ": "tau", "π": "pi", "θ": "theta",
+          "κ": "kappa", "Ξ": "Xi", "γ": "gamma"}
+_GREEK_RE = re.compile("|".join(_GREEK))
+
+STATEMENT_KEYWORDS = ("use", "const", "contact", "def", "class", "objective", "run", "scene",
+                      "kind", "space", "resource", "set", "potential", "sensor", "effector")
+
+
+def normalize_name(name: str) -> str:
+    """``φ_p`` -> ``phi_p``, ``π_gθ`` -> ``pi_gtheta``; ASCII names are returned unchanged."""
+    name = str(name)
+    if name.isascii():
+        return name
+    return _GREEK_RE.sub(lambda m: _GREEK[m.group(0)], name)
+
+
+@functools.lru_cache(maxsize=1)
+def parser() -> Lark:
+    """The Lark LALR parser; its tables are cached on disk by Lark (``cache=True``)."""
+    grammar = resources.files("cbl").joinpath("grammar.lark").read_text(encoding="utf-8")
+    return Lark(grammar, parser="lalr", lexer="contextual", propagate_positions=True,
+                maybe_placeholders=True, cache=True)
+
+
+class ParseFailed(Exception):
+    def __init__(self, diagnostics: list[Diagnostic]):
+        self.diagnostics = diagnostics
+
+
+def parse(text: str, path: str = "<input>") -> ast.Module:
+    """Parse a whole .cbl file.
+
+    Raises:
+        ParseFailed: with every syntax diagnostic found (one per broken statement).
+
+    >>> m = parse("const k_f = 2.0")
+    >>> m.statements[0].name, m.statements[0].value.value
+    ('k_f', 2.0)
+    """
+    try:
+        tree = parser().parse(text)
+    except UnexpectedInput:
+        raise ParseFailed(_collect_errors(text, path)) from None
+    return ast.Module(path, _build(tree, path), text)
+
+
+def parse_expr(text: str, path: str = "<expr>") -> ast.Expr:
+    """Parse one controller or objective expression (as written after ``run``).
+
+    >>> type(parse_expr("phi_p|tau_p(r1)^sigma_p(r1)")).__name__
+    'Primitive'
+    """
+    module = parse("run " + text, path) if text.strip() else None
+    if module is None or len(module.statements) != 1 or not isinstance(module.statements[0], ast.RunStep) \
+            or module.statements[0].until is not None or module.statements[0].timeout_s is not None:
+        raise ParseFailed([error("syntax", "expected exactly one controller expression",
+                                 ast.Span(path, 1, 1, 1, max(2, len(text) + 1)))])
+    return _shift(module.statements[0].controller, -4)
+
+
+def _build(tree, path: str) -> tuple:
+    try:
+        return tuple(_ToAst(path).transform(tree).children)  # 'start' stays a Tree
+    except VisitError as exc:  # a bug in the transformer, never user input
+        raise RuntimeError(f"internal error building the syntax tree: {exc.orig_exc!r}") from exc
+
+
+# ---- tree -> AST --------------------------------------------------------------------------------
+
+
+def _span_of(path: str, meta) -> ast.Span:
+    if getattr(meta, "empty", True):
+        return ast.Span.none(path)
+    return ast.Span(path, meta.line, meta.column, meta.end_line, meta.end_column,
+                    meta.start_pos, meta.end_pos)
+
+
+def _tok_span(path: str, tok: Token) -> ast.Span:
+    return ast.Span(path, tok.line, tok.column, tok.end_line, tok.end_column, tok.start_pos, tok.end_pos)
+
+
+@v_args(meta=True)
+class _ToAst(Transformer):
+    def __init__(self, path: str):
+        super().__init__()
+        self.path = path
+
+    def _s(self, meta):
+        return _span_of(self.path, meta)
+
+    # statements
+    def use_decl(self, meta, c):
+        return ast.Use(str(c[0]), self._s(meta))
+
+    def scene_decl(self, meta, c):
+        return ast.SceneDecl(str(c[0])[1:-1], self._s(meta))
+
+    def const_decl(self, meta, c):
+        return ast.ConstDecl(normalize_name(c[0]), c[1], self._s(meta))
+
+    def contact_decl(self, meta, c):
+        return ast.ContactDecl(normalize_name(c[0]), c[1], self._s(meta))
+
+    def def_decl(self, meta, c):
+        name, bar, hat, refs, body = c
+        return ast.DefDecl(normalize_name(name), bar, hat, refs, body, self._s(meta))
+
+    def def_bar(self, meta, c):
+        return normalize_name(c[0]) if c and c[0] is not None else None
+
+    def_hat = def_bar
+
+    def def_refs(self, meta, c):
+        return tuple(normalize_name(x) for x in c if x is not None)
+
+    def class_decl(self, meta, c):
+        tok = c[1]
+        text = str(tok).rstrip()
+        pspan = ast.Span(self.path, tok.line, tok.column, tok.line, tok.column + len(text),
+                         tok.start_pos, tok.start_pos + len(text))
+        return ast.ClassDecl(normalize_name(c[0]), text, pspan, self._s(meta))
+
+    def objective_decl(self, meta, c):
+        return ast.ObjectiveDecl(normalize_name(c[0]), c[1], self._s(meta))
+
+    def run_step(self, meta, c):
+        return ast.RunStep(c[0], c[1], c[2], self._s(meta))
+
+    def run_until(self, meta, c):
+        if not c or c[0] is None:
+            return None
+        if isinstance(c[0], Token) and c[0].type == "CONVERGED":
+            return ast.Name("converged", _tok_span(self.path, c[0]))
+        return c[0]
+
+    def run_timeout(self, meta, c):
+        return float(c[0]) if c and c[0] is not None else None
+
+    def kind_decl(self, meta, c):
+        return ast.KindDecl(str(c[0]), tuple(str(x) for x in c[1:]), self._s(meta))
+
+    def space_decl(self, meta, c):
+        name, dim, *flags = c
+        actuator = any(f == "actuator" for f in flags)
+        tangent = next((f[1] for f in flags if isinstance(f, tuple)), None)
+        return ast.SpaceDecl(str(name), dim, actuator, tangent, self._s(meta))
+
+    def space_dim(self, meta, c):
+        return int(c[0]) if c[0].type == "INT" or str(c[0]).isdigit() else str(c[0])
+
+    def actuator_flag(self, meta, c):
+        return "actuator"
+
+    def tangent_flag(self, meta, c):
+        return ("tangent", str(c[0]))
+
+    def resource_decl(self, meta, c):
+        items = c[1:]
+        return ast.ResourceDecl(str(c[0]), tuple(n for n, _ in items), tuple(d for _, d in items),
+                                self._s(meta))
+
+    def resource_item(self, meta, c):
+        return (str(c[0]), int(c[1]) if len(c) > 1 and c[1] is not None else None)
+
+    def set_decl(self, meta, c):
+        return ast.SetDecl(str(c[0]), c[1], self._s(meta))
+
+    def potential_decl(self, meta, c):
+        return ast.PotentialDecl(normalize_name(c[0]), tuple(str(x) for x in c[1:]), self._s(meta))
+
+    def sensor_decl(self, meta, c):
+        return ast.SensorDecl(normalize_name(c[0]), c[1], c[3], self._s(meta))
+
+    def effector_decl(self, meta, c):
+        return ast.EffectorDecl(normalize_name(c[0]), c[1], c[2], c[4], self._s(meta))
+
+    def sig_params(self, meta, c):
+        return tuple(c)
+
+    def sig_param(self, meta, c):
+        quant = ""
+        if c and c[-1] is not None and c[-1].type == "QUANT":
+            quant = str(c[-1])
+        kinds = tuple(str(x) for x in c if x is not None and x.type == "NAME")
+        return ast.SigParam(kinds, quant)
+
+    def space_ref(self, meta, c):
+        return ast.SpaceRef(str(c[0]), len(c) > 1 and c[1] is not None)
+
+    # expressions
+    def conj(self, meta, c):
+        return ast.Conj(tuple(x for x in c if not isinstance(x, Token)), self._s(meta))
+
+    def subject_to(self, meta, c):
+        return ast.SubjectTo(tuple(x for x in c if not isinstance(x, Token)), self._s(meta))
+
+    def plus_minus(self, meta, c):
+        return ast.PlusMinus(c[0], c[2], self._s(meta))
+
+    def sum(self, meta, c):
+        return self._binops(meta, c)
+
+    product = sum
+
+    def _binops(self, meta, c):
+        left = c[0]
+        for op, right in zip(c[1::2], c[2::2]):
+            op = "*" if str(op) == "·" else str(op)
+            span = _join(left_span(left), left_span(right))
+            left = ast.BinOp(op, left, right, span)
+        return left
+
+    def neg(self, meta, c):
+        return ast.Neg(c[1], self._s(meta))
+
+    def number(self, meta, c):
+        return ast.Number(float(c[0]), self._s(meta))
+
+    def vector(self, meta, c):
+        return ast.Vector(tuple(x for x in c if x is not None), self._s(meta))
+
+    def ref_set(self, meta, c):
+        return ast.RefSet(tuple(c), self._s(meta))
+
+    def name(self, meta, c):
+        return ast.Name(normalize_name(c[0]), self._s(meta))
+
+    def func(self, meta, c):
+        return ast.Func(normalize_name(c[0]), tuple(x for x in c[1:] if x is not None), self._s(meta))
+
+    def group(self, meta, c):
+        return ast.Group(c[0], self._s(meta))
+
+    def primitive(self, meta, c):
+        return ast.Primitive(normalize_name(c[0]), c[1], c[2], c[3], self._s(meta))
+
+    def prim_effector(self, meta, c):
+        return c[0] if c else None
+
+    prim_sensor = prim_effector
+
+    def ref_args(self, meta, c):
+        return tuple(x for x in c if x is not None)
+
+    def sensor(self, meta, c):
+        return ast.Transform(normalize_name(c[0]), c[1], self._s(meta))
+
+    effector = sensor
+
+    def call(self, meta, c):
+        return ast.Call(normalize_name(c[0]), c[1], c[2], c[3], self._s(meta))
+
+    def call_bar(self, meta, c):
+        if not c or c[0] is None:
+            return None
+        group = c[0]
+        if isinstance(group, tuple):  # ``( res_list )``
+            return ast.ResourceGroup(group, True, self._s(meta))
+        return group
+
+    call_hat = call_bar
+
+    def res_group_name(self, meta, c):
+        return ast.ResourceGroup((ast.ResourceName(normalize_name(c[0]), self._s(meta)),), False, self._s(meta))
+
+    def res_list(self, meta, c):
+        return tuple(c)
+
+    def res_name(self, meta, c):
+        return ast.ResourceName(normalize_name(c[0]), self._s(meta))
+
+    def res_virtual(self, meta, c):
+        return ast.VirtualContact(c[0], self._s(meta))
+
+
+
+def left_span(node) -> ast.Span:
+    return getattr(node, "span", ast.Span.none())
+
+
+def _join(a: ast.Span, b: ast.Span) -> ast.Span:
+    return ast.Span(a.file, a.line, a.column, b.end_line, b.end_column, a.start, b.end)
+
+
+def _shift(node, delta: int):
+    """Shift spans of a node parsed on a prefixed line (``run ``) back by ``delta`` columns."""
+    import dataclasses
+
+    if isinstance(node, tuple):
+        return tuple(_shift(x, delta) for x in node)
+    if not dataclasses.is_dataclass(node) or isinstance(node, ast.Span):
+        return node
+    changes = {}
+    for f in dataclasses.fields(node):
+        v = getattr(node, f.name)
+        if isinstance(v, ast.Span):
+            changes[f.name] = _shift_span(v, delta)
+        elif isinstance(v, tuple) or dataclasses.is_dataclass(v):
+            changes[f.name] = _shift(v, delta)
+    return dataclasses.replace(node, **changes)
+
+
+def _shift_span(s: ast.Span, delta: int) -> ast.Span:
+    if s.line == 0:
+        return s
+    return ast.Span(s.file, s.line, s.column + (delta if s.line == 1 else 0), s.end_line,
+                    s.end_column + (delta if s.end_line == 1 else 0), max(0, s.start + delta),
+                    max(0, s.end + delta))
+
+
+# ---- syntax errors ------------------------------------------------------------------------------
+
+_TOKEN_WORDS = {
+    "POTENTIAL": "a potential (phi_*)", "SENSOR": "a sensor transform (sigma_*)",
+    "EFFECTOR": "an effector transform (tau_*)", "DEFINED": "a defined controller (pi_*)",
+    "NAME": "a name", "NUMBER": "a number", "INT": "an integer", "STRING": "a quoted string",
+    "LPAR": "'('", "RPAR": "')'", "LSQB": "'['", "RSQB": "']'", "LBRACE": "'{'", "RBRACE": "'}'",
+    "COMMA": "','", "EQUAL": "'='", "VBAR": "'|'", "CIRCUMFLEX": "'^'", "COLON": "':'",
+    "SUBJECT_TO": "'<|'", "PLUS_MINUS": "'+-'", "AND": "'&'", "PLUS": "'+'", "MINUS": "'-'",
+    "MUL_OP": "'*'", "ARROW": "'->'", "QUANT": "a quantifier (+ * ?)", "EACH": "'each'",
+    "PATTERN_TEXT": "a pattern", "CONVERGED": "'converged'", "$END": "the end of the file",
+}
+_CATEGORY_OF = {"POTENTIAL": "potential", "SENSOR": "sensor transform",
+                "EFFECTOR": "effector transform", "DEFINED": "defined controller"}
+
+
+def _describe(tok_type: str) -> str:
+    if tok_type in _TOKEN_WORDS:
+        return _TOKEN_WORDS[tok_type]
+    if tok_type.isupper():
+        return f"'{tok_type.lower()}'"
+    return tok_type
+
+
+def _expected_words(expected) -> list[str]:
+    words = sorted({_describe(t) for t in expected if not t.startswith("__")})
+    return words[:8]
+
+
+def _statement_chunks(text: str) -> list[tuple[int, str]]:
+    """Split text at lines that begin with a statement keyword: (offset, chunk)."""
+    starts = [0]
+    offset = 0
+    kw = re.compile(r"[ \t]*(%s)\b" % "|".join(STATEMENT_KEYWORDS))
+    for line in text.splitlines(keepends=True):
+        if offset and kw.match(line):
+            starts.append(offset)
+        offset += len(line)
+    starts.append(len(text))
+    return [(a, text[a:b]) for a, b in zip(starts, starts[1:]) if text[a:b].strip()]
+
+
+def _collect_errors(text: str, path: str) -> list[Diagnostic]:
+    diags: list[Diagnostic] = []
+    for offset, chunk in _statement_chunks(text):
+        padded = _blank_prefix(text, offset) + chunk
+        try:
+            parser().parse(padded)
+        except UnexpectedInput as exc:
+            diags.append(_syntax_diagnostic(exc, padded, path))
+    if not diags:  # the chunks parse separately but not together: report the whole file
+        try:
+            parser().parse(text)
+        except UnexpectedInput as exc:
+            diags.append(_syntax_diagnostic(exc, text, path))
+    return diags
+
+
+def _blank_prefix(text: str, offset: int) -> str:
+    """Whitespace that keeps line and column numbers of text[offset:] unchanged."""
+    return re.sub(r"[^\n]", " ", text[:offset])
+
+
+def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:
+    unbalanced = _unbalanced(text, path)
+    if isinstance(exc, UnexpectedCharacters):
+        ch = text[exc.pos_in_stream] if exc.pos_in_stream < len(text) else ""
+        span = _point(path, text, exc.pos_in_stream)
+        if unbalanced is not None and ch in ")]}":
+            return unbalanced
+        if ch in ")]}":
+            return error("unbalanced", f"'{ch}' closes a bracket that was never opened", span,
+                         "remove it, or add the matching opening bracket")
+        if not (ch.isalnum() or ch in "_()[]{},|^<+-*/=&:.\"#" or ch.isspace()):
+            return error("stray-char", f"unexpected character {ch!r}", span,
+                         "cbl controllers use letters, digits, _ ( ) [ ] { } , | ^ <| +- * / & and =")
+        expected = _expected_words(exc.allowed or [])
+        return error("syntax", f"unexpected {ch!r}" + (f"; expected {_or(expected)}" if expected else ""),
+                     span, _hint_for(None, exc.allowed or ()))
+    if isinstance(exc, UnexpectedEOF) or (isinstance(exc, UnexpectedToken) and exc.token.type == "$END"):
+        if unbalanced is not None:
+            return unbalanced
+        expected = _expected_words(getattr(exc, "expected", None) or [])
+        span = _point(path, text, len(text.rstrip()))
+        return error("syntax", "unexpected end of input" + (f"; expected {_or(expected)}" if expected else ""),
+                     span, "the statement is incomplete")
+    assert isinstance(exc, UnexpectedToken)
+    tok = exc.token
+    span = _tok_span(path, tok)
+    if unbalanced is not None and str(tok) in ")]}":
+        return unbalanced
+    found = str(tok)
+    found_desc = _CATEGORY_OF.get(tok.type)
+    expected_types = set(exc.expected or ())
+    wanted = [t for t in ("POTENTIAL", "SENSOR", "EFFECTOR", "DEFINED") if t in expected_types]
+    if found_desc and wanted and tok.type not in expected_types:
+        want = " or ".join(_describe(t) for t in wanted)
+        return error("wrong-category", f"found {found_desc} {normalize_name(found)} where {want} was expected",
+                     span, _category_hint(tok.type, wanted))
+    expected = _expected_words(expected_types)
+    msg = f"unexpected {found!r}" + (f"; expected {_or(expected)}" if expected else "")
+    if unbalanced is not None:
+        return unbalanced
+    return error("syntax", msg, span, _hint_for(tok, expected_types))
+
+
+def _category_hint(found: str, wanted: list[str]) -> str:
+    if "EFFECTOR" in wanted and found == "SENSOR":
+        return "a primitive controller is potential|effector^sensor(reference): the effector (tau_*) follows '|'"
+    if "SENSOR" in wanted and found == "EFFECTOR":
+        return "the sensor transform (sigma_*) follows '^'"
+    return "the prefix of a name decides its category: phi_ potential, sigma_ sensor, tau_ effector, pi_ definition"
+
+
+def _hint_for(tok, expected) -> str | None:
+    expected = set(expected)
+    if tok is not None and str(tok) == "<" :
+        return "the subject-to operator is written '<|' (or '◁')"
+    if "SUBJECT_TO" in expected and tok is not None and tok.type in ("POTENTIAL", "DEFINED"):
+        return "join two controllers with '<|' (subordinate <| superior)"
+    if "RPAR" in expected or "RSQB" in expected or "RBRACE" in expected:
+        return "check the brackets and commas around this point"
+    return None
+
+
+def _or(words: list[str]) -> str:
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " or " + words[-1]
+
+
+def _point(path: str, text: str, pos: int) -> ast.Span:
+    pos = max(0, min(pos, len(text)))
+    line = text.count("\n", 0, pos) + 1
+    col = pos - (text.rfind("\n", 0, pos) + 1) + 1
+    return ast.Span(path, line, col, line, col + 1, pos, pos + 1)
+
+
+_PAIRS = {"(": ")", "[": "]", "{": "}"}
+
+
+def _unbalanced(text: str, path: str) -> Diagnostic | None:
+    """The first bracket that is never closed or closed by the wrong bracket, ignoring comments."""
+    stack: list[tuple[str, int]] = []
+    i = 0
+    while i < len(text):
+        ch = text[i]
+        if ch == "#":
+            nl = text.find("\n", i)
+            i = len(text) if nl < 0 else nl
+            continue
+        if ch == '"':
+            nl = text.find('"', i + 1)
+            i = len(text) if nl < 0 else nl + 1
+            continue
+        if ch in _PAIRS:
+            stack.append((ch, i))
+        elif ch in ")]}":
+            if not stack:
+                return error("unbalanced", f"'{ch}' closes a bracket that was never opened",
+                             _point(path, text, i), "remove it, or add the matching opening bracket")
+            opener, at = stack.pop()
+            if _PAIRS[opener] != ch:
+                return error("unbalanced", f"'{opener}' is closed by '{ch}'", _point(path, text, i),
+                             f"close it with '{_PAIRS[opener]}'",
+                             labels=(_label(path, text, at, f"'{opener}' opened here"),))
+        i += 1
+    if stack:
+        opener, at = stack[-1]
+        return error("unbalanced", f"'{opener}' is never closed", _point(path, text, at),
+                     f"add '{_PAIRS[opener]}' where the bracketed part ends")
+    return None
+
+
+def _label(path, text, pos, message):
+    from cbl.compiler.diagnostics import Label
+
+    return Label(_point(path, text, pos), message)
