@@ -161,6 +161,8 @@ class HandParams(_Model):
             Barrett model uses 0.5).
         finger_gains / spread_gains: PD gains of the finger joints (plausible, chosen stable at a
             1 ms step for these link inertias).
+        clutch_hold_gains: PD gains holding a broken-away proximal joint where it stopped (the
+            real worm drive cannot be back-driven), up to ``clutch_hold_effort_nm``.
     """
 
     f3_offset_m: float = 0.050
@@ -183,7 +185,9 @@ class HandParams(_Model):
     distal_limit: JointLimit = JointLimit(lower_rad=0.0, upper_rad=0.84, effort_nm=1.0)
     distal_per_proximal: float = 1.0 / 3.0
     breakaway_torque_nm: float = 0.5
-    finger_gains: PDGains = PDGains(kp=4.0, kd=0.02)
+    finger_gains: PDGains = PDGains(kp=10.0, kd=0.05)
+    clutch_hold_gains: PDGains = PDGains(kp=40.0, kd=0.1)
+    clutch_hold_effort_nm: float = 5.0
     spread_gains: PDGains = PDGains(kp=4.0, kd=0.03)
     tip_friction: float = 1.0
 

@@ -74,3 +74,13 @@ def dh_chain(rows: Sequence[DHRow], q: Sequence[float]) -> list[np.ndarray]:
         t = t @ homogeneous(rot_z(angle)) @ dh_offset(row)
         frames.append(t.copy())
     return frames
+
+
+def quat_from_matrix(r: np.ndarray) -> tuple[float, float, float, float]:
+    """Unit quaternion (x, y, z, w) of a rotation matrix (PyBullet's order)."""
+    r = np.asarray(r, float)
+    w = math.sqrt(max(0.0, 1 + r[0, 0] + r[1, 1] + r[2, 2])) / 2
+    x = math.copysign(math.sqrt(max(0.0, 1 + r[0, 0] - r[1, 1] - r[2, 2])) / 2, r[2, 1] - r[1, 2])
+    y = math.copysign(math.sqrt(max(0.0, 1 - r[0, 0] + r[1, 1] - r[2, 2])) / 2, r[0, 2] - r[2, 0])
+    z = math.copysign(math.sqrt(max(0.0, 1 - r[0, 0] - r[1, 1] + r[2, 2])) / 2, r[1, 0] - r[0, 1])
+    return x, y, z, w

@@ -52,6 +52,8 @@ class JointServo:
         self.breakaway_time_s = breakaway_time_s
         self.ratio = p.hand.distal_per_proximal
         self.breakaway_torque = p.hand.breakaway_torque_nm
+        self.hold_gains = p.hand.clutch_hold_gains
+        self.hold_effort = p.hand.clutch_hold_effort_nm
         joints = world.movable_joints
         self._row = {n: i for i, n in enumerate(joints)}
         self._pin_order = np.array([self.kin.index(n) for n in joints])
@@ -154,7 +156,12 @@ class JointServo:
                                                    -step, step))
         q, dq = self.world.joint_state()
         ref = self._joint_reference(q)
-        tau = np.clip(self.kp * (ref - q) - self.kd * dq, -self.effort, self.effort)
+        kp, kd, effort = self.kp.copy(), self.kd.copy(), self.effort.copy()
+        for d, (prox, _) in self._fingers.items():
+            if self._tracks[d].clutch.broken:
+                kp[prox], kd[prox] = self.hold_gains.kp, self.hold_gains.kd
+                effort[prox] = self.hold_effort
+        tau = np.clip(kp * (ref - q) - kd * dq, -effort, effort)
         for d, (prox, _) in self._fingers.items():
             track = self._tracks[d]
             limit = self.breakaway_torque
