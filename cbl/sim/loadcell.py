@@ -86,7 +86,7 @@ def estimate_contact(force: np.ndarray, moment: np.ndarray, radius_m: float,
         (p', torsion [N m]).
 
     >>> p, s = estimate_contact(np.array([0.0, 0, -2.0]), np.zeros(3), 0.01)
-    >>> np.round(p, 6).tolist(), s
+    >>> (np.round(p, 6) + 0.0).tolist(), s
     ([0.0, 0.0, 0.01], 0.0)
     """
     f = np.asarray(force, float)
