@@ -53,16 +53,18 @@ class _Checker:
                 self.ctx.constants[name] = (t.value, t.type)
 
     def typed(self, text: str):
+        """(expanded, typed) for a well-typed text, else None; ``last_codes`` says why not."""
+        self.last_codes = set()
         try:
             e = parse_expr(text, "<generated>")
         except ParseFailed:
+            self.last_codes = {"syntax"}
             return None
         self.ctx.diags = []
         x = expand(e, self.scope, self.ctx.diags)
-        if x is None:
-            return None
-        t = self.ctx.controller(x)
+        t = self.ctx.controller(x) if x is not None else None
         if t is None or self.ctx.diags:
+            self.last_codes = {d.code for d in self.ctx.diags}
             return None
         return x, t
 
@@ -83,8 +85,15 @@ def _reference_pool(scope: Scope, lists: dict[str, list[str]], rng) -> list[str]
     return pool
 
 
-def candidate_controllers(scope: Scope, budget: int = 4000, seed: int = 0):
-    """Yield (canonical text, expanded tree) for up to ``budget`` well-typed controllers."""
+def candidate_controllers(scope: Scope, budget: int = 1500, seed: int = 0):
+    """Yield (canonical text, expanded tree) for up to ``budget`` well-typed controllers.
+
+    Candidates: every defined controller over every fitting resource list with references
+    from a pool of constants, sensor references and controller references; primitives over
+    matching sensor and effector transforms; and subject-to pairs of executable ones.
+    Resource lists that fail for another reason than the reference are not retried with
+    other references, which keeps the search to a few thousand type checks.
+    """
     rng = random.Random(seed)
     checker = _Checker(scope)
     lists = resource_lists(scope)
@@ -103,43 +112,62 @@ def candidate_controllers(scope: Scope, budget: int = 4000, seed: int = 0):
             made.append((text, r[0], r[1]))
         return r
 
-    # defined controllers with every fitting resource list and reference
+    # defined controllers over fitting resource lists, with a few references each
     for name, d in scope.defs.items():
         bars = [lst for kind_lists in lists.values() for lst in kind_lists] if d.bar else [""]
-        for bar in bars[:80]:
+        attempts = wins = 0
+        for bar in bars:
+            if attempts > PER_DEF_ATTEMPTS or wins > PER_DEF_WINS:
+                break
             hats = [None]
             if d.hat and grav and bar:
                 hats.append(bar[:-1] + f", {grav[0]})")
             for hat in hats:
                 head = name + (f"|{bar}" if bar else "") + (f"^{hat}" if hat else "")
                 if not d.params:
-                    offer(head)
+                    attempts += 1
+                    wins += offer(head) is not None
                     continue
-                refs = pool + ([f"pi_gx|{bar}"] if "pi_gx" in scope.defs and bar else [])
+                refs = ([f"pi_gx|{bar}"] if "pi_gx" in scope.defs and bar else []) + pool
+                per_bar = 0
                 for ref in refs:
-                    offer(f"{head}({ref})")
+                    attempts += 1
+                    if offer(f"{head}({ref})") is not None:
+                        wins += 1
+                        per_bar += 1
+                        if per_bar >= 2:
+                            break
+                    elif checker.last_codes - {"reference-mismatch", "type", ""}:
+                        break  # the resource list itself does not fit this definition
     # primitives: potential, matching sensor and effector over one resource list
     for pot, domains in scope.potentials.items():
+        wins = 0
         for sname, sdecls in scope.sensors.items():
             if not any(sd.range.name in domains for sd in sdecls):
                 continue
             for ename in scope.effectors:
                 for lst in (contact_lists[:12] + lists.get("head", []) + lists.get("joints", [])[:2]):
+                    if wins > PER_DEF_WINS:
+                        break
                     base = f"{pot}|{ename}{lst}^{sname}{lst}"
                     if offer(base) is None:
                         continue
+                    wins += 1
                     for ref in pool[:8]:
-                        offer(f"{base}({ref})")
+                        wins += offer(f"{base}({ref})") is not None
     # subject-to pairs of executable controllers
     executable = [(t, x, typed) for t, x, typed in made
                   if typed.output is not None and scope.spaces[typed.output.kind].actuator]
     rng.shuffle(executable)
-    sample = executable[:40]
+    sample = executable[:24]
     for (a, _, _), (b, _, _) in itertools.product(sample, sample):
         if a != b:
             offer(f"{_group(a)} <| {_group(b)}")
     for text, x, _ in made:
         yield text, x
+
+
+PER_DEF_ATTEMPTS, PER_DEF_WINS = 120, 24
 
 
 def _group(text: str) -> str:

@@ -67,7 +67,12 @@ def parse_expr(text: str, path: str = "<expr>") -> ast.Expr:
     >>> type(parse_expr("phi_p|tau_p(r1)^sigma_p(r1)")).__name__
     'Primitive'
     """
-    module = parse("run " + text, path) if text.strip() else None
+    try:
+        module = parse("run " + text, path) if text.strip() else None
+    except ParseFailed as exc:
+        import dataclasses
+
+        raise ParseFailed([dataclasses.replace(d, span=_shift_span(d.span, -4)) for d in exc.diagnostics]) from None
     if module is None or len(module.statements) != 1 or not isinstance(module.statements[0], ast.RunStep) \
             or module.statements[0].until is not None or module.statements[0].timeout_s is not None:
         raise ParseFailed([error("syntax", "expected exactly one controller expression",

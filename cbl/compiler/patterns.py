@@ -526,7 +526,7 @@ def compile_class(st: ast.ClassDecl, ctx) -> Pattern | None:
         return None
 
 
-def check_class_overlaps(classes: dict[str, Pattern], ctx, budget: int = 4000) -> None:
+def check_class_overlaps(classes: dict[str, Pattern], ctx, budget: int = 1500) -> None:
     """Warn about two classes of one file that share a controller (eq. 6.15), with a witness.
 
     Witnesses are searched among well-typed controllers generated from the vocabulary in scope
@@ -536,15 +536,16 @@ def check_class_overlaps(classes: dict[str, Pattern], ctx, budget: int = 4000) -
     from cbl.compiler.generate import candidate_controllers
 
     names = list(classes)
-    found: dict[tuple[str, str], str] = {}
+    found: dict[tuple[str, str], tuple[int, str]] = {}
     for text, expanded in candidate_controllers(ctx.scope, budget):
         toks = tokens(expanded)
         members = [n for n in names if classes[n].match_tokens(toks)]
         for i, a in enumerate(members):
             for b in members[i + 1:]:
-                if (a, b) not in found or len(text) < len(found[(a, b)]):
-                    found[(a, b)] = text
-    for (a, b), witness in sorted(found.items()):
+                key = (len(toks), text)  # the shortest expansion is the easiest witness to read
+                if (a, b) not in found or key < found[(a, b)]:
+                    found[(a, b)] = key
+    for (a, b), (_, witness) in sorted(found.items()):
         da, db = ctx.scope.classes[a], ctx.scope.classes[b]
         ctx.report("class-overlap", f"classes {a} and {b} overlap: both contain {witness}", db.span,
                    "make the patterns disjoint, e.g. use '_' (exactly one reference) instead of 'Xi*' "
