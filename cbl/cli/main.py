@@ -20,6 +20,7 @@ from cbl.errors import CblError
 SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
     ("check", "cbl.cli.check", "type-check .cbl files or one controller expression"),
     ("fmt", "cbl.cli.fmt", "rewrite .cbl files in canonical form"),
+    ("run", "cbl.cli.run", "run a .cbl program on the simulated Dexter"),
     ("robot", "cbl.cli.robot", "describe the simulated Dexter"),
     ("scene", "cbl.cli.scene", "validate and render scene files"),
 )

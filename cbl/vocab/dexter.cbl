@@ -10,7 +10,7 @@ contact right = {r1, r2, r3}
 resource gravity grav
 resource camera cam_l cam_r
 resource head pan_tilt(2)
-resource joints left_arm(7) right_arm(7) left_hand(4) right_hand(4) head(3)
+resource joints left_arm(7) right_arm(7) left_hand(4) right_hand(4) head(4)
 
 # Resource classes for patterns (section 7.2.1): A actuates a manipulator, C a camera.
 set A = {l1, l2, l3, l23, left, r1, r2, r3, r23, right}
