@@ -8,4 +8,4 @@ objective held = phi_f^sigma_f(r1, r23)(sigma_c(r1, r23))
 
 run pi_sgx|(r1, r23) until grasped timeout 20
 run pi_gf|(r1, r23) until held timeout 5
-run pi_trans|(r1, r23)([0.50, -0.25, 0.25], [0.50, -0.15, 0.25]) until converged timeout 10
+run pi_trans|(r1, r23)([0.5, -0.25, 0.25], [0.5, -0.15, 0.25]) until converged timeout 10

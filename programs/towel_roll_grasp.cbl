@@ -4,7 +4,7 @@
 use dexter
 scene "scenes/towel_roll.json"
 
-const approach = [0.50, -0.20, 0.15]
+const approach = [0.5, -0.2, 0.15]
 
 objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)
 

@@ -60,8 +60,11 @@ ResourceArg = Union[ResourceName, VirtualContact]
 
 @dataclass(frozen=True)
 class Number:
+    """A numeric literal; ``integer`` remembers it was written without a point (for ``cbl fmt``)."""
+
     value: float
     span: Span = _span()
+    integer: bool = field(default=False, compare=False)
 
 
 @dataclass(frozen=True)

@@ -23,8 +23,11 @@ _LATEX_PREFIX = {"phi": r"\phi", "sigma": r"\sigma", "tau": r"\tau", "pi": r"\pi
                  "kappa": r"\kappa", "theta": r"\theta", "gamma": r"\gamma"}
 
 
-def number_text(v: float) -> str:
-    """Shortest text that reads back as the same float: ``0.55``, ``2.0``, ``1e-06``."""
+def number_text(v: float, integer: bool = False) -> str:
+    """Shortest text that reads back as the same float: ``0.55``, ``2.0``, ``1e-06``; a number
+    written as an integer stays one (``pi / 2``)."""
+    if integer and float(v).is_integer() and abs(v) < 1e15:
+        return str(int(v))
     return repr(float(v))
 
 
@@ -39,54 +42,48 @@ def fmt(node, style: str = ASCII) -> str:
 
 
 def fmt_module(module: ast.Module, style: str = ASCII) -> str:
-    """The whole file in canonical form, keeping comments and blank lines between statements."""
+    """The whole file in canonical form, one statement a line, keeping comments and single
+    blank lines between statements, and trailing comments where they were."""
     p = _Printer(style)
-    out: list[str] = []
     src = module.source
+    lines: list[str] = []
     pos = 0
     for st in module.statements:
-        between = src[pos:st.span.start] if src else ""
-        out.append(_comments_and_blanks(between, first=not out))
-        out.append(p.stmt(st))
+        lines += _gap_lines(src[pos:st.span.start], at_start=pos == 0, at_end=False)
+        text = p.stmt(st)
         pos = st.span.end
-        # a trailing comment on the same line stays on that line
-        rest = src[pos:].split("\n", 1)[0] if src else ""
-        m = re.match(r"[ \t]*(#.*)$", rest)
+        rest = src[pos:].split("\n", 1)[0]
+        m = re.match(r"([ \t]*)(#.*)$", rest)
         if m:
-            out.append("  " + m.group(1).rstrip())
+            text += (m.group(1) if len(m.group(1)) >= 2 else "  ") + m.group(2).rstrip()
             pos += len(rest)
-        out.append("\n")
-    out.append(_comments_and_blanks(src[pos:] if src else "", first=not out, trailing=True))
-    text = "".join(out)
-    return text.rstrip("\n") + "\n" if text.strip() else ""
+        lines.append(text)
+    lines += _gap_lines(src[pos:], at_start=pos == 0, at_end=True)
+    out = "\n".join(lines).strip("\n")
+    return out + "\n" if out else ""
 
 
-def _comments_and_blanks(between: str, first: bool, trailing: bool = False) -> str:
-    lines = between.split("\n")
-    kept: list[str] = []
-    blank = False
-    for line in lines:
+def _gap_lines(gap: str, at_start: bool, at_end: bool) -> list[str]:
+    """Comment lines and collapsed blank lines of the text between two statements."""
+    pieces = gap.split("\n")
+    if at_end:
+        full = pieces if at_start else pieces[1:]
+    else:
+        full = pieces[:-1] if at_start else pieces[1:-1]
+    out: list[str] = []
+    for line in full:
         s = line.strip()
         if s.startswith("#"):
-            if blank and (kept or not first):
-                kept.append("")
-            kept.append(s)
-            blank = False
-        elif not s:
-            blank = True
-    text = ""
-    # one blank line between statements when the user had at least one
-    leading_blank = between.count("\n") >= 2 and not first and _starts_with_blank(between)
-    if leading_blank:
-        text += "\n"
-    if kept:
-        text += "\n".join(kept) + "\n"
-    return text
-
-
-def _starts_with_blank(between: str) -> bool:
-    head = between.split("#", 1)[0]
-    return head.count("\n") >= 2
+            out.append(s)
+        elif out and out[-1] != "":
+            out.append("")
+        elif not out and not at_start:
+            out.append("")
+    while out and out[-1] == "" and at_end:
+        out.pop()
+    while out and out[0] == "" and at_start:
+        out.pop(0)
+    return out
 
 
 def _is_statement(node) -> bool:
@@ -148,7 +145,7 @@ class _Printer:
         if isinstance(e, ast.Neg):
             return "-" + self.expr(e.operand, 5), 5
         if isinstance(e, ast.Number):
-            return number_text(e.value), 6
+            return number_text(e.value, e.integer), 6
         if isinstance(e, ast.Vector):
             inner = ", ".join(self.expr(x, 1) for x in e.items)
             return (r"\left[%s\right]" % inner if self.style == LATEX else f"[{inner}]"), 6
@@ -250,7 +247,7 @@ class _Printer:
             if st.until is not None:
                 text += " until " + e(st.until)
             if st.timeout_s is not None:
-                text += f" timeout {number_text(st.timeout_s)}"
+                text += f" timeout {number_text(st.timeout_s, True)}"
             return text
         if k == "KindDecl":
             return " ".join(("kind", st.name) + st.flags)

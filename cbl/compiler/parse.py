@@ -236,7 +236,8 @@ class _ToAst(Transformer):
         return ast.Neg(c[1], self._s(meta))
 
     def number(self, meta, c):
-        return ast.Number(float(c[0]), self._s(meta))
+        text = str(c[0])
+        return ast.Number(float(text), self._s(meta), integer=text.isdigit())
 
     def vector(self, meta, c):
         return ast.Vector(tuple(x for x in c if x is not None), self._s(meta))
