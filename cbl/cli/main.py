@@ -38,7 +38,7 @@ def build_parser(selected: str | None = None) -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, module_name, help_text in SUBCOMMANDS:
         sp = sub.add_parser(name, help=help_text, description=help_text)
-        if selected is None or selected == name:
+        if selected == name:  # import only the chosen subcommand (keeps `cbl check` light)
             module = importlib.import_module(module_name)
             module.add_arguments(sp)
             sp.set_defaults(_module=module)

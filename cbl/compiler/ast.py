@@ -182,14 +182,6 @@ class SubjectTo:
 
 
 @dataclass(frozen=True)
-class Group:
-    """Parentheses the user wrote; kept so ``(A <| B) <| C`` stays distinct from ``A <| B <| C``."""
-
-    inner: "Expr"
-    span: Span = _span()
-
-
-@dataclass(frozen=True)
 class Conj:
     """``o1 & o2``: a conjunction of objectives (Table 5.6)."""
 
@@ -198,7 +190,7 @@ class Conj:
 
 
 Expr = Union[Number, Vector, RefSet, Name, Func, Neg, BinOp, PlusMinus, Transform, Primitive,
-             Call, SubjectTo, Group, Conj]
+             Call, SubjectTo, Conj]
 
 
 # ---- statements -----------------------------------------------------------------------------

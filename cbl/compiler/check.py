@@ -201,8 +201,10 @@ class Ctx:
                         f"write the sensor after '^', e.g. {p.potential}|...^sigma_p(r1)")
             return None
         sensor = self.transform(p.sensor, "sensor")
+        if sensor is None:
+            return None  # one error per primitive: the effector usually repeats the sensor's mistake
         effector = self.transform(p.effector, "effector") if p.effector is not None else None
-        if sensor is None or (p.effector is not None and effector is None):
+        if p.effector is not None and effector is None:
             return None
         ok = True
         # Rule 1 (eq. 3.2): the sensor's range is the potential's domain.

@@ -115,6 +115,9 @@ class _Printer:
 
     def resource(self, name: str) -> str:
         if self.style == LATEX:
+            if name.startswith("gamma_"):
+                sub = _latex_escape(name[6:])
+                return r"\gamma_%s" % sub if len(sub) == 1 else r"\gamma_{%s}" % sub
             return r"\gamma_{%s}" % _latex_escape(name)
         return name
 

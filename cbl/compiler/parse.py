@@ -54,11 +54,36 @@ def parse(text: str, path: str = "<input>") -> ast.Module:
     >>> m.statements[0].name, m.statements[0].value.value
     ('k_f', 2.0)
     """
+    empty = _empty_patterns(text, path)
+    if empty:
+        raise ParseFailed(empty + _collect_errors(_blank_lines(text, [d.span.line for d in empty]), path,
+                                                  allow_none=True))
     try:
         tree = parser().parse(text)
     except UnexpectedInput:
         raise ParseFailed(_collect_errors(text, path)) from None
     return ast.Module(path, _build(tree, path), text)
+
+
+_EMPTY_CLASS = re.compile(r"^([ \t]*class[ \t]+\S+[ \t]*=)[ \t]*(#.*)?$", re.M)
+
+
+def _empty_patterns(text: str, path: str) -> list[Diagnostic]:
+    """``class NAME =`` with nothing after it; the pattern is the rest of the line, so the
+    lexer would otherwise take the next line as the pattern."""
+    out = []
+    for m in _EMPTY_CLASS.finditer(text):
+        pos = m.end(1)
+        out.append(error("pattern", "empty pattern", _point(path, text, pos),
+                         "write a pattern such as Xi* phi_p|tau_p(A*)^sigma_p(A*)(_)"))
+    return out
+
+
+def _blank_lines(text: str, lines: list[int]) -> str:
+    rows = text.split("\n")
+    for n in lines:
+        rows[n - 1] = " " * len(rows[n - 1])
+    return "\n".join(rows)
 
 
 def parse_expr(text: str, path: str = "<expr>") -> ast.Expr:
@@ -252,7 +277,9 @@ class _ToAst(Transformer):
         return ast.Func(normalize_name(c[0]), tuple(x for x in c[1:] if x is not None), self._s(meta))
 
     def group(self, meta, c):
-        return ast.Group(c[0], self._s(meta))
+        # Parentheses leave no node: ``(A <| B) <| C`` is a SubjectTo whose first term is a
+        # SubjectTo, ``A <| B <| C`` a flat one, so structure alone keeps them apart.
+        return c[0]
 
     def primitive(self, meta, c):
         return ast.Primitive(normalize_name(c[0]), c[1], c[2], c[3], self._s(meta))
@@ -271,7 +298,10 @@ class _ToAst(Transformer):
     effector = sensor
 
     def call(self, meta, c):
-        return ast.Call(normalize_name(c[0]), c[1], c[2], c[3], self._s(meta))
+        bar, hat = c[1], c[2]
+        if hat is not None and bar is not None and hat.items == bar.items:
+            hat = None  # pi_sgx|(r1, r23)^(r1, r23) is pi_sgx|(r1, r23)
+        return ast.Call(normalize_name(c[0]), bar, hat, c[3], self._s(meta))
 
     def call_bar(self, meta, c):
         if not c or c[0] is None:
@@ -373,7 +403,7 @@ def _statement_chunks(text: str) -> list[tuple[int, str]]:
     return [(a, text[a:b]) for a, b in zip(starts, starts[1:]) if text[a:b].strip()]
 
 
-def _collect_errors(text: str, path: str) -> list[Diagnostic]:
+def _collect_errors(text: str, path: str, allow_none: bool = False) -> list[Diagnostic]:
     diags: list[Diagnostic] = []
     for offset, chunk in _statement_chunks(text):
         padded = _blank_prefix(text, offset) + chunk
@@ -381,7 +411,7 @@ def _collect_errors(text: str, path: str) -> list[Diagnostic]:
             parser().parse(padded)
         except UnexpectedInput as exc:
             diags.append(_syntax_diagnostic(exc, padded, path))
-    if not diags:  # the chunks parse separately but not together: report the whole file
+    if not diags and not allow_none:  # the chunks parse separately but not together: report the whole file
         try:
             parser().parse(text)
         except UnexpectedInput as exc:
@@ -397,28 +427,18 @@ def _blank_prefix(text: str, offset: int) -> str:
 def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:
     unbalanced = _unbalanced(text, path)
     if isinstance(exc, UnexpectedCharacters):
-        ch = text[exc.pos_in_stream] if exc.pos_in_stream < len(text) else ""
-        span = _point(path, text, exc.pos_in_stream)
-        if unbalanced is not None and ch in ")]}":
-            return unbalanced
-        if ch in ")]}":
-            return error("unbalanced", f"'{ch}' closes a bracket that was never opened", span,
-                         "remove it, or add the matching opening bracket")
-        if not (ch.isalnum() or ch in "_()[]{},|^<+-*/=&:.\"#" or ch.isspace()):
-            return error("stray-char", f"unexpected character {ch!r}", span,
-                         "cbl controllers use letters, digits, _ ( ) [ ] { } , | ^ <| +- * / & and =")
-        expected = _expected_words(exc.allowed or [])
-        return error("syntax", f"unexpected {ch!r}" + (f"; expected {_or(expected)}" if expected else ""),
-                     span, _hint_for(None, exc.allowed or ()))
+        return _char_diagnostic(text, exc.pos_in_stream, path, exc.allowed or (), unbalanced)
     if isinstance(exc, UnexpectedEOF) or (isinstance(exc, UnexpectedToken) and exc.token.type == "$END"):
         if unbalanced is not None:
             return unbalanced
         expected = _expected_words(getattr(exc, "expected", None) or [])
-        span = _point(path, text, len(text.rstrip()))
+        span = _point(path, text, len(re.sub(r"#[^\n]*", "", text).rstrip()))
         return error("syntax", "unexpected end of input" + (f"; expected {_or(expected)}" if expected else ""),
                      span, "the statement is incomplete")
     assert isinstance(exc, UnexpectedToken)
     tok = exc.token
+    if tok.type == "PATTERN_TEXT":  # the fallback lexer took the rest of the line: report its first character
+        return _char_diagnostic(text, tok.start_pos, path, exc.expected or (), unbalanced)
     span = _tok_span(path, tok)
     if unbalanced is not None and str(tok) in ")]}":
         return unbalanced
@@ -435,6 +455,24 @@ def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic
     if unbalanced is not None:
         return unbalanced
     return error("syntax", msg, span, _hint_for(tok, expected_types))
+
+
+def _char_diagnostic(text: str, pos: int, path: str, allowed, unbalanced) -> Diagnostic:
+    ch = text[pos] if pos < len(text) else ""
+    span = _point(path, text, pos)
+    if unbalanced is not None and ch in ")]}":
+        return unbalanced
+    if ch in ")]}":
+        return error("unbalanced", f"'{ch}' closes a bracket that was never opened", span,
+                     "remove it, or add the matching opening bracket")
+    if ch == "<":
+        return error("syntax", "unexpected '<'", span, "the subject-to operator is written '<|' (or '◁')")
+    if not (ch.isalnum() or ch in "_()[]{},|^<+-*/=&:.\"#" or ch.isspace()):
+        return error("stray-char", f"unexpected character {ch!r}", span,
+                     "cbl controllers use letters, digits, _ ( ) [ ] { } , | ^ <| +- * / & and =")
+    expected = _expected_words(allowed)
+    return error("syntax", f"unexpected {ch!r}" + (f"; expected {_or(expected)}" if expected else ""),
+                 span, _hint_for(None, allowed))
 
 
 def _category_hint(found: str, wanted: list[str]) -> str:

@@ -29,8 +29,8 @@ def infer(expr, ctx) -> TypedRef | None:
 
 def _number(e: ast.Number, ctx):
     if not math.isfinite(e.value):
-        ctx.report("non-finite", f"{ctx.fmt(e)} is not a finite number", e.span,
-                   "write a number within double precision range")
+        ctx.report("non-finite", "this number is not a finite number: it overflows double precision",
+                   e.span, "write a number below about 1.8e308")
         return None
     return TypedRef("const", scalar(), value=(e.value,), span=e.span)
 

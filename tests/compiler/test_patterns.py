@@ -1,0 +1,82 @@
+"""Patterns: regular expressions over the expanded token sequence (sections 3.4.1, 6.5)."""
+
+from __future__ import annotations
+
+import pytest
+
+from cbl.compiler.api import check_source, classes_of, expanded_tokens
+
+
+def _classes(src: str):
+    r = check_source("use dexter\n" + src, "p.cbl")
+    return r
+
+
+def test_xi_star_in_reference_swallows_subject_to():
+    """`Xi* phi_p|...(Xi*)` also matches a transport, as the issue warns; `_` does not."""
+    r = _classes("class loose = Xi* phi_p|tau_p(A*)^sigma_p(A*)(Xi*)\n"
+                 "class tight = Xi* phi_p|tau_p(A*)^sigma_p(A*)(_)\n")
+    transport = "pi_trans|(r1, r23)([0.5, -0.2, 0.1], [0.5, -0.1, 0.1])"
+    assert classes_of(transport, r.classes) == ["loose"]
+    assert set(classes_of("phi_p|tau_p(r1)^sigma_p(r1)([0.5, -0.2, 0.1])", r.classes)) == {"loose", "tight"}
+
+
+def test_overlap_is_reported_with_a_witness_that_is_in_both():
+    """Two overlapping classes give a class-overlap warning whose witness matches both."""
+    r = _classes("class reach = Xi* phi_p|tau_p(A*)^sigma_p(A*)(Xi*)\n"
+                 "class transport = phi_p|tau_p(A*)^sigma_p(A*)(_) <| pi_gf|A*\n")
+    assert r.ok
+    [w] = [d for d in r.diagnostics if d.code == "class-overlap"]
+    assert w.severity == "warning" and w.span.line == 3
+    witness = w.message.split("both contain ", 1)[1]
+    assert sorted(classes_of(witness, r.classes)) == ["reach", "transport"]
+
+
+def test_disjoint_classes_give_no_warning():
+    """Hold and track share no controller, so no overlap is reported."""
+    r = _classes("class hold = pi_gf|A*\nclass track = phi_p|tau_p(C*)^sigma_p(C*)(_)\n")
+    assert r.ok and not r.diagnostics
+
+
+def test_resource_class_accepts_inline_virtual_contacts():
+    """A* matches a list of members of A and inline virtual contacts of them, nothing else."""
+    r = _classes("class pos = phi_p|tau_p(A*)^sigma_p(A*)(_)\n")
+    assert classes_of("phi_p|tau_p({r1, r2})^sigma_p({r1, r2})([0.5, 0.0, 0.1])", r.classes) == ["pos"]
+    assert classes_of("phi_p|tau_p(pan_tilt)^sigma_p(pan_tilt)(sigma_cent2(cam_l))", r.classes) == []
+
+
+def test_alternation_grouping_and_quantifiers():
+    """` | ` alternates, a spaced `(` groups, attached `?` and `+` quantify."""
+    r = _classes("class g = ( pi_gf|A* | pi_g|A*^Xi* )\n"
+                 "class many = (phi_p|tau_p(A*)^sigma_p(A*)(_) <| )+ pi_gf|A*\n")
+    assert classes_of("pi_gf|(r1, r23)", r.classes) == ["g"]
+    assert classes_of("pi_g|(r1, r23)", r.classes) == ["g"]
+    two = "phi_p|tau_p(r1)^sigma_p(r1)([0.5, 0.0, 0.1]) <| phi_p|tau_p(r1)^sigma_p(r1)([0.5, 0.0, 0.2]) <| pi_gf|(r1)"
+    assert classes_of(two, r.classes) == ["many"]
+    assert classes_of("pi_gf|(r1)", r.classes) == ["g"]  # `+` needs at least one position term
+
+
+def test_defined_controllers_in_patterns_stand_for_their_expansion():
+    """`pi_sgx|A*` in a pattern matches the expansion, and so the written-out controller."""
+    r = _classes("class sg = pi_sgx|A*\n")
+    assert classes_of("pi_sgx|(r1, r23)", r.classes) == ["sg"]
+    assert classes_of("pi_s|(r1, r23)(pi_gx|(r1, r23))", r.classes) == ["sg"]
+
+
+def test_tokens_are_the_expanded_canonical_form():
+    """The token sequence replaces definitions by their bodies."""
+    toks = expanded_tokens("pi_gf|(r1, r23)")
+    assert toks[:3] == ["phi_f", "|", "tau_gf"] and "pi_gf" not in toks
+
+
+@pytest.mark.parametrize("pattern,fragment", [
+    ("phi_p|tau_p(A*^sigma_p(A*)", "never closed"),
+    ("pi_nope|A*", "unknown defined controller"),
+    ("( pi_gf|A*", "never closed"),
+    ("", "empty pattern"),
+])
+def test_bad_patterns_are_located(pattern, fragment):
+    """A malformed pattern gets a pattern diagnostic on the class line."""
+    r = check_source(f"use dexter\nclass c = {pattern}\nrun pi_gf|(r1, r23)\n", "p.cbl")
+    bad = [d for d in r.diagnostics if d.code in ("pattern", "syntax")]
+    assert bad and bad[0].span.line == 2 and (fragment in bad[0].message or bad[0].code == "syntax")

@@ -1,0 +1,53 @@
+"""Round trips of the canonical form: parse(format(x)) == x and formatting is idempotent."""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings
+
+from cbl.compiler.format import ASCII, UNICODE, fmt, fmt_module
+from cbl.compiler.parse import parse, parse_expr
+from strategies import top_level
+
+SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+@SETTINGS
+@given(top_level())
+def test_parse_of_format_is_identity(tree):
+    """Parsing the canonical ASCII text of a tree gives the same tree back."""
+    text = fmt(tree, ASCII)
+    assert parse_expr(text) == tree, text
+
+
+@SETTINGS
+@given(top_level())
+def test_unicode_spelling_parses_to_the_same_tree(tree):
+    """The Greek spelling (φ_p, ◁, ±, ∧) is the same language as the ASCII one."""
+    assert parse_expr(fmt(tree, UNICODE)) == tree
+
+
+@SETTINGS
+@given(top_level())
+def test_format_is_idempotent(tree):
+    """Formatting the formatted text changes nothing."""
+    once = fmt(tree)
+    assert fmt(parse_expr(once)) == once
+
+
+def test_module_format_keeps_comments_and_is_idempotent():
+    """cbl fmt on a messy file keeps its comments and reaches a fixed point in one pass."""
+    messy = "# head\n\n\nuse   dexter\nconst k=2   # gain\n\n# the step\nrun  pi_sgx | (r1,r23) ^ (r1,r23)  until converged timeout 20\n"
+    once = fmt_module(parse(messy))
+    assert once == ("# head\n\nuse dexter\nconst k = 2   # gain\n\n# the step\n"
+                    "run pi_sgx|(r1, r23) until converged timeout 20\n")
+    assert fmt_module(parse(once)) == once
+    assert parse(once).statements == parse(messy).statements
+
+
+def test_grouping_is_preserved():
+    """(A <| B) <| C and A <| B <| C are different controllers and print differently."""
+    a = parse_expr("(pi_g|(r1, r23) <| pi_gf|(r1, r23)) <| pi_gf|(left, right)")
+    b = parse_expr("pi_g|(r1, r23) <| pi_gf|(r1, r23) <| pi_gf|(left, right)")
+    assert a != b
+    assert fmt(a).startswith("(") and not fmt(b).startswith("(")
+    assert len(b.terms) == 3 and len(a.terms) == 2
