@@ -44,22 +44,66 @@ def expand(expr, scope: Scope, diags: list[Diagnostic], _stack: tuple[str, ...] 
 
 
 def _expand(node, scope, diags, stack):
-    if isinstance(node, ast.Call):
+    """Expand calls inside ``node``; nodes without calls are returned as they are."""
+    t = type(node)
+    if t is ast.Call:
         return _expand_call(node, scope, diags, stack)
-    if isinstance(node, tuple):
-        return tuple(_expand(x, scope, diags, stack) for x in node)
-    if dataclasses.is_dataclass(node) and not isinstance(node, (ast.Span, Expansion)):
-        changes = {f.name: _expand(getattr(node, f.name), scope, diags, stack)
-                   for f in dataclasses.fields(node) if _is_expr_field(getattr(node, f.name))}
-        return dataclasses.replace(node, **changes) if changes else node
-    return node
+    if t is ast.Primitive:
+        refs = _expand_all(node.references, scope, diags, stack)
+        return node if refs is node.references else dataclasses.replace(node, references=refs)
+    if t is ast.SubjectTo or t is ast.Conj:
+        terms = _expand_all(node.terms, scope, diags, stack)
+        return node if terms is node.terms else dataclasses.replace(node, terms=terms)
+    if t is ast.BinOp:
+        left, right = _expand(node.left, scope, diags, stack), _expand(node.right, scope, diags, stack)
+        return node if (left is node.left and right is node.right) else dataclasses.replace(node, left=left, right=right)
+    if t is ast.PlusMinus:
+        c, o = _expand(node.center, scope, diags, stack), _expand(node.offset, scope, diags, stack)
+        return node if (c is node.center and o is node.offset) else dataclasses.replace(node, center=c, offset=o)
+    if t is ast.Neg:
+        x = _expand(node.operand, scope, diags, stack)
+        return node if x is node.operand else dataclasses.replace(node, operand=x)
+    if t is ast.Vector:
+        items = _expand_all(node.items, scope, diags, stack)
+        return node if items is node.items else dataclasses.replace(node, items=items)
+    if t is ast.RefSet:
+        items = _expand_all(node.members, scope, diags, stack)
+        return node if items is node.members else dataclasses.replace(node, members=items)
+    if t is ast.Func:
+        items = _expand_all(node.args, scope, diags, stack)
+        return node if items is node.args else dataclasses.replace(node, args=items)
+    return node  # Number, Name, Transform, Expansion: nothing to expand
 
 
-def _is_expr_field(value) -> bool:
-    return isinstance(value, tuple) or (dataclasses.is_dataclass(value) and not isinstance(value, ast.Span))
+def _expand_all(items: tuple, scope, diags, stack) -> tuple:
+    out = tuple(_expand(x, scope, diags, stack) for x in items)
+    return items if all(a is b for a, b in zip(out, items)) else out
 
 
 def _expand_call(call: ast.Call, scope: Scope, diags, stack):
+    if not call.references and _plain_resources(call, scope):
+        # A call without references, over declared resources named plainly, expands to the same
+        # body wherever it appears (any error in it is reported at the definition or relocated
+        # to the call), so expand it once per scope.
+        memo = scope.__dict__.setdefault("_expansions", {})
+        key = (call, stack)
+        hit = memo.get(key)
+        if hit is not None:
+            return Expansion(call, hit.definition, hit.body)
+        result = _expand_call_uncached(call, scope, diags, stack)
+        memo[key] = result
+        return result
+    return _expand_call_uncached(call, scope, diags, stack)
+
+
+def _plain_resources(call: ast.Call, scope: Scope) -> bool:
+    for g in (call.bar, call.hat):
+        if g is not None and not all(type(r) is ast.ResourceName and r.name in scope.resources for r in g.items):
+            return False
+    return True
+
+
+def _expand_call_uncached(call: ast.Call, scope: Scope, diags, stack):
     d = scope.defs.get(call.name)
     if d is None:
         diags.append(error("unknown-name", f"unknown defined controller '{call.name}'", call.span,
@@ -143,32 +187,67 @@ class _Items:
 
 
 def _substitute(node, resources: dict[str, tuple], refs: dict[str, object]):
-    if isinstance(node, tuple):
-        out = []
-        for x in node:
-            if isinstance(x, ast.ResourceName) and x.name in resources:
-                out.extend(resources[x.name])  # tau_p(T) with T = (r1, r23) -> tau_p(r1, r23)
-            elif isinstance(x, ast.Name) and isinstance(refs.get(x.name), _Items):
-                out.extend(refs[x.name].items)  # phi_p|...(x) with x = (a, b) -> phi_p|...(a, b)
-            else:
-                out.append(_substitute(x, resources, refs))
-        return tuple(out)
-    if isinstance(node, ast.Name) and node.name in refs:
-        value = refs[node.name]
-        if isinstance(value, _Items):
-            return ast.Vector(value.items, node.span)
-        return value
-    if isinstance(node, ast.ResourceGroup):
-        items = _substitute(node.items, resources, refs)
-        return ast.ResourceGroup(items, True if len(items) != 1 else node.parenthesized, node.span)
-    if dataclasses.is_dataclass(node) and not isinstance(node, ast.Span):
-        changes = {}
-        for f in dataclasses.fields(node):
-            v = getattr(node, f.name)
-            if isinstance(v, tuple) or (dataclasses.is_dataclass(v) and not isinstance(v, ast.Span)):
-                changes[f.name] = _substitute(v, resources, refs)
-        return dataclasses.replace(node, **changes) if changes else node
+    """Bind resource-list and reference parameters in a definition body."""
+    t = type(node)
+    if t is ast.Name:
+        value = refs.get(node.name, node)
+        return ast.Vector(value.items, node.span) if isinstance(value, _Items) else value
+    if t is ast.Transform:
+        return dataclasses.replace(node, resources=_resources(node.resources, resources))
+    if t is ast.Primitive:
+        return dataclasses.replace(
+            node, effector=_substitute(node.effector, resources, refs) if node.effector else None,
+            sensor=_substitute(node.sensor, resources, refs) if node.sensor else None,
+            references=_values(node.references, resources, refs))
+    if t is ast.Call:
+        return dataclasses.replace(node, bar=_group(node.bar, resources), hat=_group(node.hat, resources),
+                                   references=_values(node.references, resources, refs))
+    if t is ast.SubjectTo or t is ast.Conj:
+        return dataclasses.replace(node, terms=_values(node.terms, resources, refs))
+    if t is ast.BinOp:
+        return dataclasses.replace(node, left=_substitute(node.left, resources, refs),
+                                   right=_substitute(node.right, resources, refs))
+    if t is ast.PlusMinus:
+        return dataclasses.replace(node, center=_substitute(node.center, resources, refs),
+                                   offset=_substitute(node.offset, resources, refs))
+    if t is ast.Neg:
+        return dataclasses.replace(node, operand=_substitute(node.operand, resources, refs))
+    if t is ast.Vector:
+        return dataclasses.replace(node, items=_values(node.items, resources, refs))
+    if t is ast.RefSet:
+        return dataclasses.replace(node, members=_values(node.members, resources, refs))
+    if t is ast.Func:
+        return dataclasses.replace(node, args=_values(node.args, resources, refs))
     return node
+
+
+def _values(items: tuple, resources, refs) -> tuple:
+    out = []
+    for x in items:
+        if type(x) is ast.Name and isinstance(refs.get(x.name), _Items):
+            out.extend(refs[x.name].items)  # phi_p|...(x) with x = (a, b) -> phi_p|...(a, b)
+        else:
+            out.append(_substitute(x, resources, refs))
+    return tuple(out)
+
+
+def _resources(items: tuple, resources: dict[str, tuple]) -> tuple:
+    out = []
+    for r in items:
+        if type(r) is ast.ResourceName and r.name in resources:
+            out.extend(resources[r.name])  # tau_p(T) with T = (r1, r23) -> tau_p(r1, r23)
+        elif type(r) is ast.VirtualContact:
+            out.append(dataclasses.replace(r, members=_resources(r.members, resources)))
+        else:
+            out.append(r)
+    return tuple(out)
+
+
+def _group(g: ast.ResourceGroup | None, resources) -> ast.ResourceGroup | None:
+    if g is None:
+        return None
+    items = _resources(g.items, resources)
+    return ast.ResourceGroup(items, True if len(items) != 1 else g.parenthesized, g.span)
 
 
 def call_graph_cycles(scope: Scope, names) -> list[tuple[str, ...]]:

@@ -8,7 +8,7 @@ import functools
 import re
 from importlib import resources
 
-from lark import Lark, Token, Transformer, v_args
+from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken, VisitError
 
 from cbl.compiler import ast
@@ -126,11 +126,21 @@ def _tok_span(path: str, tok: Token) -> ast.Span:
     return ast.Span(path, tok.line, tok.column, tok.end_line, tok.end_column, tok.start_pos, tok.end_pos)
 
 
-@v_args(meta=True)
 class _ToAst(Transformer):
+    """Lark tree -> AST. Every method takes (meta, children)."""
+
     def __init__(self, path: str):
         super().__init__()
         self.path = path
+
+    def _call_userfunc(self, tree, new_children=None):
+        # Call methods as f(meta, children) directly: Lark's v_args(meta=True) wrapper rebuilds
+        # a functools wrapper on every call, which cost a third of the transform time.
+        children = tree.children if new_children is None else new_children
+        f = getattr(self, tree.data, None)
+        if f is None:
+            return self.__default__(tree.data, children, tree.meta)
+        return f(tree.meta, children)
 
     def _s(self, meta):
         return _span_of(self.path, meta)
