@@ -1,0 +1,66 @@
+"""Empty-scene images per head pose, the reference of background subtraction (as on Dexter).
+
+Dexter took its background images with nothing on the table. The simulator does the same by
+hiding the scene's objects (alpha 0, which TinyRenderer skips), rendering both cameras, and
+restoring every object's colour, with no change to the physics state. Images are cached per
+head pose (pan, tilt and the two vergences, to 1e-6 rad).
+
+Limitation: the robot's own links are part of the background as they were when it was taken.
+If an arm moves into view later, its changed pixels are foreground like an object; the blob is
+the largest component, so an arm that is smaller in the image than the object, or apart from
+it, does not move the measurement, but an arm touching or occluding the object does. Take a
+new background (:meth:`BackgroundCache.clear`) with the arms out of view or in the pose they
+will hold while measuring.
+"""
+
+from __future__ import annotations
+
+from cbl.robot import names
+
+
+def _head_key(world) -> tuple[float, ...]:
+    q = world.joint_positions()
+    return tuple(round(q[j], 6) for j in names.HEAD_JOINTS)
+
+
+class BackgroundCache:
+    """Empty-scene images of both cameras, per head pose.
+
+    Args:
+        head: a :class:`cbl.sim.camera.StereoHead`.
+    """
+
+    def __init__(self, head):
+        self.head = head
+        self._images: dict[tuple[float, ...], dict[str, object]] = {}
+        self.renders = 0  # background renders taken (for tests and benchmarks)
+
+    def clear(self) -> None:
+        """Forget every background (take new ones on next use)."""
+        self._images.clear()
+
+    def image(self, camera: str):
+        """The empty-scene :class:`~cbl.sim.camera.CameraImage` of ``camera`` at the current
+        head pose."""
+        key = _head_key(self.head.world)
+        if key not in self._images:
+            self._images[key] = self._render_empty()
+        return self._images[key][camera]
+
+    def _render_empty(self) -> dict[str, object]:
+        world = self.head.world
+        pb, cid = world.pb, world.cid
+        saved = []
+        for handle in world.objects.values():
+            for shape in pb.getVisualShapeData(handle.body_id, physicsClientId=cid):
+                body, link, rgba = shape[0], shape[1], shape[7]
+                saved.append((body, link, rgba))
+                pb.changeVisualShape(body, link, rgbaColor=[rgba[0], rgba[1], rgba[2], 0.0],
+                                     physicsClientId=cid)
+        try:
+            left, right = self.head.render_stereo()
+        finally:
+            for body, link, rgba in saved:
+                pb.changeVisualShape(body, link, rgbaColor=list(rgba), physicsClientId=cid)
+        self.renders += 2
+        return {"cam_l": left, "cam_r": right}

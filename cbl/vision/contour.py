@@ -1,0 +1,86 @@
+"""Stereo contour points: the blob's left and right edges matched along epipolar lines.
+
+Triangulating the image centroid and the ends c +- maj2 (eq. 7.2-7.4) assumes that those image
+points in the two cameras see the same 3-D point. Under perspective and with two faces of an
+object in view (the top of a standing roll, the front and top of a lying box) they do not:
+from Dexter-like head heights a 20 cm roll measures 27 cm and a 27 x 7 x 7 cm box an
+eccentricity of 2.9. The blob's occluding contour does correspond between the cameras: on each
+epipolar line the blob's leftmost pixel edge in one image and in the other image are views of
+the object's left rim (up to the small shift of the tangent point between viewpoints), and
+likewise the rightmost. Triangulating those pairs for every image row gives 3-D points on the
+object's outline, from which :mod:`cbl.vision.features` takes the axes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cbl.vision.triangulate import PinholeCamera, triangulate
+
+
+def fundamental(left: PinholeCamera, right: PinholeCamera) -> np.ndarray:
+    """F with x_r^T F x_l = 0 for corresponding pixels (homogeneous [u v 1])."""
+    r_l, t_l = left.world_to_camera[:3, :3], left.world_to_camera[:3, 3]
+    r_r, t_r = right.world_to_camera[:3, :3], right.world_to_camera[:3, 3]
+    r = r_r @ r_l.T
+    t = t_r - r @ t_l
+    tx = np.array([[0, -t[2], t[1]], [t[2], 0, -t[0]], [-t[1], t[0], 0]])
+    return np.linalg.inv(right.intrinsics).T @ tx @ r @ np.linalg.inv(left.intrinsics)
+
+
+def row_edges(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For each row with blob pixels: v at the row centre, u of the left and right edges [px]
+    (pixel boundaries: the left edge of the first pixel, the right edge of the last)."""
+    rows = np.nonzero(mask.any(axis=1))[0]
+    sub = mask[rows]
+    first = sub.argmax(axis=1)
+    last = mask.shape[1] - 1 - sub[:, ::-1].argmax(axis=1)
+    return rows + 0.5, first.astype(float), last + 1.0
+
+
+def _edges_on_line(mask: np.ndarray, line: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Left and right blob edges (u, v) along an image line a u + b v + c = 0, or None."""
+    a, b, c = line
+    if abs(b) < 1e-9:
+        return None
+    h, w = mask.shape
+    u = np.arange(w) + 0.5
+    v = -(a * u + c) / b
+    rows = np.floor(v).astype(int)
+    ok = (rows >= 0) & (rows < h)
+    hit = np.zeros(w, dtype=bool)
+    hit[ok] = mask[rows[ok], np.arange(w)[ok]]
+    cols = np.nonzero(hit)[0]
+    if cols.size == 0:
+        return None
+    u0, u1 = float(cols[0]), float(cols[-1] + 1)
+    return np.array([u0, -(a * u0 + c) / b]), np.array([u1, -(a * u1 + c) / b])
+
+
+MAX_EDGE_SLOPE = 1.0  # |du/dv| of an outline usable for matching: steeper than 45 degrees
+
+
+def contour_points(left: PinholeCamera, mask_l: np.ndarray, right: PinholeCamera,
+                   mask_r: np.ndarray, max_slope: float = MAX_EDGE_SLOPE) -> np.ndarray:
+    """(N, 3) world points [m] on the object's outline: each left-image row's blob edges
+    matched with the right blob's edges on their epipolar lines, left with left.
+
+    Where the outline runs nearly along the epipolar lines (the long top edge of a lying box)
+    the match slides along it and depth is ill-conditioned; such edge points, with
+    |du/dv| > ``max_slope`` in the left image, are left out.
+    """
+    f = fundamental(left, right)
+    vs, u_first, u_last = row_edges(mask_l)
+    if vs.size < 3:
+        return np.zeros((0, 3))
+    slopes = (np.abs(np.gradient(u_first, vs)), np.abs(np.gradient(u_last, vs)))
+    points = []
+    for i, (v, ul, ur) in enumerate(zip(vs, u_first, u_last)):
+        for side, u in ((0, ul), (1, ur)):
+            if slopes[side][i] > max_slope:
+                continue
+            edges = _edges_on_line(mask_r, f @ np.array([u, v, 1.0]))
+            if edges is None:
+                continue
+            points.append(triangulate(left, (u, v), right, edges[side]))
+    return np.array(points).reshape(-1, 3)
