@@ -39,3 +39,25 @@ class SceneError(CblError):
 
 class SimulationError(CblError):
     """The simulator failed or was driven outside its contract."""
+
+
+class RuntimeFailure(CblError):
+    """The runtime refused a program or a controller failed while running.
+
+    Attributes:
+        span: the ``.cbl`` source span of the controller that failed, when known
+            (a :class:`cbl.compiler.ast.Span`).
+        code: a short code for the diagnostic, e.g. ``not-implemented``, ``non-finite``.
+    """
+
+    def __init__(self, message: str, span=None, code: str = "runtime", hint: str | None = None):
+        self.span = span
+        self.code = code
+        self.hint = hint
+        super().__init__(message)
+
+    exit_code = 1
+
+
+class VocabularyMismatch(RuntimeFailure):
+    """The declared vocabulary and the runtime's registry of implementations disagree."""

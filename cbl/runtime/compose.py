@@ -1,0 +1,150 @@
+"""Evaluating a plan in one control cycle: eq. 3.5 for primitives, eq. 3.29 for nested
+references, eq. 3.30-3.31 for subject-to lists.
+
+Null spaces. A term of a subject-to list is projected into the null space of rows contributed by
+every term above it. Each superior contributes, by its ``null_space`` mode:
+
+* ``gradient``: its gradient nabla_y phi^T, one row (eq. 3.30-3.31, the thesis's definition);
+* ``task``: its effector Jacobian, all rows (the task null space of task-priority control).
+
+Default (``Settings.null_space = "auto"``) is the superior effector's own choice:
+
+====================================  ========  ==============================================
+superior's effector                   default   why
+====================================  ========  ==============================================
+tau_p, tau_r, tau_k, tau_p(head)      task      a posture or other subordinate must not move
+                                                the superior's contacts at all
+tau_gf                                task      the "expanded" null space of section 5.2: the
+                                                held object can be moved (eq. 5.9, 5.10)
+tau_f, tau_m                          gradient  eq. 4.23: a sliding contact keeps moving in
+                                                every direction but its force correction's
+tau_fr, tau_mr and the x / r forms    gradient  eq. 4.19: the grasp controller's composition
+====================================  ========  ==============================================
+
+Choose otherwise with ``Settings.null_space`` (every composition) or per controller with
+``Settings.overrides["phi|tau^sigma"].null_space`` (what that superior leaves to its
+subordinates); ``cbl run --null-space`` sets the former.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cbl.errors import RuntimeFailure
+from cbl.runtime import references as R
+from cbl.runtime.linalg import damped_pinv, project_out
+from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
+
+
+@dataclass
+class Record:
+    """One primitive in one cycle.
+
+    Attributes:
+        error: |e|, e = reference - sensor (nearest member of a set), domain units.
+        gradient: magnitude of what the primitive contributed to its controller's output:
+            its own gradient for the top term, the projected one for subordinates [output
+            units per second].
+        own: magnitude of its own gradient before projection.
+    """
+
+    error: float
+    gradient: float
+    own: float
+
+
+class Evaluator:
+    """Evaluates plan nodes against a :class:`cbl.runtime.state.Cycle`."""
+
+    def __init__(self, settings):
+        self.settings = settings
+
+    # -- references ----------------------------------------------------------------------------
+    def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
+        if p.reference is None:
+            return np.asarray(p.neutral, float) if p.neutral is not None else np.zeros_like(x)
+        v = self._ref(p.reference, cycle, p, x, records)
+        if isinstance(v, (R.Candidates, R.Flat)):
+            v = v.nearest(x, p.potential.difference)  # eq. 3.5: nearest member of the set
+        v = np.asarray(v, float)
+        return np.full_like(x, float(v[0])) if v.size == 1 and x.size > 1 else v
+
+    def _ref(self, node, cycle, p, x, records):
+        if isinstance(node, R.RefConst):
+            return np.asarray(node.value, float)
+        if isinstance(node, R.RefSensor):
+            return node.sensor.read(cycle)
+        if isinstance(node, R.RefController):  # eq. 3.29
+            y, _ = self.output(node.node, cycle, None, records)
+            return p.potential.retract(x, self.settings.nested_horizon_s * y)
+        if isinstance(node, R.RefOp):
+            return R.apply_op(node.op, [self._ref(a, cycle, p, x, records) for a in node.args])
+        if isinstance(node, R.RefSet):
+            members: list[np.ndarray] = []
+            for m in node.members:
+                v = self._ref(m, cycle, p, x, records)
+                members += v.members if isinstance(v, R.Candidates) else [np.asarray(v, float)]
+            return R.Candidates(members)
+        if isinstance(node, R.RefCone):
+            axis = self._ref(node.axis, cycle, p, x, records)
+            angle = float(np.asarray(self._ref(node.angle, cycle, p, x, records)).reshape(-1)[0])
+            return R.Cone(np.asarray(axis, float), angle)
+        if isinstance(node, R.RefFlat):
+            point = np.asarray(self._ref(node.point, cycle, p, x, records), float).reshape(3)
+            d = self._ref(node.direction, cycle, p, x, records)
+            dirs = d.directions if isinstance(d, R.Cone) else np.asarray(d, float).reshape(1, 3)
+            return R.Flat(node.shape, point, dirs)
+        raise RuntimeFailure(f"unknown reference node {type(node).__name__}", p.span)
+
+    # -- errors --------------------------------------------------------------------------------
+    def error(self, p: PlanPrimitive, cycle, records: dict) -> np.ndarray:
+        """e = x_ref - sigma (eq. 3.5)."""
+        x = p.sensor.read(cycle)
+        return p.potential.difference(self.reference(p, cycle, x, records), x)
+
+    # -- outputs -------------------------------------------------------------------------------
+    def primitive(self, p: PlanPrimitive, cycle, mask, records: dict):
+        """nabla_y phi = tau^+ nabla_x phi(x_ref - sigma) (eq. 3.5); returns it and tau."""
+        e = self.error(p, cycle, records)
+        grad = p.potential.gradient(e, p.gain)
+        j = p.effector.jacobian(cycle)
+        if mask is not None and p.actuated:
+            j = j * mask
+        if p.inverse == "transpose":
+            y = j.T @ grad
+        else:
+            s = self.settings
+            y = damped_pinv(j, s.damping, s.singular_value_threshold) @ grad
+        if not np.all(np.isfinite(y)):
+            raise RuntimeFailure(f"controller {p.text} produced a non-finite gradient (objective "
+                                 f"{p.ident})", p.span, code="non-finite",
+                                 hint="a sensor returned NaN or a reference is degenerate")
+        n = float(np.linalg.norm(y))
+        records[id(p)] = (p, Record(float(np.linalg.norm(e)), n, n))
+        return y, j
+
+    def output(self, node, cycle, mask, records: dict):
+        """The node's output in its output space, and the rows it blocks for subordinates."""
+        if isinstance(node, PlanPrimitive):
+            y, j = self.primitive(node, cycle, mask, records)
+            return y, (j if node.null_space == "task" else y[None, :])
+        return self.subject_to(node, cycle, mask, records)
+
+    def subject_to(self, node: PlanSubjectTo, cycle, mask, records: dict):
+        """eq. 3.30: y = g_1 + N(g_1^T) g_2 + N([g_1^T; g_2^T]) g_3 + ..., highest priority
+        first; rows are gradients or effector Jacobians by each superior's mode."""
+        thr = self.settings.singular_value_threshold
+        total, rows = None, []
+        for i, term in enumerate(node.terms):
+            y, blocked = self.output(term, cycle, mask, records)
+            if total is None:
+                total = np.zeros_like(y)
+            c = project_out(np.vstack(rows), y, thr) if rows else y
+            if i > 0 and isinstance(term, PlanPrimitive):
+                p, rec = records[id(term)]
+                rec.gradient = float(np.linalg.norm(c))
+            total = total + c
+            rows.append(blocked)
+        return total, np.vstack(rows)

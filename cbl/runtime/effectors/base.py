@@ -1,0 +1,52 @@
+"""The abstract effector transform: a Jacobian whose rows are the potential's domain and whose
+columns are the output space (the 26 actuated DOFs for Joint outputs, eq. 3.4).
+
+Each effector says how its gradient is mapped by default (``inverse``: the damped
+pseudo-inverse of eq. 3.9 or the transpose of eq. 3.8, 3.16) and which null space it leaves to
+the controllers subject to it (``null_space``, see :mod:`cbl.runtime.compose`).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from typing import ClassVar
+
+import numpy as np
+
+from cbl.runtime.resources import BoundResource
+
+
+class Effector(ABC):
+    """An effector transform serving the resource kinds in ``kinds``."""
+
+    name: ClassVar[str]
+    kinds: ClassVar[frozenset[str]]
+    equation: ClassVar[str] = ""
+    inverse: ClassVar[str] = "pinv"
+    null_space: ClassVar[str] = "task"
+    actuated: ClassVar[bool] = True  # columns are the actuated DOFs
+
+    def check(self, resources: tuple[BoundResource, ...], context) -> None:
+        """Plan-time check; raise :class:`cbl.errors.RuntimeFailure` to refuse."""
+
+    @abstractmethod
+    def jacobian(self, cycle, resources: tuple[BoundResource, ...]) -> np.ndarray:
+        """rows (count * dim of the domain) x columns (output space)."""
+
+
+class EachEffector(Effector):
+    """Rows stacked one block per resource; a virtual contact's block is the weighted average
+    of its members' blocks (eq. 4.33-4.34)."""
+
+    @abstractmethod
+    def leaf(self, cycle, name: str) -> np.ndarray:
+        """The block of one physical resource."""
+
+    def block(self, cycle, r: BoundResource) -> np.ndarray:
+        if len(r.leaves) == 1:
+            return self.leaf(cycle, r.leaves[0][0])
+        return sum(w * self.leaf(cycle, name) for name, w in r.leaves)
+
+    def jacobian(self, cycle, resources):
+        blocks = [self.block(cycle, r) for r in resources]
+        return blocks[0] if len(blocks) == 1 else np.vstack(blocks)

@@ -1,0 +1,113 @@
+"""Grasp effectors: how the force and moment residuals change as contacts move (section 4.1.4).
+
+Each contact's frictionless force is its unit normal n_i. Under Coelho's assumptions a contact
+moving over the surface changes n_i as on a unit sphere tangent at the contact, and its moment
+as on the tangent plane (eq. 4.3-4.8). With (r_theta, r_phi) = T_i an orthonormal basis of the
+tangent plane (eq. 4.27):
+
+* tau_fr: df/dpsi_i = -T_i (a contact moving along t turns its inward normal by -t), eq. 4.12;
+* tau_mr: dm/dpsi_i = [t_1 x n_i, t_2 x n_i] (the lever arm moves along t), eq. 4.16;
+* tau_frx, tau_mrx: the same mapped to Cartesian tangent displacements, eq. 4.27-4.29:
+  -T_i T_i^T and -[n_i]x T_i T_i^T;
+* tau_frr, tau_mrr: rotations w of the controlled contacts about their centroid (eq. 4.38-4.39):
+  dn_i = w x n_i, dm_i = w x m_i, so -sum [n_i]x and -sum [m_i]x.
+
+A virtual contact uses its averaged normal and point (eq. 4.32-4.34). Contacts that touch
+nothing have no normal and contribute zero columns. These map by the transpose (eq. 4.13,
+4.17) and compose in the gradient null space (eq. 4.19).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cbl.runtime.effectors.base import Effector
+from cbl.runtime.linalg import skew, tangent_basis
+from cbl.runtime.sensors.contact import contact_normal, contact_point
+
+
+def _normal(cycle, r) -> np.ndarray:
+    n = sum(w * contact_normal(cycle, name) for name, w in r.leaves)
+    norm = float(np.linalg.norm(n))
+    return n / norm if norm > 1e-9 else np.zeros(3)
+
+
+class _Grasp(Effector):
+    kinds = frozenset({"contact"})
+    inverse, null_space, actuated = "transpose", "gradient", False
+
+    def blocks(self, cycle, resources) -> list[np.ndarray]:
+        raise NotImplementedError
+
+    def jacobian(self, cycle, resources):
+        return np.hstack(self.blocks(cycle, resources))
+
+
+class ForceResidualSurface(_Grasp):
+    """tau_fr(contact+): Force -> Surface each (eq. 4.12)."""
+
+    name, equation = "tau_fr", "4.12"
+
+    def blocks(self, cycle, resources):
+        return [-tangent_basis(_normal(cycle, r)) for r in resources]
+
+
+class MomentResidualSurface(_Grasp):
+    """tau_mr(contact+): Moment -> Surface each (eq. 4.16)."""
+
+    name, equation = "tau_mr", "4.16"
+
+    def blocks(self, cycle, resources):
+        out = []
+        for r in resources:
+            n = _normal(cycle, r)
+            t = tangent_basis(n)
+            out.append(np.column_stack([np.cross(t[:, 0], n), np.cross(t[:, 1], n)]))
+        return out
+
+
+class ForceResidualCartesian(_Grasp):
+    """tau_frx(contact+): Force -> Displacement each (eq. 4.28)."""
+
+    name, equation = "tau_frx", "4.28"
+
+    def blocks(self, cycle, resources):
+        out = []
+        for r in resources:
+            t = tangent_basis(_normal(cycle, r))
+            out.append(-t @ t.T)
+        return out
+
+
+class MomentResidualCartesian(_Grasp):
+    """tau_mrx(contact+): Moment -> Displacement each (eq. 4.29)."""
+
+    name, equation = "tau_mrx", "4.29"
+
+    def blocks(self, cycle, resources):
+        out = []
+        for r in resources:
+            n = _normal(cycle, r)
+            t = tangent_basis(n)
+            out.append(-skew(n) @ t @ t.T)
+        return out
+
+
+class ForceResidualRotation(_Grasp):
+    """tau_frr(contact+): Force -> Rotation (eq. 4.38)."""
+
+    name, equation = "tau_frr", "4.38"
+
+    def blocks(self, cycle, resources):
+        return [-sum(skew(_normal(cycle, r)) for r in resources)]
+
+
+class MomentResidualRotation(_Grasp):
+    """tau_mrr(contact+): Moment -> Rotation (eq. 4.39), moments about the contact centroid."""
+
+    name, equation = "tau_mrr", "4.39"
+
+    def blocks(self, cycle, resources):
+        points = [sum(w * contact_point(cycle, n) for n, w in r.leaves) for r in resources]
+        c = np.mean(points, axis=0)
+        return [-sum(skew(np.cross(p - c, _normal(cycle, r))) for p, r in zip(points, resources))]

@@ -1,0 +1,62 @@
+"""Kinematic effectors: position and orientation Jacobians of the contacts (eq. 3.12), joint
+selection (eq. 3.26), and the pan-tilt head's image Jacobian (eq. 7.1). Columns are the 26
+actuated DOFs, J S with the finger coupling S (so a finger's one motor moves both its joints)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cbl.robot.resources import HEAD_JOINTS, contact_frame
+from cbl.runtime.effectors.base import EachEffector, Effector
+from cbl.runtime.sensors.kinematic import dof_indices
+
+
+class PositionJacobian(EachEffector):
+    """tau_p(contact+): 3 x 26 linear Jacobian of each fingertip centre (eq. 3.12)."""
+
+    name, kinds, equation = "tau_p", frozenset({"contact"}), "3.12"
+
+    def leaf(self, cycle, name):
+        return cycle.jacobian(contact_frame(name))[:3]
+
+
+class OrientationJacobian(EachEffector):
+    """tau_r(contact+): 3 x 26 angular Jacobian of each fingertip frame."""
+
+    name, kinds = "tau_r", frozenset({"contact"})
+
+    def leaf(self, cycle, name):
+        return cycle.jacobian(contact_frame(name))[3:]
+
+
+class JointSelection(Effector):
+    """tau_k(joints+): rows select the groups' actuated DOFs (eq. 3.26)."""
+
+    name, kinds, equation = "tau_k", frozenset({"joints"}), "3.26"
+
+    def jacobian(self, cycle, resources):
+        idx = dof_indices(cycle.robot, resources)
+        j = np.zeros((len(idx), cycle.robot.n))
+        j[np.arange(len(idx)), idx] = 1.0
+        return j
+
+
+class HeadImageJacobian(Effector):
+    """tau_p(head): how the point the head looks at moves in the left image per pan and tilt
+    [px/rad] (eq. 7.1). Rotating the camera by w (camera axes) moves the gazed point to pixel
+    offset f (w_y, -w_x) in the old image."""
+
+    name, kinds, equation = "tau_p", frozenset({"head"}), "7.1"
+
+    def jacobian(self, cycle, resources):
+        from cbl.sim.camera import intrinsics
+
+        hp = cycle.robot.params.head
+        f = intrinsics(hp.width_px, hp.height_px, hp.vertical_fov_deg)[0, 0]
+        rot = cycle.frame_rotation("cam_l_optical")
+        w_cam = rot.T @ cycle.jacobian("cam_l_optical")[3:]
+        j = np.zeros((2, cycle.robot.n))
+        cols = [cycle.robot.dof_index[d] for d in HEAD_JOINTS]
+        j[0, cols] = f * w_cam[1, cols]
+        j[1, cols] = -f * w_cam[0, cols]
+        return j

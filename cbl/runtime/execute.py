@@ -1,0 +1,170 @@
+"""Running one step: sense, evaluate the plan, track every objective, command the servo, step.
+
+Each control cycle (``Settings.control_period_s``):
+
+1. sense (joints, kinematics, load cells);
+2. evaluate the plan (:mod:`cbl.runtime.compose`) to a joint rate [rad/s]; times the period it is
+   a displacement, scaled down as a whole if any joint would exceed the speed limit;
+3. joint limits: a DOF the displacement would push past its limit is locked (its column removed
+   from every Jacobian) and the plan is evaluated again, so the other DOFs make up for it;
+   whatever remains is clipped, so a command never leaves the limits;
+4. update every objective's track (state bits cover objectives no longer running, eq. 3.39);
+5. stop when the step's end condition holds, when it stalls or times out, else command and step.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from cbl.runtime import references as R
+from cbl.runtime.compose import Evaluator
+from cbl.runtime.convergence import Track
+from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
+
+
+def plan_primitives(node) -> list[PlanPrimitive]:
+    """Every primitive of a plan, nested reference controllers included."""
+    out: list[PlanPrimitive] = []
+
+    def ref(r):
+        if isinstance(r, R.RefController):
+            walk(r.node)
+        for name in ("args", "members"):
+            for a in getattr(r, name, ()):
+                ref(a)
+        for name in ("axis", "angle", "point", "direction"):
+            if hasattr(r, name):
+                ref(getattr(r, name))
+
+    def walk(n):
+        if isinstance(n, PlanSubjectTo):
+            for t in n.terms:
+                walk(t)
+        else:
+            out.append(n)
+            if n.reference is not None:
+                ref(n.reference)
+
+    walk(node)
+    return out
+
+
+@dataclass
+class StepOutcome:
+    """How a step ended."""
+
+    status: str
+    converged: bool
+    cycles: int
+    simulated_s: float
+    wall_s: float
+    message: str | None = None
+
+
+class Executor:
+    """Runs plans on a :class:`cbl.runtime.state.Robot` and tracks the objectives M.
+
+    Args:
+        robot: the robot.
+        settings: runtime settings.
+        probes: (name, probe) per objective of M, in bit order.
+    """
+
+    def __init__(self, robot, settings, probes: list[tuple[str, PlanPrimitive]]):
+        self.robot = robot
+        self.settings = settings
+        self.evaluator = Evaluator(settings)
+        self.probes = [p for _, p in probes]
+        self.tracks = [Track(p.ident, name, p.low_error, settings.tolerance(p.domain)) for name, p in probes]
+        self.cycle_cost_s: list[float] = []
+
+    def track(self, ident: str) -> Track:
+        return next(t for t in self.tracks if t.ident == ident)
+
+    def joint_command(self, node, cycle, records: dict) -> np.ndarray:
+        """The displacement [rad] to send this cycle, inside the joint limits."""
+        s, robot = self.settings, self.robot
+        dt = s.control_period_s
+        mask = np.ones(robot.n)
+        targets = robot.targets()
+        step = np.zeros(robot.n)
+        for _ in range(4):
+            records.clear()
+            y, _ = self.evaluator.output(node, cycle, mask, records)
+            step = y * dt
+            biggest = float(np.max(np.abs(step))) if step.size else 0.0
+            if biggest > s.max_joint_speed_rad_s * dt:
+                step *= s.max_joint_speed_rad_s * dt / biggest
+            after = targets + step
+            out = (((after < robot.lower) & (step < 0)) | ((after > robot.upper) & (step > 0))) & (mask > 0)
+            if not out.any():
+                break
+            mask[out] = 0.0
+        return np.clip(targets + step, robot.lower, robot.upper) - targets
+
+    def observe(self, cycle, records: dict) -> None:
+        """Update every objective's track from this cycle's records (or a probe)."""
+        by_ident = {p.ident: rec for p, rec in records.values()}
+        probe_records: dict = {}
+        settle = self.settings.settling_window_s
+        for track, probe in zip(self.tracks, self.probes):
+            rec = by_ident.get(track.ident) if track.running else None
+            if rec is not None:
+                track.update(cycle.time_s, rec.error, rec.gradient, settle)
+            else:
+                e = self.evaluator.error(probe, cycle, probe_records)
+                track.update(cycle.time_s, float(np.linalg.norm(e)), None, settle)
+
+    def run_step(self, node, until: list[str] | None, timeout_s: float, interrupted=None) -> StepOutcome:
+        """Run ``node`` until it converges (``until`` None) or the ``until`` objectives hold."""
+        s, robot = self.settings, self.robot
+        running = {p.ident: p for p in plan_primitives(node)}
+        for t in self.tracks:
+            p = running.get(t.ident)
+            t.start_step(p is not None, p.tolerance if p is not None else None)
+        mine = [self.track(i) for i in running]
+        ends = [self.track(i) for i in until] if until else []
+        watched = mine + [t for t in ends if t not in mine]
+        t0, wall0, cycles = robot.time_s, time.perf_counter(), 0
+        history: deque = deque()
+        while True:
+            c0 = time.perf_counter()
+            cycle = robot.sense()
+            records: dict = {}
+            dq = self.joint_command(node, cycle, records)
+            self.observe(cycle, records)
+            self.cycle_cost_s.append(time.perf_counter() - c0)
+            cycles += 1
+            elapsed = robot.time_s - t0
+            converged = all(t.converged for t in mine)
+            outcome = None
+            if until is None and converged:
+                outcome = ("converged", True, None)
+            elif until is not None and all(t.holds for t in ends):
+                outcome = ("objective-holds", True, None)
+            elif until is not None and converged:
+                outcome = ("converged-without-objective", False,
+                           "the controller converged but the objective does not hold")
+            elif elapsed >= timeout_s - 1e-9:
+                outcome = ("timeout", False, f"no convergence within {timeout_s:g} s")
+            else:
+                score = sum(t.error / t.low_error for t in watched)
+                history.append((elapsed, score))
+                while len(history) > 1 and history[1][0] <= elapsed - s.stall_window_s:
+                    history.popleft()
+                old_t, old = history[0]
+                if elapsed - old_t >= s.stall_window_s - 1e-9 and score > (1 - s.stall_progress) * old \
+                        and not all(t.low for t in watched):
+                    outcome = ("stalled", False, f"no progress in {s.stall_window_s:g} s "
+                               f"(errors {old:.3g} -> {score:.3g} thresholds)")
+            if outcome is None and interrupted is not None and interrupted():
+                outcome = ("interrupted", False, "interrupted")
+            if outcome is not None:
+                return StepOutcome(outcome[0], outcome[1], cycles, robot.time_s - t0,
+                                   time.perf_counter() - wall0, outcome[2])
+            robot.command(dq)
+            robot.step(s.control_period_s)

@@ -1,0 +1,92 @@
+"""The linear algebra of eq. 3.5 and 3.30-3.31: damped pseudo-inverses and null-space projectors.
+
+Projectors come from a truncated SVD, N = I - V_r V_r^T over the right singular vectors whose
+singular values exceed the threshold, so they are exactly symmetric and idempotent; damping is
+used only where a command is computed (J^#), never in a projector.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def damped_pinv(j: np.ndarray, damping: float, threshold: float) -> np.ndarray:
+    """J^# = V diag(s / (s^2 + lambda^2)) U^T, singular values under ``threshold`` dropped.
+
+    >>> damped_pinv(np.array([[2.0, 0.0]]), 0.0, 1e-9).round(3).tolist()
+    [[0.5], [0.0]]
+    """
+    if j.size == 0:
+        return np.zeros((j.shape[1], j.shape[0]))
+    u, s, vt = np.linalg.svd(j, full_matrices=False)
+    keep = s > threshold
+    inv = np.zeros_like(s)
+    inv[keep] = s[keep] / (s[keep] ** 2 + damping ** 2)
+    return (vt.T * inv) @ u.T
+
+
+def row_space(rows: np.ndarray, threshold: float) -> np.ndarray:
+    """Orthonormal basis (columns) of the row space of ``rows``."""
+    if rows.size == 0:
+        return np.zeros((rows.shape[1] if rows.ndim == 2 else 0, 0))
+    _, s, vt = np.linalg.svd(rows, full_matrices=False)
+    scale = max(1.0, float(s[0])) if s.size else 1.0
+    return vt[s > threshold * scale].T
+
+
+def null_space_projector(rows: np.ndarray, n: int, threshold: float) -> np.ndarray:
+    """N(R) = I - R^# R (eq. 3.31) for stacked rows R (k x n); the identity when R is empty."""
+    if rows.size == 0:
+        return np.eye(n)
+    v = row_space(rows, threshold)
+    return np.eye(n) - v @ v.T
+
+
+def project_out(rows: np.ndarray, x: np.ndarray, threshold: float) -> np.ndarray:
+    """N(R) x without forming N: x minus its component in the row space of R."""
+    if rows.size == 0:
+        return x
+    v = row_space(rows, threshold)
+    return x - v @ (v.T @ x)
+
+
+def skew(v: np.ndarray) -> np.ndarray:
+    """[v]x with [v]x w = v x w."""
+    return np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+
+
+def rotvec_to_matrix(w: np.ndarray) -> np.ndarray:
+    """Rodrigues: exp([w]x)."""
+    angle = float(np.linalg.norm(w))
+    if angle < 1e-12:
+        return np.eye(3) + skew(w)
+    k = skew(w / angle)
+    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)
+
+
+def matrix_to_rotvec(r: np.ndarray) -> np.ndarray:
+    """log of a rotation matrix as an axis-angle vector [rad]."""
+    c = np.clip((np.trace(r) - 1) / 2, -1.0, 1.0)
+    angle = float(np.arccos(c))
+    v = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
+    if angle < 1e-9:
+        return v / 2
+    if np.pi - angle < 1e-6:  # near pi: axis from the symmetric part
+        m = (r + np.eye(3)) / 2
+        axis = m[int(np.argmax(np.diag(m)))]
+        axis = axis / np.linalg.norm(axis)
+        return axis * angle
+    return v * angle / (2 * np.sin(angle))
+
+
+def tangent_basis(n: np.ndarray) -> np.ndarray:
+    """3 x 2 orthonormal basis (r_theta, r_phi) of the plane normal to unit ``n`` (eq. 4.27),
+    chosen deterministically; zeros when ``n`` is zero (no contact)."""
+    norm = float(np.linalg.norm(n))
+    if norm < 1e-9:
+        return np.zeros((3, 2))
+    n = n / norm
+    helper = np.array([0.0, 0.0, 1.0]) if abs(n[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    a = np.cross(helper, n)
+    a /= np.linalg.norm(a)
+    return np.column_stack([a, np.cross(n, a)])

@@ -1,0 +1,43 @@
+"""Plots of a step's objectives: error and gradient magnitude over time (like Fig. 4.6)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def plot_step(path: Path, title: str, tracks) -> None:
+    """Write a PNG with the error |e| (top) and gradient magnitude (bottom) of each track."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import io
+
+    import matplotlib.pyplot as plt
+
+    from cbl.cli.common import write_atomic
+
+    fig, (ax_e, ax_g) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for i, t in enumerate(tracks):
+        color = f"C{i % 10}"
+        t0 = t.times[0] if t.times else 0.0
+        times = [x - t0 for x in t.times]
+        label = t.name if len(t.name) <= 60 else t.name[:57] + "..."
+        ax_e.plot(times, [max(e, 1e-9) for e in t.errors], color=color, label=label)
+        ax_e.axhline(t.low_error, color=color, linestyle=":", linewidth=0.8)
+        ax_g.plot(times, [max(g, 1e-9) for g in t.gradients], color=color)
+        if t.running:
+            ax_g.axhline(t.tolerance, color=color, linestyle=":", linewidth=0.8)
+    ax_e.set_yscale("log")
+    ax_g.set_yscale("log")
+    ax_e.set_ylabel("error |e| (domain units)")
+    ax_g.set_ylabel("gradient magnitude (per s)")
+    ax_g.set_xlabel("time in step [s]")
+    ax_e.set_title(title if len(title) <= 90 else title[:87] + "...", fontsize=9)
+    ax_e.legend(fontsize=7, loc="upper right")
+    for ax in (ax_e, ax_g):
+        ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100)
+    plt.close(fig)
+    write_atomic(path, buf.getvalue())

@@ -1,0 +1,178 @@
+"""Programs: checked ``run`` steps lowered before the simulator starts, then run in order.
+
+A failed step (not converged, stalled, timed out, a fault) ends the program. The objectives M
+of the state bits (eq. 3.39) are the program's named objectives (a conjunction contributes each
+term, ``grasped[1]``, ``grasped[2]``) followed by every objective of every step's controller not
+named already, in order of appearance.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from cbl.errors import RuntimeFailure
+from cbl.runtime.execute import Executor, StepOutcome, plan_primitives
+from cbl.runtime.plan import PlanContext, check_executable, lower, lower_objective
+from cbl.runtime.registry import check_vocabulary
+from cbl.runtime.result import ObjectiveResult, RunResult, StepResult
+from cbl.runtime.settings import Settings
+
+
+@dataclass(frozen=True)
+class LoweredStep:
+    """A step ready to run."""
+
+    index: int
+    step: object  # TypedStep
+    plan: object
+    controller_text: str
+    until: tuple[str, ...] | None
+    until_text: str
+    timeout_s: float
+
+
+class Program:
+    """A checked program lowered against a registry (raises :class:`RuntimeFailure` with the
+    ``.cbl`` span of the first step that cannot be lowered).
+
+    Args:
+        check: the :class:`cbl.compiler.check.CheckResult` (must be ``ok``).
+        settings: runtime settings.
+        scene: the :class:`cbl.world.scene.Scene` it will run in (for plan-time checks).
+    """
+
+    def __init__(self, check, settings: Settings | None = None, scene=None, registry=None):
+        from cbl.compiler.format import fmt
+
+        self.check = check
+        self.settings = settings or Settings()
+        self.registry = check_vocabulary(check.scope, registry)
+        ctx = PlanContext(check.scope, self.registry, self.settings, scene)
+        self.objectives: list[tuple[str, object]] = []
+        seen: set[str] = set()
+
+        def add(name: str, probe) -> None:
+            if probe.ident not in seen:
+                seen.add(probe.ident)
+                self.objectives.append((name, probe))
+
+        for name, objective in check.objectives.items():
+            probes = lower_objective(objective, ctx)
+            for i, probe in enumerate(probes):
+                add(name if len(probes) == 1 else f"{name}[{i + 1}]", probe)
+        self.steps: list[LoweredStep] = []
+        for i, step in enumerate(check.steps):
+            try:
+                check_executable(step, ctx)
+                plan = lower(step.controller, ctx)
+            except RuntimeFailure as exc:
+                raise _at_step(exc, step) from None
+            for p in plan_primitives(plan):
+                add(p.ident, _probe_of(p))
+            until = None
+            until_text = "converged"
+            if step.until is not None:
+                probes = lower_objective(step.until, ctx)
+                for probe in probes:
+                    add(probe.ident, probe)
+                until = tuple(p.ident for p in probes)
+                until_text = fmt(step.source.until)
+            timeout = step.timeout_s if step.timeout_s is not None else self.settings.default_timeout_s
+            self.steps.append(LoweredStep(i + 1, step, plan, fmt(step.source.controller), until, until_text,
+                                          timeout))
+
+    def run(self, robot, *, progress=None, plot_dir: Path | None = None, program_path: str = "",
+            scene_path: str = "", seed: int = 0, interrupted=None) -> RunResult:
+        """Run every step on ``robot`` in order; a failed step ends the program."""
+        executor = Executor(robot, self.settings, self.objectives)
+        self.executor = executor
+        results: list[StepResult] = []
+        wall0, sim0 = time.perf_counter(), robot.time_s
+        ok = True
+        self.interrupted = False
+        for ls in self.steps:
+            if progress:
+                progress(f"step {ls.index}/{len(self.steps)}: run {ls.controller_text} until {ls.until_text} "
+                         f"timeout {ls.timeout_s:g}")
+            try:
+                outcome = executor.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s,
+                                            interrupted)
+                fault = None
+            except RuntimeFailure as exc:
+                fault = _at_step(exc, ls.step)
+                outcome = StepOutcome("fault", False, 0, 0.0, 0.0, str(exc))
+            except KeyboardInterrupt:
+                self.interrupted = True
+                outcome = StepOutcome("interrupted", False, 0, 0.0, 0.0, "interrupted (Ctrl-C)")
+            result = self._step_result(ls, outcome, executor, plot_dir)
+            results.append(result)
+            if progress:
+                progress(_progress_line(result))
+            if fault is not None:
+                fault.partial = self._run_result(results, False, program_path, scene_path, seed, robot,
+                                                 wall0, sim0)
+                raise fault
+            if not result.converged:
+                ok = False
+                break
+        return self._run_result(results, ok, program_path, scene_path, seed, robot, wall0, sim0)
+
+    def _run_result(self, results, ok, program_path, scene_path, seed, robot, wall0, sim0) -> RunResult:
+        from cbl.runtime.convergence import state_bits
+
+        wall = time.perf_counter() - wall0
+        sim = robot.time_s - sim0
+        stepping = sum(r.wall_s for r in results) or wall
+        return RunResult(program=program_path, scene=scene_path, seed=seed, ok=ok and len(results) == len(self.steps),
+                         steps=results, objectives=[name for name, _ in self.objectives],
+                         state_bits=state_bits(self.executor.tracks), simulated_s=round(sim, 6), wall_s=wall,
+                         real_time_factor=sim / stepping if stepping > 0 else 0.0)
+
+    def _step_result(self, ls: LoweredStep, outcome, executor: Executor, plot_dir) -> StepResult:
+        from cbl.runtime.convergence import state_bits
+
+        idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ())
+        idents = list(dict.fromkeys(idents))
+        tracks = [executor.track(i) for i in idents]
+        objectives = [ObjectiveResult(name=t.name, error=float(t.error), low_error_threshold=t.low_error,
+                                      converged=t.converged, low_error=bool(t.low)) for t in tracks]
+        plot = None
+        if plot_dir is not None and tracks and tracks[0].times:
+            from cbl.runtime.plots import plot_step
+
+            plot = f"step_{ls.index:02d}.png"
+            plot_step(Path(plot_dir) / plot, f"step {ls.index}: {ls.controller_text}", tracks)
+        return StepResult(index=ls.index, line=ls.step.source.span.line, controller=ls.controller_text,
+                          until=ls.until_text, timeout_s=ls.timeout_s, status=outcome.status,
+                          converged=outcome.converged, low_error=all(o.low_error for o in objectives),
+                          cycles=outcome.cycles, simulated_s=round(outcome.simulated_s, 6),
+                          wall_s=outcome.wall_s, objectives=objectives, state_bits=state_bits(executor.tracks),
+                          message=outcome.message, plot=plot)
+
+
+def _at_step(exc: RuntimeFailure, step) -> RuntimeFailure:
+    """Point a failure at the user's ``run`` line when it arose in a vocabulary definition."""
+    user = step.source.span
+    if exc.span is None or exc.span.file != user.file:
+        inside = f" (in {exc.span.file}:{exc.span.line})" if exc.span is not None and exc.span.line > 0 else ""
+        exc.args = (f"{exc.args[0]}{inside}",)
+        exc.span = user
+    return exc
+
+
+def _probe_of(p):
+    """A running primitive as an objective probe: the same (phi, sigma, reference), no effector."""
+    import dataclasses
+
+    return dataclasses.replace(p, effector=None)
+
+
+def _progress_line(r: StepResult) -> str:
+    errs = ", ".join(f"{o.name}: {o.error:.4g}" for o in r.objectives[:4])
+    more = f" (+{len(r.objectives) - 4} more)" if len(r.objectives) > 4 else ""
+    low = "low error" if r.low_error else "error not low"
+    return (f"  {r.status} ({low}) after {r.cycles} cycles, {r.simulated_s:.3f} s simulated, "
+            f"{r.wall_s:.2f} s wall; errors {errs}{more}; state {r.state_bits}"
+            + (f"\n  {r.message}" if r.message and r.status != "converged" else ""))

@@ -1,0 +1,81 @@
+"""What ``cbl run`` stores: result.json, a pydantic model with a schema version."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict
+
+SCHEMA_VERSION = 1
+
+Status = Literal["converged", "objective-holds", "converged-without-objective", "stalled", "timeout",
+                 "fault", "interrupted"]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class ObjectiveResult(_Model):
+    """An objective at the end of a step: error |e| (domain units), threshold, convergence."""
+
+    name: str
+    error: float
+    low_error_threshold: float
+    converged: bool
+    low_error: bool
+
+
+class StepResult(_Model):
+    """One ``run`` step.
+
+    Attributes:
+        controller: canonical text of the controller as written (``cbl fmt`` form).
+        until: the objective name or text, or "converged".
+        status: how the step ended; ``converged`` and ``objective-holds`` succeed.
+        converged: the step's end condition was met.
+        low_error: every objective of the step ended with low error.
+        simulated_s, wall_s: simulated and wall-clock time of the step [s].
+        objectives: the step's objectives (its controller's, and the ``until`` objective's).
+        state_bits: b(s) over the program's objectives at the end of the step (eq. 3.39).
+    """
+
+    index: int
+    line: int
+    controller: str
+    until: str
+    timeout_s: float
+    status: Status
+    converged: bool
+    low_error: bool
+    cycles: int
+    simulated_s: float
+    wall_s: float
+    objectives: list[ObjectiveResult]
+    state_bits: str
+    message: str | None = None
+    plot: str | None = None
+
+
+class RunResult(_Model):
+    """A program run.
+
+    Attributes:
+        objectives: M, the objectives the state bits are over, in bit order (first = rightmost).
+        state_bits: b(s) at the end of the run.
+        ok: every step succeeded.
+        real_time_factor: simulated seconds per wall second spent running steps (set-up and
+            plotting excluded).
+    """
+
+    schema_version: int = SCHEMA_VERSION
+    program: str
+    scene: str
+    seed: int
+    ok: bool
+    steps: list[StepResult]
+    objectives: list[str]
+    state_bits: str
+    simulated_s: float
+    wall_s: float
+    real_time_factor: float

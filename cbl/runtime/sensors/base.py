@@ -1,0 +1,71 @@
+"""The abstract sensor transform.
+
+A sensor is called as ``read(cycle, resources) -> np.ndarray``: the :class:`cbl.runtime.state.Cycle`
+of this control cycle and the resolved resources (:class:`cbl.runtime.resources.BoundResource`),
+returning the flat value (items one after the other, ``count * dim`` numbers). That is the whole
+interface a new sensor (``cbl.vision``) has to implement; register it in
+:mod:`cbl.runtime.registry`.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from typing import ClassVar
+
+import numpy as np
+
+from cbl.errors import RuntimeFailure
+from cbl.runtime.resources import BoundResource
+
+
+class Sensor(ABC):
+    """A sensor transform serving the resource kinds in ``kinds``."""
+
+    name: ClassVar[str]
+    kinds: ClassVar[frozenset[str]]
+    equation: ClassVar[str] = ""
+
+    def check(self, resources: tuple[BoundResource, ...], context) -> None:
+        """Plan-time check (before any simulation); raise :class:`RuntimeFailure` to refuse.
+
+        ``context`` is the :class:`cbl.runtime.plan.PlanContext` (scene, settings)."""
+
+    @abstractmethod
+    def read(self, cycle, resources: tuple[BoundResource, ...]) -> np.ndarray:
+        """The sensor value now (flat)."""
+
+    def neutral(self, resources: tuple[BoundResource, ...], robot) -> np.ndarray | None:
+        """The reference a potential uses when none is written, or None for zero."""
+        return None
+
+
+class EachSensor(Sensor):
+    """One item per resource; a virtual contact's item is the weighted average of its
+    members' items (eq. 4.32)."""
+
+    @abstractmethod
+    def leaf(self, cycle, name: str) -> np.ndarray:
+        """The item of one physical resource."""
+
+    def item(self, cycle, r: BoundResource) -> np.ndarray:
+        if len(r.leaves) == 1:
+            return self.leaf(cycle, r.leaves[0][0])
+        return sum(w * self.leaf(cycle, name) for name, w in r.leaves)
+
+    def read(self, cycle, resources):
+        return np.concatenate([self.item(cycle, r) for r in resources])
+
+
+class NotYetImplemented(Sensor):
+    """A declared transform whose physics belongs to a later issue: refused at plan time, with
+    the issue that will implement it (never a silent fake)."""
+
+    issue: ClassVar[str] = ""
+
+    def check(self, resources, context) -> None:
+        raise RuntimeFailure(f"not implemented yet: {self.name} ({self.issue})", code="not-implemented",
+                             hint="the vision transforms arrive with cbl.vision; use a constant "
+                             "reference for now")
+
+    def read(self, cycle, resources):  # pragma: no cover - check() refuses first
+        raise RuntimeFailure(f"not implemented yet: {self.name} ({self.issue})", code="not-implemented")

@@ -1,0 +1,103 @@
+"""Grasp sensors: force and moment residuals (eq. 4.11, 4.15) and the grasp force reference
+(eq. 5.4-5.5), with gravity as a sensor-only virtual contact (eq. 4.35-4.37).
+
+Residuals use frictionless unit forces: each resource contributes its contact normal (a virtual
+contact the average of its members', eq. 4.32), gravity the unit vector (0, 0, -1) applied at the
+held object's centre of mass. The moment residual is taken about the centroid of the resources'
+contact points (r_i in eq. 4.2 is measured in "an arbitrary object frame"; the centroid makes the
+value independent of where the object is).
+
+Gravity always refers to an object (section 4.4.2): the scene object whose centre of mass is
+nearest the other resources' contact centroid. A program that senses ``grav`` in a scene without
+objects is refused at plan time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cbl.errors import RuntimeFailure
+from cbl.runtime.sensors.base import Sensor
+from cbl.runtime.sensors.contact import contact_normal, contact_point
+from cbl.runtime.sensors.kinematic import ContactPosition
+
+GRAVITY_NORMAL = np.array([0.0, 0.0, -1.0])  # eq. 4.37
+
+
+def _needs_object(resources, context) -> None:
+    if any(r.kind == "gravity" for r in resources) and context is not None \
+            and context.scene is not None and not context.scene.objects:
+        raise RuntimeFailure("the gravity contact needs an object to act on, and the scene has none",
+                             code="no-object", hint="gravity acts at an object's centre of mass (eq. 4.35); "
+                             "add the object to the scene")
+
+
+def held_object_com(cycle, points: list[np.ndarray]) -> np.ndarray:
+    """Centre of mass [m] of the scene object nearest the given contact points (eq. 4.35)."""
+    w = cycle.world
+    if not w.objects:
+        raise RuntimeFailure("the gravity contact needs an object, and the world has none", code="no-object")
+    centre = np.mean(points, axis=0) if points else np.zeros(3)
+    best = min(w.objects.values(),
+               key=lambda h: float(np.linalg.norm(np.array(
+                   w.pb.getBasePositionAndOrientation(h.body_id, physicsClientId=w.cid)[0]) - centre)))
+    return np.array(w.pb.getBasePositionAndOrientation(best.body_id, physicsClientId=w.cid)[0])
+
+
+def points_and_normals(cycle, resources) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Contact point and unit normal of each resource; gravity's at the object's COM."""
+    points, normals, grav = [], [], []
+    for r in resources:
+        if r.kind == "gravity":
+            grav.append(len(points))
+            points.append(np.zeros(3))
+            normals.append(GRAVITY_NORMAL)
+            continue
+        points.append(sum(w * contact_point(cycle, n) for n, w in r.leaves))
+        normals.append(sum(w * contact_normal(cycle, n) for n, w in r.leaves))
+    if grav:
+        com = held_object_com(cycle, [p for i, p in enumerate(points) if i not in grav])
+        for i in grav:
+            points[i] = com
+    return points, normals
+
+
+class ForceResidual(Sensor):
+    """sigma_fr(contact|gravity+): sum of the resources' unit normals (eq. 4.11)."""
+
+    name, kinds, equation = "sigma_fr", frozenset({"contact", "gravity"}), "4.11"
+
+    def check(self, resources, context):
+        _needs_object(resources, context)
+
+    def read(self, cycle, resources):
+        _, normals = points_and_normals(cycle, resources)
+        return np.sum(normals, axis=0)
+
+
+class MomentResidual(Sensor):
+    """sigma_mr(contact|gravity+): sum of (p_i - c) x n_i about the contact centroid c (eq. 4.15)."""
+
+    name, kinds, equation = "sigma_mr", frozenset({"contact", "gravity"}), "4.15"
+
+    def check(self, resources, context):
+        _needs_object(resources, context)
+
+    def read(self, cycle, resources):
+        points, normals = points_and_normals(cycle, resources)
+        c = np.mean(points, axis=0)
+        return np.sum([np.cross(p - c, n) for p, n in zip(points, normals)], axis=0)
+
+
+class GraspForceReference(Sensor):
+    """sigma_c(contact+): kappa_gf (centroid - x_j) per contact [N] (eq. 5.4-5.5), the holding
+    forces toward the contact centroid; kappa_gf [N/m] is ``Settings.kappa_gf``."""
+
+    name, kinds, equation = "sigma_c", frozenset({"contact"}), "5.5"
+    _position = ContactPosition()
+
+    def read(self, cycle, resources):
+        x = [self._position.item(cycle, r) for r in resources]
+        c = np.mean(x, axis=0)
+        k = cycle.robot.settings.kappa_gf
+        return np.concatenate([k * (c - xj) for xj in x])

@@ -1,0 +1,144 @@
+"""Where gains and numeric settings live: one pydantic table, stored and loaded as JSON.
+
+The vocabulary declares types, not numbers (its only constants, ``kappa_f`` and ``kappa_gm``, are
+references the definitions use). The runtime's numbers are here:
+
+* ``potentials``: per potential, the gain K of the quadratic potential phi = 1/2 K |e|^2
+  (eq. 3.11, 3.18, 3.25) and the low-error threshold on |e| per domain kind (eq. 3.37);
+* ``output_tolerance``: per output space kind, the gradient magnitude under which an objective
+  counts as converged (section 3.4.2);
+* ``overrides``: per primitive controller, written ``potential|effector^sensor`` in canonical
+  form without its reference (``phi_p|tau_p(r1)^sigma_p(r1)``), a gain, an inverse, a
+  null-space mode;
+* loop settings: control period, settling and stall windows, damping, singular-value threshold,
+  joint speed limit.
+
+Gains are in 1/s: a controller's output is a rate (eq. 3.5 with K in 1/s), integrated over one
+control period by the executor. A nested reference controller's output times
+``nested_horizon_s`` is the displacement that defines its superior's reference (eq. 3.29).
+
+``cbl run --settings FILE`` loads a JSON file of this model (``schema_version`` 1); fields left
+out keep their defaults.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+SCHEMA_VERSION = 1
+
+Inverse = Literal["auto", "transpose", "pinv"]
+NullSpace = Literal["auto", "gradient", "task"]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
+
+
+class PotentialGains(_Model):
+    """Gain [1/s] and low-error thresholds on |e| by domain kind (units of the domain)."""
+
+    gain: float = Field(gt=0)
+    low_error: dict[str, float]
+
+
+class Override(_Model):
+    """Per-controller settings; None keeps the default."""
+
+    gain: float | None = Field(default=None, gt=0)
+    inverse: Inverse | None = None
+    null_space: NullSpace | None = None
+
+
+def _potentials() -> dict[str, PotentialGains]:
+    return {
+        "phi_p": PotentialGains(gain=4.0, low_error={"Position": 0.005, "ImagePosition": 4.0}),
+        "phi_r": PotentialGains(gain=3.0, low_error={"Orientation": 0.05}),
+        "phi_f": PotentialGains(gain=30.0, low_error={"Force": 0.15}),
+        "phi_m": PotentialGains(gain=30.0, low_error={"Moment": 0.005}),
+        "phi_k": PotentialGains(gain=1.5, low_error={"Posture": 0.05}),
+        "phi_fr": PotentialGains(gain=0.05, low_error={"Force": 0.1}),
+        "phi_mr": PotentialGains(gain=0.5, low_error={"Moment": 0.005}),
+    }
+
+
+def _tolerances() -> dict[str, float]:
+    return {"Joint": 0.004, "Displacement": 0.001, "Surface": 0.001, "Rotation": 0.005,
+            "Position": 0.001, "Force": 0.02, "Moment": 0.002, "Orientation": 0.005,
+            "Posture": 0.004, "ImagePosition": 0.5}
+
+
+class Settings(_Model):
+    """Every number the runtime uses. Defaults were chosen by running the simulated Dexter.
+
+    Attributes:
+        control_period_s: one control cycle [s] (a whole number of 1 ms physics steps).
+        settling_window_s: the gradient must stay small this long to count as converged [s].
+        stall_window_s: a running controller whose errors improve by less than
+            ``stall_progress`` (relative) over this window, unconverged, has stalled [s].
+        default_timeout_s: time limit of a step without ``timeout`` [s].
+        inverse: ``auto`` (each effector's own default: damped pseudo-inverse for kinematic
+            transforms, transpose for force and grasp transforms), ``transpose`` or ``pinv``.
+        damping: lambda of the damped pseudo-inverse J^T (J J^T + lambda^2 I)^-1.
+        singular_value_threshold: singular values below this are dropped in pseudo-inverses
+            and null-space projectors.
+        null_space: ``auto`` (see :mod:`cbl.runtime.compose`), ``gradient`` (eq. 3.30-3.31)
+            or ``task`` (null space of the superiors' effector Jacobians).
+        max_joint_speed_rad_s: a joint command faster than this is scaled down as a whole.
+        nested_horizon_s: displacement of a reference controller = its rate times this [s].
+        kappa_gf: grasp-force gain of sigma_c [N/m] (eq. 5.5).
+    """
+
+    schema_version: int = SCHEMA_VERSION
+    control_period_s: float = Field(default=0.005, gt=0)
+    settling_window_s: float = Field(default=0.25, ge=0)
+    stall_window_s: float = Field(default=2.0, gt=0)
+    stall_progress: float = Field(default=0.02, ge=0)
+    default_timeout_s: float = Field(default=30.0, gt=0)
+    inverse: Inverse = "auto"
+    damping: float = Field(default=0.02, ge=0)
+    singular_value_threshold: float = Field(default=1e-5, ge=0)
+    null_space: NullSpace = "auto"
+    max_joint_speed_rad_s: float = Field(default=1.0, gt=0)
+    nested_horizon_s: float = Field(default=1.0, gt=0)
+    kappa_gf: float = Field(default=20.0, gt=0)
+    potentials: dict[str, PotentialGains] = Field(default_factory=_potentials)
+    output_tolerance: dict[str, float] = Field(default_factory=_tolerances)
+    overrides: dict[str, Override] = Field(default_factory=dict)
+
+    def gain(self, potential: str, key: str) -> float:
+        """The gain of a primitive (override first, then the potential's)."""
+        o = self.overrides.get(key)
+        if o is not None and o.gain is not None:
+            return o.gain
+        return self.potentials[potential].gain
+
+    def low_error(self, potential: str, domain: str) -> float:
+        """Low-error threshold on |e| for a potential over a domain kind."""
+        table = self.potentials[potential].low_error
+        return table.get(domain, next(iter(table.values())))
+
+    def tolerance(self, kind: str) -> float:
+        """Gradient magnitude under which an objective is still [units of ``kind`` per s]."""
+        return self.output_tolerance.get(kind, 1e-3)
+
+    def override(self, key: str) -> Override:
+        return self.overrides.get(key, Override())
+
+
+def load_settings(path) -> Settings:
+    """Read a settings JSON file (fields left out keep their defaults)."""
+    from pathlib import Path
+
+    from cbl.errors import UsageError
+
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise UsageError(f"{path}: cannot read settings: {exc.strerror}") from None
+    try:
+        return Settings.model_validate_json(text)
+    except Exception as exc:  # pydantic ValidationError
+        raise UsageError(f"{path}: invalid settings: {exc}") from None

@@ -1,0 +1,152 @@
+"""What transforms see: the robot adapter and the state of one control cycle.
+
+The sensor interface is deliberately small so that other packages (``cbl.vision``) can plug in:
+a sensor gets a :class:`Cycle` and its resolved resources and returns a numpy vector. A cycle
+offers the measured configuration, forward kinematics and actuated Jacobians (Pinocchio, computed
+once per cycle), the fingertip load-cell readings, and the world itself (``cycle.world``: objects,
+cameras via :class:`cbl.sim.camera.StereoHead`-style helpers) for anything else. Values computed
+from a cycle may be cached in ``cycle.cache`` under a key of the caller's choosing.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cbl.robot.coupling import actuated_dofs, actuated_from_full, coupling_matrix
+from cbl.sim.loadcell import LoadCells
+
+
+class Robot:
+    """The simulated Dexter as the runtime drives it: sense, then command joint displacements.
+
+    Args:
+        scene_world: a :class:`cbl.sim.scene_world.SceneWorld` (world, servo, exact reset).
+        settings: the runtime's :class:`cbl.runtime.settings.Settings` (transforms read their
+            parameters, e.g. kappa_gf, from here).
+    """
+
+    def __init__(self, scene_world, settings=None):
+        import pinocchio as pin
+
+        from cbl.runtime.settings import Settings
+
+        self.settings = settings or Settings()
+        self.scene_world = scene_world
+        self.world = scene_world.world
+        self.servo = scene_world.servo
+        self.kin = self.servo.kin
+        self.pin = pin
+        self.params = self.world.params
+        self.cells = LoadCells(self.world)
+        self.dofs: tuple[str, ...] = actuated_dofs()
+        self.n = len(self.dofs)
+        self.dof_index = {d: i for i, d in enumerate(self.dofs)}
+        self._pin_of_movable = np.array([self.kin.index(n) for n in self.world.movable_joints])
+        # Measured actuated coordinates are linear in the joint coordinates (finger = distal/3).
+        names = self.kin.joint_names
+        self._readout = np.zeros((self.n, self.kin.nq))
+        for j, joint in enumerate(names):
+            act = actuated_from_full({joint: 1.0}, params=self.params)
+            for d, v in act.items():
+                if v:
+                    self._readout[self.dof_index[d], j] = v
+        # The servo clips every target to these (JointServo.command); the runtime keeps its
+        # commands inside them too, and locks a DOF that a command would push out.
+        limits = self.servo._dof_limits  # noqa: SLF001 - the servo's own actuated limits
+        self.lower = np.array([limits[d][0] for d in self.dofs])
+        self.upper = np.array([limits[d][1] for d in self.dofs])
+        # Joint stiffness per actuated DOF, K_j of eq. 3.15, 3.19 [N m/rad].
+        row = {n: i for i, n in enumerate(self.world.movable_joints)}
+        from cbl.robot.coupling import _driven  # the joints each DOF drives
+
+        self.stiffness = np.array([self.servo.kp[row[_driven(d)[0][0]]] for d in self.dofs])
+        self._clutch_key = None
+        self._s = None
+
+    @property
+    def time_s(self) -> float:
+        return self.world.time_s
+
+    def coupling(self) -> np.ndarray:
+        """S (34 x 26) for the current clutch states, recomputed only when a clutch changes."""
+        clutches = self.servo.clutches()
+        key = tuple((d, c.broken) for d, c in sorted(clutches.items()))
+        if key != self._clutch_key:
+            self._s = coupling_matrix(self.kin.joint_names, clutches, self.dofs, self.params)
+            self._clutch_key = key
+        return self._s
+
+    def sense(self) -> "Cycle":
+        """Read the joints and load cells and run kinematics: the state of this cycle."""
+        q_movable, _ = self.world.joint_state()
+        q = np.zeros(self.kin.nq)
+        q[self._pin_of_movable] = q_movable
+        model, data = self.kin.model, self.kin.data
+        self.pin.computeJointJacobians(model, data, q)
+        self.pin.updateFramePlacements(model, data)
+        return Cycle(self, q, self.cells.read_all(), self.world.time_s)
+
+    def targets(self) -> np.ndarray:
+        """The servo's current actuated targets [rad]."""
+        return np.array([self.servo.target[d] for d in self.dofs])
+
+    def command(self, dq: np.ndarray) -> None:
+        """Move the servo targets by ``dq`` [rad], clipped to the joint limits."""
+        target = np.clip(self.targets() + dq, self.lower, self.upper)
+        self.servo.command(dict(zip(self.dofs, target.tolist())))
+
+    def step(self, seconds: float) -> None:
+        """Simulate ``seconds`` (whole physics steps)."""
+        self.world.step(max(1, int(round(seconds / self.world.timestep_s))))
+
+
+class Cycle:
+    """The robot's state in one control cycle.
+
+    Attributes:
+        robot: the :class:`Robot`.
+        q: measured joint coordinates, Pinocchio order [rad].
+        q_act: measured actuated coordinates, :attr:`Robot.dofs` order [rad].
+        readings: load-cell readings by contact name (:class:`cbl.sim.loadcell.LoadCellReading`).
+        time_s: simulated time [s].
+        cache: per-cycle memo for transforms.
+    """
+
+    def __init__(self, robot: Robot, q: np.ndarray, readings: dict, time_s: float):
+        self.robot = robot
+        self.q = q
+        self.q_act = robot._readout @ q
+        self.readings = readings
+        self.time_s = time_s
+        self.cache: dict = {}
+
+    @property
+    def world(self):
+        return self.robot.world
+
+    def _fid(self, frame: str) -> int:
+        fids = self.robot.__dict__.setdefault("_fids", {})
+        fid = fids.get(frame)
+        if fid is None:
+            fid = fids[frame] = self.robot.kin.model.getFrameId(frame)
+        return fid
+
+    def frame_position(self, frame: str) -> np.ndarray:
+        """World position of a model frame [m]."""
+        return np.array(self.robot.kin.data.oMf[self._fid(frame)].translation)
+
+    def frame_rotation(self, frame: str) -> np.ndarray:
+        """World rotation of a model frame."""
+        return np.array(self.robot.kin.data.oMf[self._fid(frame)].rotation)
+
+    def jacobian(self, frame: str) -> np.ndarray:
+        """6 x 26 actuated Jacobian J S of a frame (linear rows first, world axes)."""
+        key = ("J", frame)
+        j = self.cache.get(key)
+        if j is None:
+            r = self.robot
+            full = r.pin.getFrameJacobian(r.kin.model, r.kin.data, self._fid(frame),
+                                          r.pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+            j = full @ r.coupling()
+            self.cache[key] = j
+        return j
