@@ -28,7 +28,10 @@ def run(args) -> int:
 
     if not args.files and not args.expr:
         raise UsageError("give one or more FILEs or --expr CONTROLLER")
-    sources: dict[str, str] = {}
+    from cbl.compiler.vocabulary import available, vocab_path, vocab_source
+
+    # Notes may point into the vocabulary files ("in the definition of pi_s"): show those lines too.
+    sources: dict[str, str] = {vocab_path(n): vocab_source(n) for n in ["prelude", *available()]}
     diagnostics = []
     dumps: list[str] = []
     oks: list[tuple[str, list]] = []

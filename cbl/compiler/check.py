@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
 from cbl.compiler.diagnostics import Diagnostic, Label, error, sort_key, warning
-from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in
+from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, walk
 from cbl.compiler.format import fmt
 from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, declare, did_you_mean
 from cbl.compiler.typed import (TypedCall, TypedConj, TypedController, TypedPrimitive, TypedSubjectTo,
@@ -67,6 +67,7 @@ class Ctx:
         self.constants: dict[str, tuple[tuple[float, ...], ValueType]] = {}
         self.stack: list[Expansion] = []
         self.user_files = user_files
+        self._relocated: set = set()
 
     fmt = staticmethod(fmt)
 
@@ -82,6 +83,9 @@ class Ctx:
             message = f"{message} (in the expansion of {chain})"
             labels = (Label(span, f"in the definition of {self.stack[-1].call.name}"),)
             span = outer.call.span
+            if (span, code) in self._relocated:
+                return  # one error of a kind per call: the rest of the body repeats it
+            self._relocated.add((span, code))
         make = error if severity == "error" else warning
         self.diags.append(make(code, message, span, hint, labels=labels))
 
@@ -414,36 +418,26 @@ def check_definitions(module, ctx: Ctx, result: CheckResult):
         _check_body_names(d, d.body, ctx, params, set(d.params))
 
 
-def _check_body_names(d, node, ctx: Ctx, res_params, ref_params):
-    import dataclasses
-
-    if isinstance(node, ast.ResourceName):
-        if node.name not in res_params and node.name not in ctx.scope.resources:
-            ctx.report("unknown-name", f"unknown resource '{node.name}' in {d.name}", node.span,
-                       did_you_mean(node.name, list(res_params) + list(ctx.scope.resources)) or ctx.use_hint(node.name))
-        return
-    if isinstance(node, ast.Name):
-        if node.name not in ref_params and node.name not in ctx.scope.consts and node.name not in BUILTIN_CONSTANTS:
-            ctx.report("unknown-name", f"unknown name '{node.name}' in {d.name}", node.span,
-                       did_you_mean(node.name, list(ref_params) + ctx.scope.value_names()))
-        return
-    if isinstance(node, ast.Call):
-        if node.name not in ctx.scope.defs:
+def _check_body_names(d, body, ctx: Ctx, res_params, ref_params):
+    scope = ctx.scope
+    for node in walk(body):
+        if isinstance(node, ast.ResourceName):
+            if node.name not in res_params and node.name not in scope.resources:
+                ctx.report("unknown-name", f"unknown resource '{node.name}' in {d.name}", node.span,
+                           did_you_mean(node.name, list(res_params) + list(scope.resources)) or ctx.use_hint(node.name))
+        elif isinstance(node, ast.Name):
+            if node.name not in ref_params and node.name not in scope.consts and node.name not in BUILTIN_CONSTANTS:
+                ctx.report("unknown-name", f"unknown name '{node.name}' in {d.name}", node.span,
+                           did_you_mean(node.name, list(ref_params) + scope.value_names()))
+        elif isinstance(node, ast.Call) and node.name not in scope.defs:
             ctx.report("unknown-name", f"unknown defined controller '{node.name}'", node.span,
-                       did_you_mean(node.name, ctx.scope.defs))
-    if isinstance(node, ast.Transform):
-        if node.name not in ctx.scope.sensors and node.name not in ctx.scope.effectors:
+                       did_you_mean(node.name, scope.defs))
+        elif isinstance(node, ast.Transform) and node.name not in scope.sensors and node.name not in scope.effectors:
             ctx.report("unknown-name", f"unknown transform '{node.name}'", node.span,
-                       did_you_mean(node.name, list(ctx.scope.sensors) + list(ctx.scope.effectors)))
-    if isinstance(node, ast.Primitive) and node.potential not in ctx.scope.potentials:
-        ctx.report("unknown-name", f"unknown potential '{node.potential}'", node.span,
-                   did_you_mean(node.potential, ctx.scope.potentials))
-    if isinstance(node, tuple):
-        for x in node:
-            _check_body_names(d, x, ctx, res_params, ref_params)
-    elif dataclasses.is_dataclass(node) and not isinstance(node, ast.Span):
-        for f in dataclasses.fields(node):
-            _check_body_names(d, getattr(node, f.name), ctx, res_params, ref_params)
+                       did_you_mean(node.name, list(scope.sensors) + list(scope.effectors)))
+        elif isinstance(node, ast.Primitive) and node.potential not in scope.potentials:
+            ctx.report("unknown-name", f"unknown potential '{node.potential}'", node.span,
+                       did_you_mean(node.potential, scope.potentials))
 
 
 def check_objectives(module, ctx: Ctx, result: CheckResult):

@@ -270,28 +270,21 @@ def call_graph_cycles(scope: Scope, names) -> list[tuple[str, ...]]:
     return cycles
 
 
-def _calls_in(node) -> set[str]:
-    found = set()
-    if isinstance(node, ast.Call):
-        found.add(node.name)
+def walk(node):
+    """Every AST node below ``node`` (itself included), depth first."""
     if isinstance(node, tuple):
         for x in node:
-            found |= _calls_in(x)
+            yield from walk(x)
     elif dataclasses.is_dataclass(node) and not isinstance(node, ast.Span):
+        yield node
         for f in dataclasses.fields(node):
-            found |= _calls_in(getattr(node, f.name))
-    return found
+            yield from walk(getattr(node, f.name))
+
+
+def _calls_in(node) -> set[str]:
+    return {n.name for n in walk(node) if isinstance(n, ast.Call)}
 
 
 def names_in(node) -> set[str]:
     """Every reference name and resource name a definition body uses."""
-    found = set()
-    if isinstance(node, (ast.Name, ast.ResourceName)):
-        found.add(node.name)
-    if isinstance(node, tuple):
-        for x in node:
-            found |= names_in(x)
-    elif dataclasses.is_dataclass(node) and not isinstance(node, ast.Span):
-        for f in dataclasses.fields(node):
-            found |= names_in(getattr(node, f.name))
-    return found
+    return {n.name for n in walk(node) if isinstance(n, (ast.Name, ast.ResourceName))}
