@@ -1,0 +1,172 @@
+"""``cbl vision measure [--objects ...] [--out DIR]``: the vision layer against truth.
+
+Places each library object alone at a few table poses, looks at it with the stereo head and
+prints, per object (mean over poses): centroid error [mm] of the sensors' method and of eq.
+7.2 as written, elevation, eccentricity and length measured / true / Appendix B. Writes
+``vision_measure.json`` (every measurement) and ``vision_measure.png`` (the objects in the
+length-eccentricity plane, like the thesis's Fig. 7.15) to DIR. Progress goes to stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    sub = parser.add_subparsers(dest="vision_command", metavar="ACTION")
+    m = sub.add_parser("measure", help="measure library objects with the stereo head")
+    m.add_argument("--objects", nargs="+", metavar="NAME",
+                   help="library objects (default: all)")
+    m.add_argument("--out", default="vision_out", metavar="DIR",
+                   help="directory for vision_measure.json and .png (default vision_out)")
+    m.add_argument("--poses", type=int, default=4, metavar="N",
+                   help="table poses per object, 1-4 (default 4)")
+
+
+def _atomic_write(path: Path, write) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _mean(values):
+    vals = [v for v in values if v is not None and not math.isnan(v)]
+    return sum(vals) / len(vals) if vals else math.nan
+
+
+def summarise(rows) -> list[dict]:
+    """Per-object means of a survey's measurements."""
+    from cbl.vision.survey import degrees
+
+    out = []
+    for kind in dict.fromkeys(r.object for r in rows):
+        rs = [r for r in rows if r.object == kind]
+        first = rs[0]
+        out.append(dict(
+            object=kind, failed=sum(r.error is not None for r in rs), n=len(rs),
+            cent_mm=1e3 * _mean(r.centroid_error_m for r in rs),
+            cent_max_mm=1e3 * max((r.centroid_error_m for r in rs if r.centroid_error_m
+                                   is not None), default=math.nan),
+            axes_cent_mm=1e3 * _mean(r.axes_centroid_error_m for r in rs),
+            phi=_mean(degrees(r.elevation_rad) for r in rs), phi_true=degrees(
+                first.true_elevation_rad), phi_book=degrees(first.appendix_elevation_rad),
+            ecc=_mean(r.eccentricity for r in rs), ecc_true=first.true_eccentricity,
+            ecc_book=first.appendix_eccentricity if first.appendix_eccentricity else math.nan,
+            len_cm=100 * _mean(r.length_m for r in rs), len_true_cm=100 * first.true_length_m,
+            len_book_cm=100 * first.appendix_length_m if first.appendix_length_m else math.nan))
+    return out
+
+
+def format_table(summary: list[dict]) -> str:
+    """The per-object table as text."""
+    head = (f"{'object':20s} {'ok':>5s} {'cent':>6s} {'max':>6s} {'eq7.2':>6s} "
+            f"{'phi':>5s} {'true':>5s} {'B':>5s} {'ecc':>5s} {'true':>5s} {'B':>5s} "
+            f"{'len':>5s} {'true':>5s} {'B':>5s}")
+    units = (f"{'':20s} {'':>5s} {'[mm]':>6s} {'[mm]':>6s} {'[mm]':>6s} "
+             f"{'[deg]':>5s} {'':>5s} {'':>5s} {'':>5s} {'':>5s} {'':>5s} "
+             f"{'[cm]':>5s} {'':>5s} {'':>5s}")
+    lines = [head, units]
+    for s in summary:
+        ok = f"{s['n'] - s['failed']}/{s['n']}"
+        lines.append(
+            f"{s['object']:20s} {ok:>5s} {s['cent_mm']:6.1f} {s['cent_max_mm']:6.1f} "
+            f"{s['axes_cent_mm']:6.1f} {s['phi']:5.0f} {s['phi_true']:5.0f} {s['phi_book']:5.0f} "
+            f"{s['ecc']:5.2f} {s['ecc_true']:5.2f} {s['ecc_book']:5.2f} "
+            f"{s['len_cm']:5.1f} {s['len_true_cm']:5.1f} {s['len_book_cm']:5.1f}")
+    return "\n".join(lines).replace("nan", "  -")
+
+
+def plot(summary: list[dict], path: Path) -> None:
+    """Objects in the length-eccentricity plane (Fig. 7.15): measured, true, Appendix B."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 6), dpi=110)
+    for s in summary:
+        grocery = s["object"].startswith("grocery_")
+        label = s["object"].replace("grocery_", "g")
+        ax.plot([s["len_true_cm"], s["len_cm"]], [s["ecc_true"], s["ecc"]], color="0.75", lw=0.8)
+        ax.scatter(s["len_true_cm"], s["ecc_true"], facecolors="none", edgecolors="0.4", s=30)
+        ax.scatter(s["len_cm"], s["ecc"], color="tab:blue" if grocery else "tab:red",
+                   s=18 if grocery else 60, zorder=3)
+        ax.annotate(label, (s["len_cm"], s["ecc"]), fontsize=6, xytext=(3, 2),
+                    textcoords="offset points")
+        if grocery and not math.isnan(s["len_book_cm"]):
+            ax.scatter(s["len_book_cm"], s["ecc_book"], marker="x", color="tab:green", s=18)
+    ax.scatter([], [], color="tab:red", s=60, label="thesis objects, measured")
+    ax.scatter([], [], color="tab:blue", s=18, label="grocery items, measured")
+    ax.scatter([], [], facecolors="none", edgecolors="0.4", s=30, label="true (gray line to measured)")
+    ax.scatter([], [], marker="x", color="tab:green", s=18,
+               label="Appendix B (listed length x 2)")
+    ax.set_xlabel("major axis length sigma_len [cm]")
+    ax.set_ylabel("eccentricity sigma_ecc")
+    ax.set_title("Objects in the length-eccentricity plane (cf. thesis Fig. 7.15)")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.grid(alpha=0.3)
+    _atomic_write(path, lambda tmp: fig.savefig(tmp, format="png"))
+    plt.close(fig)
+
+
+def run(args) -> int:
+    from cbl.errors import UsageError
+
+    if getattr(args, "vision_command", None) != "measure":
+        raise UsageError("usage: cbl vision measure [--objects NAME ...] [--out DIR]")
+    from cbl.vision.survey import POSES, survey
+    from cbl.world.objects import library
+
+    lib = library()
+    kinds = args.objects or list(lib)
+    unknown = [k for k in kinds if k not in lib]
+    if unknown:
+        raise UsageError(f"unknown objects {unknown}; the library has {sorted(lib)}")
+    if not 1 <= args.poses <= len(POSES):
+        raise UsageError(f"--poses must be between 1 and {len(POSES)}")
+    rows = survey(kinds, POSES[:args.poses],
+                  progress=lambda msg: print(msg, file=sys.stderr, flush=True))
+    summary = summarise(rows)
+    print(format_table(summary))
+    out = Path(args.out)
+    doc = {"schema_version": 1, "poses": [list(p) for p in POSES[:args.poses]],
+           "measurements": [r.to_dict() for r in rows], "summary": summary}
+
+    def write_json(tmp):
+        with open(tmp, "w") as fh:
+            json.dump(doc, fh, indent=1, allow_nan=True)
+
+    _atomic_write(out / "vision_measure.json", write_json)
+    plot(summary, out / "vision_measure.png")
+    print(f"wrote {out / 'vision_measure.json'} and {out / 'vision_measure.png'}",
+          file=sys.stderr)
+    return 0
+
+
+def main(argv=None) -> int:
+    """Run without the ``cbl`` dispatcher: ``python -m cbl.cli.vision measure ...``."""
+    from cbl.errors import CblError
+
+    parser = argparse.ArgumentParser(prog="cbl vision")
+    add_arguments(parser)
+    try:
+        return run(parser.parse_args(argv))
+    except CblError as exc:
+        print(f"cbl vision: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
