@@ -23,6 +23,7 @@ SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
     ("run", "cbl.cli.run", "run a .cbl program on the simulated Dexter"),
     ("robot", "cbl.cli.robot", "describe the simulated Dexter"),
     ("scene", "cbl.cli.scene", "validate and render scene files"),
+    ("vision", "cbl.cli.vision", "measure objects with the stereo head"),
 )
 
 EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2
