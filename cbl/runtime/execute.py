@@ -85,10 +85,10 @@ class Executor:
     def track(self, ident: str) -> Track:
         return next(t for t in self.tracks if t.ident == ident)
 
-    def joint_command(self, node, cycle, records: dict) -> np.ndarray:
-        """The displacement [rad] to send this cycle, inside the joint limits."""
+    def joint_command(self, node, cycle, records: dict, ramp: float = 1.0) -> np.ndarray:
+        """The displacement [rad] to send this cycle (times ``ramp``), inside the joint limits."""
         s, robot = self.settings, self.robot
-        dt = s.control_period_s
+        dt = s.control_period_s * ramp
         mask = np.ones(robot.n)
         targets = robot.targets()
         step = np.zeros(robot.n)
@@ -135,7 +135,8 @@ class Executor:
             c0 = time.perf_counter()
             cycle = robot.sense()
             records: dict = {}
-            dq = self.joint_command(node, cycle, records)
+            ramp = min(1.0, (robot.time_s - t0 + s.control_period_s) / s.ramp_s) if s.ramp_s > 0 else 1.0
+            dq = self.joint_command(node, cycle, records, ramp)
             self.observe(cycle, records)
             self.cycle_cost_s.append(time.perf_counter() - c0)
             cycles += 1
@@ -152,12 +153,16 @@ class Executor:
             elif elapsed >= timeout_s - 1e-9:
                 outcome = ("timeout", False, f"no convergence within {timeout_s:g} s")
             else:
+                # Progress is a falling error or a falling gradient (a subordinate approaching
+                # its constrained optimum keeps its error but its projected gradient decays).
                 score = sum(t.error / t.low_error for t in watched)
-                history.append((elapsed, score))
+                push = sum(t.gradient / t.tolerance for t in mine)
+                history.append((elapsed, score, push))
                 while len(history) > 1 and history[1][0] <= elapsed - s.stall_window_s:
                     history.popleft()
-                old_t, old = history[0]
-                if elapsed - old_t >= s.stall_window_s - 1e-9 and score > (1 - s.stall_progress) * old \
+                old_t, old, old_push = history[0]
+                keep = 1 - s.stall_progress
+                if elapsed - old_t >= s.stall_window_s - 1e-9 and score > keep * old and push > keep * old_push \
                         and not all(t.low for t in watched):
                     outcome = ("stalled", False, f"no progress in {s.stall_window_s:g} s "
                                f"(errors {old:.3g} -> {score:.3g} thresholds)")

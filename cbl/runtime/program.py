@@ -62,6 +62,7 @@ class Program:
             probes = lower_objective(objective, ctx)
             for i, probe in enumerate(probes):
                 add(name if len(probes) == 1 else f"{name}[{i + 1}]", probe)
+        _refuse_dropped_steps(check)
         self.steps: list[LoweredStep] = []
         for i, step in enumerate(check.steps):
             try:
@@ -150,6 +151,20 @@ class Program:
                           cycles=outcome.cycles, simulated_s=round(outcome.simulated_s, 6),
                           wall_s=outcome.wall_s, objectives=objectives, state_bits=state_bits(executor.tracks),
                           message=outcome.message, plot=plot)
+
+
+def _refuse_dropped_steps(check) -> None:
+    """Never run a program with fewer steps than it has ``run`` lines: a step the checker left
+    out without a diagnostic is refused here, naming its line."""
+    from cbl.compiler import ast
+
+    kept = {id(step.source) for step in check.steps}
+    for st in check.module.statements if check.module is not None else ():
+        if isinstance(st, ast.RunStep) and id(st) not in kept:
+            raise RuntimeFailure("this step did not type-check, but the checker reported no error; "
+                                 "refusing to run the program without it", st.span, code="dropped-step",
+                                 hint="probably a front-end bug: constants of the vocabulary (kappa_f, kappa_gm) are "
+                                 "not visible to checked programs; write the value instead")
 
 
 def _at_step(exc: RuntimeFailure, step) -> RuntimeFailure:

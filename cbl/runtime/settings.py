@@ -76,8 +76,9 @@ class Settings(_Model):
     Attributes:
         control_period_s: one control cycle [s] (a whole number of 1 ms physics steps).
         settling_window_s: the gradient must stay small this long to count as converged [s].
-        stall_window_s: a running controller whose errors improve by less than
-            ``stall_progress`` (relative) over this window, unconverged, has stalled [s].
+        stall_window_s: a running controller whose errors and gradients both fall by less
+            than ``stall_progress`` (relative) over this window, unconverged and not all at
+            low error, has stalled [s].
         default_timeout_s: time limit of a step without ``timeout`` [s].
         inverse: ``auto`` (each effector's own default: damped pseudo-inverse for kinematic
             transforms, transpose for force and grasp transforms), ``transpose`` or ``pinv``.
@@ -87,6 +88,8 @@ class Settings(_Model):
         null_space: ``auto`` (see :mod:`cbl.runtime.compose`), ``gradient`` (eq. 3.30-3.31)
             or ``task`` (null space of the superiors' effector Jacobians).
         max_joint_speed_rad_s: a joint command faster than this is scaled down as a whole.
+        ramp_s: commands are scaled up linearly over this time at the start of a step, so a
+            new controller does not jerk the arm [s].
         nested_horizon_s: displacement of a reference controller = its rate times this [s].
         kappa_gf: grasp-force gain of sigma_c [N/m] (eq. 5.5).
     """
@@ -102,6 +105,7 @@ class Settings(_Model):
     singular_value_threshold: float = Field(default=1e-5, ge=0)
     null_space: NullSpace = "auto"
     max_joint_speed_rad_s: float = Field(default=1.0, gt=0)
+    ramp_s: float = Field(default=0.2, ge=0)
     nested_horizon_s: float = Field(default=1.0, gt=0)
     kappa_gf: float = Field(default=20.0, gt=0)
     potentials: dict[str, PotentialGains] = Field(default_factory=_potentials)

@@ -1,0 +1,64 @@
+"""Null-space projections and subject-to composition on seeded random samples (eq. 3.30-3.31)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cbl.runtime.linalg import damped_pinv, null_space_projector, project_out
+
+
+def compose(gradients: list[np.ndarray], threshold: float = 1e-9) -> np.ndarray:
+    """eq. 3.30 with gradient null spaces, highest priority first."""
+    total, rows = np.zeros_like(gradients[0]), []
+    for g in gradients:
+        total += project_out(np.array(rows), g, threshold) if rows else g
+        rows.append(g)
+    return total
+
+
+def test_projector_idempotent_symmetric_and_orthogonal_to_superiors():
+    """N(G) is a projector (N N = N, N = N^T) whose range is orthogonal to every stacked gradient."""
+    rng = np.random.default_rng(7)
+    for _ in range(50):
+        n, k = int(rng.integers(3, 27)), int(rng.integers(1, 4))
+        g = rng.normal(size=(k, n))
+        p = null_space_projector(g, n, 1e-9)
+        assert np.allclose(p @ p, p, atol=1e-12)
+        assert np.allclose(p, p.T, atol=1e-12)
+        assert np.abs(g @ p).max() < 1e-10
+        assert np.isclose(np.trace(p), n - k)  # a projector's trace is its rank
+
+
+def test_subordinate_does_not_change_superior_first_order_rate():
+    """Adding a subordinate leaves the superior's rate g1 . y unchanged (eq. 3.30)."""
+    rng = np.random.default_rng(11)
+    for _ in range(50):
+        g1, g2 = rng.normal(size=(2, 26))
+        assert np.isclose(g1 @ compose([g1, g2]), g1 @ g1)
+
+
+def test_three_level_chain_keeps_priorities():
+    """In a three-term chain the top rate is its own and the middle one ignores the bottom term."""
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        g1, g2, g3 = rng.normal(size=(3, 10))
+        y = compose([g1, g2, g3])
+        assert np.isclose(g1 @ y, g1 @ g1)
+        assert np.isclose(g2 @ y, g2 @ compose([g1, g2]))
+
+
+def test_task_null_space_leaves_the_superior_task_still():
+    """Projected into the null space of a Jacobian, a subordinate moves none of its rows."""
+    rng = np.random.default_rng(5)
+    j = rng.normal(size=(3, 26))
+    v = project_out(j, rng.normal(size=26), 1e-9)
+    assert np.abs(j @ v).max() < 1e-10
+
+
+def test_damped_pinv_approaches_the_pseudo_inverse_and_stays_bounded_at_singularity():
+    """With no damping J^# is the Moore-Penrose inverse; damping bounds it near a singularity."""
+    rng = np.random.default_rng(2)
+    j = rng.normal(size=(3, 7))
+    assert np.allclose(damped_pinv(j, 0.0, 1e-12), np.linalg.pinv(j))
+    singular = np.array([[1.0, 0.0], [0.0, 1e-8]])
+    assert np.abs(damped_pinv(singular, 0.02, 1e-12)).max() < 30
