@@ -133,7 +133,6 @@ class Ctx:
             return None
         for decl in decls:
             if match_params(decl.params, [r.kind for r in resources]):
-                names = tuple(r.name for r in resources)
                 if role == "sensor":
                     return TypedTransform(t.name, tuple(resources), space_type(decl.range, resources, self.scope),
                                           None, t.span)

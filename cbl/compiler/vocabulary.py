@@ -8,7 +8,7 @@ import functools
 from importlib import resources
 
 from cbl.compiler import ast
-from cbl.compiler.names import Scope, declare
+from cbl.compiler.names import Scope
 
 PRELUDE = "prelude"
 
