@@ -11,7 +11,7 @@ import json
 from cbl.cli.common import print_diagnostics, read_text
 from cbl.errors import UsageError
 
-DUMPS = ("ast", "expanded", "tokens", "types")
+DUMPS = ("ast", "expanded", "tokens", "types", "plan")
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -85,7 +85,7 @@ def _output_note(r) -> str:
 
 
 def _dump(kind: str, expr, expanded, typed) -> str:
-    from cbl.compiler.format import expanded_text, fmt, tokens
+    from cbl.compiler.format import expanded_text, tokens
 
     if kind == "ast":
         return repr(expr)
@@ -93,6 +93,10 @@ def _dump(kind: str, expr, expanded, typed) -> str:
         return expanded_text(expanded)
     if kind == "tokens":
         return " ".join(tokens(expanded))
+    if kind == "plan":
+        from cbl.runtime.plan import dump_plan
+
+        return dump_plan(typed)
     return json.dumps(_typed_json(typed), indent=2)
 
 

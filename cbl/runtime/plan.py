@@ -355,3 +355,14 @@ def check_executable(step, ctx: PlanContext) -> None:
                              step.source.span, code="not-executable",
                              hint="use it as the reference of a controller that outputs joint commands, "
                              "e.g. pi_s|T(...) (eq. 3.29)")
+
+
+def dump_plan(typed) -> str:
+    """``cbl check --dump plan``: the lowered plan of a checked controller (Dexter vocabulary),
+    or the reason it cannot be lowered."""
+    from cbl.compiler.vocabulary import load_scope
+
+    try:
+        return describe_plan(lower(typed, PlanContext(load_scope(("dexter",)))))
+    except RuntimeFailure as exc:
+        return f"plan: error[{exc.code}]: {exc}"

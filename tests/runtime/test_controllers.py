@@ -137,6 +137,6 @@ def test_unreachable_target_stalls_before_its_timeout():
     """A reach far outside the workspace ends as stalled (not converged) well before the limit."""
     run, _, _ = run_text("use dexter\nrun phi_p|tau_p(r1)^sigma_p(r1)([2.0, -0.30, 0.90]) timeout 20\n")
     step = run.steps[0]
-    assert step.status in ("stalled", "converged") and not step.low_error
-    assert not run.ok or step.status == "converged"
-    assert step.simulated_s < 20.0
+    assert step.status == "stalled" and not step.converged and not step.low_error
+    assert not run.ok
+    assert step.simulated_s < 10.0
