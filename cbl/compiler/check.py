@@ -383,9 +383,10 @@ def _resource_hint(decls, scope) -> str | None:
 
 
 def check_constants(module, ctx: Ctx, result: CheckResult):
-    """Rule 6: constants are finite numbers (vectors of them)."""
-    for st in module.statements:
-        if isinstance(st, ast.ConstDecl) and ctx.scope.consts.get(st.name) is st:
+    """Rule 6: constants are finite numbers (vectors of them). The vocabulary's constants
+    (``kappa_f``) are evaluated too, so definitions that use them check in every file."""
+    for st in ctx.scope.consts.values():
+        if isinstance(st, ast.ConstDecl):
             t = refs.infer(st.value, ctx)
             if t is None:
                 continue
@@ -459,7 +460,13 @@ def check_steps(module, ctx: Ctx, result: CheckResult):
         e = expand(st.controller, ctx.scope, ctx.diags)
         if e is None:
             continue
+        errors_before = sum(d.is_error for d in ctx.diags)
         typed = ctx.controller(e)
+        if typed is None and sum(d.is_error for d in ctx.diags) == errors_before:
+            # never drop a step silently: a controller that fails to type must say why
+            ctx.report("internal", f"{fmt(st.controller)} could not be checked and no reason was found "
+                       "(a bug in cbl)", st.span)
+            continue
         until = None
         if st.until is not None and not (isinstance(st.until, ast.Name) and st.until.name == "converged"):
             u = expand(st.until, ctx.scope, ctx.diags)
