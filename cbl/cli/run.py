@@ -12,6 +12,7 @@ current directory, then the program's folder and its parents; without either, an
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -36,9 +37,8 @@ def run(args) -> int:
     from cbl.errors import RuntimeFailure, SceneError, UsageError
     from cbl.runtime.diagnostics import failure_diagnostic_text
 
-    if args.gui:
-        raise UsageError("--gui is not available: the simulated world (cbl.sim.world) opens PyBullet "
-                         "in DIRECT mode only; run headless and open the plots")
+    if args.gui and not os.environ.get("DISPLAY"):
+        raise UsageError("--gui needs a display (DISPLAY is not set); run headless and open the plots")
     text = read_text(args.program)
     sources = {args.program: text}
     check = check_source(text, args.program)
@@ -71,7 +71,7 @@ def run(args) -> int:
     from cbl.sim.scene_world import SceneWorld
 
     say(f"{args.program}: {len(program.steps)} step(s), scene {scene_path}, seed {args.seed}")
-    world = SceneWorld(scene, seed=args.seed)
+    world = SceneWorld(scene, seed=args.seed, gui=args.gui)
     code = 0
     try:
         robot = Robot(world, settings)

@@ -20,12 +20,13 @@ class SceneWorld:
         params: robot parameters (default Dexter).
         seed: seed for sensor noise.
         settle_s: time simulated after placing objects, so they rest before the snapshot.
+        gui: show the simulation in the PyBullet GUI (needs a display).
     """
 
     def __init__(self, scene: Scene, params: RobotParams | None = None, *, seed: int = 0,
-                 settle_s: float = 0.2):
+                 settle_s: float = 0.2, gui: bool = False):
         self.scene = scene
-        self.world = World(params, seed=seed)
+        self.world = World(params, seed=seed, gui=gui)
         start = dict(self.world.params.ready_pose_rad) if scene.robot.pose == "ready" else {}
         dofs = set(actuated_dofs())
         joints = {k: v for k, v in scene.robot.joints_rad.items() if k not in dofs}

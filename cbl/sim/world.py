@@ -8,6 +8,7 @@ state give bit-identical states; ``seed`` drives the only randomness cbl adds (s
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -33,6 +34,7 @@ class World:
 
     Args:
         params: robot parameter table (default Dexter).
+        gui: open the PyBullet GUI instead of DIRECT mode (needs a display).
         timestep_s: physics step [s].
         solver_iterations: constraint solver iterations per step.
         seed: seed of :attr:`rng`, the generator for any sensor noise.
@@ -40,7 +42,8 @@ class World:
     """
 
     def __init__(self, params: RobotParams | None = None, *, timestep_s: float = 1e-3,
-                 solver_iterations: int = 150, seed: int = 0, gravity_m_s2: float = 9.81):
+                 solver_iterations: int = 150, seed: int = 0, gravity_m_s2: float = 9.81,
+                 gui: bool = False):
         import pybullet
 
         self.pb = pybullet
@@ -50,9 +53,13 @@ class World:
         self.gravity = np.array([0.0, 0.0, -gravity_m_s2])
         self.rng = np.random.default_rng(seed)
         self.seed = seed
-        self.cid = pybullet.connect(pybullet.DIRECT)
+        self.gui = gui
+        if gui and not os.environ.get("DISPLAY"):
+            raise SimulationError("--gui needs a display (DISPLAY is not set); run headless and open the plots")
+        # The GUI only shows the same simulation: stepping, physics and results are identical.
+        self.cid = pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT)
         if self.cid < 0:
-            raise SimulationError("could not start a PyBullet DIRECT client")
+            raise SimulationError(f"could not start a PyBullet {'GUI' if gui else 'DIRECT'} client")
         self._pre_step: list[Callable[[], None]] = []
         self._stateful: list = []
         self.objects: dict[str, ObjectHandle] = {}
