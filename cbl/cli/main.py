@@ -21,6 +21,7 @@ SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
     ("check", "cbl.cli.check", "type-check .cbl files or one controller expression"),
     ("fmt", "cbl.cli.fmt", "rewrite .cbl files in canonical form"),
     ("run", "cbl.cli.run", "run a .cbl program on the simulated Dexter"),
+    ("experiment", "cbl.cli.experiment", "run the thesis's experiments (grasp trials)"),
     ("robot", "cbl.cli.robot", "describe the simulated Dexter"),
     ("scene", "cbl.cli.scene", "validate and render scene files"),
     ("vision", "cbl.cli.vision", "measure objects with the stereo head"),
