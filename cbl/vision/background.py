@@ -5,12 +5,20 @@ hiding the scene's objects (alpha 0, which TinyRenderer skips), rendering both c
 restoring every object's colour, with no change to the physics state. Images are cached per
 head pose (pan, tilt and the two vergences, to 1e-6 rad).
 
-Limitation: the robot's own links are part of the background as they were when it was taken.
-If an arm moves into view later, its changed pixels are foreground like an object; the blob is
-the largest component, so an arm that is smaller in the image than the object, or apart from
-it, does not move the measurement, but an arm touching or occluding the object does. Take a
-new background (:meth:`BackgroundCache.clear`) with the arms out of view or in the pose they
-will hold while measuring.
+Limitation (default, ``self_filter=False``): the robot's own links are part of the background
+as they were when it was taken. If an arm moves into view later, its changed pixels are
+foreground like an object; the blob is the largest component, so an arm that is smaller in the
+image than the object, or apart from it, does not move the measurement, but an arm touching or
+occluding the object does. Take a new background (:meth:`BackgroundCache.clear`) with the arms
+out of view or in the pose they will hold while measuring.
+
+With ``self_filter=True`` (what the runtime's sensors use) the background is keyed on every
+joint of the robot, not only the head: the robot renders its own body at its measured joint
+angles with the objects hidden, so a moving arm is background wherever it is (a self-filter
+from proprioception, as robots filter their own bodies out of depth images). Where the hand
+is in front of the object, those pixels are the hand's in both images and drop out of the
+blob; the blob is then the visible part of the object only. The last ``max_images``
+backgrounds are kept.
 """
 
 from __future__ import annotations
@@ -23,15 +31,25 @@ def _head_key(world) -> tuple[float, ...]:
     return tuple(round(q[j], 6) for j in names.HEAD_JOINTS)
 
 
+def _robot_key(world) -> tuple[float, ...]:
+    q = world.joint_positions()
+    return tuple(round(q[j], 5) for j in world.movable_joints)
+
+
 class BackgroundCache:
     """Empty-scene images of both cameras, per head pose.
 
     Args:
         head: a :class:`cbl.sim.camera.StereoHead`.
+        self_filter: key on every robot joint (the arms are background wherever they are),
+            not only on the head's.
+        max_images: backgrounds kept (oldest forgotten first).
     """
 
-    def __init__(self, head):
+    def __init__(self, head, *, self_filter: bool = False, max_images: int = 64):
         self.head = head
+        self.self_filter = self_filter
+        self.max_images = max_images
         self._images: dict[tuple[float, ...], dict[str, object]] = {}
         self.renders = 0  # background renders taken (for tests and benchmarks)
 
@@ -41,9 +59,11 @@ class BackgroundCache:
 
     def image(self, camera: str):
         """The empty-scene :class:`~cbl.sim.camera.CameraImage` of ``camera`` at the current
-        head pose."""
-        key = _head_key(self.head.world)
+        head pose (robot pose, if ``self_filter``)."""
+        key = (_robot_key if self.self_filter else _head_key)(self.head.world)
         if key not in self._images:
+            while len(self._images) >= self.max_images:
+                self._images.pop(next(iter(self._images)))
             self._images[key] = self._render_empty()
         return self._images[key][camera]
 

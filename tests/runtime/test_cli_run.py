@@ -72,13 +72,13 @@ def test_bad_scene_path_names_the_program_line(tmp_path):
 
 
 def test_refused_controller_names_the_program_line(tmp_path):
-    """A step the runtime cannot lower (a vision sensor of issue 6) is refused before the
-    simulation, naming the .cbl line, exit 1, with no result written."""
+    """A step the runtime cannot lower (a stereo sensor given one camera twice) is refused
+    before the simulation, naming the .cbl line, exit 1, with no result written."""
     prog = tmp_path / "p.cbl"
-    prog.write_text("use dexter\n\nrun pi_t|pan_tilt(sigma_cent2(cam_l)) timeout 1\n")
+    prog.write_text("use dexter\n\nrun phi_p|tau_p(r1)^sigma_p(r1)(sigma_cent3(cam_l, cam_l)) timeout 1\n")
     r = cbl("run", prog, "--out", tmp_path / "o")
     assert r.returncode == 1
-    assert f"{prog}:3:19: error[not-implemented]: not implemented yet: sigma_cent2 (issue 6" in r.stdout
+    assert f"{prog}:3:33: error[vision]: sigma_cent3(cam_l, cam_l) needs two different cameras" in r.stdout
     assert not (tmp_path / "o" / "result.json").exists()
 
 

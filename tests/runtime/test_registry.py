@@ -56,12 +56,13 @@ def test_program_declaring_a_new_potential_is_refused_before_simulation():
         Program(result)
 
 
-def test_vision_sensor_is_refused_at_plan_time_with_its_issue():
-    """A vision transform not implemented yet is refused when the plan is built, naming it."""
+def test_vision_sensor_is_refused_at_plan_time_naming_its_line():
+    """A vision transform whose arguments its implementation refuses is stopped when the plan
+    is built, naming the transform and the line."""
     from cbl.errors import RuntimeFailure
     from cbl.runtime.program import Program
 
-    result = check("use dexter\nrun pi_t|pan_tilt(sigma_cent2(cam_l)) timeout 1\n")
-    with pytest.raises(RuntimeFailure, match=r"not implemented yet: sigma_cent2 \(issue 6") as info:
+    result = check("use dexter\nrun phi_p|tau_p(r1)^sigma_p(r1)(sigma_cent3(cam_l, cam_l)) timeout 1\n")
+    with pytest.raises(RuntimeFailure, match=r"sigma_cent3\(cam_l, cam_l\) needs two different cameras") as info:
         Program(result)
     assert info.value.span.line == 2

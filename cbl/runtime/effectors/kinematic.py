@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from cbl.robot.resources import HEAD_JOINTS, contact_frame
+from cbl.robot.resources import CAMERAS, contact_frame
 from cbl.runtime.effectors.base import EachEffector, Effector
-from cbl.runtime.sensors.kinematic import dof_indices
+from cbl.runtime.sensors.kinematic import HEAD_RESOURCES, check_head, dof_indices
 
 
 class PositionJacobian(EachEffector):
@@ -42,21 +42,31 @@ class JointSelection(Effector):
 
 
 class HeadImageJacobian(Effector):
-    """tau_p(head): how the point the head looks at moves in the left image per pan and tilt
-    [px/rad] (eq. 7.1). Rotating the camera by w (camera axes) moves the gazed point to pixel
-    offset f (w_y, -w_x) in the old image."""
+    """tau_p(head): how the point a head resource looks at moves in its camera's image per
+    radian of its joints [px/rad] (eq. 7.1): ``pan_tilt`` moves cam_l by pan and tilt,
+    ``verge_l`` / ``verge_r`` one camera by its vergence (:data:`HEAD_RESOURCES`). Rotating the
+    camera by w (camera axes) moves the gazed point to pixel offset f (w_y, -w_x) in the old
+    image."""
 
     name, kinds, equation = "tau_p", frozenset({"head"}), "7.1"
+
+    def check(self, resources, context):
+        check_head(resources)
 
     def jacobian(self, cycle, resources):
         from cbl.sim.camera import intrinsics
 
         hp = cycle.robot.params.head
         f = intrinsics(hp.width_px, hp.height_px, hp.vertical_fov_deg)[0, 0]
-        rot = cycle.frame_rotation("cam_l_optical")
-        w_cam = rot.T @ cycle.jacobian("cam_l_optical")[3:]
-        j = np.zeros((2, cycle.robot.n))
-        cols = [cycle.robot.dof_index[d] for d in HEAD_JOINTS]
-        j[0, cols] = f * w_cam[1, cols]
-        j[1, cols] = -f * w_cam[0, cols]
-        return j
+        blocks = []
+        for r in resources:
+            camera, joints = HEAD_RESOURCES[r.name]
+            frame = CAMERAS[camera]
+            rot = cycle.frame_rotation(frame)
+            w_cam = rot.T @ cycle.jacobian(frame)[3:]
+            j = np.zeros((2, cycle.robot.n))
+            cols = [cycle.robot.dof_index[d] for d in joints]
+            j[0, cols] = f * w_cam[1, cols]
+            j[1, cols] = -f * w_cam[0, cols]
+            blocks.append(j)
+        return np.vstack(blocks)

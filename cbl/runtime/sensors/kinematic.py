@@ -49,12 +49,37 @@ def dof_indices(robot, resources) -> np.ndarray:
     return np.array([robot.dof_index[d] for r in resources for d in ACTUATED_GROUPS[r.name]])
 
 
+# Head resources: the camera whose image they servo and the joints they turn. ``pan_tilt`` is
+# Dexter's (the vocabulary's); ``verge_l`` and ``verge_r`` turn one camera about its vergence
+# axis, for programs that declare them (``resource head verge_r(1)``) to centre the blob in the
+# second image too (see ``programs/track_stereo.cbl``).
+HEAD_RESOURCES: dict[str, tuple[str, tuple[str, ...]]] = {
+    "pan_tilt": ("cam_l", ("head_pan", "head_tilt")),
+    "verge_l": ("cam_l", ("cam_l_verge",)),
+    "verge_r": ("cam_r", ("cam_r_verge",)),
+}
+
+
+def check_head(resources) -> None:
+    """Refuse head resources the runtime does not know (plan time)."""
+    from cbl.errors import RuntimeFailure
+
+    for r in resources:
+        if r.name not in HEAD_RESOURCES:
+            raise RuntimeFailure(f"head resource {r.name} has no camera and joints in the runtime",
+                                 code="vocabulary", hint="head resources are "
+                                 + ", ".join(f"{k} ({c}: {' '.join(j)})" for k, (c, j) in HEAD_RESOURCES.items()))
+
+
 class HeadGaze(Sensor):
-    """sigma_p(head): the image position the pan-tilt head points at, the principal point of
-    the left camera [px] (section 7.1.1)."""
+    """sigma_p(head): the image position the head resource points at, the principal point of its
+    camera [px] (section 7.1.1): ``pan_tilt`` and ``verge_l`` cam_l's, ``verge_r`` cam_r's."""
 
     name, kinds, equation = "sigma_p", frozenset({"head"}), "7.1"
 
+    def check(self, resources, context):
+        check_head(resources)
+
     def read(self, cycle, resources):
         hp = cycle.robot.params.head
-        return np.array([hp.width_px / 2.0, hp.height_px / 2.0])
+        return np.concatenate([np.array([hp.width_px / 2.0, hp.height_px / 2.0]) for _ in resources])

@@ -1,20 +1,127 @@
-"""Vision sensors of section 7.1.1, registered so the vocabulary check passes and refused at
-plan time until ``cbl.vision`` implements them (issue 6). A vision sensor is any
-:class:`cbl.runtime.sensors.base.Sensor`: replace these classes in the registry."""
+"""Vision sensors of section 7.1.1 (eq. 7.2-7.7) over the simulated stereo head, via
+:mod:`cbl.vision`: background subtraction, blob moments, stereo outline triangulation.
+
+Nothing here reads the simulator's segmentation or an object's true pose: each measurement
+renders both cameras, subtracts an empty-scene render of the robot at its measured joint angles
+(:class:`cbl.vision.background.BackgroundCache` with ``self_filter``, so the moving arms are
+background) and measures the largest blob.
+
+Frame rate. Rendering and segmenting both cameras costs ~0.1-0.4 s of wall time, while the
+runtime's control cycle is 5 ms. One measurement is therefore *held* for ``FRAME_PERIOD_S``
+(0.1 s of simulated time, 10 Hz, about Dexter's vision rate): every sensor of a robot reads
+the same frame until it is that old, or until simulated time goes back (a reset). The
+controllers see a zero-order-hold signal; with the default gain 4/s a position controller on
+it is still well damped (pole 1 - 4 * 0.1 = 0.6 per frame).
+
+No blob. When a camera sees no foreground blob (empty scene, object out of view, a blob cut
+by the image border) the sensor raises :class:`cbl.errors.RuntimeFailure` (code ``no-blob``)
+naming the camera: the step ends as a fault, not converged, and nothing downstream runs on a
+made-up position.
+"""
 
 from __future__ import annotations
 
-from cbl.runtime.sensors.base import NotYetImplemented
+import weakref
+from typing import ClassVar
 
-_ISSUE = "issue 6, cbl.vision"
+import numpy as np
+
+from cbl.errors import RuntimeFailure
+from cbl.runtime.sensors.base import Sensor
+from cbl.vision.errors import NoBlobError, VisionError
+
+FRAME_PERIOD_S = 0.1  # simulated time one stereo measurement is held [s]
+CAMERAS = ("cam_l", "cam_r")
+
+_VISION: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
-def _stub(sensor_name: str, resource_kinds=("camera",)) -> type:
-    return type(f"Vision_{sensor_name}", (NotYetImplemented,),
-                {"name": sensor_name, "kinds": frozenset(resource_kinds), "issue": _ISSUE,
-                 "__doc__": f"{sensor_name}: not implemented yet ({_ISSUE})."})
+def _held_vision_class():
+    from cbl.vision.sensors import StereoVision
+
+    class HeldStereoVision(StereoVision):
+        """A :class:`StereoVision` whose frame is re-taken every ``period_s`` of sim time."""
+
+        def __init__(self, world, period_s: float):
+            from cbl.sim.camera import StereoHead
+            from cbl.vision.background import BackgroundCache
+
+            head = StereoHead(world)
+            super().__init__(world, head, BackgroundCache(head, self_filter=True, max_images=8))
+            self.period_s = period_s
+            self.taken_s: float | None = None
+            self.frames = 0  # stereo frames measured (for tests and timings)
+
+        def _state_key(self):
+            t = self.world.time_s
+            if self.taken_s is None or t < self.taken_s - 1e-12 or t >= self.taken_s + self.period_s - 1e-9:
+                self.taken_s = t
+                self.frames += 1
+            return self.taken_s
+
+    return HeldStereoVision
 
 
-VISION_SENSORS = tuple(_stub(n) for n in ("sigma_cent2", "sigma_maj2", "sigma_min2", "sigma_cent3",
-                                          "sigma_maj3", "sigma_min3", "sigma_ecc", "sigma_phi",
-                                          "sigma_len"))
+def vision_of(robot, period_s: float = FRAME_PERIOD_S):
+    """The held stereo vision of a :class:`cbl.runtime.state.Robot` (one per robot)."""
+    v = _VISION.get(robot)
+    if v is None:
+        v = _VISION[robot] = _held_vision_class()(robot.world, period_s)
+    return v
+
+
+def _failure(text: str, exc: VisionError) -> RuntimeFailure:
+    if isinstance(exc, NoBlobError):
+        return RuntimeFailure(f"{text}: no blob in {exc.camera}: {exc.reason}", code="no-blob",
+                              hint=f"the object is not (wholly) in view of {exc.camera}, or the scene "
+                              "is empty; point the head at it first (pi_t|pan_tilt(sigma_cent2(cam_l))) "
+                              "or move it into view")
+    return RuntimeFailure(f"{text}: {exc}", code="vision")
+
+
+class VisionSensor(Sensor):
+    """A sensor transform answered by :class:`cbl.vision.sensors.StereoVision`.
+
+    ``method`` names the StereoVision method; ``cameras`` is how many camera arguments it takes
+    (1: one image, 2: a stereo pair).
+    """
+
+    kinds = frozenset({"camera"})
+    method: ClassVar[str]
+    cameras: ClassVar[int]
+
+    def check(self, resources, context) -> None:
+        names = [r.name for r in resources]
+        if len(names) != self.cameras or any(n not in CAMERAS for n in names):
+            raise RuntimeFailure(f"{self.name} takes {self.cameras} of the cameras {', '.join(CAMERAS)}, "
+                                 f"not ({', '.join(names)})", code="vision")
+        if self.cameras == 2 and names[0] == names[1]:
+            raise RuntimeFailure(f"{self.name}({names[0]}, {names[1]}) needs two different cameras to "
+                                 "triangulate", code="vision", hint="write sigma_cent3(cam_l, cam_r)")
+
+    def read(self, cycle, resources):
+        names = [r.name for r in resources]
+        try:
+            value = getattr(vision_of(cycle.robot), self.method)(*names)
+        except VisionError as exc:
+            raise _failure(f"{self.name}({', '.join(names)})", exc) from None
+        return np.atleast_1d(np.asarray(value, float)).copy()
+
+
+def _sensor(name: str, method: str, cameras: int, equation: str, doc: str) -> type:
+    return type(f"Vision_{name}", (VisionSensor,),
+                {"name": name, "method": method, "cameras": cameras, "equation": equation,
+                 "__doc__": f"{name}: {doc} (eq. {equation})."})
+
+
+VISION_SENSORS = (
+    _sensor("sigma_cent2", "sigma_cent2", 1, "7.2", "blob centroid in one image [px]"),
+    _sensor("sigma_maj2", "sigma_maj2", 1, "7.3", "blob major half-axis in one image [px]"),
+    _sensor("sigma_min2", "sigma_min2", 1, "7.4", "blob minor half-axis in one image [px]"),
+    _sensor("sigma_cent3", "sigma_cent3", 2, "7.2", "triangulated centroid, base frame [m]"),
+    _sensor("sigma_maj3", "sigma_maj3", 2, "7.3", "major half-axis, base frame [m]"),
+    _sensor("sigma_min3", "sigma_min3", 2, "7.4", "minor half-axis, base frame [m]"),
+    _sensor("sigma_ecc", "sigma_ecc", 2, "7.5", "eccentricity |maj3| / |min3|"),
+    _sensor("sigma_phi", "sigma_phi", 2, "7.6", "elevation of the major axis [rad]"),
+    _sensor("sigma_len", "sigma_len", 2, "7.7", "length 2 |maj3| [m]"),
+)

@@ -1,0 +1,118 @@
+"""Running vision programs on the simulated Dexter and measuring how they ended.
+
+:func:`run_program` checks, lowers and runs a ``.cbl`` program in a scene and hands the robot,
+before its world is closed, to an ``inspect`` callback; a runtime fault (no blob) is returned
+as the step result it produced, not raised. The measurements against truth
+(:func:`opposition_angle_deg`, :func:`object_truth`) read the simulator's true object pose:
+they judge a run afterwards and are never fed to a controller.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from cbl.errors import CompileError, RuntimeFailure
+
+
+@dataclass
+class Trial:
+    """How one run ended.
+
+    Attributes:
+        result: the :class:`cbl.runtime.result.RunResult` (also for a fault: the partial one).
+        failure: the fault, if a step raised one (e.g. ``no-blob``).
+        measured: what ``inspect`` returned.
+        wall_s: wall time of the whole trial [s].
+    """
+
+    result: object
+    failure: RuntimeFailure | None
+    measured: object
+    wall_s: float
+
+
+def run_program(text: str, path: str, scene, *, seed: int = 0, settings=None, plot_dir=None,
+                inspect=None, on_start=None) -> Trial:
+    """Run program ``text`` (named ``path``) in ``scene``.
+
+    Args:
+        on_start: called with the :class:`cbl.runtime.state.Robot` before the program runs.
+        inspect: called with the robot after the program ended; its value is ``measured``.
+    """
+    import time
+
+    from cbl.compiler.api import check_source
+    from cbl.runtime.program import Program
+    from cbl.runtime.state import Robot
+    from cbl.sim.scene_world import SceneWorld
+
+    t0 = time.perf_counter()
+    check = check_source(text, path)
+    if not check.ok:
+        raise CompileError(check.diagnostics)
+    program = Program(check, settings, scene)
+    world = SceneWorld(scene, seed=seed)
+    try:
+        robot = Robot(world, settings)
+        if on_start is not None:
+            on_start(robot)
+        failure = None
+        try:
+            result = program.run(robot, plot_dir=Path(plot_dir) if plot_dir else None,
+                                 program_path=path, seed=seed)
+        except RuntimeFailure as exc:
+            failure, result = exc, getattr(exc, "partial", None)
+        measured = inspect(robot) if inspect is not None else None
+    finally:
+        world.close()
+    return Trial(result, failure, measured, time.perf_counter() - t0)
+
+
+def towel_roll_scene(x_m: float, y_m: float, *, instance: str = "roll", joints_rad=None):
+    """Dexter in the ready pose with the towel roll upright at (x, y) on the table."""
+    from cbl.world.scene import Scene
+
+    robot = {"pose": "ready"}
+    if joints_rad:
+        robot["joints_rad"] = dict(joints_rad)
+    return Scene.model_validate({
+        "schema_version": 1,
+        "description": f"towel roll upright at ({x_m:.3f}, {y_m:.3f})",
+        "objects": [{"name": "towel_roll", "id": instance, "position_m": [x_m, y_m, 0.851],
+                     "rpy_rad": [0, 0, 0]}],
+        "robot": robot})
+
+
+def object_truth(world, instance: str):
+    """(centre [m], unit major axis) of a scene object from its true pose (judging only)."""
+    from cbl.vision.placement import truth_of
+    from cbl.world.objects import get_object
+
+    pos, quat = world.object_pose(instance)
+    rot = np.array(world.pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
+    truth = truth_of(get_object(world.objects[instance].kind), pos, rot)
+    return truth.centre_m, truth.major_axis
+
+
+def fingertips(world, contacts) -> np.ndarray:
+    """(k, 3) world positions of fingertip centres [m]."""
+    from cbl.robot.resources import contact_frame
+
+    return np.array([world.link_pose(contact_frame(c))[0] for c in contacts])
+
+
+def opposition_angle_deg(points: np.ndarray, axis) -> float:
+    """Angle [deg] between an opposition's direction and ``axis``: for two contacts the line
+    through them (eq. 7.9), for three the normal of their plane (eq. 7.10); in [0, 90]."""
+    p = np.asarray(points, float)
+    if len(p) == 2:
+        n = p[1] - p[0]
+    else:
+        n = np.cross(p[1] - p[0], p[2] - p[0])
+    n = n / np.linalg.norm(n)
+    a = np.asarray(axis, float) / np.linalg.norm(axis)
+    return math.degrees(math.acos(min(1.0, abs(float(n @ a)))))
