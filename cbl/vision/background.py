@@ -67,12 +67,22 @@ class BackgroundCache:
             self._images[key] = self._render_empty()
         return self._images[key][camera]
 
-    def _render_empty(self) -> dict[str, object]:
+    def robot_free(self, camera: str):
+        """``camera``'s image of the table alone (objects and the robot's own links hidden) at
+        the current head pose: where the self-filtered background differs from it, the image
+        shows the robot (:func:`robot_mask`)."""
+        key = ("robot-free",) + _head_key(self.head.world)
+        if key not in self._images:
+            self._images[key] = self._render_empty(hide_robot=True)
+        return self._images[key][camera]
+
+    def _render_empty(self, hide_robot: bool = False) -> dict[str, object]:
         world = self.head.world
         pb, cid = world.pb, world.cid
+        bodies = [h.body_id for h in world.objects.values()] + ([world.robot_id] if hide_robot else [])
         saved = []
-        for handle in world.objects.values():
-            for shape in pb.getVisualShapeData(handle.body_id, physicsClientId=cid):
+        for body_id in bodies:
+            for shape in pb.getVisualShapeData(body_id, physicsClientId=cid):
                 body, link, rgba = shape[0], shape[1], shape[7]
                 saved.append((body, link, rgba))
                 pb.changeVisualShape(body, link, rgbaColor=[rgba[0], rgba[1], rgba[2], 0.0],

@@ -55,6 +55,8 @@ def run_program(text: str, path: str, scene, *, seed: int = 0, settings=None, pl
     if not check.ok:
         raise CompileError(check.diagnostics)
     program = Program(check, settings, scene)
+    if plot_dir is not None:
+        Path(plot_dir).mkdir(parents=True, exist_ok=True)
     world = SceneWorld(scene, seed=seed)
     try:
         robot = Robot(world, settings)

@@ -6,12 +6,16 @@ renders both cameras, subtracts an empty-scene render of the robot at its measur
 (:class:`cbl.vision.background.BackgroundCache` with ``self_filter``, so the moving arms are
 background) and measures the largest blob.
 
-Frame rate. Rendering and segmenting both cameras costs ~0.1-0.4 s of wall time, while the
+Frame rate. Rendering and segmenting both cameras costs ~0.1-0.2 s of wall time, while the
 runtime's control cycle is 5 ms. One measurement is therefore *held* for ``FRAME_PERIOD_S``
 (0.1 s of simulated time, 10 Hz, about Dexter's vision rate): every sensor of a robot reads
 the same frame until it is that old, or until simulated time goes back (a reset). The
 controllers see a zero-order-hold signal; with the default gain 4/s a position controller on
 it is still well damped (pole 1 - 4 * 0.1 = 0.6 per frame).
+
+Self-occlusion. While the robot's own hand overlaps the object in an image, the frame is not
+used and the last clean one is held (:class:`cbl.vision.held.HeldStereoVision`): a reach
+would otherwise chase the outline of its own fingers.
 
 No blob. When a camera sees no foreground blob (empty scene, object out of view, a blob cut
 by the image border) the sensor raises :class:`cbl.errors.RuntimeFailure` (code ``no-blob``)
@@ -36,37 +40,13 @@ CAMERAS = ("cam_l", "cam_r")
 _VISION: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
-def _held_vision_class():
-    from cbl.vision.sensors import StereoVision
-
-    class HeldStereoVision(StereoVision):
-        """A :class:`StereoVision` whose frame is re-taken every ``period_s`` of sim time."""
-
-        def __init__(self, world, period_s: float):
-            from cbl.sim.camera import StereoHead
-            from cbl.vision.background import BackgroundCache
-
-            head = StereoHead(world)
-            super().__init__(world, head, BackgroundCache(head, self_filter=True, max_images=8))
-            self.period_s = period_s
-            self.taken_s: float | None = None
-            self.frames = 0  # stereo frames measured (for tests and timings)
-
-        def _state_key(self):
-            t = self.world.time_s
-            if self.taken_s is None or t < self.taken_s - 1e-12 or t >= self.taken_s + self.period_s - 1e-9:
-                self.taken_s = t
-                self.frames += 1
-            return self.taken_s
-
-    return HeldStereoVision
-
-
 def vision_of(robot, period_s: float = FRAME_PERIOD_S):
     """The held stereo vision of a :class:`cbl.runtime.state.Robot` (one per robot)."""
+    from cbl.vision.held import HeldStereoVision
+
     v = _VISION.get(robot)
     if v is None:
-        v = _VISION[robot] = _held_vision_class()(robot.world, period_s)
+        v = _VISION[robot] = HeldStereoVision(robot.world, period_s)
     return v
 
 

@@ -1,0 +1,136 @@
+"""Vision for a running controller: frames at a fixed rate, and the robot's own hand kept out.
+
+:class:`HeldStereoVision` is the :class:`~cbl.vision.sensors.StereoVision` the runtime's
+sensors read (:mod:`cbl.runtime.sensors.vision`):
+
+* **Frame rate.** A stereo frame is taken at most every ``period_s`` of simulated time (10 Hz
+  by default) and held in between, since rendering and segmenting both cameras costs far more
+  wall time than a 5 ms control cycle. A frame is re-taken when simulated time goes back (a
+  reset).
+* **Self-filter.** The background is the robot at its measured joint angles with the objects
+  hidden (:class:`~cbl.vision.background.BackgroundCache` ``self_filter``), so a moving arm
+  is never foreground.
+* **Self-occlusion.** Where the hand is in front of the object its pixels drop out of the blob,
+  and the blob's outline there is the hand's, not the object's: centroid and axes from such a
+  frame are wrong (a reach would chase its own hand). The robot's pixels are known from its
+  self-model alone (:func:`robot_mask`: the self-filtered background against a render of the
+  table without the robot). When, in either camera, they come within ``margin_px`` of the
+  fresh blob or of the last clean frame's blob, the frame is *occluded*: the sensors keep
+  reporting the last clean frame (an earlier real measurement, not a prediction) and
+  :attr:`HeldStereoVision.occluded_frames` counts it. A clean frame is held only at the head
+  pose it was taken at (its image positions mean nothing at another). An object knocked over while the hand
+  occludes it is therefore not seen to move until the hand leaves; a first frame that is
+  already occluded is used as it is (there is nothing cleaner to hold).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cbl.vision.background import BackgroundCache, _head_key
+from cbl.vision.segment import DEFAULT_THRESHOLD, foreground_mask
+from cbl.vision.sensors import NoBlob, StereoVision
+
+FRAME_PERIOD_S = 0.1
+MARGIN_PX = 3
+
+
+def robot_mask(background: BackgroundCache, camera: str,
+               threshold: int = DEFAULT_THRESHOLD) -> np.ndarray:
+    """(H, W) bool: pixels of ``camera`` showing the robot's own links, from its self-model."""
+    return foreground_mask(background.image(camera).rgb, background.robot_free(camera).rgb,
+                           threshold)
+
+
+def dilate(mask: np.ndarray, px: int) -> np.ndarray:
+    """``mask`` grown by ``px`` pixels (a square neighbourhood)."""
+    out = mask.copy()
+    for _ in range(px):
+        grown = out.copy()
+        grown[1:] |= out[:-1]
+        grown[:-1] |= out[1:]
+        grown[:, 1:] |= out[:, :-1]
+        grown[:, :-1] |= out[:, 1:]
+        out = grown
+    return out
+
+
+class HeldStereoVision(StereoVision):
+    """Stereo vision at a fixed frame rate that holds its last clean frame while the robot's
+    own body overlaps the object in an image (see the module docstring).
+
+    Args:
+        world: the simulated world.
+        period_s: simulated time between frames [s].
+        margin_px: robot pixels this near a blob make the frame occluded [px].
+    """
+
+    def __init__(self, world, period_s: float = FRAME_PERIOD_S, margin_px: int = MARGIN_PX):
+        from cbl.sim.camera import StereoHead
+
+        head = StereoHead(world)
+        super().__init__(world, head, BackgroundCache(head, self_filter=True, max_images=8))
+        self.period_s = period_s
+        self.margin_px = margin_px
+        self.taken_s: float | None = None
+        self.frames = 0           # stereo frames taken
+        self.occluded_frames = 0  # of which the last clean frame was kept instead
+        self._clean: dict | None = None
+        self._clean_head: tuple | None = None
+
+    def _state_key(self):
+        t = self.world.time_s
+        if self.taken_s is None or t < self.taken_s - 1e-12 or t >= self.taken_s + self.period_s - 1e-9:
+            if self.taken_s is not None and t < self.taken_s - 1e-12:
+                self._clean = None  # a reset: the old frames describe another world state
+            self.taken_s = t
+        return self.taken_s
+
+    def occluded(self, views: dict) -> bool:
+        """Whether the robot's pixels come near the blob (fresh or last clean) in any camera."""
+        for cam, view in views.items():
+            near = dilate(robot_mask(self.background, cam), self.margin_px)
+            if view.mask is not None and (near & view.mask).any():
+                return True
+            clean = self._clean[cam].mask if self._clean is not None else None
+            if clean is not None and (near & clean).any():
+                return True
+        return False
+
+    def views(self):
+        """Both cameras' views of the current frame: fresh, or the last clean one if the fresh
+        one is occluded by the robot."""
+        key = self._state_key()
+        if key != self._key:
+            fresh = self._measure()
+            self.frames += 1
+            head = _head_key(self.world)
+            if self._clean is not None and self._clean_head != head:
+                self._clean = None  # image positions of another head pose: nothing to hold
+            if self._clean is not None and self.occluded(fresh):
+                self.occluded_frames += 1
+                self._views = self._clean
+            else:
+                self._views = fresh
+                if not any(isinstance(v.blob, NoBlob) for v in fresh.values()):
+                    self._clean, self._clean_head = fresh, head
+            self._key = key
+        return self._views
+
+    def _measure(self) -> dict:
+        from cbl.vision.sensors import measure_view
+
+        return {cam: measure_view(cam, self.head.render(cam), self.background.image(cam),
+                                  axis_scale=self.axis_scale)
+                for cam in ("cam_l", "cam_r")}
+
+    def features(self, left: str = "cam_l", right: str = "cam_r"):
+        """As :meth:`StereoVision.features`, computed once per frame actually used."""
+        views = self.views()
+        cache = self.__dict__.setdefault("_by_views", {})
+        key = (id(views), left, right)
+        if key not in cache:
+            if len(cache) > 8:
+                cache.clear()
+            cache[key] = super().features(left, right)
+        return cache[key]
