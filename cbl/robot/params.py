@@ -154,6 +154,12 @@ class HandParams(_Model):
         distal_inner_offset_m: offset of the fingertip from the distal link axis towards the
             closing side (the manual's 9.5 mm; its direction is our reading).
         distal_bend_rad: fixed bend of the distal link towards the palm (about 42 deg).
+        proximal_rest_rad: how far the proximal link leans outward from the palm normal at
+            zero flexion. Barrett's finger DH puts the open proximal link 2.46 deg above the palm
+            plane (fully open is flat; 140 deg of flexion closes it 52 deg past upright), which
+            is what lets the fingertips open around a 10 cm towel roll (thesis 4.5.1): 87.5 deg.
+            The default 0 keeps the link upright at zero, where the open fingertip centres are
+            only 3.2 cm apart; the grasp experiments use 87.5 deg (cbl.experiments.start_pose).
         tip_radius_m: radius of the hemispherical cap (plausible; Dexter used ATI Nano17 cells,
             17 mm across).
         distal_per_proximal: coupling ratio before breakaway (distal = proximal / 3).
@@ -173,6 +179,7 @@ class HandParams(_Model):
     distal_length_m: float = 0.050
     distal_inner_offset_m: float = 0.0095
     distal_bend_rad: float = math.radians(42.0)
+    proximal_rest_rad: float = 0.0
     tip_radius_m: float = Field(default=0.010, gt=0)
     palm_radius_m: float = 0.045
     palm_mass_kg: float = 0.55

@@ -193,7 +193,9 @@ def _build_hand(b: _Builder, p: RobotParams, side: str) -> None:
 def _build_finger(b, p: RobotParams, side, finger, base, base_origin, axis) -> None:
     h = p.hand
     prox, dist = f"{side}_{finger}_proximal", f"{side}_{finger}_distal"
-    b.joint(names.proximal_joint(side, finger), "revolute", base, prox, base_origin, axis=axis,
+    # At zero flexion the proximal link leans outward by proximal_rest_rad (closing is +axis).
+    rest = homogeneous(rot_axis(axis, -h.proximal_rest_rad), (0.0, 0.0, 0.0))
+    b.joint(names.proximal_joint(side, finger), "revolute", base, prox, base_origin @ rest, axis=axis,
             limit=h.proximal_limit)
     length = h.proximal_length_m
     b.link(prox, h.proximal_mass_kg, (0, 0, length / 2),

@@ -5,7 +5,15 @@ Null spaces. A term of a subject-to list is projected into the null space of row
 every term above it. Each superior contributes, by its ``null_space`` mode:
 
 * ``gradient``: its gradient nabla_y phi^T, one row (eq. 3.30-3.31, the thesis's definition);
-* ``task``: its effector Jacobian, all rows (the task null space of task-priority control).
+* ``task``: its effector Jacobian, all rows (the task null space of task-priority control);
+* ``direction``: one row per item of its reference, u_i^T J_i with u_i the unit reference item
+  and J_i that item's kinematic Jacobian (items with a zero reference add no row). This is the
+  hybrid position/force split of section 4.3.1 without hand-written selection matrices: a force
+  term pushing a contact along its normal leaves the subordinate position term the contact's
+  tangent plane, whatever the force error is. The gradient row alone (eq. 4.23 read literally)
+  vanishes when the force error does, so a position term subject to it pushes straight into
+  the surface until the force error is large enough to cancel it (measured: 30 N on the table
+  for a 0.5 N guarded move).
 
 Default (``Settings.null_space = "auto"``) is the superior effector's own choice:
 
@@ -16,8 +24,11 @@ tau_p, tau_r, tau_k, tau_p(head)      task      a posture or other subordinate m
                                                 the superior's contacts at all
 tau_gf                                task      the "expanded" null space of section 5.2: the
                                                 held object can be moved (eq. 5.9, 5.10)
-tau_f, tau_m                          gradient  eq. 4.23: a sliding contact keeps moving in
-                                                every direction but its force correction's
+tau_f                                 direction eq. 4.23-4.24: each contact's force is
+                                                controlled along its reference direction
+                                                (kappa_f sigma_n, the normal), the position
+                                                term moves it only across that direction
+tau_m                                 gradient  the moment correction's one row
 tau_fr, tau_mr and the x / r forms    gradient  eq. 4.19: the grasp controller's composition
 ====================================  ========  ==============================================
 
@@ -107,7 +118,9 @@ class Evaluator:
     # -- outputs -------------------------------------------------------------------------------
     def primitive(self, p: PlanPrimitive, cycle, mask, records: dict):
         """nabla_y phi = tau^+ nabla_x phi(x_ref - sigma) (eq. 3.5); returns it and tau."""
-        e = self.error(p, cycle, records)
+        x = p.sensor.read(cycle)
+        ref = self.reference(p, cycle, x, records)
+        e = p.potential.difference(ref, x)
         grad = p.potential.gradient(e, p.gain)
         j = p.effector.jacobian(cycle)
         if mask is not None and p.actuated:
@@ -123,13 +136,32 @@ class Evaluator:
                                  hint="a sensor returned NaN or a reference is degenerate")
         n = float(np.linalg.norm(y))
         records[id(p)] = (p, Record(float(np.linalg.norm(e)), n, n))
+        if p.null_space == "direction":
+            return y, self.direction_rows(p, cycle, mask, ref)
         return y, j
+
+    def direction_rows(self, p: PlanPrimitive, cycle, mask, ref: np.ndarray) -> np.ndarray:
+        """u_i^T J_i per item i of the reference (see the module docstring); a zero row if
+        every item's reference is zero."""
+        eff = p.effector
+        kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
+        if mask is not None and p.actuated:
+            kin = kin * mask
+        items = np.asarray(ref, float).reshape(-1, 3)
+        rows = []
+        for i, u in enumerate(items):
+            n = float(np.linalg.norm(u))
+            if n > 1e-9:
+                rows.append((u / n) @ kin[3 * i:3 * i + 3])
+        return np.vstack(rows) if rows else np.zeros((1, kin.shape[1]))
 
     def output(self, node, cycle, mask, records: dict):
         """The node's output in its output space, and the rows it blocks for subordinates."""
         if isinstance(node, PlanPrimitive):
-            y, j = self.primitive(node, cycle, mask, records)
-            return y, (j if node.null_space == "task" else y[None, :])
+            y, rows = self.primitive(node, cycle, mask, records)
+            if node.null_space == "direction":
+                return y, rows
+            return y, (rows if node.null_space == "task" else y[None, :])
         return self.subject_to(node, cycle, mask, records)
 
     def subject_to(self, node: PlanSubjectTo, cycle, mask, records: dict):

@@ -80,7 +80,7 @@ class PlanPrimitive:
         neutral: reference used when none is written (zeros, or the posture potential's
             middle of the joint ranges, eq. 3.24).
         inverse: ``transpose`` or ``pinv`` for this primitive.
-        null_space: what this term leaves to terms subject to it: ``gradient`` or ``task``.
+        null_space: what this term leaves to terms subject to it: ``gradient``, ``task`` or ``direction`` (see :mod:`cbl.runtime.compose`).
         low_error: threshold on |e| for "converged with low error" (eq. 3.37).
         tolerance: gradient magnitude under which it counts as converged.
         ident: the objective, ``potential^sensor(reference)``: the (phi, sigma) pair of eq. 3.37

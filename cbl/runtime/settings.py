@@ -30,7 +30,7 @@ from pydantic import BaseModel, ConfigDict, Field
 SCHEMA_VERSION = 1
 
 Inverse = Literal["auto", "transpose", "pinv"]
-NullSpace = Literal["auto", "gradient", "task"]
+NullSpace = Literal["auto", "gradient", "task", "direction"]
 
 
 class _Model(BaseModel):

@@ -33,6 +33,11 @@ class Effector(ABC):
     def jacobian(self, cycle, resources: tuple[BoundResource, ...]) -> np.ndarray:
         """rows (count * dim of the domain) x columns (output space)."""
 
+    def constraint_jacobian(self, cycle, resources: tuple[BoundResource, ...]) -> np.ndarray:
+        """How the controlled items move per output unit, for the ``direction`` null space
+        (:mod:`cbl.runtime.compose`); the effector's own Jacobian unless it is scaled."""
+        return self.jacobian(cycle, resources)
+
 
 class EachEffector(Effector):
     """Rows stacked one block per resource; a virtual contact's block is the weighted average

@@ -3,8 +3,9 @@ force effector with Jacobians relative to the held object (eq. 5.7).
 
 K_j is the servo's position gain per actuated DOF (eq. 3.15): a joint displacement dq held
 against a contact becomes a torque K_j dq. These map by the transpose by default (eq. 3.21) and
-leave the gradient null space to their subordinates (eq. 4.23: a sliding contact moves in every
-direction but the one its force is corrected along).
+leave their subordinates the motions that do not move a contact along its force reference
+(``direction`` null space, eq. 4.23-4.24: a sliding contact moves in its tangent plane while the
+force term alone sets how hard it presses).
 """
 
 from __future__ import annotations
@@ -19,10 +20,16 @@ class ForceJacobian(EachEffector):
     """tau_f(contact+): K_j^-1 J per contact (eq. 3.19)."""
 
     name, kinds, equation = "tau_f", frozenset({"contact"}), "3.19"
-    inverse, null_space = "transpose", "gradient"
+    inverse, null_space = "transpose", "direction"
 
     def leaf(self, cycle, name):
         return cycle.jacobian(contact_frame(name))[:3] / cycle.robot.stiffness
+
+    def constraint_jacobian(self, cycle, resources):
+        """J per contact (unscaled): the rows that move each contact along its force."""
+        from cbl.runtime.effectors.kinematic import PositionJacobian
+
+        return PositionJacobian().jacobian(cycle, resources)
 
 
 class MomentJacobian(EachEffector):

@@ -23,11 +23,12 @@ import numpy as np
 
 from cbl.runtime.effectors.base import Effector
 from cbl.runtime.linalg import skew, tangent_basis
-from cbl.runtime.sensors.contact import contact_normal, contact_point
 
 
 def _normal(cycle, r) -> np.ndarray:
-    n = sum(w * contact_normal(cycle, name) for name, w in r.leaves)
+    from cbl.runtime.sensors.residual import touching_average
+
+    n = touching_average(cycle, r)[1]
     norm = float(np.linalg.norm(n))
     return n / norm if norm > 1e-9 else np.zeros(3)
 
@@ -108,6 +109,8 @@ class MomentResidualRotation(_Grasp):
     name, equation = "tau_mrr", "4.39"
 
     def blocks(self, cycle, resources):
-        points = [sum(w * contact_point(cycle, n) for n, w in r.leaves) for r in resources]
+        from cbl.runtime.sensors.residual import touching_average
+
+        points = [touching_average(cycle, r)[0] for r in resources]
         c = np.mean(points, axis=0)
         return [-sum(skew(np.cross(p - c, _normal(cycle, r))) for p, r in zip(points, resources))]

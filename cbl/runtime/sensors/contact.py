@@ -36,12 +36,18 @@ class ContactMoment(EachSensor):
 
 class ContactNormal(EachSensor):
     """sigma_n(contact+): unit contact normal, pointing into the touched surface (eq. 4.10);
-    zero without contact. A virtual contact averages its members' normals (eq. 4.32)."""
+    zero without contact. A virtual contact averages the normals of its members that touch
+    (eq. 4.32; see :func:`cbl.runtime.sensors.residual.touching_average`)."""
 
     name, kinds, equation = "sigma_n", frozenset({"contact"}), "4.10"
 
     def leaf(self, cycle, name):
         return contact_normal(cycle, name)
+
+    def item(self, cycle, r):
+        from cbl.runtime.sensors.residual import touching_average
+
+        return touching_average(cycle, r)[1]
 
 
 def contact_normal(cycle, name: str) -> np.ndarray:

@@ -44,6 +44,20 @@ def held_object_com(cycle, points: list[np.ndarray]) -> np.ndarray:
     return np.array(w.pb.getBasePositionAndOrientation(best.body_id, physicsClientId=w.cid)[0])
 
 
+def touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
+    """A resource's contact point and normal: a virtual contact averages the members that touch
+    (eq. 4.32), so a member off the surface does not halve the virtual finger's normal and
+    leave a force residual no sliding can remove; with no member touching, the tip centres'
+    average and a zero normal."""
+    touching = [(n, w) for n, w in r.leaves if cycle.readings[n].estimate is not None]
+    if not touching:
+        return sum(w * contact_point(cycle, n) for n, w in r.leaves), np.zeros(3)
+    total = sum(w for _, w in touching)
+    point = sum(w * contact_point(cycle, n) for n, w in touching) / total
+    normal = sum(w * contact_normal(cycle, n) for n, w in touching) / total
+    return point, normal
+
+
 def points_and_normals(cycle, resources) -> tuple[list[np.ndarray], list[np.ndarray]]:
     """Contact point and unit normal of each resource; gravity's at the object's COM."""
     points, normals, grav = [], [], []
@@ -53,8 +67,9 @@ def points_and_normals(cycle, resources) -> tuple[list[np.ndarray], list[np.ndar
             points.append(np.zeros(3))
             normals.append(GRAVITY_NORMAL)
             continue
-        points.append(sum(w * contact_point(cycle, n) for n, w in r.leaves))
-        normals.append(sum(w * contact_normal(cycle, n) for n, w in r.leaves))
+        p, n = touching_average(cycle, r)
+        points.append(p)
+        normals.append(n)
     if grav:
         com = held_object_com(cycle, [p for i, p in enumerate(points) if i not in grav])
         for i in grav:

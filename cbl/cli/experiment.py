@@ -1,0 +1,42 @@
+"""``cbl experiment grasp``: the grasp experiments of thesis section 4.5 (see
+:mod:`cbl.experiments.grasp`). Progress per trial on stderr; results in ``--out``."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    sub = p.add_subparsers(dest="experiment", required=True)
+    g = sub.add_parser("grasp", help="sliding-grasp trials from many hand orientations (section 4.5)")
+    g.add_argument("--object", default="towel_roll", choices=("towel_roll",))
+    g.add_argument("--contacts", type=int, default=2, choices=(2, 3))
+    g.add_argument("--trials", type=int, default=30)
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--max-tilt-deg", type=float, default=60.0,
+                   help="largest tilt of the contact line from the good orientation [deg]")
+    g.add_argument("--out", metavar="DIR", help="output folder (default runs/grasp_OBJECT_N)")
+
+
+def run(args) -> int:
+    from cbl.cli.common import write_atomic
+    from cbl.experiments.grasp import plot_orientations, plot_residuals, run_experiment
+
+    out = Path(args.out) if args.out else Path("runs") / f"grasp_{args.object}_{args.contacts}"
+    out.mkdir(parents=True, exist_ok=True)
+
+    def say(line: str) -> None:
+        print(line, file=sys.stderr, flush=True)
+
+    result = run_experiment(args.object, args.contacts, args.trials, args.seed,
+                            math.radians(args.max_tilt_deg), progress=say)
+    write_atomic(out / "grasp.json", result.model_dump_json(indent=2) + "\n")
+    write_atomic(out / "orientation.png", plot_orientations(result))
+    write_atomic(out / "residuals.png", plot_residuals(result))
+    print(f"{result.object}, {result.contacts} contacts: {result.converged}/{result.trials} converged, "
+          f"{result.good} good (within {result.good_band_rad:.2f} rad of pi/2); mean {result.mean_wall_s:.1f} s "
+          f"wall per trial; results in {out}")
+    return 0

@@ -1,0 +1,1 @@
+"""Experiments of the thesis run on the simulated Dexter (``cbl experiment``)."""

@@ -1,0 +1,151 @@
+"""``cbl experiment grasp``: the sliding-grasp trials of section 4.5 (Experiments 1-4).
+
+Trials start from hand orientations drawn around the good one (the contact line tilted up to
+``max_tilt`` from horizontal, a random azimuth about the vertical axis), each on a freshly reset
+scene. Writes ``grasp.json`` (a :class:`GraspExperiment`), ``orientation.png`` (Fig. 4.4 / 4.8:
+histograms before and after) and ``residuals.png`` (Fig. 4.6 / 4.7: mean force and moment residual
+over iterations, trials that reached the good grasp against the rest).
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from pathlib import Path
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict
+
+from cbl.experiments.grasp_trial import TrialOutcome, run_trial
+from cbl.experiments.start_pose import StartPose
+
+SCHEMA_VERSION = 1
+SCENES = {"towel_roll": ("scenes/towel_roll.json", "roll")}
+
+
+class GraspExperiment(BaseModel):
+    """The stored result of ``cbl experiment grasp``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    schema_version: int = SCHEMA_VERSION
+    object: str
+    contacts: int
+    trials: int
+    seed: int
+    max_tilt_rad: float
+    converged: int
+    good: int
+    good_band_rad: float
+    mean_wall_s: float
+    outcomes: list[TrialOutcome]
+
+
+def sample_poses(n: int, seed: int, max_tilt_rad: float, height_m: float) -> list[StartPose]:
+    """Start poses: tilt uniform in +-max_tilt, azimuth uniform in +-20 deg, centroid offset
+    up to 1 cm from the axis."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(n):
+        out.append(StartPose(float(rng.uniform(-max_tilt_rad, max_tilt_rad)),
+                             float(rng.uniform(-math.radians(20), math.radians(20))),
+                             tuple(float(v) for v in rng.uniform(-0.01, 0.01, 2)), height_m))
+    return out
+
+
+def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_tilt_rad: float,
+                   progress=None, root: Path = Path(".")) -> GraspExperiment:
+    """Run the trials (one world, reset before each)."""
+    from cbl.runtime.settings import Override, Settings
+    from cbl.runtime.state import Robot
+    from cbl.sim.scene_world import SceneWorld
+    from cbl.world.scene import load_scene
+
+    scene_path, object_id = SCENES[object_name]
+    scene = load_scene(root / scene_path)
+    # The guarded move and the sliding position term share this controller: a slower position
+    # gain keeps the approach gentle (a 0.25 kg roll tips over under about 0.9 N at grasp height).
+    res = "r1, r23" if contacts == 2 else "r1, r2, r3"
+    settings = Settings(overrides={f"phi_p|tau_p({res})^sigma_p({res})": Override(gain=1.5)})
+    from cbl.experiments.start_pose import grasp_params
+
+    sw = SceneWorld(scene, grasp_params(), seed=seed)
+    outcomes = []
+    try:
+        robot = Robot(sw, settings)
+        for i, pose in enumerate(sample_poses(trials, seed, max_tilt_rad, 0.89)):
+            o = run_trial(sw, robot, scene, i, pose, contacts, object_id)
+            outcomes.append(o)
+            if progress:
+                progress(f"trial {i + 1}/{trials}: tilt {pose.tilt_rad:+.2f} rad, {o.status}, "
+                         f"orientation {o.orientation_before_rad:.2f} -> {o.orientation_after_rad:.2f} rad, "
+                         f"force residual {o.force_residual:.3f}, moment residual {o.moment_residual_nm:.4f} N m, "
+                         f"{o.contacts_touching} touching, object moved {o.object_moved_m * 100:.1f} cm, "
+                         f"{o.wall_s:.1f} s wall")
+    finally:
+        sw.close()
+    band = 0.35
+    good = sum(1 for o in outcomes if o.converged and abs(o.orientation_after_rad - math.pi / 2) < band)
+    return GraspExperiment(object=object_name, contacts=contacts, trials=trials, seed=seed,
+                           max_tilt_rad=max_tilt_rad, converged=sum(o.converged for o in outcomes), good=good,
+                           good_band_rad=band, mean_wall_s=float(np.mean([o.wall_s for o in outcomes])),
+                           outcomes=outcomes)
+
+
+def _png(fig) -> bytes:
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def plot_orientations(result: GraspExperiment) -> bytes:
+    """Fig. 4.4 / 4.8: histograms of hand orientation before and after the grasp controller."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.5), sharey=True)
+    bins = np.linspace(0, math.pi / 2, 13)
+    for ax, key, title in ((axes[0], "orientation_before_rad", "(a) before"),
+                           (axes[1], "orientation_after_rad", "(b) after")):
+        vals = [getattr(o, key) for o in result.outcomes if np.isfinite(getattr(o, key))]
+        ax.hist(vals, bins=bins, color="C0")
+        ax.set_title(f"{title}: {result.object}, {result.contacts} contacts", fontsize=9)
+        ax.set_xlabel("orientation [rad]")
+    axes[0].set_ylabel("trials")
+    fig.tight_layout()
+    return _png(fig)
+
+
+def plot_residuals(result: GraspExperiment) -> bytes:
+    """Fig. 4.6 / 4.7: mean force and moment residual over control cycles, good vs the rest."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
+    groups = {"good grasp (near pi/2)": [], "the rest": []}
+    for o in result.outcomes:
+        good = o.converged and abs(o.orientation_after_rad - math.pi / 2) < result.good_band_rad
+        groups["good grasp (near pi/2)" if good else "the rest"].append(o)
+    for col, (name, trials) in enumerate(groups.items()):
+        for row, key, label in ((0, "force_residual_trace", "force residual"),
+                                (1, "moment_residual_trace", "moment residual [N m]")):
+            ax = axes[row, col]
+            traces = [getattr(o, key) for o in trials if getattr(o, key)]
+            if traces:
+                n = max(len(t) for t in traces)
+                padded = np.array([t + [t[-1]] * (n - len(t)) for t in traces])
+                ax.plot(padded.mean(axis=0), color="C1")
+            ax.set_title(f"{name}: {len(trials)} trials", fontsize=9)
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+            if row == 1:
+                ax.set_xlabel("grasp controller iteration (5 ms)")
+    fig.tight_layout()
+    return _png(fig)

@@ -1,0 +1,136 @@
+"""One grasp trial of section 4.5: reset the scene, reach the open hand to a start pose around
+the object (from above, then down), a guarded move until the fingertips touch (pi_gm, eq. 5.13),
+then the sliding grasp controller pi_sgx (eq. 4.31) until the force and moment residuals hold.
+
+Every phase is a cbl program step run by :class:`cbl.runtime.execute.Executor`; only the set-up
+(the start pose and the guarded move's inward targets) uses where the object is.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict
+
+from cbl.compiler.api import check_source
+from cbl.experiments.start_pose import StartPose, solve_start
+from cbl.robot.resources import contact_frame
+from cbl.runtime.execute import Executor, plan_primitives
+from cbl.runtime.program import Program
+
+CONTROLLERS = {2: "(r1, r23)", 3: "(r1, r2, r3)"}
+
+
+class TrialOutcome(BaseModel):
+    """What one trial stores (part of the experiment's JSON)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    index: int
+    tilt_rad: float
+    azimuth_rad: float
+    orientation_before_rad: float
+    orientation_after_rad: float
+    reached: bool
+    touched: bool
+    converged: bool
+    status: str
+    force_residual: float
+    moment_residual_nm: float
+    contacts_touching: int
+    object_moved_m: float
+    wall_s: float
+    simulated_s: float
+    force_residual_trace: list[float]
+    moment_residual_trace: list[float]
+    force_error_trace_n: list[float]
+
+
+def _vec(points) -> str:
+    return ", ".join("[" + ", ".join(f"{v:.4f}" for v in p) + "]" for p in points)
+
+
+def contact_line_orientation(points: list[np.ndarray], contacts: int) -> float:
+    """Fig. 4.4 / 4.8: angle [rad] in [0, pi/2] between the object's (vertical) axis and the line
+    through the two virtual contacts, or the normal of the three contacts' plane."""
+    if contacts == 2:
+        d = points[0] - (points[1] + points[2]) / 2
+    else:
+        d = np.cross(points[1] - points[0], points[2] - points[0])
+    c = abs(d[2]) / max(float(np.linalg.norm(d)), 1e-12)
+    return float(math.acos(min(1.0, c)))
+
+
+def trial_program(kin, params, pose: StartPose, axis_point, contacts: int) -> str:
+    """The trial's cbl program text."""
+    q_up, _ = solve_start(kin, params, pose, axis_point, lift_m=0.10)
+    q_st, _ = solve_start(kin, params, pose, axis_point, seed_q=q_up)
+    tips = lambda q: [kin.frame_pose(q, contact_frame(c)).position for c in ("r1", "r2", "r3")]  # noqa: E731
+    up, st = tips(q_up), tips(q_st)
+
+    def inward(p, d=0.045):
+        h = np.array([axis_point[0] - p[0], axis_point[1] - p[1], 0.0])
+        return p + d * h / np.linalg.norm(h)
+
+    res = CONTROLLERS[contacts]
+    gm = [inward(st[0]), inward((st[1] + st[2]) / 2)] if contacts == 2 else [inward(p) for p in st]
+    return (f"use dexter\n"
+            f"objective grasped = phi_fr^sigma_fr{res} & phi_mr^sigma_mr{res}\n"
+            f"run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)({_vec(up)}) timeout 3\n"
+            f"run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)({_vec(st)}) timeout 3\n"
+            f"run pi_gm|{res}({_vec(gm)}) timeout 4\n"
+            f"run pi_sgx|{res} until grasped timeout 20\n")
+
+
+def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: int,
+              object_id: str) -> TrialOutcome:
+    """Reset the scene and run one trial on it."""
+    wall0 = time.perf_counter()
+    scene_world.reset()
+    robot.servo.hold_current()
+    axis_point, _ = scene_world.world.object_pose(object_id)
+    text = trial_program(robot.kin, robot.params, pose, axis_point, contacts)
+    check = check_source(text, f"trial_{index}.cbl")
+    if not check.ok:  # pragma: no cover - generated text
+        raise RuntimeError([d.message for d in check.diagnostics])
+    program = Program(check, robot.settings, scene)
+    ex = Executor(robot, program.settings, program.objectives)
+    names = ("r1", "r2", "r3")
+    t0 = robot.time_s
+    reached = touched = converged = False
+    status = "not-run"
+    force_track = None
+    before = None
+    for ls in program.steps:
+        out = ex.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s)
+        status = out.status
+        if ls.index == 2:
+            c = robot.sense()
+            before = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts)
+            reached = ex.track(plan_primitives(ls.plan)[0].ident).low
+        if ls.index == 3:
+            c = robot.sense()
+            touched = sum(c.readings[n].in_contact for n in names) >= contacts
+        if ls.index == 4:
+            converged = out.converged
+            force_track = next(ex.track(p.ident) for p in plan_primitives(ls.plan) if p.potential.name == "phi_f")
+    grasped = [ex.track(i) for i in program.steps[-1].until]
+    c = robot.sense()
+    # Residuals of contacts that touch nothing read zero: "grasped" then holds vacuously, so a
+    # trial counts as converged only with every virtual finger on the object.
+    sides = (("r1",), ("r2", "r3")) if contacts == 2 else (("r1",), ("r2",), ("r3",))
+    converged = converged and all(any(c.readings[n].in_contact for n in side) for side in sides)
+    after = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts)
+    moved = float(np.linalg.norm(scene_world.world.object_pose(object_id)[0] - axis_point))
+    return TrialOutcome(
+        index=index, tilt_rad=pose.tilt_rad, azimuth_rad=pose.azimuth_rad,
+        orientation_before_rad=before if before is not None else float("nan"),
+        orientation_after_rad=after, reached=reached, touched=touched, converged=converged, status=status,
+        force_residual=float(grasped[0].error), moment_residual_nm=float(grasped[1].error),
+        contacts_touching=int(sum(c.readings[n].in_contact for n in names)), object_moved_m=moved,
+        wall_s=time.perf_counter() - wall0, simulated_s=robot.time_s - t0,
+        force_residual_trace=[float(e) for e in grasped[0].errors],
+        moment_residual_trace=[float(e) for e in grasped[1].errors],
+        force_error_trace_n=[float(e) for e in force_track.errors] if force_track else [])
