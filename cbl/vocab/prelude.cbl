@@ -75,7 +75,7 @@ effector tau_mrr(contact+) : Moment -> Rotation       # rotations (eq. 4.39)
 effector tau_gf(contact+) : Force each -> Joint       # object-frame grasp force (eq. 5.7)
 
 # ---- gains used by the definitions ----
-const kappa_f = 0.5      # sliding contact force [N] (eq. 4.24)
+const kappa_f = 1.0      # sliding contact force [N] (eq. 4.24)
 const kappa_gm = 0.5     # guarded-move contact force [N] (eq. 5.13)
 
 # ---- defined controllers (Appendix A) ----
