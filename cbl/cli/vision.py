@@ -1,4 +1,10 @@
-"""``cbl vision measure [--objects ...] [--out DIR]``: the vision layer against truth.
+"""``cbl vision measure [--objects ...] [--out DIR]``: the vision layer against truth;
+``cbl vision trials [-n N] [--seed S] [--program FILE] [--out DIR]``: localize-reach-grasp runs.
+
+``trials`` runs ``programs/localize_reach_grasp.cbl`` (or FILE) with the towel roll at N seeded
+table positions, prints one line per run (steps, reached, grasped, why not) and the count that
+ended grasped, and writes ``vision_trials.json``. "Grasped" is judged against the true pose:
+the program ended ok, r1 and r23 touch the roll, and it stands upright where it stood.
 
 Places each library object alone at a few table poses, looks at it with the stereo head and
 prints, per object (mean over poses): centroid error [mm] of the sensors' method and of eq.
@@ -27,6 +33,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="directory for vision_measure.json and .png (default vision_out)")
     m.add_argument("--poses", type=int, default=4, metavar="N",
                    help="table poses per object, 1-4 (default 4)")
+    t = sub.add_parser("trials", help="run localize-reach-grasp at seeded towel-roll positions")
+    t.add_argument("-n", type=int, default=10, metavar="N", help="runs (default 10)")
+    t.add_argument("--seed", type=int, default=0, help="seed of the positions (default 0)")
+    t.add_argument("--program", default=None, metavar="FILE",
+                   help="program (default programs/localize_reach_grasp.cbl)")
+    t.add_argument("--out", default="vision_out", metavar="DIR",
+                   help="directory for vision_trials.json (default vision_out)")
 
 
 def _atomic_write(path: Path, write) -> None:
@@ -124,8 +137,11 @@ def plot(summary: list[dict], path: Path) -> None:
 def run(args) -> int:
     from cbl.errors import UsageError
 
+    if getattr(args, "vision_command", None) == "trials":
+        return run_trials(args)
     if getattr(args, "vision_command", None) != "measure":
-        raise UsageError("usage: cbl vision measure [--objects NAME ...] [--out DIR]")
+        raise UsageError("usage: cbl vision measure [--objects NAME ...] [--out DIR] | "
+                         "cbl vision trials [-n N] [--seed S] [--program FILE] [--out DIR]")
     from cbl.vision.survey import POSES, survey
     from cbl.world.objects import library
 
@@ -152,6 +168,44 @@ def run(args) -> int:
     plot(summary, out / "vision_measure.png")
     print(f"wrote {out / 'vision_measure.json'} and {out / 'vision_measure.png'}",
           file=sys.stderr)
+    return 0
+
+
+def run_trials(args) -> int:
+    """``cbl vision trials``: localize-reach-grasp at seeded towel-roll positions."""
+    from dataclasses import asdict
+
+    from cbl.errors import UsageError
+    from cbl.vision.trials import lrg_trial, trial_positions
+
+    if args.n < 1:
+        raise UsageError("-n must be at least 1")
+    default = Path(__file__).resolve().parents[2] / "programs" / "localize_reach_grasp.cbl"
+    path = Path(args.program) if args.program else default
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise UsageError(f"{path}: cannot read program: {exc.strerror}") from None
+    outcomes = []
+    for i, xy in enumerate(trial_positions(args.n, args.seed)):
+        o = lrg_trial(text, str(path), xy, seed=args.seed + i)
+        outcomes.append(o)
+        steps = " ".join(f"{s}({t:.1f}s)" for s, t in o.steps)
+        print(f"[{i + 1}/{args.n}] roll at ({o.x_m:.3f}, {o.y_m:.3f}): {steps}; "
+              f"reached {'yes' if o.reached else 'no'}, grasped {'yes' if o.grasped else 'no'}"
+              + (f" -- {o.reason}" if o.reason else "") + f" [{o.wall_s:.0f} s wall]", flush=True)
+    reached = sum(o.reached for o in outcomes)
+    grasped = sum(o.grasped for o in outcomes)
+    print(f"reached {reached}/{len(outcomes)}, grasped {grasped}/{len(outcomes)}")
+    doc = {"schema_version": 1, "program": str(path), "seed": args.seed,
+           "reached": reached, "grasped": grasped, "n": len(outcomes),
+           "trials": [asdict(o) for o in outcomes]}
+
+    def write_json(tmp):
+        with open(tmp, "w") as fh:
+            json.dump(doc, fh, indent=1, allow_nan=True)
+
+    _atomic_write(Path(args.out) / "vision_trials.json", write_json)
     return 0
 
 

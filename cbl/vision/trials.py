@@ -118,3 +118,88 @@ def opposition_angle_deg(points: np.ndarray, axis) -> float:
     n = n / np.linalg.norm(n)
     a = np.asarray(axis, float) / np.linalg.norm(axis)
     return math.degrees(math.acos(min(1.0, abs(float(n @ a)))))
+
+
+# ---- localize-reach-grasp trials (``cbl vision trials``) ----------------------------------------
+
+# Towel-roll positions [m] are drawn in front of the right hand and inside both cameras' views
+# from the ready pose, where the hands do not hide the roll from the head.
+TRIAL_REGION = ((0.48, 0.58), (-0.12, -0.02))
+TOUCH_N = 0.1  # a fingertip touches when its load cell reads more than this [N]
+
+
+@dataclass(frozen=True)
+class LrgOutcome:
+    """One localize-reach-grasp run, judged against the true pose.
+
+    Attributes:
+        seed: trial seed (simulator noise and position).
+        x_m, y_m: where the roll stood [m].
+        steps: (status, simulated s) per step that ran.
+        reached: the track and reach steps all converged.
+        grasped: the last step ended with its objective holding, both r1 and a member of r23
+            touch the roll, and the roll is still upright within 3 cm of where it stood.
+        opposition_deg: angle of the r1-r23 line to the roll's true axis after the reach [deg].
+        roll_moved_m: how far the roll's centre moved [m]; upright: its axis within 10 degrees
+            of vertical at the end.
+        reason: why it did not end grasped (None if it did).
+        wall_s: wall time [s].
+    """
+
+    seed: int
+    x_m: float
+    y_m: float
+    steps: tuple
+    reached: bool
+    grasped: bool
+    opposition_deg: float | None
+    roll_moved_m: float
+    upright: bool
+    reason: str | None
+    wall_s: float
+
+
+def trial_positions(n: int, seed: int = 0) -> list[tuple[float, float]]:
+    """``n`` seeded towel-roll positions in :data:`TRIAL_REGION`."""
+    rng = np.random.default_rng(seed)
+    (x0, x1), (y0, y1) = TRIAL_REGION
+    return [(float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1))) for _ in range(n)]
+
+
+def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 3) -> LrgOutcome:
+    """Run the localize-reach-grasp program ``text`` with the roll at ``xy``."""
+    start = towel_roll_scene(*xy)
+
+    def inspect(robot):
+        w = robot.world
+        centre, axis = object_truth(w, "roll")
+        tips = fingertips(w, ("r1", "r2", "r3"))
+        line = np.array([tips[0], tips[1:].mean(axis=0)])
+        cells = robot.cells.read_all()
+        touch = {c: float(np.linalg.norm(cells[c].force_n)) > TOUCH_N for c in ("r1", "r2", "r3")}
+        return centre, axis, opposition_angle_deg(line, axis), touch
+
+    trial = run_program(text, path, start, seed=seed, inspect=inspect)
+    centre, axis, angle, touch = trial.measured
+    steps = tuple((s.status, s.simulated_s) for s in trial.result.steps) if trial.result else ()
+    n_steps = len(trial.result.steps) if trial.result else 0
+    reached = n_steps >= reach_steps and all(s.converged for s in trial.result.steps[:reach_steps])
+    moved = float(np.linalg.norm(np.asarray(centre)[:2] - np.asarray(xy)))
+    upright = abs(float(axis[2])) > math.cos(math.radians(10))
+    last_ok = trial.result is not None and trial.result.ok
+    grasped = last_ok and touch["r1"] and (touch["r2"] or touch["r3"]) and upright and moved < 0.03
+    reason = None
+    if not grasped:
+        if trial.failure is not None:
+            reason = f"fault in step {n_steps}: {trial.failure}"
+        elif not last_ok:
+            bad = next(s for s in trial.result.steps if not s.converged)
+            reason = f"step {bad.index} {bad.status}: {bad.message}"
+        elif not upright or moved >= 0.03:
+            reason = f"the roll was knocked {'over' if not upright else 'away'} ({moved * 100:.1f} cm)"
+        else:
+            reason = f"grasp objective holds but contacts touching: {touch}"
+        if not upright and "knocked" not in reason:
+            reason += f"; the roll was knocked over ({moved * 100:.1f} cm)"
+    return LrgOutcome(seed, float(xy[0]), float(xy[1]), steps, reached, grasped, angle, moved,
+                      upright, reason, trial.wall_s)
