@@ -10,11 +10,12 @@ contact right = {r1, r2, r3}
 resource gravity grav
 resource camera cam_l cam_r
 resource head pan_tilt(2)
+resource head verge_l(1) verge_r(1)  # each camera's vergence, to centre a blob in both images
 resource joints left_arm(7) right_arm(7) left_hand(4) right_hand(4) head(4)
 
 # Resource classes for patterns (section 7.2.1): A actuates a manipulator, C a camera.
 set A = {l1, l2, l3, l23, left, r1, r2, r3, r23, right}
-set C = {pan_tilt}
+set C = {pan_tilt, verge_l, verge_r}
 
 # ---- reach controllers (section 7.1.2) ----
 # Reach to position (eq. 7.8): the nearer of the two points at fraction kappa along the major axis.
