@@ -117,3 +117,10 @@ def test_check_does_not_import_the_simulator():
             "assert 'pybullet' not in sys.modules and 'pinocchio' not in sys.modules; sys.exit(rc)")
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
+
+
+def test_shipped_files_are_canonical():
+    """Programs, schemas and vocabulary files are in `cbl fmt` canonical form."""
+    files = [str(p) for d in ("programs", "schemas", "cbl/vocab") for p in sorted((ROOT / d).glob("*.cbl"))]
+    r = cbl("fmt", "--check", *files)
+    assert r.returncode == 0, r.stdout
