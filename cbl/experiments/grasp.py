@@ -66,7 +66,8 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     # The guarded move and the sliding position term share this controller: a slower position
     # gain keeps the approach gentle (a 0.25 kg roll tips over under about 0.9 N at grasp height).
     res = "r1, r23" if contacts == 2 else "r1, r2, r3"
-    settings = Settings(overrides={f"phi_p|tau_p({res})^sigma_p({res})": Override(gain=1.5)})
+    settings = Settings(overrides={f"phi_p|tau_p({res})^sigma_p({res})": Override(gain=1.5),
+                                   "phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)})
     from cbl.experiments.start_pose import grasp_params
 
     sw = SceneWorld(scene, grasp_params(), seed=seed)

@@ -70,17 +70,19 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int) -> st
     tips = lambda q: [kin.frame_pose(q, contact_frame(c)).position for c in ("r1", "r2", "r3")]  # noqa: E731
     up, st = tips(q_up), tips(q_st)
 
-    def inward(p, d=0.045):
+    def inward(p, d=0.02):
         h = np.array([axis_point[0] - p[0], axis_point[1] - p[1], 0.0])
         return p + d * h / np.linalg.norm(h)
 
     res = CONTROLLERS[contacts]
-    gm = [inward(st[0]), inward((st[1] + st[2]) / 2)] if contacts == 2 else [inward(p) for p in st]
+    # Every fingertip guards its own approach (a virtual contact's average would stop when one
+    # member touches and leave the other in the air).
+    gm = [inward(p) for p in st]
     return (f"use dexter\n"
             f"objective grasped = phi_fr^sigma_fr{res} & phi_mr^sigma_mr{res}\n"
             f"run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)({_vec(up)}) timeout 3\n"
             f"run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)({_vec(st)}) timeout 3\n"
-            f"run pi_gm|{res}({_vec(gm)}) timeout 4\n"
+            f"run pi_gm|(r1, r2, r3)({_vec(gm)}) timeout 4\n"
             f"run pi_sgx|{res} until grasped timeout 20\n")
 
 

@@ -55,7 +55,7 @@ class StartPose:
     azimuth_rad: float
     offset_m: tuple[float, float]
     height_m: float
-    flexion_rad: float = 0.55
+    flexion_rad: float = 0.9  # tip centres about 6.5 cm from a 5 cm roll's axis: 5 mm from its surface
 
     def palm_rotation(self) -> np.ndarray:
         """World rotation of the palm frame."""

@@ -111,9 +111,21 @@ class Evaluator:
 
     # -- errors --------------------------------------------------------------------------------
     def error(self, p: PlanPrimitive, cycle, records: dict) -> np.ndarray:
-        """e = x_ref - sigma (eq. 3.5)."""
+        """e = x_ref - sigma (eq. 3.5); NaN where the sensor has no value."""
         x = p.sensor.read(cycle)
-        return p.potential.difference(self.reference(p, cycle, x, records), x)
+        e = p.potential.difference(self.reference(p, cycle, x, records), x)
+        return e if self._has_value(p, cycle) else np.full_like(e, np.nan)
+
+    @staticmethod
+    def _has_value(p: PlanPrimitive, cycle) -> bool:
+        """Whether the primitive's sensor has a value now (a residual over a contact that
+        touches nothing has none)."""
+        check = getattr(p.sensor.impl, "has_value", None)
+        return True if check is None else bool(check(cycle, p.sensor.resources))
+
+    def _magnitude(self, p: PlanPrimitive, cycle, e: np.ndarray) -> float:
+        """|e| for the objective's track, NaN when the sensor has no value."""
+        return float(np.linalg.norm(e)) if self._has_value(p, cycle) else float("nan")
 
     # -- outputs -------------------------------------------------------------------------------
     def primitive(self, p: PlanPrimitive, cycle, mask, records: dict):
@@ -125,7 +137,10 @@ class Evaluator:
         j = p.effector.jacobian(cycle)
         if mask is not None and p.actuated:
             j = j * mask
-        if p.inverse == "transpose":
+        shared = self.member_shares(p, cycle, mask, ref)
+        if shared is not None:
+            y = shared
+        elif p.inverse == "transpose":
             y = j.T @ grad
         else:
             s = self.settings
@@ -135,25 +150,61 @@ class Evaluator:
                                  f"{p.ident})", p.span, code="non-finite",
                                  hint="a sensor returned NaN or a reference is degenerate")
         n = float(np.linalg.norm(y))
-        records[id(p)] = (p, Record(float(np.linalg.norm(e)), n, n))
+        records[id(p)] = (p, Record(self._magnitude(p, cycle, e), n, n))
         if p.null_space == "direction":
             return y, self.direction_rows(p, cycle, mask, ref)
         return y, j
 
+    def member_shares(self, p: PlanPrimitive, cycle, mask, ref: np.ndarray):
+        """A force term on a virtual contact, mapped by the transpose, gives each physical
+        member l its share of the reference: sum_l (K_j^-1 J_l)^T grad(w_l ref_i - f_l).
+
+        Its error is the virtual finger's net force against the reference (the average
+        Jacobian of eq. 4.34 applied to it would let one member carry the whole force while
+        the other stays off the surface: measured on the towel roll, r3 never touched). With
+        members sharing by their weights, every member presses and the net is the reference.
+        None when no resource is virtual or the transforms have no members."""
+        eff, sen = p.effector, p.sensor
+        blocks = getattr(eff.impl, "member_blocks", None)
+        leaf = getattr(sen.impl, "leaf", None)
+        if blocks is None or leaf is None or p.inverse != "transpose" \
+                or all(len(r.leaves) == 1 for r in eff.resources):
+            return None
+        items = np.asarray(ref, float).reshape(len(eff.resources), -1)
+        y = np.zeros(cycle.robot.n)
+        for r, item, members in zip(eff.resources, items, blocks(cycle, eff.resources)):
+            for (name, w), jl in zip(r.leaves, members):
+                e = p.potential.difference(w * item, np.asarray(leaf(cycle, name), float))
+                jl = jl * mask if mask is not None and p.actuated else jl
+                y = y + jl.T @ p.potential.gradient(e, p.gain)
+        return y
+
     def direction_rows(self, p: PlanPrimitive, cycle, mask, ref: np.ndarray) -> np.ndarray:
-        """u_i^T J_i per item i of the reference (see the module docstring); a zero row if
-        every item's reference is zero."""
+        """u_i^T J_l per item i of the reference and per physical member l of its resource (see
+        the module docstring); a zero row if every item's reference is zero.
+
+        A virtual contact's members each get the row: blocking only its average (eq. 4.34)
+        leaves the subordinate free to open one member while closing the other, so a member
+        that lost contact drifts away from the surface (measured: F2 opened 4 cm while F1 kept
+        r23's average on the towel roll)."""
         eff = p.effector
-        kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
-        if mask is not None and p.actuated:
-            kin = kin * mask
+        members = getattr(eff.impl, "member_jacobians", None)
+        if members is not None:
+            blocks = members(cycle, eff.resources)
+        else:
+            kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
+            blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
         items = np.asarray(ref, float).reshape(-1, 3)
         rows = []
-        for i, u in enumerate(items):
+        for u, leaves in zip(items, blocks):
             n = float(np.linalg.norm(u))
             if n > 1e-9:
-                rows.append((u / n) @ kin[3 * i:3 * i + 3])
-        return np.vstack(rows) if rows else np.zeros((1, kin.shape[1]))
+                for j in leaves:
+                    j = np.asarray(j, float)
+                    if mask is not None and p.actuated:
+                        j = j * mask
+                    rows.append((u / n) @ j)
+        return np.vstack(rows) if rows else np.zeros((1, cycle.robot.n))
 
     def output(self, node, cycle, mask, records: dict):
         """The node's output in its output space, and the rows it blocks for subordinates."""

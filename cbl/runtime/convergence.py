@@ -15,6 +15,7 @@ bit vector b(s) = p(m_|M|) ... p(m_1) (eq. 3.39): the first objective is the rig
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 
@@ -56,7 +57,16 @@ class Track:
         self.times, self.errors, self.gradients = [], [], []
 
     def update(self, t: float, error: float, gradient: float | None, settle_s: float) -> None:
-        """Record one cycle; ``gradient`` None means "not running": use the error's rate."""
+        """Record one cycle; ``gradient`` None means "not running": use the error's rate.
+        An error of NaN is a sensor without a value: not small, not converged, and the rate
+        starts afresh when the value returns."""
+        if math.isnan(error):
+            self._last, self.rate, self.small_since, self.converged = None, 0.0, None, False
+            self.error, self.gradient = error, float("nan")
+            self.times.append(t)
+            self.errors.append(error)
+            self.gradients.append(float("nan"))
+            return
         if self._last is not None and t > self._last[0]:
             dt = t - self._last[0]
             raw = abs(error - self._last[1]) / dt

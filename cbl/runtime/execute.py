@@ -162,8 +162,11 @@ class Executor:
                     history.popleft()
                 old_t, old, old_push = history[0]
                 keep = 1 - s.stall_progress
+                # With an ``until``, a step whose end objectives are all at low error is settling,
+                # not stalled (a sliding grasp's force term stays noisy while its residuals hold).
+                judged = ends if until else watched
                 if elapsed - old_t >= s.stall_window_s - 1e-9 and score > keep * old and push > keep * old_push \
-                        and not all(t.low for t in watched):
+                        and not all(t.low for t in judged):
                     outcome = ("stalled", False, f"no progress in {s.stall_window_s:g} s "
                                f"(errors {old:.3g} -> {score:.3g} thresholds)")
             if outcome is None and interrupted is not None and interrupted():

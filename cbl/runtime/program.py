@@ -8,6 +8,8 @@ named already, in order of appearance.
 
 from __future__ import annotations
 
+import math
+
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -137,7 +139,7 @@ class Program:
         idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ())
         idents = list(dict.fromkeys(idents))
         tracks = [executor.track(i) for i in idents]
-        objectives = [ObjectiveResult(name=t.name, error=float(t.error), low_error_threshold=t.low_error,
+        objectives = [ObjectiveResult(name=t.name, error=None if math.isnan(t.error) else float(t.error), low_error_threshold=t.low_error,
                                       converged=t.converged, low_error=bool(t.low)) for t in tracks]
         plot = None
         if plot_dir is not None and tracks and tracks[0].times:

@@ -17,10 +17,14 @@ class _Model(BaseModel):
 
 
 class ObjectiveResult(_Model):
-    """An objective at the end of a step: error |e| (domain units), threshold, convergence."""
+    """An objective at the end of a step: error |e| (domain units), threshold, convergence.
+
+    ``error`` is None when the objective's sensor has no value: a residual over contacts one of
+    which touches nothing (see :mod:`cbl.runtime.sensors.residual`); such an objective is never
+    converged."""
 
     name: str
-    error: float
+    error: float | None
     low_error_threshold: float
     converged: bool
     low_error: bool

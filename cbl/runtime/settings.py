@@ -92,6 +92,10 @@ class Settings(_Model):
             new controller does not jerk the arm [s].
         nested_horizon_s: displacement of a reference controller = its rate times this [s].
         kappa_gf: grasp-force gain of sigma_c [N/m] (eq. 5.5).
+        contact_memory_s: how long sigma_n keeps a lost contact's last normal [s].
+        contact_threshold_n: a load cell reading under this force is "no contact" [N]. A
+            fingertip moving through air reads up to 0.15 N (its inertia, measured during a
+            guarded move), which at 0.1 N counted as touching 3 cm from the towel roll.
     """
 
     schema_version: int = SCHEMA_VERSION
@@ -108,6 +112,8 @@ class Settings(_Model):
     ramp_s: float = Field(default=0.2, ge=0)
     nested_horizon_s: float = Field(default=1.0, gt=0)
     kappa_gf: float = Field(default=20.0, gt=0)
+    contact_memory_s: float = Field(default=0.5, ge=0)
+    contact_threshold_n: float = Field(default=0.25, ge=0)
     potentials: dict[str, PotentialGains] = Field(default_factory=_potentials)
     output_tolerance: dict[str, float] = Field(default_factory=_tolerances)
     overrides: dict[str, Override] = Field(default_factory=dict)

@@ -37,7 +37,7 @@ class Robot:
         self.kin = self.servo.kin
         self.pin = pin
         self.params = self.world.params
-        self.cells = LoadCells(self.world)
+        self.cells = LoadCells(self.world, threshold_n=self.settings.contact_threshold_n)
         self.dofs: tuple[str, ...] = actuated_dofs()
         self.n = len(self.dofs)
         self.dof_index = {d: i for i, d in enumerate(self.dofs)}

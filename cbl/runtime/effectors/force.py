@@ -31,6 +31,17 @@ class ForceJacobian(EachEffector):
 
         return PositionJacobian().jacobian(cycle, resources)
 
+    def member_blocks(self, cycle, resources) -> list[list[np.ndarray]]:
+        """Per resource, K_j^-1 J (3 x 26) of each physical member."""
+        return [[self.leaf(cycle, name) for name, _ in r.leaves] for r in resources]
+
+    def member_jacobians(self, cycle, resources) -> list[list[np.ndarray]]:
+        """Per resource, the position Jacobian (3 x 26) of each physical member."""
+        from cbl.runtime.effectors.kinematic import PositionJacobian
+
+        pj = PositionJacobian()
+        return [[pj.leaf(cycle, name) for name, _ in r.leaves] for r in resources]
+
 
 class MomentJacobian(EachEffector):
     """tau_m(contact+): K_j^-1 J_w per contact."""

@@ -5,6 +5,14 @@ the load cell's external wrench), so a force controller pushing with 1 N along a
 normal has the reference kappa_f * sigma_n (eq. 4.24). sigma_n is the fingertip's outward
 normal at the located contact, the direction a frictionless contact pushes; zero when the tip
 touches nothing.
+
+Virtual contacts (eq. 4.32). Normals, positions and residuals average their members. The force
+and moment a virtual finger applies are its members' *sum*: a virtual finger is one finger made
+of several, and what it pushes with is the net of its members (Arbib, Iberall and Lyons' virtual
+finger). Averaging forces too would make ``r23`` press |alpha| = 2 times as hard as ``r1`` when
+both track kappa_f, a net push of kappa_f on the held object (measured: the 0.3 kg towel roll
+slid 2.5 cm and tipped under pi_sgx|(r1, r23) with averaged forces). With the sum, opposing
+virtual fingers tracking the same force reference are in balance.
 """
 
 from __future__ import annotations
@@ -14,8 +22,16 @@ import numpy as np
 from cbl.runtime.sensors.base import EachSensor
 
 
-class ContactForce(EachSensor):
-    """sigma_f(contact+): force applied by each contact [N], world frame (eq. 3.17)."""
+class _SummedSensor(EachSensor):
+    """A virtual contact's item is the sum of its members' items (see the module docstring)."""
+
+    def item(self, cycle, r):
+        return sum(self.leaf(cycle, name) for name, _ in r.leaves)
+
+
+class ContactForce(_SummedSensor):
+    """sigma_f(contact+): force applied by each contact [N], world frame (eq. 3.17); a
+    virtual contact's is its members' net force."""
 
     name, kinds, equation = "sigma_f", frozenset({"contact"}), "3.17"
 
@@ -24,8 +40,9 @@ class ContactForce(EachSensor):
         return -(r.rotation @ r.force_n)
 
 
-class ContactMoment(EachSensor):
-    """sigma_m(contact+): moment applied by each contact about its tip centre [N m], world."""
+class ContactMoment(_SummedSensor):
+    """sigma_m(contact+): moment applied by each contact about its tip centre [N m], world;
+    a virtual contact's is its members' sum."""
 
     name, kinds = "sigma_m", frozenset({"contact"})
 
@@ -35,19 +52,44 @@ class ContactMoment(EachSensor):
 
 
 class ContactNormal(EachSensor):
-    """sigma_n(contact+): unit contact normal, pointing into the touched surface (eq. 4.10);
-    zero without contact. A virtual contact averages the normals of its members that touch
-    (eq. 4.32; see :func:`cbl.runtime.sensors.residual.touching_average`)."""
+    """sigma_n(contact+): unit contact normal, pointing into the touched surface (eq. 4.10).
+    A virtual contact averages the normals of its members that touch (eq. 4.32; see
+    :func:`cbl.runtime.sensors.residual.touching_average`).
+
+    A contact that has just lost its surface keeps its last located normal for
+    ``Settings.contact_memory_s``, so the sliding force term kappa_f sigma_n (eq. 4.24) presses
+    it back instead of letting it go (the load cell's own recent past, no object model); zero
+    after that, or if it never touched."""
 
     name, kinds, equation = "sigma_n", frozenset({"contact"}), "4.10"
 
     def leaf(self, cycle, name):
-        return contact_normal(cycle, name)
+        return remembered_normal(cycle, name)
 
     def item(self, cycle, r):
         from cbl.runtime.sensors.residual import touching_average
 
-        return touching_average(cycle, r)[1]
+        n = touching_average(cycle, r)[1]
+        if float(np.linalg.norm(n)) > 1e-9 or len(r.leaves) == 1:
+            return n if len(r.leaves) > 1 else self.leaf(cycle, r.leaves[0][0])
+        n = sum(w * self.leaf(cycle, name) for name, w in r.leaves)
+        norm = float(np.linalg.norm(n))
+        return n / norm if norm > 1e-9 else n
+
+
+def remembered_normal(cycle, name: str) -> np.ndarray:
+    """The located normal, or the last one within ``contact_memory_s`` of losing contact."""
+    robot = cycle.robot
+    memory = robot.__dict__.setdefault("_normal_memory", {})
+    n = contact_normal(cycle, name)
+    if float(np.linalg.norm(n)) > 1e-9:
+        memory[name] = (cycle.time_s, n)
+        return n
+    last = memory.get(name)
+    if last is not None and cycle.time_s - last[0] <= robot.settings.contact_memory_s \
+            and cycle.time_s >= last[0]:
+        return last[1]
+    return n
 
 
 def contact_normal(cycle, name: str) -> np.ndarray:

@@ -55,6 +55,12 @@ def touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
     total = sum(w for _, w in touching)
     point = sum(w * contact_point(cycle, n) for n, w in touching) / total
     normal = sum(w * contact_normal(cycle, n) for n, w in touching) / total
+    if len(r.leaves) > 1:
+        # A virtual finger applies one unit frictionless force along its average normal: two
+        # tips 25 mm either side of a 5 cm roll's diameter average to 0.9, which would leave a
+        # force residual of 0.1 that no sliding removes.
+        norm = float(np.linalg.norm(normal))
+        normal = normal / norm if norm > 1e-9 else normal
     return point, normal
 
 
@@ -77,8 +83,23 @@ def points_and_normals(cycle, resources) -> tuple[list[np.ndarray], list[np.ndar
     return points, normals
 
 
-class ForceResidual(Sensor):
-    """sigma_fr(contact|gravity+): sum of the resources' unit normals (eq. 4.11)."""
+def all_touching(cycle, resources) -> bool:
+    """Whether every contact resource has a member that touches something (gravity always
+    acts). A residual over contacts that do not touch has no value: without this, the sum of
+    the normals of nothing reads zero and ``phi_fr`` / ``phi_mr`` converge with the hand open."""
+    return all(r.kind == "gravity" or any(cycle.readings[n].estimate is not None for n, _ in r.leaves)
+               for r in resources)
+
+
+class _Residual(Sensor):
+    def has_value(self, cycle, resources) -> bool:
+        """No value unless every resource touches (:func:`all_touching`)."""
+        return all_touching(cycle, resources)
+
+
+class ForceResidual(_Residual):
+    """sigma_fr(contact|gravity+): sum of the resources' unit normals (eq. 4.11). No value while
+    a contact resource touches nothing (its objective then is not converged)."""
 
     name, kinds, equation = "sigma_fr", frozenset({"contact", "gravity"}), "4.11"
 
@@ -90,8 +111,9 @@ class ForceResidual(Sensor):
         return np.sum(normals, axis=0)
 
 
-class MomentResidual(Sensor):
-    """sigma_mr(contact|gravity+): sum of (p_i - c) x n_i about the contact centroid c (eq. 4.15)."""
+class MomentResidual(_Residual):
+    """sigma_mr(contact|gravity+): sum of (p_i - c) x n_i about the contact centroid c
+    (eq. 4.15). No value while a contact resource touches nothing."""
 
     name, kinds, equation = "sigma_mr", frozenset({"contact", "gravity"}), "4.15"
 
