@@ -20,10 +20,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cbl.errors import RuntimeFailure
+
 from cbl.runtime import references as R
 from cbl.runtime.compose import Evaluator
 from cbl.runtime.convergence import Track
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
+
+
+# Failure codes of sensors that have no value for a while (the camera sees no blob): an
+# objective that is only watched records "no value" instead of ending the step.
+UNAVAILABLE = frozenset({"vision", "no-blob"})
 
 
 def plan_primitives(node) -> list[PlanPrimitive]:
@@ -116,7 +123,15 @@ class Executor:
             if rec is not None:
                 track.update(cycle.time_s, rec.error, rec.gradient, settle)
             else:
-                e = self.evaluator.error(probe, cycle, probe_records)
+                try:
+                    e = self.evaluator.error(probe, cycle, probe_records)
+                except RuntimeFailure as exc:
+                    if exc.code not in UNAVAILABLE:
+                        raise
+                    # A watched objective whose sensor has no value now (no blob in view) does
+                    # not hold; it must not end the step that is running something else.
+                    track.update(cycle.time_s, float("nan"), None, settle)
+                    continue
                 track.update(cycle.time_s, float(np.linalg.norm(e)), None, settle)
 
     def run_step(self, node, until: list[str] | None, timeout_s: float, interrupted=None) -> StepOutcome:

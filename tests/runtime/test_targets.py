@@ -33,3 +33,13 @@ def test_orientation_controller_turns_the_fingertip_frame():
                                "phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.25, 0.90]) timeout 6\n")
     track = next(t for t in program.executor.tracks if t.name.startswith("phi_r"))
     assert track.errors[-1] < 0.5 * track.errors[0], (track.errors[0], track.errors[-1])
+
+
+def test_watched_vision_objective_without_a_blob_does_not_end_the_step():
+    """An objective only watched (not running) whose camera sees no blob reads "no value" and
+    does not hold, while the running reach converges."""
+    run, program, _ = run_text("use dexter\nobjective seen = phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))\n"
+                               "run phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) timeout 5\n")
+    assert run.steps[0].status == "converged"
+    seen = next(t for t in program.executor.tracks if t.name == "seen")
+    assert not seen.holds
