@@ -63,11 +63,11 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
 
     scene_path, object_id = SCENES[object_name]
     scene = load_scene(root / scene_path)
-    # The guarded move and the sliding position term share this controller: a slower position
-    # gain keeps the approach gentle (a 0.25 kg roll tips over under about 0.9 N at grasp height).
-    res = "r1, r23" if contacts == 2 else "r1, r2, r3"
-    settings = Settings(overrides={f"phi_p|tau_p({res})^sigma_p({res})": Override(gain=1.5),
-                                   "phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)})
+    # The guarded move's position term (the reach steps have their own key) approaches slowly:
+    # a 0.25 kg roll tips over under about 0.9 N at grasp height. The sliding grasp's progress
+    # is not monotonic (a contact's force dips while the hand turns): it is judged over 4 s.
+    settings = Settings(overrides={"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)},
+                        stall_window_s=4.0)
     from cbl.experiments.start_pose import grasp_params
 
     sw = SceneWorld(scene, grasp_params(), seed=seed)

@@ -21,6 +21,9 @@ from cbl.runtime.execute import Executor, plan_primitives
 from cbl.runtime.program import Program
 
 CONTROLLERS = {2: "(r1, r23)", 3: "(r1, r2, r3)"}
+# How far past its start the guarded move aims each fingertip toward the axis [m]: the tips
+# start about 5 mm from the surface.
+GUARD_DEPTH_M = 0.01
 
 
 class TrialOutcome(BaseModel):
@@ -70,7 +73,7 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int) -> st
     tips = lambda q: [kin.frame_pose(q, contact_frame(c)).position for c in ("r1", "r2", "r3")]  # noqa: E731
     up, st = tips(q_up), tips(q_st)
 
-    def inward(p, d=0.02):
+    def inward(p, d=GUARD_DEPTH_M):
         h = np.array([axis_point[0] - p[0], axis_point[1] - p[1], 0.0])
         return p + d * h / np.linalg.norm(h)
 
@@ -78,10 +81,16 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int) -> st
     # Every fingertip guards its own approach (a virtual contact's average would stop when one
     # member touches and leave the other in the air).
     gm = [inward(p) for p in st]
+    # The reach moves the arm only: the open hand posture is its superior (tau_k's task null
+    # space leaves the fingers still), as the thesis's reach preshaped the hand.
+    f = pose.flexion_rad
+    hand = f"phi_k|tau_k(right_hand)^sigma_k(right_hand)([0, {f:.4f}, {f:.4f}, {f:.4f}])"
+    reach = "phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)"  # its own gain key (see REACH_KEY)
+    up, st = up[::-1], st[::-1]
     return (f"use dexter\n"
             f"objective grasped = phi_fr^sigma_fr{res} & phi_mr^sigma_mr{res}\n"
-            f"run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)({_vec(up)}) timeout 3\n"
-            f"run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)({_vec(st)}) timeout 3\n"
+            f"run {reach}({_vec(up)}) <| {hand} timeout 4\n"
+            f"run {reach}({_vec(st)}) <| {hand} timeout 3\n"
             f"run pi_gm|(r1, r2, r3)({_vec(gm)}) timeout 4\n"
             f"run pi_sgx|{res} until grasped timeout 20\n")
 

@@ -174,10 +174,34 @@ class Evaluator:
         y = np.zeros(cycle.robot.n)
         for r, item, members in zip(eff.resources, items, blocks(cycle, eff.resources)):
             for (name, w), jl in zip(r.leaves, members):
-                e = p.potential.difference(w * item, np.asarray(leaf(cycle, name), float))
+                e = p.potential.difference(w * self.member_item(cycle, r, name, item),
+                                           np.asarray(leaf(cycle, name), float))
                 jl = jl * mask if mask is not None and p.actuated else jl
                 y = y + jl.T @ p.potential.gradient(e, p.gain)
         return y
+
+    @staticmethod
+    def member_item(cycle, r, name: str, item: np.ndarray) -> np.ndarray:
+        """What one member of virtual contact ``r`` is asked for when the virtual finger's
+        reference is ``item``: a push along the virtual finger's normal (kappa sigma_n, the unit
+        average of its members' normals, eq. 4.32) is a push of the same size along the
+        member's own (remembered) normal; any other reference is shared as it is.
+
+        Pushing every member along the average normal drives each one sideways on a curved
+        surface: measured on the towel roll, r3 slid around the roll away from r2 and lost
+        contact, and once off the surface it was pushed along r2's normal, past the roll."""
+        from cbl.runtime.sensors.contact import remembered_normal
+        from cbl.runtime.sensors.residual import touching_average
+
+        if len(r.leaves) == 1 or item.size != 3:
+            return item
+        size = float(np.linalg.norm(item))
+        virtual = touching_average(cycle, r)[1]
+        own = remembered_normal(cycle, name)
+        if size < 1e-9 or float(np.linalg.norm(own)) < 1e-9 or float(np.linalg.norm(virtual)) < 1e-9 \
+                or abs(float(item @ virtual)) < 0.99 * size * float(np.linalg.norm(virtual)):
+            return item
+        return np.sign(float(item @ virtual)) * size * own
 
     def direction_rows(self, p: PlanPrimitive, cycle, mask, ref: np.ndarray) -> np.ndarray:
         """u_i^T J_l per item i of the reference and per physical member l of its resource (see
@@ -196,14 +220,16 @@ class Evaluator:
             blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
         items = np.asarray(ref, float).reshape(-1, 3)
         rows = []
-        for u, leaves in zip(items, blocks):
+        for r, u, leaves in zip(eff.resources, items, blocks):
             n = float(np.linalg.norm(u))
             if n > 1e-9:
-                for j in leaves:
+                for (name, _), j in zip(r.leaves, leaves):
+                    v = self.member_item(cycle, r, name, u) if len(r.leaves) > 1 else u
+                    u_l = v / max(float(np.linalg.norm(v)), 1e-12)
                     j = np.asarray(j, float)
                     if mask is not None and p.actuated:
                         j = j * mask
-                    rows.append((u / n) @ j)
+                    rows.append(u_l @ j)
         return np.vstack(rows) if rows else np.zeros((1, cycle.robot.n))
 
     def output(self, node, cycle, mask, records: dict):

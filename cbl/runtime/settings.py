@@ -65,7 +65,10 @@ def _potentials() -> dict[str, PotentialGains]:
 
 
 def _tolerances() -> dict[str, float]:
-    return {"Joint": 0.004, "Displacement": 0.001, "Surface": 0.001, "Rotation": 0.005,
+    # Displacement (tau_frx, tau_mrx): the force residual's gradient at its low-error threshold
+    # (0.1 x gain 0.05) is about 5 mm/s; at 1 mm/s a sliding grasp whose residuals were ten
+    # times under their thresholds never counted as converged (load-cell noise keeps it there).
+    return {"Joint": 0.004, "Displacement": 0.005, "Surface": 0.001, "Rotation": 0.005,
             "Position": 0.001, "Force": 0.02, "Moment": 0.002, "Orientation": 0.005,
             "Posture": 0.004, "ImagePosition": 0.5}
 
