@@ -15,15 +15,15 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 from cbl.compiler.api import check_source
-from cbl.experiments.start_pose import StartPose, solve_start
+from cbl.experiments.start_pose import StartPose, hand_joints, solve_start
 from cbl.robot.resources import contact_frame
 from cbl.runtime.execute import Executor, plan_primitives
 from cbl.runtime.program import Program
 
 CONTROLLERS = {2: "(r1, r23)", 3: "(r1, r2, r3)"}
-# How far past its start the guarded move aims each fingertip toward the axis [m]: the tips
-# start about 5 mm from the surface.
-GUARD_DEPTH_M = 0.01
+# How far inside the object's surface the guarded move aims each fingertip centre [m] (the tips
+# start 5 mm or more outside it; the set-up knows the object's radius, the controller does not).
+GUARD_DEPTH_M = 0.005
 
 
 class TrialOutcome(BaseModel):
@@ -66,16 +66,48 @@ def contact_line_orientation(points: list[np.ndarray], contacts: int) -> float:
     return float(math.acos(min(1.0, c)))
 
 
-def trial_program(kin, params, pose: StartPose, axis_point, contacts: int) -> str:
+def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> StartPose:
+    """The start pose with the hand opened so that every fingertip centre stays ``clearance_m``
+    from the object's axis horizontally: a tilted contact line brings the tips cos(tilt) closer
+    (measured: at 0.77 rad tilt the flexion-0.9 hand put the tips 4.7 cm from the axis, inside
+    the roll's 5 cm radius, and the reach down knocked it)."""
+    import dataclasses
+
+    def horizontal(f):
+        q = kin.q(params.ready_pose_rad)
+        for joint, v in hand_joints(f, params).items():
+            q[kin.index(joint)] = v
+        palm = kin.frame_pose(q, "right_palm")
+        tips = [palm.rotation.T @ (kin.frame_pose(q, contact_frame(c)).position - palm.position)
+                for c in ("r1", "r2", "r3")]
+        centre = (tips[0] + (tips[1] + tips[2]) / 2) / 2
+        rot = pose.palm_rotation()
+        return min(float(np.linalg.norm((rot @ (t - centre))[:2])) for t in tips)
+
+    lo, hi = 0.0, pose.flexion_rad  # smaller flexion opens the hand
+    if horizontal(hi) >= clearance_m:
+        return pose
+    for _ in range(20):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if horizontal(mid) >= clearance_m else (lo, mid)
+    return dataclasses.replace(pose, flexion_rad=lo)
+
+
+def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radius_m: float = 0.05) -> str:
     """The trial's cbl program text."""
-    q_up, _ = solve_start(kin, params, pose, axis_point, lift_m=0.10)
+    pose = open_for_tilt(kin, params, pose)
+    lift = 0.10 + 0.07 * abs(math.sin(pose.tilt_rad))  # the low side's tips clear the roll's top
+    q_up, _ = solve_start(kin, params, pose, axis_point, lift_m=lift)
     q_st, _ = solve_start(kin, params, pose, axis_point, seed_q=q_up)
     tips = lambda q: [kin.frame_pose(q, contact_frame(c)).position for c in ("r1", "r2", "r3")]  # noqa: E731
     up, st = tips(q_up), tips(q_st)
 
-    def inward(p, d=GUARD_DEPTH_M):
+    def inward(p):
+        # to GUARD_DEPTH_M inside the surface, horizontally toward the axis
         h = np.array([axis_point[0] - p[0], axis_point[1] - p[1], 0.0])
-        return p + d * h / np.linalg.norm(h)
+        dist = float(np.linalg.norm(h))
+        stop = radius_m + params.hand.tip_radius_m - GUARD_DEPTH_M
+        return p + max(dist - stop, 0.0) * h / dist
 
     res = CONTROLLERS[contacts]
     # Every fingertip guards its own approach (a virtual contact's average would stop when one

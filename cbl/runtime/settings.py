@@ -59,7 +59,10 @@ def _potentials() -> dict[str, PotentialGains]:
         "phi_f": PotentialGains(gain=30.0, low_error={"Force": 0.15}),
         "phi_m": PotentialGains(gain=30.0, low_error={"Moment": 0.005}),
         "phi_k": PotentialGains(gain=1.5, low_error={"Posture": 0.05}),
-        "phi_fr": PotentialGains(gain=0.05, low_error={"Force": 0.1}),
+        # A good grasp's force residual (sum of unit normals) is under 0.3 in the thesis (4.5.2);
+        # on the simulated roll the sliding grasp settles at 0.10-0.17 (about 10 deg from
+        # opposition) with load-cell noise, so 0.2 counts as low.
+        "phi_fr": PotentialGains(gain=0.05, low_error={"Force": 0.2}),
         "phi_mr": PotentialGains(gain=0.5, low_error={"Moment": 0.005}),
     }
 
