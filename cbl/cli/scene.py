@@ -8,9 +8,7 @@ head camera or an outside overview camera. PyBullet is imported only when render
 from __future__ import annotations
 
 import argparse
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 
@@ -39,20 +37,19 @@ def _load(path: str):
 
 def write_png(image, out: Path) -> None:
     """Write an (H, W, 3) uint8 image as PNG atomically (temp file, then rename)."""
+    import io
+
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from cbl.cli.common import write_atomic
+
     out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".png")
-    os.close(fd)
-    try:
-        plt.imsave(tmp, image)
-        os.replace(tmp, out)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    buf = io.BytesIO()
+    plt.imsave(buf, image, format="png")
+    write_atomic(out, buf.getvalue())
 
 
 def _render(args) -> int:
