@@ -1,20 +1,34 @@
 # Localize, reach and grasp from vision alone (section 7.1-7.2): track the blob with the head,
-# reach the right hand's opposition (r1 against r23) over the object, perpendicular to its major
-# axis, lower it around the object, close with a guarded move and slide to a grasp.
+# lift the open hand clear of the table, reach the right hand's opposition (r1 against r23) over
+# the object perpendicular to its major axis, lower it around the object, close the fingers and
+# slide to a grasp. Runs on Dexter with Barrett's open finger rest (fully open is flat,
+# cbl.vision.trials.barrett_params): with the upright default rest the open fingertips are
+# 3.2 cm apart and cannot straddle the 10 cm towel roll.
+#
+# pi_open holds the fingers at flexion 0.7 (fingertips about 8.7 cm from the hand's axis): as the
+# superior of each reach it takes the hand joints, so tau_p(r1, r23) moves the arm only and the
+# hand does not close on the way (the runtime gives subordinates of tau_k the task null space).
 # The reach targets c + kappa * maj3, the upper end of the major axis (sigma_maj3 points up),
 # rather than eq. 7.8's nearer of c +- kappa * maj3: from the ready pose the hand is below the
-# roll's middle, so the symmetric set sends it to the lower end, sweeping the roll over. The
-# pre-grasp (kappa 1.1) leaves the open fingertips 1 cm above the top; kappa 0.3 straddles it.
+# roll's middle, so the symmetric set sends it to the lower end, sweeping the roll over. The lift
+# to a fixed height above the ready pose (no object pose in it) keeps the hand from sweeping the
+# roll's top on the way over; kappa 2.0 leaves the fingertips 10 cm above the top; kappa 0.3 is
+# the lowest the finger knuckles clear the rim. pi_close closes only the hand (the arm holds
+# still); its motor target lies past the roll's surface, so the fingers stop on the roll and the
+# clutch lets the motors reach it.
 use dexter
 scene "scenes/towel_roll.json"
 
 def pi_above|G(kappa) = phi_p|tau_p(G)^sigma_p(G)(sigma_cent3(cam_l, cam_r) + kappa * sigma_maj3(cam_l, cam_r))
+def pi_open|H = phi_k|tau_k(H)^sigma_k(H)([0.0, 0.7, 0.7, 0.7])
+def pi_close|H = phi_k|tau_k(H)^sigma_k(H)([0.0, 1.3, 1.3, 1.3])
 
 objective tracked = phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))
 objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)
 
 run pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
-run pi_above|({r1, r23})(1.1) until converged timeout 12
-run pi_rmaj2|(r1, r23)(pi / 2) <| pi_above|({r1, r23})(0.3) until converged timeout 10
-run pi_gm|(r1, r23)(sigma_cent3(cam_l, cam_r) + 0.3 * sigma_maj3(cam_l, cam_r), sigma_cent3(cam_l, cam_r) + 0.3 * sigma_maj3(cam_l, cam_r)) until converged timeout 10
+run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.537, -0.25, 1.08], [0.363, -0.275, 1.08], [0.363, -0.225, 1.08]) <| pi_open|right_hand until converged timeout 8
+run pi_rmaj2|(r1, r23)(pi / 2) <| pi_above|({r1, r23})(2.0) <| pi_open|right_hand until converged timeout 10
+run pi_rmaj2|(r1, r23)(pi / 2) <| pi_above|({r1, r23})(0.3) <| pi_open|right_hand until converged timeout 10
+run pi_close|right_hand until converged timeout 5
 run pi_sgx|(r1, r23) until grasped timeout 20

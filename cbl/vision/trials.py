@@ -36,12 +36,13 @@ class Trial:
 
 
 def run_program(text: str, path: str, scene, *, seed: int = 0, settings=None, plot_dir=None,
-                inspect=None, on_start=None) -> Trial:
+                inspect=None, on_start=None, params=None) -> Trial:
     """Run program ``text`` (named ``path``) in ``scene``.
 
     Args:
         on_start: called with the :class:`cbl.runtime.state.Robot` before the program runs.
         inspect: called with the robot after the program ended; its value is ``measured``.
+        params: the robot's :class:`cbl.robot.params.RobotParams` (default: the default table).
     """
     import time
 
@@ -57,7 +58,7 @@ def run_program(text: str, path: str, scene, *, seed: int = 0, settings=None, pl
     program = Program(check, settings, scene)
     if plot_dir is not None:
         Path(plot_dir).mkdir(parents=True, exist_ok=True)
-    world = SceneWorld(scene, seed=seed)
+    world = SceneWorld(scene, params, seed=seed)
     try:
         robot = Robot(world, settings)
         if on_start is not None:
@@ -166,8 +167,20 @@ def trial_positions(n: int, seed: int = 0) -> list[tuple[float, float]]:
     return [(float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1))) for _ in range(n)]
 
 
-def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 3) -> LrgOutcome:
-    """Run the localize-reach-grasp program ``text`` with the roll at ``xy``."""
+def barrett_params():
+    """Dexter with Barrett's finger zero: fully open is flat (``proximal_rest_rad`` 87.5 deg), so
+    the open fingertips span 28 cm and close around the 10 cm towel roll at about 1 rad of
+    flexion. With the default upright rest the open fingertips are 3.2 cm apart and cannot
+    straddle the roll at all (the issue-5 grasp experiments use the same table,
+    :func:`cbl.experiments.start_pose.grasp_params`)."""
+    from cbl.experiments.start_pose import grasp_params
+
+    return grasp_params()
+
+
+def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 3, params=None) -> LrgOutcome:
+    """Run the localize-reach-grasp program ``text`` with the roll at ``xy`` (robot ``params``,
+    default :func:`barrett_params`)."""
     start = towel_roll_scene(*xy)
 
     def inspect(robot):
@@ -179,7 +192,8 @@ def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 3) -> LrgO
         touch = {c: float(np.linalg.norm(cells[c].force_n)) > TOUCH_N for c in ("r1", "r2", "r3")}
         return centre, axis, opposition_angle_deg(line, axis), touch
 
-    trial = run_program(text, path, start, seed=seed, inspect=inspect)
+    trial = run_program(text, path, start, seed=seed, inspect=inspect,
+                        params=params if params is not None else barrett_params())
     centre, axis, angle, touch = trial.measured
     steps = tuple((s.status, s.simulated_s) for s in trial.result.steps) if trial.result else ()
     n_steps = len(trial.result.steps) if trial.result else 0

@@ -7,7 +7,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from cbl.vision.trials import (fingertips, object_truth, opposition_angle_deg, run_program,
                                towel_roll_scene)
@@ -45,19 +44,27 @@ def test_rmaj3_at_right_angle_makes_the_fingertip_plane_normal_perpendicular_to_
     assert np.linalg.norm(centre[:2] - [0.55, 0.0]) < 0.005  # nothing was knocked
 
 
-@pytest.mark.xfail(reason="tau_p(contact) includes the finger motors, so the {r1, r23} centroid "
-                   "reach also closes the hand; at some roll positions the fingers knock the roll "
-                   "over (see the issue 6 report)", strict=False)
+def pregrasp_text() -> str:
+    """The shipped localize-reach-grasp program up to and including its descent (track, lift,
+    above the roll, lower around it), without the close and the grasp."""
+    lines = (ROOT / "programs" / "localize_reach_grasp.cbl").read_text().splitlines()
+    runs = [i for i, line in enumerate(lines) if line.startswith("run ")]
+    return "\n".join(lines[:runs[3] + 1]) + "\n"
+
+
 def test_pregrasp_reach_straddles_the_roll_perpendicular_without_touching():
-    """The reach steps of programs/localize_reach_grasp.cbl (above the roll, then
-    pi_rmaj2|(r1, r23)(pi / 2) <| pi_above(0.3)) end with the r1-r23 line within 10 degrees of
-    perpendicular to the true axis, the {r1, r23} centroid within 2 cm of the true axis, the
-    fingertips short of the roll's surface, and the roll where it stood."""
-    text = TRACK + ("run pi_above|({r1, r23})(1.1) until converged timeout 12\n"
-                    "run pi_rmaj2|(r1, r23)(pi / 2) <| pi_above|({r1, r23})(0.3) until converged timeout 10\n")
-    trial = run_program(text, "t.cbl", towel_roll_scene(0.53, -0.06), inspect=judge)
+    """The reach steps of programs/localize_reach_grasp.cbl (lift with the fingers held open,
+    pi_rmaj2|(r1, r23)(pi / 2) over the roll, then lowered around it), on Dexter with Barrett's
+    open finger rest, end with the r1-r23 line within 10 degrees of perpendicular to the true
+    axis, the {r1, r23} centroid within 2 cm of the true axis, the fingertips short of the
+    roll's surface, no load on the load cells and the roll where it stood."""
+    from cbl.vision.trials import barrett_params
+
+    trial = run_program(pregrasp_text(), "t.cbl", towel_roll_scene(0.53, -0.06), inspect=judge,
+                        params=barrett_params())
     assert trial.failure is None, trial.failure
     assert trial.result.ok, [s.message for s in trial.result.steps]
+    assert len(trial.result.steps) == 4
     centre, axis, tips, force = trial.measured
     line = np.array([tips[0], tips[1:].mean(axis=0)])
     assert abs(opposition_angle_deg(line, axis) - 90.0) < 10.0
@@ -82,4 +89,4 @@ def test_localize_reach_grasp_program_checks_and_uses_no_true_pose():
     assert check.ok
     program = Program(check)
     sensors = {p.sensor.name for s in program.steps for p in plan_primitives(s.plan)}
-    assert sensors <= {"sigma_p", "sigma_f", "sigma_fr", "sigma_mr", "sigma_n", "sigma_cent2"}
+    assert sensors <= {"sigma_p", "sigma_f", "sigma_fr", "sigma_mr", "sigma_n", "sigma_cent2", "sigma_k"}
