@@ -30,7 +30,8 @@ BARRETT_OPEN_REST_RAD = math.radians(90.0 - 2.46)
 
 def grasp_params():
     """Dexter with Barrett's finger zero (fully open is flat, ``proximal_rest_rad`` 87.5 deg),
-    so the open fingertips span 28 cm and close around a 10 cm roll at about 1 rad."""
+    so the open fingertips span 28 cm and close around a 10 cm roll at about 1 rad. Since
+    session 4 this is the default robot; kept so callers need not change."""
     from cbl.robot.params import default_params
 
     p = default_params()

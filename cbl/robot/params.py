@@ -145,7 +145,7 @@ class HandParams(_Model):
     Palm frame: origin at the hand mount, z out of the palm, y towards F3. F3 is fixed at
     ``f3_offset_m`` along +y; F1 and F2 turn about spread axes at x = -/+ ``spread_axis_offset_m``
     and reach their flexion axes ``knuckle_to_flexion_m`` along -y at spread 0. At zero flexion
-    the fingers point straight out of the palm.
+    the fingers lie nearly in the palm plane (``proximal_rest_rad``).
 
     Attributes:
         flexion_height_m: flexion axes above the hand mount.
@@ -157,9 +157,10 @@ class HandParams(_Model):
         proximal_rest_rad: how far the proximal link leans outward from the palm normal at
             zero flexion. Barrett's finger DH puts the open proximal link 2.46 deg above the palm
             plane (fully open is flat; 140 deg of flexion closes it 52 deg past upright), which
-            is what lets the fingertips open around a 10 cm towel roll (thesis 4.5.1): 87.5 deg.
-            The default 0 keeps the link upright at zero, where the open fingertip centres are
-            only 3.2 cm apart; the grasp experiments use 87.5 deg (cbl.experiments.start_pose).
+            is what lets the fingertips open around a 10 cm towel roll (thesis 4.5.1): the
+            default, 87.5 deg (the open fingertips span 28 cm and close around the roll at
+            about 1 rad of flexion). 0 is the old upright-finger geometry (open fingertip
+            centres only 3.2 cm apart).
         tip_radius_m: radius of the hemispherical cap (plausible; Dexter used ATI Nano17 cells,
             17 mm across).
         distal_per_proximal: coupling ratio before breakaway (distal = proximal / 3).
@@ -179,7 +180,7 @@ class HandParams(_Model):
     distal_length_m: float = 0.050
     distal_inner_offset_m: float = 0.0095
     distal_bend_rad: float = math.radians(42.0)
-    proximal_rest_rad: float = 0.0
+    proximal_rest_rad: float = math.radians(90.0 - 2.46)
     tip_radius_m: float = Field(default=0.010, gt=0)
     palm_radius_m: float = 0.045
     palm_mass_kg: float = 0.55

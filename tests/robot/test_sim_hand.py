@@ -58,9 +58,12 @@ def test_breakaway_proximal_stops_distal_keeps_closing(world):
     clutch = world.servo.clutches()["right_f3"]
     assert pb.getContactPoints(bodyA=world.robot_id, bodyB=block, physicsClientId=world.cid)
     assert clutch.broken
-    assert 0.1 < q["right_f3_prox"] < 1.0  # stopped by the block, far from the 2.4 target
+    # stopped by the block, far from the 2.4 target (the open finger lies nearly flat, so it
+    # meets the block above the palm only after passing upright at proximal_rest_rad)
+    assert h.proximal_rest_rad < q["right_f3_prox"] < 2.1
     assert q["right_f3_prox"] <= clutch.proximal_hold_rad + 0.02  # never closed further
-    assert q["right_f3_dist"] > clutch.proximal_hold_rad / 3 + 0.3  # the distal kept closing
+    # the distal kept closing past the coupling (toward its 0.84 rad limit)
+    assert q["right_f3_dist"] > clutch.proximal_hold_rad / 3 + 0.1
     # opening re-engages the clutch and the coupling returns
     world.servo.command({"right_f3": 0.0})
     world.settle(2.0)

@@ -19,6 +19,14 @@ def empty_scene() -> Scene:
     return Scene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready"}})
 
 
+def upright_fingers_scene(flexion_rad: float = 1.4) -> Scene:
+    """Dexter at an empty table with the right hand's fingers near upright. Barrett's open
+    fingers lie nearly in the palm plane (``proximal_rest_rad``): their tips span 28 cm and
+    touch the table when the arm moves low, and no arm motion alone brings them onto one plane."""
+    joints = {f"right_f{i}": flexion_rad for i in (1, 2, 3)}
+    return Scene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready", "joints_rad": joints}})
+
+
 def check(text: str, path: str = "test.cbl"):
     """Check a program's text; fail the test with the diagnostics if it has errors."""
     result = check_source(text, path)

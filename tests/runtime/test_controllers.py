@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cbl.robot.resources import contact_frame
-from runtime_helpers import empty_scene, run_text
+from runtime_helpers import empty_scene, run_text, upright_fingers_scene
 
 
 def tip_position(robot, contact: str) -> np.ndarray:
@@ -70,7 +70,8 @@ def test_posture_subject_to_position_keeps_the_fingertip():
     run, program, _ = run_text("use dexter\n"
                                "run phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) timeout 5\n"
                                "run phi_k|tau_k(right_arm)^sigma_k(right_arm) <| "
-                               "phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) timeout 3\n")
+                               "phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) timeout 3\n",
+                               scene=upright_fingers_scene())  # open flat fingers would brush the table
     tracks = {t.name: t for t in program.executor.tracks}
     tip = tracks["phi_p^sigma_p(r1)([0.5, -0.3, 0.9])"]
     posture = tracks["phi_k^sigma_k(right_arm)"]
@@ -90,7 +91,8 @@ def test_plane_reference_puts_three_contacts_on_a_plane():
     """plane(centroid, cone(z, pi/2)) moves r1, r2, r3 onto a vertical plane through their
     centroid (eq. 7.10-7.13): the smallest spread of the contacts off that plane vanishes."""
     run, _, robot = run_text("use dexter\nrun phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)"
-                             "(plane(sigma_p({r1, r2, r3}), cone(unit([0.0, 0.0, 1.0]), pi / 2))) timeout 4\n")
+                             "(plane(sigma_p({r1, r2, r3}), cone(unit([0.0, 0.0, 1.0]), pi / 2))) timeout 4\n",
+                             scene=upright_fingers_scene())
     assert run.steps[0].objectives[0].error < 0.005
     pts = np.array([robot.final_tip[c] for c in ("r1", "r2", "r3")])
     d = pts - pts.mean(axis=0)
