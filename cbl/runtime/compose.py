@@ -91,7 +91,8 @@ class Evaluator:
             y, _ = self.output(node.node, cycle, None, records)
             return p.potential.retract(x, self.settings.nested_horizon_s * y)
         if isinstance(node, R.RefOp):
-            return R.apply_op(node.op, [self._ref(a, cycle, p, x, records) for a in node.args])
+            floor = R.unit_floor(node.args[0], self.settings) if node.op == "unit" else 1e-12
+            return R.apply_op(node.op, [self._ref(a, cycle, p, x, records) for a in node.args], floor)
         if isinstance(node, R.RefSet):
             members: list[np.ndarray] = []
             for m in node.members:

@@ -5,6 +5,12 @@ output displacement, added to the superior's current sensor value, is the refere
 arithmetic on those, or a set of references: the controller servos to the member nearest the
 sensor value each cycle (eq. 3.5). Sets are explicit (``{a, b}``), ``c +- d`` (eq. 7.8), or the
 lines and planes through a point whose direction lies on a cone (eq. 7.9-7.13).
+
+``unit(v)`` is zero, not a direction, for an item whose magnitude is at or under a floor or has
+no value (NaN). The floor is 1e-12 except for a sensor that reads a load cell: ``unit(sigma_f(M))``
+uses ``Settings.contact_threshold_n``, since a fingertip touching nothing reads noise and its
+inertia (up to 0.15 N) in a random direction, and the guarded move's force term
+``kappa_gm * unit(sigma_f(M))`` (eq. 5.13) would push that way (see :func:`unit_floor`).
 """
 
 from __future__ import annotations
@@ -114,21 +120,32 @@ def _items(v: np.ndarray, dim: int = 3) -> np.ndarray:
     return v.reshape(-1, dim)
 
 
-def apply_op(op: str, args: list):
-    """Arithmetic on evaluated references; sets map member-wise."""
+def unit_floor(node, settings) -> float:
+    """Magnitude at or under which ``unit`` of the reference ``node`` is zero: the contact
+    threshold [N] for a force sensor (``sigma_f``: a tip touching nothing has no force
+    direction), else 1e-12."""
+    if isinstance(node, RefSensor) and getattr(node.sensor, "kind", None) == "Force":
+        return float(settings.contact_threshold_n)
+    return 1e-12
+
+
+def apply_op(op: str, args: list, floor: float = 1e-12):
+    """Arithmetic on evaluated references; sets map member-wise. ``floor``: see ``unit``
+    (module docstring)."""
     if any(isinstance(a, Candidates) for a in args):
         sets = [a.members if isinstance(a, Candidates) else [a] for a in args]
         import itertools
 
-        return Candidates([apply_op(op, list(c)) for c in itertools.product(*sets)])
+        return Candidates([apply_op(op, list(c), floor) for c in itertools.product(*sets)])
     if op == "neg":
         return -args[0]
     if op == "stack":
         return np.concatenate(args)
     if op == "unit":
-        v = _items(args[0])
+        v = _items(np.asarray(args[0], float))
         n = np.linalg.norm(v, axis=1, keepdims=True)
-        return np.where(n > 1e-12, v / np.maximum(n, 1e-12), 0.0).reshape(-1)
+        ok = np.isfinite(n) & (n > max(floor, 1e-12))
+        return np.where(ok, np.nan_to_num(v) / np.where(ok, n, 1.0), 0.0).reshape(-1)
     if op == "norm":
         return np.linalg.norm(_items(args[0]), axis=1)
     a, b = args
