@@ -4,8 +4,12 @@ Every objective (phi, sigma) with its reference is tracked every cycle, running 
 error |e| and a gradient magnitude. While a running controller contains the objective, the
 gradient is what the objective contributes to the controller's output (its projected gradient,
 eq. 3.30); otherwise, since "to determine controller convergence, it is not necessary to know
-the effector transform", it is the rate of change of the error |d|e|/dt| (smoothed), compared
-with ``low_error / settling_window``.
+the effector transform", it is the rate of change of the error |d|e|/dt|, compared with
+``low_error / settling_window / 4``. The rate is the least-squares slope of |e| over the last
+settling window, not a per-cycle difference: load-cell noise moves the force residual by 0.01-0.05
+a cycle (1-10 per second) while its trend is still, so a per-cycle rate never fell under the
+tolerance and ``until opposed`` never held on a watched residual. Until a full window of values
+has been seen (since the step started or the sensor last had no value) the rate is infinite.
 
 An objective is *converged* when its gradient has stayed under its tolerance for the settling
 window, *converged with low error* (p = 1, eq. 3.37) when its error is also under the
@@ -15,8 +19,23 @@ bit vector b(s) = p(m_|M|) ... p(m_1) (eq. 3.39): the first objective is the rig
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass, field
+
+import numpy as np
+
+
+def window_slope(times: list[float], errors: list[float], since: float) -> float:
+    """|slope| [units/s] of the least-squares line through the samples at ``t >= since``."""
+    i = bisect.bisect_left(times, since)
+    t = np.asarray(times[i:], float)
+    e = np.asarray(errors[i:], float)
+    if t.size < 2:
+        return float("inf")
+    t = t - t.mean()
+    den = float(t @ t)
+    return abs(float(t @ (e - e.mean())) / den) if den > 0 else float("inf")
 
 
 @dataclass
@@ -32,6 +51,7 @@ class Track:
     gradient: float = float("nan")
     rate: float = 0.0
     small_since: float | None = None
+    valid_since: float | None = None
     converged: bool = False
     times: list[float] = field(default_factory=list)
     errors: list[float] = field(default_factory=list)
@@ -52,7 +72,7 @@ class Track:
         self.running = running
         if tolerance is not None:
             self.tolerance = tolerance
-        self.small_since = None
+        self.small_since = self.valid_since = None
         self.converged = False
         self.times, self.errors, self.gradients = [], [], []
 
@@ -62,30 +82,36 @@ class Track:
         starts afresh when the value returns."""
         if math.isnan(error):
             self._last, self.rate, self.small_since, self.converged = None, 0.0, None, False
+            self.valid_since = None
             self.error, self.gradient = error, float("nan")
             self.times.append(t)
             self.errors.append(error)
             self.gradients.append(float("nan"))
             return
-        if self._last is not None and t > self._last[0]:
-            dt = t - self._last[0]
-            raw = abs(error - self._last[1]) / dt
-            alpha = min(1.0, dt / max(settle_s / 4, dt))
-            self.rate += alpha * (raw - self.rate)
+        if self.valid_since is None:
+            self.valid_since = t
         self._last = (t, error)
+        self.times.append(t)
+        self.errors.append(error)
         if gradient is None:
+            full = t - self.valid_since >= settle_s - 1e-9
+            self.rate = window_slope(self.times, self.errors, max(self.valid_since, t - settle_s)) if full \
+                else float("inf")
             g, tol = self.rate, self.low_error / max(settle_s, 1e-3) / 4
         else:
             g, tol = gradient, self.tolerance
         self.error, self.gradient = error, g
+        if gradient is None:  # the window already spans the settling time
+            self.small_since = t if g < tol else None
+            self.converged = g < tol
+            self.gradients.append(g)
+            return
         if g < tol:
             if self.small_since is None:
                 self.small_since = t
         else:
             self.small_since = None
         self.converged = self.small_since is not None and t - self.small_since >= settle_s - 1e-9
-        self.times.append(t)
-        self.errors.append(error)
         self.gradients.append(g)
 
 
