@@ -137,7 +137,8 @@ class LrgOutcome:
         seed: trial seed (simulator noise and position).
         x_m, y_m: where the roll stood [m].
         steps: (status, simulated s) per step that ran.
-        reached: the track and reach steps all converged.
+        reached: the track and reach steps (the first ``reach_steps``: track, lift, over the
+            roll, lowered around it) all converged.
         grasped: the last step ended with its objective holding, both r1 and a member of r23
             touch the roll, and the roll is still upright within 3 cm of where it stood.
         opposition_deg: angle of the r1-r23 line to the roll's true axis after the reach [deg].
@@ -170,15 +171,16 @@ def trial_positions(n: int, seed: int = 0) -> list[tuple[float, float]]:
 def barrett_params():
     """Dexter with Barrett's finger zero: fully open is flat (``proximal_rest_rad`` 87.5 deg), so
     the open fingertips span 28 cm and close around the 10 cm towel roll at about 1 rad of
-    flexion. With the default upright rest the open fingertips are 3.2 cm apart and cannot
-    straddle the roll at all (the issue-5 grasp experiments use the same table,
-    :func:`cbl.experiments.start_pose.grasp_params`)."""
+    flexion. With the old upright rest (``proximal_rest_rad`` 0) the open fingertips are 3.2 cm
+    apart and cannot straddle the roll at all. The grasp experiments use the same table
+    (:func:`cbl.experiments.start_pose.grasp_params`); passing it explicitly keeps the trials
+    independent of which rest is the default."""
     from cbl.experiments.start_pose import grasp_params
 
     return grasp_params()
 
 
-def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 3, params=None) -> LrgOutcome:
+def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 4, params=None) -> LrgOutcome:
     """Run the localize-reach-grasp program ``text`` with the roll at ``xy`` (robot ``params``,
     default :func:`barrett_params`)."""
     start = towel_roll_scene(*xy)
