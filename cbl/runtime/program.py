@@ -187,7 +187,7 @@ def _probe_of(p):
 
 
 def _progress_line(r: StepResult) -> str:
-    errs = ", ".join(f"{o.name}: {o.error:.4g}" for o in r.objectives[:4])
+    errs = ", ".join(f"{o.name}: " + ("no value" if o.error is None else f"{o.error:.4g}") for o in r.objectives[:4])
     more = f" (+{len(r.objectives) - 4} more)" if len(r.objectives) > 4 else ""
     low = "low error" if r.low_error else "error not low"
     return (f"  {r.status} ({low}) after {r.cycles} cycles, {r.simulated_s:.3f} s simulated, "
