@@ -18,6 +18,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--max-tilt-deg", type=float, default=60.0,
                    help="largest tilt of the contact line from the good orientation [deg]")
+    g.add_argument("--traces", action="store_true",
+                   help="store every trial's per-cycle residual traces in grasp.json (MBs for 30 trials)")
     g.add_argument("--out", metavar="DIR", help="output folder (default runs/grasp_OBJECT_N)")
 
 
@@ -33,7 +35,9 @@ def run(args) -> int:
 
     result = run_experiment(args.object, args.contacts, args.trials, args.seed,
                             math.radians(args.max_tilt_deg), progress=say)
-    write_atomic(out / "grasp.json", result.model_dump_json(indent=2) + "\n")
+    traces = {"force_residual_trace", "moment_residual_trace", "force_error_trace_n"}
+    exclude = None if args.traces else {"outcomes": {"__all__": traces}}
+    write_atomic(out / "grasp.json", result.model_dump_json(indent=2, exclude=exclude) + "\n")
     write_atomic(out / "orientation.png", plot_orientations(result))
     write_atomic(out / "residuals.png", plot_residuals(result))
     print(f"{result.object}, {result.contacts} contacts: {result.converged}/{result.trials} converged, "

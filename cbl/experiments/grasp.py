@@ -21,6 +21,11 @@ from cbl.experiments.start_pose import StartPose
 
 SCHEMA_VERSION = 1
 SCENES = {"towel_roll": ("scenes/towel_roll.json", "roll")}
+# Height of the start pose's fingertip centroid [m] (the roll's top is at 0.952). At 0.89 the
+# open hand's proximal links can meet the roll's top edge (measured, trial 3 of seed 0: F2's
+# proximal link pressed 2.4 N, unsensed, and F1's tip never touched); at 0.91 they cleared it in
+# that trial, but the first 9 trials of seed 0 converged no more often (0/9 either way).
+START_HEIGHT_M = 0.89
 
 
 class GraspExperiment(BaseModel):
@@ -53,6 +58,10 @@ def sample_poses(n: int, seed: int, max_tilt_rad: float, height_m: float) -> lis
     return out
 
 
+def _fmt(x: float | None, digits: int) -> str:
+    return "none" if x is None else f"{x:.{digits}f}"
+
+
 def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_tilt_rad: float,
                    progress=None, root: Path = Path(".")) -> GraspExperiment:
     """Run the trials (one world, reset before each)."""
@@ -74,13 +83,13 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     outcomes = []
     try:
         robot = Robot(sw, settings)
-        for i, pose in enumerate(sample_poses(trials, seed, max_tilt_rad, 0.89)):
+        for i, pose in enumerate(sample_poses(trials, seed, max_tilt_rad, START_HEIGHT_M)):
             o = run_trial(sw, robot, scene, i, pose, contacts, object_id)
             outcomes.append(o)
             if progress:
                 progress(f"trial {i + 1}/{trials}: tilt {pose.tilt_rad:+.2f} rad, {o.status}, "
                          f"orientation {o.orientation_before_rad:.2f} -> {o.orientation_after_rad:.2f} rad, "
-                         f"force residual {o.force_residual:.3f}, moment residual {o.moment_residual_nm:.4f} N m, "
+                         f"force residual {_fmt(o.force_residual, 3)}, moment residual {_fmt(o.moment_residual_nm, 4)} N m, "
                          f"{o.contacts_touching} touching, object moved {o.object_moved_m * 100:.1f} cm, "
                          f"{o.wall_s:.1f} s wall")
     finally:

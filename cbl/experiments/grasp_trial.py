@@ -40,15 +40,20 @@ class TrialOutcome(BaseModel):
     touched: bool
     converged: bool
     status: str
-    force_residual: float
-    moment_residual_nm: float
+    force_residual: float | None  # None: a virtual finger touches nothing (no value)
+    moment_residual_nm: float | None
     contacts_touching: int
     object_moved_m: float
     wall_s: float
     simulated_s: float
-    force_residual_trace: list[float]
-    moment_residual_trace: list[float]
-    force_error_trace_n: list[float]
+    # per grasp-controller cycle; stored in grasp.json only with ``--traces``
+    force_residual_trace: list[float] = []
+    moment_residual_trace: list[float] = []
+    force_error_trace_n: list[float] = []
+
+
+def _value(x: float) -> float | None:
+    return None if math.isnan(x) else float(x)
 
 
 def _vec(points) -> str:
@@ -171,7 +176,7 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
         index=index, tilt_rad=pose.tilt_rad, azimuth_rad=pose.azimuth_rad,
         orientation_before_rad=before if before is not None else float("nan"),
         orientation_after_rad=after, reached=reached, touched=touched, converged=converged, status=status,
-        force_residual=float(grasped[0].error), moment_residual_nm=float(grasped[1].error),
+        force_residual=_value(grasped[0].error), moment_residual_nm=_value(grasped[1].error),
         contacts_touching=int(sum(c.readings[n].in_contact for n in names)), object_moved_m=moved,
         wall_s=time.perf_counter() - wall0, simulated_s=robot.time_s - t0,
         force_residual_trace=[float(e) for e in grasped[0].errors],
