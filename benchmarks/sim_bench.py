@@ -17,30 +17,23 @@ from cbl.sim.camera import StereoHead
 from cbl.sim.loadcell import LoadCells
 from cbl.sim.scene_world import SceneWorld
 from cbl.world.scene import load_scene
+from timing import per_call  # benchmarks/timing.py, next to this script
 
 SCENE = Path(__file__).resolve().parents[1] / "scenes" / "towel_roll.json"
-
-
-def _per_call(fn, n: int) -> float:
-    fn()
-    t = time.perf_counter()
-    for _ in range(n):
-        fn()
-    return (time.perf_counter() - t) / n
 
 
 def main() -> None:
     sw = SceneWorld(load_scene(SCENE))
     world, servo = sw.world, sw.servo
-    stepped = _per_call(lambda: world.step(1), 2000)
-    servo_only = _per_call(servo._apply, 2000)
+    stepped = per_call(lambda: world.step(1), 2000)
+    servo_only = per_call(servo._apply, 2000)
     sw.reset()
     physics = stepped - servo_only
     cells = LoadCells(world)
-    sensors = _per_call(cells.read_all, 2000)
+    sensors = per_call(cells.read_all, 2000)
     head = StereoHead(world)
-    stereo = _per_call(head.render_stereo, 30)
-    single = _per_call(lambda: head.render("cam_l"), 30)
+    stereo = per_call(head.render_stereo, 30)
+    single = per_call(lambda: head.render("cam_l"), 30)
 
     sw.reset()
     start = {d: servo.target[d] for d in servo.target}

@@ -17,40 +17,33 @@ from cbl.vision.features import features3, features3_contour
 from cbl.vision.head import head_axes, image_jacobian
 from cbl.vision.placement import place_object
 from cbl.vision.sensors import StereoVision, measure_view
-
-
-def _per_call(fn, n: int) -> float:
-    fn()
-    t = time.perf_counter()
-    for _ in range(n):
-        fn()
-    return (time.perf_counter() - t) / n
+from timing import per_call  # benchmarks/timing.py, next to this script
 
 
 def main() -> None:
     world, _, _ = place_object("towel_roll", (0.5, -0.15))
     vision = StereoVision(world)
     head, bg = vision.head, vision.background
-    render = _per_call(lambda: head.render("cam_l"), 10)
+    render = per_call(lambda: head.render("cam_l"), 10)
     t = time.perf_counter()
     bg.image("cam_l")
     background = time.perf_counter() - t
     imgs = {c: head.render(c) for c in ("cam_l", "cam_r")}
-    seg = _per_call(lambda: [measure_view(c, imgs[c], bg.image(c)) for c in imgs], 20) / 2
+    seg = per_call(lambda: [measure_view(c, imgs[c], bg.image(c)) for c in imgs], 20) / 2
     views = {c: measure_view(c, imgs[c], bg.image(c)) for c in imgs}
     vl, vr = views["cam_l"], views["cam_r"]
-    outline = _per_call(lambda: contour_points(vl.camera, vl.mask, vr.camera, vr.mask), 20)
+    outline = per_call(lambda: contour_points(vl.camera, vl.mask, vr.camera, vr.mask), 20)
     pts = contour_points(vl.camera, vl.mask, vr.camera, vr.mask)
-    feats = _per_call(lambda: features3_contour(pts, [1.0, 0.0, -1.0]), 20)
-    axes = _per_call(lambda: features3(vl.camera, vl.blob, vr.camera, vr.blob), 200)
+    feats = per_call(lambda: features3_contour(pts, [1.0, 0.0, -1.0]), 20)
+    axes = per_call(lambda: features3(vl.camera, vl.blob, vr.camera, vr.blob), 200)
 
     def fresh():
         vision._key = None
         return vision.sigma_cent3("cam_l", "cam_r")
 
-    full = _per_call(fresh, 5)
-    jac = _per_call(lambda: image_jacobian(vl.camera, [0.5, -0.15, 0.85], head_axes(world)), 200)
-    cached = _per_call(lambda: vision.sigma_len("cam_l", "cam_r"), 20)
+    full = per_call(fresh, 5)
+    jac = per_call(lambda: image_jacobian(vl.camera, [0.5, -0.15, 0.85], head_axes(world)), 200)
+    cached = per_call(lambda: vision.sigma_len("cam_l", "cam_r"), 20)
     world.close()
     print(f"one head camera render (TinyRenderer, 320x240)     {1e3 * render:7.2f} ms")
     print(f"background pair, first use per head pose            {1e3 * background:7.2f} ms")
