@@ -184,16 +184,16 @@ class _Printer:
         return "(" + ", ".join(self.expr(r, 1) for r in refs) + ")" if refs else ""
 
     def primitive(self, p: ast.Primitive) -> str:
+        sub = self.transform(p.effector) if p.effector else None
+        sup = self.transform(p.sensor) if p.sensor else None
+        return self.name(p.potential) + self.scripts(sub, sup, latex_bar=True) + self.refs(p.references)
+
+    def scripts(self, sub: str | None, sup: str | None, latex_bar: bool = False) -> str:
+        """The bar and hat: ``|sub^sup``, or ``|_{sub}^{sup}`` in LaTeX (eq. 3.6)."""
         if self.style == LATEX:
-            sub = "_{%s}" % self.transform(p.effector) if p.effector else ""
-            sup = "^{%s}" % self.transform(p.sensor) if p.sensor else ""
-            return f"{self.name(p.potential)}|{sub}{sup}{self.refs(p.references)}"
-        text = self.name(p.potential)
-        if p.effector:
-            text += "|" + self.transform(p.effector)
-        if p.sensor:
-            text += "^" + self.transform(p.sensor)
-        return text + self.refs(p.references)
+            text = "|" if (latex_bar or sub is not None) else ""
+            return text + ("_{%s}" % sub if sub is not None else "") + ("^{%s}" % sup if sup is not None else "")
+        return ("|" + sub if sub is not None else "") + ("^" + sup if sup is not None else "")
 
     def group(self, g: ast.ResourceGroup | None) -> str:
         if g is None:
@@ -206,19 +206,9 @@ class _Printer:
 
     def call(self, c: ast.Call) -> str:
         hat = c.hat if c.hat is not None and c.bar is not None and c.hat.items != c.bar.items else None
-        if self.style == LATEX:
-            text = self.name(c.name)
-            if c.bar is not None:
-                text += "|_{%s}" % self.group(c.bar)
-            if hat is not None:
-                text += "^{%s}" % self.group(hat)
-            return text + self.refs(c.references)
-        text = self.name(c.name)
-        if c.bar is not None:
-            text += "|" + self.group(c.bar)
-        if hat is not None:
-            text += "^" + self.group(hat)
-        return text + self.refs(c.references)
+        sub = self.group(c.bar) if c.bar is not None else None
+        sup = self.group(hat) if hat is not None else None
+        return self.name(c.name) + self.scripts(sub, sup) + self.refs(c.references)
 
     # statements ------------------------------------------------------------------------------
     def stmt(self, st) -> str:

@@ -47,11 +47,7 @@ class BoundSensor:
     text: str
 
     def read(self, cycle) -> np.ndarray:
-        key = ("sensor", self.text)
-        v = cycle.cache.get(key)
-        if v is None:
-            v = cycle.cache[key] = np.asarray(self.impl.read(cycle, self.resources), float)
-        return v
+        return _once_per_cycle(cycle, ("sensor", self.text), lambda: self.impl.read(cycle, self.resources))
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,11 +61,15 @@ class BoundEffector:
     text: str
 
     def jacobian(self, cycle) -> np.ndarray:
-        key = ("effector", self.text)
-        j = cycle.cache.get(key)
-        if j is None:
-            j = cycle.cache[key] = np.asarray(self.impl.jacobian(cycle, self.resources), float)
-        return j
+        return _once_per_cycle(cycle, ("effector", self.text), lambda: self.impl.jacobian(cycle, self.resources))
+
+
+def _once_per_cycle(cycle, key, compute) -> np.ndarray:
+    """A transform's value, computed at most once per control cycle (terms share transforms)."""
+    value = cycle.cache.get(key)
+    if value is None:
+        value = cycle.cache[key] = np.asarray(compute(), float)
+    return value
 
 
 @dataclass(frozen=True, eq=False)
