@@ -68,6 +68,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"cbl {args.command}: error: {exc}", file=sys.stderr)
         return getattr(exc, "exit_code", EXIT_USAGE)
     except KeyboardInterrupt:
+        print(f"cbl {args.command}: interrupted", file=sys.stderr)
         return 130
     except Exception:  # noqa: BLE001 - the one place internal errors are caught
         print(f"cbl {args.command}: internal error (a bug in cbl, please report it); "

@@ -12,7 +12,9 @@ current directory, then the program's folder and its parents; without either, an
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -76,8 +78,9 @@ def run(args) -> int:
     try:
         robot = Robot(world, settings)
         try:
-            result = program.run(robot, progress=say, plot_dir=out_dir, program_path=args.program,
-                                 scene_path=scene_path, seed=args.seed)
+            with _first_ctrl_c_ends_the_step() as interrupted:
+                result = program.run(robot, progress=say, plot_dir=out_dir, program_path=args.program,
+                                     scene_path=scene_path, seed=args.seed, interrupted=interrupted)
         except RuntimeFailure as exc:
             say(failure_diagnostic_text(exc, sources))
             result = getattr(exc, "partial", None)
@@ -99,6 +102,28 @@ def run(args) -> int:
         if args.json:
             print(data)
     return code
+
+
+@contextlib.contextmanager
+def _first_ctrl_c_ends_the_step():
+    """The first Ctrl-C ends the running step at its next control cycle, so the steps so far and
+    the interrupted one are reported and written; a second Ctrl-C interrupts at once."""
+    pressed = []
+
+    def handler(signum, frame):
+        if pressed:
+            raise KeyboardInterrupt
+        pressed.append(signum)
+
+    try:
+        previous = signal.signal(signal.SIGINT, handler)
+    except ValueError:  # not the main thread (an embedding caller): leave Ctrl-C alone
+        yield lambda: False
+        return
+    try:
+        yield lambda: bool(pressed)
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def _settings(args):

@@ -185,7 +185,7 @@ class Executor:
                     outcome = ("stalled", False, f"no progress in {s.stall_window_s:g} s "
                                f"(errors {old:.3g} -> {score:.3g} thresholds)")
             if outcome is None and interrupted is not None and interrupted():
-                outcome = ("interrupted", False, "interrupted")
+                outcome = ("interrupted", False, "interrupted (Ctrl-C)")
             if outcome is not None:
                 return StepOutcome(outcome[0], outcome[1], cycles, robot.time_s - t0,
                                    time.perf_counter() - wall0, outcome[2])

@@ -107,8 +107,9 @@ class Program:
                 fault = _at_step(exc, ls.step)
                 outcome = StepOutcome("fault", False, 0, 0.0, 0.0, str(exc))
             except KeyboardInterrupt:
-                self.interrupted = True
                 outcome = StepOutcome("interrupted", False, 0, 0.0, 0.0, "interrupted (Ctrl-C)")
+            if outcome.status == "interrupted":
+                self.interrupted = True
             result = self._step_result(ls, outcome, executor, plot_dir)
             results.append(result)
             if progress:

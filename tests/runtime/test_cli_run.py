@@ -100,3 +100,30 @@ def test_checker_errors_exit_1_and_missing_program_exits_2(tmp_path):
     r = cbl("run", prog)
     assert r.returncode == 1 and "sensor-mismatch" in r.stdout
     assert cbl("run", tmp_path / "missing.cbl").returncode == 2
+
+
+def test_ctrl_c_writes_the_results_so_far(tmp_path):
+    """Ctrl-C during a step ends the run with exit 130 and a result.json holding the finished step
+    and the interrupted one (written atomically: it parses)."""
+    import signal
+
+    prog = tmp_path / "long.cbl"
+    # the second target is out of reach: the step runs until it stalls (seconds) or is interrupted
+    prog.write_text(REACH + "run phi_p|tau_p(r1)^sigma_p(r1)([2.0, -0.30, 0.90]) until converged timeout 600\n")
+    out = tmp_path / "o"
+    proc = subprocess.Popen([sys.executable, "-m", "cbl", "run", str(prog), "--out", str(out)], cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    lines = []
+    for line in proc.stdout:  # wait until the second step has started
+        lines.append(line)
+        if line.startswith("step 2/2"):
+            break
+    proc.send_signal(signal.SIGINT)
+    rest, err = proc.communicate(timeout=60)
+    text = "".join(lines) + rest
+    assert proc.returncode == 130, text + err
+    assert "interrupted: results so far written" in text and "Traceback" not in err
+    data = json.loads((out / "result.json").read_text())
+    assert data["ok"] is False
+    assert [s["status"] for s in data["steps"]][0].startswith("converged")
+    assert data["steps"][1]["status"] == "interrupted"
