@@ -53,21 +53,59 @@ class MomentJacobian(EachEffector):
         return cycle.jacobian(contact_frame(name))[3:] / cycle.robot.stiffness
 
 
+def rigid_motions(points: list[np.ndarray]) -> np.ndarray:
+    """Orthonormal basis (3k x r) of the contact velocities a rigid motion of the held object
+    gives contacts at ``points``: v + w x (x_i - c) for every translation v and rotation w about
+    the centroid c. r is 6, or 5 for two contacts (a spin about their line moves neither).
+
+    >>> rigid_motions([np.zeros(3), np.array([0.1, 0.0, 0.0])]).shape
+    (6, 5)
+    """
+    from cbl.runtime.linalg import skew
+
+    c = np.mean(points, axis=0)
+    basis = np.vstack([np.hstack([np.eye(3), -skew(p - c)]) for p in points])
+    u, s, _ = np.linalg.svd(basis, full_matrices=False)
+    return u[:, s > 1e-9 * max(float(s[0]), 1e-12)]
+
+
 class GraspForceJacobian(Effector):
-    """tau_gf(contact+): K_j^-1 (oJ_1, ..., oJ_k) with the Jacobians relative to an object frame
-    at the contact centroid (eq. 5.7): oJ_i = J_i - mean_j J_j. Moving all contacts together
-    leaves these rows unchanged, so the task null space of this effector is the "expanded" null
-    space of section 5.2 in which a transport (eq. 5.9) moves the held object. (The object
-    frame translates with the centroid; its rotation is not removed.)"""
+    """tau_gf(contact+): K_j^-1 (oJ_1, ..., oJ_k), the contact Jacobians in the frame of the held
+    object (eq. 5.7): the contacts' motion relative to a frame that moves rigidly with them.
+
+    oJ = P J, with J the stacked position Jacobians and P the projector onto the complement of
+    :func:`rigid_motions`. Its rows are the contact motions that change the grasp: for two
+    contacts the one squeeze along their line, for three the three pairwise distances. Mapped by
+    the transpose, the force controller of eq. 5.8 acts on P e, the part of the force error that
+    lies in the null space of the grasp map (the internal forces of section 5.2); the net force
+    and moment on the object (its weight once lifted) are not its to correct. Every rigid motion
+    of the contacts is in its task null space, the "expanded" null space in which a transport
+    (eq. 5.9) moves the held object.
+
+    Measured on the towel roll lifted 10 cm (experiments/hold/README.md): with a translating but
+    not rotating object frame (oJ_i = J_i - mean J) the controller kept pushing one side up and
+    the other down against the unequal share of the weight their friction carried, a couple it
+    cannot change; the wrist wound up at 0.05-0.08 rad/s until J5 met its limit and the roll
+    slipped."""
 
     name, kinds, equation = "tau_gf", frozenset({"contact"}), "5.7"
     inverse, null_space = "transpose", "task"
-    _position = None
+
+    def projector(self, cycle, resources) -> np.ndarray:
+        """P (3k x 3k): the complement of the rigid motions at the contacts' positions."""
+        from cbl.runtime.sensors.kinematic import ContactPosition
+
+        key = ("tau_gf.P", tuple(r.name for r in resources))
+        p = cycle.cache.get(key)
+        if p is None:
+            points = [ContactPosition().item(cycle, r) for r in resources]
+            q = rigid_motions(points)
+            p = cycle.cache[key] = np.eye(3 * len(points)) - q @ q.T
+        return p
 
     def jacobian(self, cycle, resources):
         from cbl.runtime.effectors.kinematic import PositionJacobian
 
         pj = PositionJacobian()
-        blocks = [pj.block(cycle, r) for r in resources]
-        mean = sum(blocks) / len(blocks)
-        return np.vstack([(b - mean) for b in blocks]) / cycle.robot.stiffness
+        j = np.vstack([pj.block(cycle, r) for r in resources])
+        return self.projector(cycle, resources) @ j / cycle.robot.stiffness

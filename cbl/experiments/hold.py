@@ -1,0 +1,485 @@
+"""``cbl experiment hold``: grasp, hold and lift (thesis section 5.2, the lift of 7.4.2).
+
+One trial: the open right hand is placed around the object (the set-up knows where the object is,
+as the reach that preceded the thesis's grasps did), then cbl steps run on the simulated Dexter:
+
+1. ``pi_gm|(r1, r2, r3)`` guarded move, each fingertip toward the object (eq. 5.13);
+2. ``pi_sgx|(r1, r23) until grasped``, the sliding grasp (eq. 4.31);
+3. ``pi_gf|(r1, r23)``, the grasp force controller squeezes (eq. 5.8, reference sigma_c eq. 5.5);
+4. ``pi_trans|(r1, r23)(x + 10 cm up) until lifted``, the transport in the null space of the grasp
+   force controller (eq. 5.9);
+5. the same transport for ``HOLD_S`` more, holding the object up there.
+
+The hold objective is the grasp force controller's, ``phi_f^sigma_f(r1, r23)(sigma_c(r1, r23))``.
+Its error e = sigma_c - sigma_f has parts of three kinds (:func:`hold_errors`):
+
+* the mean of its items: the net force the contacts apply to the object (sigma_c's net is zero,
+  eq. 5.2). Once lifted this is the weight, m g / 2 per virtual finger (1.2 N for the roll);
+  it is in every successful lift, so it cannot tell a good hold from a bad one;
+* the squeeze along the contact line, the internal force of the grasp map's null space; this
+  is all that tau_gf in the object frame (eq. 5.7, :class:`GraspForceJacobian`) acts on, and
+  the controller drives it to zero in every trial here;
+* what is left, equal and opposite tangential forces at the two sides: a moment on the object
+  about the contact centroid. Gravity acting far from the contacts (a grasp far from the CG,
+  thesis 7.4.2) shows up here, as "large non-reference forces".
+
+The hold is judged on the *internal-force error* |e - mean(e)| (squeeze plus moment, the weight
+share removed) against :data:`HOLD_THRESHOLD_N`; the raw |e| and the squeeze part are recorded.
+
+Writes ``hold.json`` (a :class:`HoldResult`) and ``hold.png`` (object height, hold-objective
+error, per-side forces over time).
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict
+
+SCHEMA_VERSION = 1
+LIFT_M = 0.10
+HOLD_S = 2.0
+SIDES = (("r1",), ("r2", "r3"))
+GM_KEY = "phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)"
+
+
+@dataclass(frozen=True)
+class ObjectSetup:
+    """Where the open hand starts for one object, and how hard it holds it.
+
+    Attributes:
+        scene: scene file.
+        instance: the object's id in the scene.
+        height_m: fingertip-centroid height of the start pose [m].
+        flexion_rad: finger motor angle of the open hand [rad] (sets how far the tips stand off).
+        long_axis: the object lies with its long axis horizontal (the offset runs along it and
+            the fingertips close perpendicular to it), else it stands upright.
+        kappa_gf_n_per_m: grasp force gain of sigma_c (eq. 5.5) [N/m].
+        guard_m: how far the guarded move aims each fingertip inward [m].
+    """
+
+    scene: str
+    instance: str
+    height_m: float
+    flexion_rad: float
+    long_axis: bool
+    kappa_gf_n_per_m: float
+    guard_m: float = 0.02
+
+
+# Towel roll: the palm-down start of tests/grasp/test_sliding_grasp.py (tips about 5 mm from the
+# surface). Box: tips at the box's mid-height (7 cm box on a 0.751 m table), hand closed to 1.35
+# rad so the tip centres stand 5.4 cm from the box's mid-plane, 1 cm off its faces.
+# kappa_gf: the tips stand 6 cm (roll) and 4.5 cm (box) from their centroid; lifting needs
+# 2 mu N >= m g per virtual finger pair: roll 0.25 kg, mu 0.6 -> N >= 2.0 N; box 0.39 kg, mu 0.5
+# -> N >= 3.8 N. 60 N/m gives the roll 3.6 N; the box needs 120 N/m (5.4 N; at 60 N/m, 2.7 N, it
+# slid out as the lift began). At 120 N/m the roll was pushed against an unsensed finger link
+# (r23 read 11 N, r1 3.8 N).
+OBJECTS = {
+    "towel_roll": ObjectSetup("scenes/towel_roll.json", "roll", 0.89, 0.9, False, 60.0),
+    "cracker_box": ObjectSetup("scenes/cracker_box_hold.json", "box", 0.79, 1.35, True, 120.0),
+}
+# The hold objective's low-error threshold on the internal-force error [N]. The runtime's phi_f
+# threshold (0.15 N) is sized for the 0.5-1 N of guarded moves and sliding; holding at 3.6-5.4 N
+# per virtual finger the near-centre box settles at 0.17-0.3 N (measured), the roll at 0.1 N.
+HOLD_THRESHOLD_N = 0.4
+TRANSPORT_KEY = "phi_p|tau_p(r1, r23)^sigma_p(r1, r23)"
+RAMP_S = 0.25  # the first part of the transport, while the servo ramps in (Settings.ramp_s)
+
+
+class Sample(BaseModel):
+    """One control cycle of the trace."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    t_s: float
+    phase: str
+    lift_m: float  # object height above its start [m]
+    tilt_rad: float  # object rotation relative to the palm since the grasp ended [rad]
+    hold_error_n: float  # internal-force error |e - mean(e)| [N]
+    raw_error_n: float  # |sigma_c - sigma_f| [N], weight share included
+    squeeze_error_n: float  # |P e|, the part in the grasp map's null space (tau_gf's rows) [N]
+    gradient: float  # the hold objective's gradient magnitude (its track in the executor)
+    converged: bool  # the hold objective's track is converged (gradient small for the window)
+    force_n: list[float]  # per virtual finger, |sigma_f| [N]
+    reference_n: list[float]  # per virtual finger, |sigma_c| [N]
+    touching: list[bool]  # per virtual finger, any member touches
+
+
+class StepRecord(BaseModel):
+    """How one cbl step ended."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    controller: str
+    status: str
+    simulated_s: float
+
+
+class HoldResult(BaseModel):
+    """The stored result of ``cbl experiment hold``."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    schema_version: int = SCHEMA_VERSION
+    object: str
+    offset_m: float
+    seed: int
+    kappa_gf_n_per_m: float
+    threshold_n: float
+    steps: list[StepRecord]
+    grasped: bool
+    grasp_contacts_m: list[list[float]]  # r1, r23 tip centres in the object frame after the grasp [m]
+    lift_m: float  # object height gain at the end of the hold [m]
+    dropped: bool  # a virtual finger lost the object after the lift began, or it fell back
+    lifted: bool  # lift_m >= 95% of LIFT_M and not dropped
+    hold_error_max_transport_n: float  # internal-force error, max over the transport after RAMP_S [N]
+    hold_error_max_hold_n: float  # ... over the 2 s hold [N]
+    hold_error_median_hold_n: float
+    raw_error_median_hold_n: float  # |sigma_c - sigma_f| [N]
+    squeeze_error_max_hold_n: float  # |P e| [N]
+    held: bool  # hold error under threshold_n through the hold, not dropped (the lift's success)
+    held_throughout: bool  # ... and through the transport after RAMP_S
+    first_exceeded_s: float | None  # time into the transport the hold error first crossed it
+    converged_hold_fraction: float  # cycles of the hold with the hold objective's track converged
+    object_tilt_max_rad: float  # rotation of the object in the grasp during transport and hold
+    force_mean_n: list[float]  # per virtual finger, mean |sigma_f| during the hold
+    wall_s: float
+    trace: list[Sample]
+
+
+def _vec(points) -> str:
+    return ", ".join("[" + ", ".join(f"{v:.4f}" for v in p) + "]" for p in points)
+
+
+def _quat_matrix(q) -> np.ndarray:
+    x, y, z, w = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def _angle(r: np.ndarray) -> float:
+    return math.acos(max(-1.0, min(1.0, (np.trace(r) - 1) / 2)))
+
+
+def default_settings(object_name: str):
+    """The runtime settings of the experiment (experiments/hold/README.md says why): the
+    object's kappa_gf, the guarded move's position term at 1.5/s as in the sliding-grasp test,
+    the transport's at 2/s (half the default: a gentler start of the lift)."""
+    from cbl.runtime.settings import Override, Settings
+
+    return Settings(kappa_gf=OBJECTS[object_name].kappa_gf_n_per_m,
+                    overrides={GM_KEY: Override(gain=1.5), TRANSPORT_KEY: Override(gain=2.0)})
+
+
+def start_program(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_rad: float,
+                  offset_m: float):
+    """The joint configuration of the open hand around the object and the grasp program text
+    (guarded move, sliding grasp, grasp force)."""
+    from cbl.experiments.start_pose import StartPose, solve_start
+    from cbl.robot.resources import contact_frame
+
+    if setup.long_axis:
+        along = np.array([-math.sin(yaw_rad), math.cos(yaw_rad), 0.0])  # box long axis: local y
+        across = np.array([math.cos(yaw_rad), math.sin(yaw_rad), 0.0])
+        offset = tuple(float(v) for v in (offset_m * along)[:2])
+    else:
+        across, offset = None, (0.0, 0.0)
+    pose = StartPose(0.0, yaw_rad if setup.long_axis else 0.0, offset, setup.height_m, setup.flexion_rad)
+    q, _ = solve_start(kin, params, pose, pose_point)
+    tips = [kin.frame_pose(q, contact_frame(n)).position for n in ("r1", "r2", "r3")]
+    gm = []
+    for p in tips:
+        h = np.array([pose_point[0] - p[0], pose_point[1] - p[1], 0.0])
+        if across is not None:  # toward the box's mid-plane, not its centre
+            h = float(h @ across) * across
+        gm.append(p + setup.guard_m * h / np.linalg.norm(h))
+    text = ("use dexter\n"
+            "objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)\n"
+            "objective held = phi_f^sigma_f(r1, r23)(sigma_c(r1, r23))\n"
+            f"run pi_gm|(r1, r2, r3)({_vec(gm)}) timeout 3\n"
+            "run pi_sgx|(r1, r23) until grasped timeout 8\n"
+            "run pi_gf|(r1, r23) until held timeout 3\n")
+    return q, text
+
+
+def lift_program(targets) -> str:
+    """The transport 10 cm up and the hold there, as cbl text."""
+    x = _vec(targets)
+    return ("use dexter\n"
+            "objective held = phi_f^sigma_f(r1, r23)(sigma_c(r1, r23))\n"
+            f"objective lifted = phi_p^sigma_p(r1, r23)({x})\n"
+            f"run pi_trans|(r1, r23)({x}) until lifted timeout 6\n"
+            f"run pi_trans|(r1, r23)({x}) timeout {HOLD_S:g}\n")
+
+
+def side_point(cycle, names) -> np.ndarray:
+    """A virtual finger's position: its members' mean tip centre [m] (sigma_p, eq. 4.32)."""
+    from cbl.robot.resources import contact_frame
+
+    return np.mean([cycle.frame_position(contact_frame(n)) for n in names], axis=0)
+
+
+def hold_errors(points, forces, kappa: float) -> tuple[float, float, float]:
+    """(internal, raw, squeeze) errors [N] of the hold objective, e = sigma_c - sigma_f.
+
+    internal: |e - mean(e)|, without the net force the contacts apply (the weight share);
+    raw: |e|; squeeze: |P e|, the part tau_gf acts on (:class:`GraspForceJacobian`).
+
+    >>> p = [np.array([0.05, 0, 0]), np.array([-0.05, 0, 0])]
+    >>> f = [np.array([-3.0, 0, 1.2]), np.array([3.0, 0, 1.2])]  # squeeze 3 N, weight 2.4 N
+    >>> [round(v, 3) for v in hold_errors(p, f, 60.0)]
+    [0.0, 1.697, 0.0]
+    """
+    from cbl.runtime.effectors.force import rigid_motions
+
+    centre = np.mean(points, axis=0)
+    e = np.concatenate([kappa * (centre - x) - f for x, f in zip(points, forces)])  # eq. 5.5
+    items = e.reshape(-1, 3)
+    q = rigid_motions(list(points))
+    return (float(np.linalg.norm(items - items.mean(axis=0))), float(np.linalg.norm(e)),
+            float(np.linalg.norm(e - q @ (q.T @ e))))
+
+
+class _Recorder:
+    """Samples one cycle after every control step (wraps :meth:`Robot.step`)."""
+
+    def __init__(self, robot, instance: str, kappa: float):
+        self.robot, self.instance, self.kappa = robot, instance, kappa
+        self.world = robot.world
+        self.z0 = float(self.world.object_pose(instance)[0][2])
+        self.phase, self.grip, self.held = "", None, None
+        self.trace: list[Sample] = []
+        self._step = robot.step
+        robot.step = self.step
+
+    def step(self, seconds: float) -> None:
+        self._step(seconds)
+        self.record()
+
+    def close(self) -> None:
+        self.robot.step = self._step
+
+    def relative_rotation(self, cycle) -> np.ndarray:
+        """The object's rotation in the palm frame."""
+        return cycle.frame_rotation("right_palm").T @ _quat_matrix(self.world.object_pose(self.instance)[1])
+
+    def record(self):
+        c = self.robot.sense()
+        x = [side_point(c, s) for s in SIDES]
+        ref = [self.kappa * (np.mean(x, axis=0) - xj) for xj in x]
+        f = [sum(-(c.readings[n].rotation @ c.readings[n].force_n) for n in s) for s in SIDES]
+        internal, raw, squeeze = hold_errors(x, f, self.kappa)
+        tilt = _angle(self.grip.T @ self.relative_rotation(c)) if self.grip is not None else 0.0
+        held = self.held
+        self.trace.append(Sample(
+            t_s=self.robot.time_s, phase=self.phase,
+            lift_m=float(self.world.object_pose(self.instance)[0][2]) - self.z0, tilt_rad=tilt,
+            hold_error_n=internal, raw_error_n=raw, squeeze_error_n=squeeze,
+            gradient=float(held.gradient) if held is not None else float("nan"),
+            converged=bool(held is not None and held.converged),
+            force_n=[float(np.linalg.norm(v)) for v in f], reference_n=[float(np.linalg.norm(v)) for v in ref],
+            touching=[any(c.readings[n].in_contact for n in s) for s in SIDES]))
+        return c
+
+
+def _check_args(object_name: str, offset_m: float) -> ObjectSetup:
+    from cbl.errors import UsageError
+
+    if object_name not in OBJECTS:
+        raise UsageError(f"unknown object {object_name!r}; choose one of {', '.join(OBJECTS)}")
+    setup = OBJECTS[object_name]
+    if offset_m and not setup.long_axis:
+        raise UsageError(f"--offset-m moves the grasp along a lying object's long axis; "
+                         f"{object_name} stands upright")
+    if not math.isfinite(offset_m) or abs(offset_m) > 0.10:
+        raise UsageError(f"--offset-m {offset_m:g} is too far: the fingertips F1 and F2 sit 2.5 cm "
+                         f"either side of it, and the 27 cm box ends 13.5 cm from its centre "
+                         f"(at most 0.10 m)")
+    return setup
+
+
+def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=None,
+             threshold_n: float = HOLD_THRESHOLD_N, root: Path = Path("."), progress=None) -> HoldResult:
+    """Run one grasp-hold-lift trial and measure it (raises UsageError on bad arguments)."""
+    from cbl.compiler.api import check_source
+    from cbl.experiments.start_pose import grasp_params
+    from cbl.runtime.execute import Executor
+    from cbl.runtime.program import Program
+    from cbl.runtime.state import Robot
+    from cbl.sim.scene_world import SceneWorld
+    from cbl.world.scene import load_scene
+
+    setup = _check_args(object_name, offset_m)
+    settings = settings or default_settings(object_name)
+    wall0 = time.perf_counter()
+    scene = load_scene(root / setup.scene)
+    sw = SceneWorld(scene, grasp_params(), seed=seed)
+    steps: list[StepRecord] = []
+    local: list[list[float]] = []
+    try:
+        robot = Robot(sw, settings)
+        world = sw.world
+        point, quat = world.object_pose(setup.instance)
+        r0 = _quat_matrix(quat)
+        yaw = math.atan2(r0[1, 1], r0[0, 1]) - math.pi / 2  # the object's local y from world y
+        q, text = start_program(robot.kin, robot.params, setup, point, yaw, offset_m)
+        world.set_joint_positions({n: float(q[robot.kin.index(n)]) for n in world.movable_joints})
+        sw.servo.hold_current()
+        world.step(100)
+        rec = _Recorder(robot, setup.instance, settings.kappa_gf)
+
+        def run_program(source: str, name: str, phases: list[str]) -> list[str]:
+            check = check_source(source, name)
+            if not check.ok:  # pragma: no cover - generated text
+                raise RuntimeError([d.message for d in check.diagnostics])
+            program = Program(check, settings, scene)
+            ex = Executor(robot, program.settings, program.objectives)
+            rec.held = next(t for t in ex.tracks if t.name == "held")
+            statuses = []
+            for ls, phase in zip(program.steps, phases):
+                rec.phase = phase
+                t0 = robot.time_s
+                out = ex.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s)
+                # the hold lasts its whole timeout: a transport that has converged again keeps
+                # running (each run_step needs a fresh settling window to converge)
+                while phase == "hold" and out.converged and robot.time_s - t0 < ls.timeout_s - 1e-9:
+                    out = ex.run_step(ls.plan, None, ls.timeout_s - (robot.time_s - t0))
+                steps.append(StepRecord(controller=ls.controller_text, status=out.status,
+                                        simulated_s=robot.time_s - t0))
+                statuses.append(out.status)
+                if progress:
+                    progress(f"{phase}: {out.status} after {robot.time_s - t0:.2f} s simulated")
+                if phase == "grasp" and out.status != "objective-holds":
+                    break
+            return statuses
+
+        statuses = run_program(text, "hold_grasp.cbl", ["guarded move", "grasp", "grasp force"])
+        grasped = len(statuses) == 3
+        if grasped:
+            c = rec.record()
+            rec.grip = rec.relative_rotation(c)
+            pos, quat = world.object_pose(setup.instance)
+            local = [(_quat_matrix(quat).T @ (side_point(c, s) - pos)).tolist() for s in SIDES]
+            targets = [side_point(c, s) + np.array([0.0, 0.0, LIFT_M]) for s in SIDES]
+            run_program(lift_program(targets), "hold_lift.cbl", ["transport", "hold"])
+        rec.close()
+    finally:
+        sw.close()
+    return summarise(object_name, offset_m, seed, settings.kappa_gf, threshold_n, steps, grasped,
+                     rec.trace, local, time.perf_counter() - wall0)
+
+
+def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, trace, local, wall_s) -> HoldResult:
+    """The figures of one trial from its trace."""
+    transport = [s for s in trace if s.phase == "transport"]
+    transport = [s for s in transport if s.t_s - transport[0].t_s >= RAMP_S] if transport else []
+    hold = [s for s in trace if s.phase == "hold"]
+    up = [s for s in trace if s.phase in ("transport", "hold")]
+    lift = trace[-1].lift_m if trace else 0.0
+    peak = max((s.lift_m for s in up), default=0.0)
+    lost = any(not all(s.touching) for s in transport + hold)
+    dropped = bool(up) and (lost or lift < 0.5 * peak)
+
+    def top(samples, key="hold_error_n"):
+        return float(max((getattr(s, key) for s in samples), default=math.inf))
+
+    over = [s.t_s - up[0].t_s for s in transport + hold if s.hold_error_n >= threshold]
+    held = bool(hold) and not dropped and top(hold) < threshold
+    return HoldResult(
+        object=object_name, offset_m=offset_m, seed=seed, kappa_gf_n_per_m=kappa, threshold_n=threshold,
+        steps=steps, grasped=grasped, grasp_contacts_m=local, lift_m=lift, dropped=dropped,
+        lifted=bool(up) and not dropped and lift >= 0.95 * LIFT_M,
+        hold_error_max_transport_n=top(transport), hold_error_max_hold_n=top(hold),
+        hold_error_median_hold_n=float(np.median([s.hold_error_n for s in hold])) if hold else math.inf,
+        raw_error_median_hold_n=float(np.median([s.raw_error_n for s in hold])) if hold else math.inf,
+        squeeze_error_max_hold_n=top(hold, "squeeze_error_n"),
+        held=held, held_throughout=held and top(transport) < threshold,
+        first_exceeded_s=over[0] if over else None,
+        converged_hold_fraction=float(np.mean([s.converged for s in hold])) if hold else 0.0,
+        object_tilt_max_rad=float(max((s.tilt_rad for s in up), default=0.0)),
+        force_mean_n=[float(np.mean([s.force_n[i] for s in hold])) if hold else 0.0 for i in range(2)],
+        wall_s=wall_s, trace=trace)
+
+
+def plot_hold(results: list[HoldResult]) -> bytes:
+    """Object height, hold-objective error and per-side forces over time (one column per trial)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(3, len(results), figsize=(5 * len(results), 7), sharex="col", squeeze=False)
+    for col, res in enumerate(results):
+        t = np.array([s.t_s for s in res.trace])
+        t = t - t[0] if t.size else t
+        ax_z, ax_e, ax_f = axes[:, col]
+        for phase, color in (("transport", "C2"), ("hold", "C3")):
+            ts = [ti for ti, s in zip(t, res.trace) if s.phase == phase]
+            if ts:
+                for ax in (ax_z, ax_e, ax_f):
+                    ax.axvspan(ts[0], ts[-1], color=color, alpha=0.08)
+        ax_z.plot(t, [s.lift_m * 100 for s in res.trace], color="C0")
+        ax_z.axhline(LIFT_M * 100 * 0.95, color="k", linestyle=":", linewidth=0.8)
+        ax_z.set_ylabel("object lift [cm]")
+        off = f", offset {res.offset_m * 100:.0f} cm" if res.offset_m else ""
+        ax_z.set_title(f"{res.object}{off}: lift {res.lift_m * 100:.1f} cm, "
+                       f"{'held' if res.held else 'hold objective dropped out'}", fontsize=9)
+        ax_e.plot(t, [s.hold_error_n for s in res.trace], color="C1", label="internal |e - mean e|")
+        ax_e.plot(t, [s.raw_error_n for s in res.trace], color="C7", linewidth=0.8, label="|sigma_c - sigma_f|")
+        ax_e.plot(t, [max(s.squeeze_error_n, 1e-4) for s in res.trace], color="C9", linewidth=0.8,
+                  label="squeeze |P e| (tau_gf's rows)")
+        ax_e.axhline(res.threshold_n, color="C1", linestyle=":", linewidth=0.8)
+        ax_e.set_yscale("log")
+        ax_e.set_ylabel("hold error [N]")
+        ax_e.legend(fontsize=7, loc="upper left")
+        for i, name in enumerate(("r1", "r23")):
+            ax_f.plot(t, [s.force_n[i] for s in res.trace], color=f"C{4 + i}", label=f"|sigma_f({name})|")
+        ax_f.plot(t, [s.reference_n[0] for s in res.trace], color="k", linestyle=":", linewidth=0.8,
+                  label="|sigma_c|")
+        ax_f.set_ylabel("force [N]")
+        ax_f.set_xlabel("simulated time [s]")
+        ax_f.legend(fontsize=7, loc="upper left")
+        for ax in (ax_z, ax_e, ax_f):
+            ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=100)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def describe(res: HoldResult) -> str:
+    """One line of figures."""
+    steps = ", ".join(s.status for s in res.steps)
+    off = f" offset {res.offset_m * 100:+.0f} cm" if res.offset_m else ""
+    first = "" if res.first_exceeded_s is None else f", first over at {res.first_exceeded_s:.2f} s"
+    return (f"{res.object}{off} seed {res.seed}, kappa_gf {res.kappa_gf_n_per_m:g} N/m: steps [{steps}]; "
+            f"lift {res.lift_m * 100:.2f} cm{' DROPPED' if res.dropped else ''}; hold error (internal) "
+            f"max {res.hold_error_max_transport_n:.3f} N in transport, max {res.hold_error_max_hold_n:.3f} / "
+            f"median {res.hold_error_median_hold_n:.3f} N in hold vs {res.threshold_n:g} N{first} -> "
+            f"{'HELD' if res.held else 'hold objective dropped out'}; raw |e| median "
+            f"{res.raw_error_median_hold_n:.2f} N, squeeze max {res.squeeze_error_max_hold_n:.3f} N; "
+            f"object tilt in grasp {math.degrees(res.object_tilt_max_rad):.1f} deg; hold forces "
+            f"r1 {res.force_mean_n[0]:.2f} N, r23 {res.force_mean_n[1]:.2f} N; {res.wall_s:.1f} s wall")
+
+
+def main(argv=None) -> int:
+    """``python -m cbl.experiments.hold``: the same arguments as ``cbl experiment hold``."""
+    import argparse
+
+    from cbl.cli.experiment_hold import add_arguments, run
+
+    p = argparse.ArgumentParser(prog="python -m cbl.experiments.hold", description=__doc__.splitlines()[0])
+    add_arguments(p)
+    return run(p.parse_args(argv))
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
