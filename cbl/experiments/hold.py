@@ -105,7 +105,7 @@ class Sample(BaseModel):
     raw_error_n: float  # |sigma_c - sigma_f| [N], weight share included
     squeeze_error_n: float  # |P e|, the part in the grasp map's null space (tau_gf's rows) [N]
     gradient: float  # the hold objective's gradient magnitude (its track in the executor)
-    converged: bool  # the hold objective's track is converged (gradient small for the window)
+    still: bool  # the hold objective's gradient is under its tolerance this cycle (section 3.4.2)
     force_n: list[float]  # per virtual finger, |sigma_f| [N]
     reference_n: list[float]  # per virtual finger, |sigma_c| [N]
     touching: list[bool]  # per virtual finger, any member touches
@@ -146,7 +146,7 @@ class HoldResult(BaseModel):
     held: bool  # hold error under threshold_n through the hold, not dropped (the lift's success)
     held_throughout: bool  # ... and through the transport after RAMP_S
     first_exceeded_s: float | None  # time into the transport the hold error first crossed it
-    converged_hold_fraction: float  # cycles of the hold with the hold objective's track converged
+    still_hold_fraction: float  # cycles of the hold with the hold objective's gradient under tolerance
     object_tilt_max_rad: float  # rotation of the object in the grasp during transport and hold
     force_mean_n: list[float]  # per virtual finger, mean |sigma_f| during the hold
     wall_s: float
@@ -283,7 +283,7 @@ class _Recorder:
             lift_m=float(self.world.object_pose(self.instance)[0][2]) - self.z0, tilt_rad=tilt,
             hold_error_n=internal, raw_error_n=raw, squeeze_error_n=squeeze,
             gradient=float(held.gradient) if held is not None else float("nan"),
-            converged=bool(held is not None and held.converged),
+            still=bool(held is not None and held.gradient < held.tolerance),
             force_n=[float(np.linalg.norm(v)) for v in f], reference_n=[float(np.linalg.norm(v)) for v in ref],
             touching=[any(c.readings[n].in_contact for n in s) for s in SIDES]))
         return c
@@ -347,8 +347,11 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
                 rec.phase = phase
                 t0 = robot.time_s
                 out = ex.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s)
-                # the hold lasts its whole timeout: a transport that has converged again keeps
-                # running (each run_step needs a fresh settling window to converge)
+                # The hold lasts its whole timeout: a transport that has converged again keeps
+                # running, without a new ramp (a ramp restarting from zero command jolted the
+                # box: its internal-force error jumped 0.71 -> 0.95 N).
+                if phase == "hold":
+                    ex.settings = settings.model_copy(update={"ramp_s": 0.0})
                 while phase == "hold" and out.converged and robot.time_s - t0 < ls.timeout_s - 1e-9:
                     out = ex.run_step(ls.plan, None, ls.timeout_s - (robot.time_s - t0))
                 steps.append(StepRecord(controller=ls.controller_text, status=out.status,
@@ -402,7 +405,7 @@ def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, tra
         squeeze_error_max_hold_n=top(hold, "squeeze_error_n"),
         held=held, held_throughout=held and top(transport) < threshold,
         first_exceeded_s=over[0] if over else None,
-        converged_hold_fraction=float(np.mean([s.converged for s in hold])) if hold else 0.0,
+        still_hold_fraction=float(np.mean([s.still for s in hold])) if hold else 0.0,
         object_tilt_max_rad=float(max((s.tilt_rad for s in up), default=0.0)),
         force_mean_n=[float(np.mean([s.force_n[i] for s in hold])) if hold else 0.0 for i in range(2)],
         wall_s=wall_s, trace=trace)
@@ -466,6 +469,7 @@ def describe(res: HoldResult) -> str:
             f"median {res.hold_error_median_hold_n:.3f} N in hold vs {res.threshold_n:g} N{first} -> "
             f"{'HELD' if res.held else 'hold objective dropped out'}; raw |e| median "
             f"{res.raw_error_median_hold_n:.2f} N, squeeze max {res.squeeze_error_max_hold_n:.3f} N; "
+            f"gradient still {res.still_hold_fraction:.0%} of the hold; "
             f"object tilt in grasp {math.degrees(res.object_tilt_max_rad):.1f} deg; hold forces "
             f"r1 {res.force_mean_n[0]:.2f} N, r23 {res.force_mean_n[1]:.2f} N; {res.wall_s:.1f} s wall")
 
