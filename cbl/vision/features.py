@@ -88,21 +88,28 @@ def _min_area_direction(xy: np.ndarray, steps: int = 180) -> np.ndarray:
     return best
 
 
-def _frame(points: np.ndarray, view_dir: np.ndarray) -> np.ndarray:
+def _frame(points: np.ndarray, view_dir: np.ndarray, image_axis=None) -> np.ndarray:
     """Rows: the major direction and two directions across it, chosen by gravity.
 
     The principal axis of the points decides lying (elevation below 45 degrees) or standing.
     A lying object's major direction is the long side of the smallest rectangle around the
     points seen from above (an outline's principal axis leans toward its densest edges),
     tilted by the points' height slope along it; across it are the horizontal and "up". A
-    standing object's major direction is the principal axis; across it, the horizontal
-    directions across and along the view.
+    standing object's major direction is ``image_axis`` if it is given and standing too,
+    else the points' principal axis; across it, the horizontal directions across and along
+    the view.
     """
     d = points - points.mean(axis=0)
     _, vecs = np.linalg.eigh(d.T @ d)
     a1 = vecs[:, -1]
     up = np.array([0.0, 0.0, 1.0])
-    if abs(a1[2]) < math.sqrt(0.5):
+    standing = abs(a1[2]) >= math.sqrt(0.5)
+    if standing and image_axis is not None:
+        hint = np.asarray(image_axis, float)
+        hint = hint / max(float(np.linalg.norm(hint)), 1e-12)
+        if abs(hint[2]) >= math.sqrt(0.5):
+            a1 = hint
+    if not standing:
         h = _min_area_direction(d[:, :2])
         s = d[:, :2] @ h
         slope = float(s @ d[:, 2] / max(s @ s, 1e-12))
@@ -120,10 +127,12 @@ def _up_or_forward(v: np.ndarray) -> np.ndarray:
     return -v if v[2] < 0 or (v[2] == 0 and v[0] < 0) else v
 
 
-def features3_contour(points_m: np.ndarray, view_dir) -> Features3:
+def features3_contour(points_m: np.ndarray, view_dir, image_axis=None) -> Features3:
     """3-D features from the stereo outline points (see :mod:`cbl.vision.contour`).
 
-    The major direction is the points' principal axis; the two across it are chosen by gravity
+    The major direction is the points' principal axis, or for a standing object the direction
+    ``image_axis`` triangulated from the two images' major axes (eq. 7.3, :func:`features3`);
+    the two across it are chosen by gravity
     (:func:`_frame`), as fits objects resting on a table: a lying box's outline is an L (front
     edge and top edge), whose principal axes are diagonal, but whose extents along the
     horizontal and the vertical are the box's depth and height. The half-axes are half the
@@ -134,12 +143,22 @@ def features3_contour(points_m: np.ndarray, view_dir) -> Features3:
     vertical sides touch the object at its mid-depth (exact for a cylinder; a carton seen
     face-on comes out up to half its depth too near).
 
+    Why the image axes for a standing object: a solid of revolution and the camera's centre
+    are mirror-symmetric about the plane through the centre and the object's axis, so each
+    image's blob is symmetric about the projected axis and its major axis *is* that
+    projection; two such lines fix the 3-D direction. The outline points' principal axis
+    leans instead, toward the far top rim and the near bottom rim (seen edge-on, poorly
+    matched). Measured on the upright towel roll at the ten ``cbl vision trials`` positions:
+    3.5-5.2 deg from the true axis by the outline's principal axis, 0.2-1.1 deg by the image
+    axes. A lying object keeps the outline's own direction (its image blob is not symmetric).
+
     Args:
         points_m: (N, 3) outline points in the base frame [m].
         view_dir: direction from the cameras to the object (base frame).
+        image_axis: the major direction triangulated from the image axes (eq. 7.3), or None.
     """
     pts = np.asarray(points_m, float)
-    axes = _frame(pts, np.asarray(view_dir, float))
+    axes = _frame(pts, np.asarray(view_dir, float), image_axis)
     proj = pts @ axes.T
     lo, hi = proj.min(axis=0), proj.max(axis=0)
     mid = (lo + hi) / 2.0

@@ -138,9 +138,9 @@ class StereoVision:
             points = contour_points(vl.camera, vl.mask, vr.camera, vr.mask)
             if len(points) < 6:
                 raise NoBlobError(left, f"the blob's outline does not match {right}'s")
-            view_dir = features3(vl.camera, el, vr.camera, er).centroid_m \
-                - (vl.camera.centre_m + vr.camera.centre_m) / 2
-            self._features[key] = features3_contour(points, view_dir)
+            axes = features3(vl.camera, el, vr.camera, er)
+            view_dir = axes.centroid_m - (vl.camera.centre_m + vr.camera.centre_m) / 2
+            self._features[key] = features3_contour(points, view_dir, axes.major_m)
         return self._features[key]
 
     def sigma_cent3(self, left: str, right: str) -> np.ndarray:

@@ -73,3 +73,26 @@ def test_thesis_axes_method_localises_the_box_within_three_centimetres(placed):
     f = vision.features("cam_l", "cam_r")
     assert np.linalg.norm(f.centroid_m - truth.centre_m) < 0.03
     assert abs(f.elevation_rad - truth.elevation_rad) < math.radians(10)
+
+
+@pytest.mark.parametrize("xy", [(0.48, -0.12), (0.56, -0.03)])
+def test_standing_roll_major_axis_is_within_two_degrees_of_its_axis(placed, xy):
+    """The upright roll's sigma_maj3 (direction from the two images' major axes) is within 2
+    degrees of its true axis, where the outline's principal axis leaned 3.5-5.2 degrees: a
+    two-finger reach perpendicular to it then leaves the fingertips level."""
+    from cbl.vision.features import features3_contour
+
+    _, vision, truth = placed("towel_roll", xy)
+    f = vision.features("cam_l", "cam_r")
+
+    def tilt_deg(v):
+        return math.degrees(math.acos(abs(float(v @ truth.major_axis)) / np.linalg.norm(v)))
+
+    assert tilt_deg(f.major_m) < 2.0
+    # The outline alone (no image axis) is the leaning estimate this replaces.
+    from cbl.vision.contour import contour_points
+
+    vl, vr = vision.views()["cam_l"], vision.views()["cam_r"]
+    points = contour_points(vl.camera, vl.mask, vr.camera, vr.mask)
+    lean = features3_contour(points, f.centroid_m - vl.camera.centre_m)
+    assert tilt_deg(lean.major_m) > tilt_deg(f.major_m)
