@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from cbl.errors import CompileError, RuntimeFailure
+from cbl.runtime.settings import Settings
 
 
 @dataclass
@@ -126,7 +127,9 @@ def opposition_angle_deg(points: np.ndarray, axis) -> float:
 # Towel-roll positions [m] are drawn in front of the right hand and inside both cameras' views
 # from the ready pose, where the hands do not hide the roll from the head.
 TRIAL_REGION = ((0.48, 0.58), (-0.12, -0.02))
-TOUCH_N = 0.1  # a fingertip touches when its load cell reads more than this [N]
+# A fingertip touches when its load cell reads more than the runtime's own contact threshold
+# (0.25 N), the force under which the residuals over that contact have no value.
+TOUCH_N = Settings().contact_threshold_n
 
 
 @dataclass(frozen=True)
