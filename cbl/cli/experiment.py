@@ -12,12 +12,15 @@ from pathlib import Path
 def add_arguments(p: argparse.ArgumentParser) -> None:
     sub = p.add_subparsers(dest="experiment", required=True)
     g = sub.add_parser("grasp", help="sliding-grasp trials from many hand orientations (section 4.5)")
-    g.add_argument("--object", default="towel_roll", choices=("towel_roll",))
+    g.add_argument("--object", default="towel_roll", choices=("towel_roll", "squirt_bottle", "detergent_bottle"))
     g.add_argument("--contacts", type=int, default=2, choices=(2, 3))
     g.add_argument("--trials", type=int, default=30)
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--max-tilt-deg", type=float, default=60.0,
                    help="largest tilt of the contact line from the good orientation [deg]")
+    g.add_argument("--approach", choices=("side", "above"),
+                   help="start beside the object, palm facing its axis (default for --contacts 2), "
+                        "or palm down above it (default for --contacts 3)")
     g.add_argument("--traces", action="store_true",
                    help="store every trial's per-cycle residual traces in grasp.json (MBs for 30 trials)")
     g.add_argument("--out", metavar="DIR", help="output folder (default runs/grasp_OBJECT_N)")
@@ -34,7 +37,8 @@ def run(args) -> int:
         print(line, file=sys.stderr, flush=True)
 
     result = run_experiment(args.object, args.contacts, args.trials, args.seed,
-                            math.radians(args.max_tilt_deg), progress=say)
+                            math.radians(args.max_tilt_deg), progress=say,
+                            approach=args.approach)
     traces = {"force_residual_trace", "moment_residual_trace", "force_error_trace_n"}
     exclude = None if args.traces else {"outcomes": {"__all__": traces}}
     write_atomic(out / "grasp.json", result.model_dump_json(indent=2, exclude=exclude) + "\n")

@@ -20,12 +20,29 @@ from cbl.experiments.grasp_trial import TrialOutcome, run_trial
 from cbl.experiments.start_pose import StartPose
 
 SCHEMA_VERSION = 1
-SCENES = {"towel_roll": ("scenes/towel_roll.json", "roll")}
+# Object name -> (scene file, object id in it). Experiments 1-2: towel roll; 3: squirt bottle; 4:
+# detergent bottle (thesis 4.5.3).
+SCENES = {"towel_roll": ("scenes/towel_roll.json", "roll"),
+          "squirt_bottle": ("scenes/squirt_bottle.json", "bottle"),
+          "detergent_bottle": ("scenes/detergent_bottle.json", "bottle")}
+
+
+def half_width_m(object_name: str) -> float:
+    """How far the object's side is from its axis along the fingers' closing line (world x) [m]:
+    a cylinder's radius, a box's half x size. The set-up's guarded move aims just inside it."""
+    from cbl.world.objects import get_object
+
+    spec = get_object(object_name)
+    return spec.dims[0] / 2 if spec.shape == "box" else spec.dims[0]
 # Height of the start pose's fingertip centroid [m] (the roll's top is at 0.952). At 0.89 the
 # open hand's proximal links can meet the roll's top edge (measured, trial 3 of seed 0: F2's
 # proximal link pressed 2.4 N, unsensed, and F1's tip never touched); at 0.91 they cleared it in
 # that trial, but the first 9 trials of seed 0 converged no more often (0/9 either way).
 START_HEIGHT_M = 0.89
+CONTACT_THRESHOLD_N = 0.15
+# Spread of F1 and F2 for three contacts: at flexion 0.9 the tips sit 126, 126 and 108 deg apart
+# around their centroid (spread 0: F1 and F2 side by side, 2.5 cm apart, opposing F3).
+THREE_FINGER_SPREAD_RAD = 0.5
 
 
 class GraspExperiment(BaseModel):
@@ -36,6 +53,7 @@ class GraspExperiment(BaseModel):
     schema_version: int = SCHEMA_VERSION
     object: str
     contacts: int
+    approach: str = "above"
     trials: int
     seed: int
     max_tilt_rad: float
@@ -46,7 +64,8 @@ class GraspExperiment(BaseModel):
     outcomes: list[TrialOutcome]
 
 
-def sample_poses(n: int, seed: int, max_tilt_rad: float, height_m: float) -> list[StartPose]:
+def sample_poses(n: int, seed: int, max_tilt_rad: float, height_m: float,
+                 approach: str = "above", spread_rad: float = 0.0) -> list[StartPose]:
     """Start poses: tilt uniform in +-max_tilt, azimuth uniform in +-20 deg, centroid offset
     up to 1 cm from the axis."""
     rng = np.random.default_rng(seed)
@@ -54,7 +73,8 @@ def sample_poses(n: int, seed: int, max_tilt_rad: float, height_m: float) -> lis
     for _ in range(n):
         out.append(StartPose(float(rng.uniform(-max_tilt_rad, max_tilt_rad)),
                              float(rng.uniform(-math.radians(20), math.radians(20))),
-                             tuple(float(v) for v in rng.uniform(-0.01, 0.01, 2)), height_m))
+                             tuple(float(v) for v in rng.uniform(-0.01, 0.01, 2)), height_m,
+                             approach=approach, spread_rad=spread_rad))
     return out
 
 
@@ -63,8 +83,14 @@ def _fmt(x: float | None, digits: int) -> str:
 
 
 def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_tilt_rad: float,
-                   progress=None, root: Path = Path(".")) -> GraspExperiment:
-    """Run the trials (one world, reset before each)."""
+                   progress=None, root: Path = Path("."), approach: str | None = None) -> GraspExperiment:
+    """Run the trials (one world, reset before each). ``approach`` "side" starts the fingertip
+    centroid at the object's mid-height with the palm facing its axis (session 6); "above" is
+    the palm-down start of sessions 1-5 at ``START_HEIGHT_M``. None: "side" for two virtual
+    fingers, "above" with F1 and F2 spread for three (Experiment 2: the thesis's good
+    three-finger grasp has the hand directly above the roll)."""
+    approach = approach or ("side" if contacts == 2 else "above")
+    spread = THREE_FINGER_SPREAD_RAD if contacts == 3 else 0.0
     from cbl.runtime.settings import Override, Settings
     from cbl.runtime.state import Robot
     from cbl.sim.scene_world import SceneWorld
@@ -75,16 +101,21 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     # The guarded move's position term (the reach steps have their own key) approaches slowly:
     # a 0.25 kg roll tips over under about 0.9 N at grasp height. The sliding grasp's progress
     # is not monotonic (a contact's force dips while the hand turns): it is judged over 4 s.
+    # The load-cell contact threshold is 0.15 N here (the default 0.25 N guards against a tip
+    # moving fast through air, up to 0.15 N): sliding members of r23 press about 0.5 N each and
+    # dipped under 0.25 N for a few cycles, dropping out of the virtual contact (measured,
+    # session 6: 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
     settings = Settings(overrides={"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)},
-                        stall_window_s=4.0)
+                        stall_window_s=4.0, contact_threshold_n=CONTACT_THRESHOLD_N)
     from cbl.experiments.start_pose import grasp_params
 
     sw = SceneWorld(scene, grasp_params(), seed=seed)
     outcomes = []
     try:
         robot = Robot(sw, settings)
-        for i, pose in enumerate(sample_poses(trials, seed, max_tilt_rad, START_HEIGHT_M)):
-            o = run_trial(sw, robot, scene, i, pose, contacts, object_id)
+        height = START_HEIGHT_M if approach == "above" else float(sw.world.object_pose(object_id)[0][2])
+        for i, pose in enumerate(sample_poses(trials, seed, max_tilt_rad, height, approach, spread)):
+            o = run_trial(sw, robot, scene, i, pose, contacts, object_id, radius_m=half_width_m(object_name))
             outcomes.append(o)
             if progress:
                 progress(f"trial {i + 1}/{trials}: tilt {pose.tilt_rad:+.2f} rad, {o.status}, "
@@ -96,7 +127,7 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
         sw.close()
     band = 0.35
     good = sum(1 for o in outcomes if o.converged and abs(o.orientation_after_rad - math.pi / 2) < band)
-    return GraspExperiment(object=object_name, contacts=contacts, trials=trials, seed=seed,
+    return GraspExperiment(object=object_name, contacts=contacts, approach=approach, trials=trials, seed=seed,
                            max_tilt_rad=max_tilt_rad, converged=sum(o.converged for o in outcomes), good=good,
                            good_band_rad=band, mean_wall_s=float(np.mean([o.wall_s for o in outcomes])),
                            outcomes=outcomes)

@@ -15,7 +15,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 from cbl.compiler.api import check_source
-from cbl.experiments.start_pose import StartPose, hand_joints, solve_start
+from cbl.experiments.start_pose import StartPose, hand_joints, solve_start, tip_offsets
 from cbl.robot.resources import contact_frame
 from cbl.runtime.execute import Executor, plan_primitives
 from cbl.runtime.program import Program
@@ -24,6 +24,17 @@ CONTROLLERS = {2: "(r1, r23)", 3: "(r1, r2, r3)"}
 # How far inside the object's surface the guarded move aims each fingertip centre [m] (the tips
 # start 5 mm or more outside it; the set-up knows the object's radius, the controller does not).
 GUARD_DEPTH_M = 0.005
+# Step time limits [s] (session 6, side start, trial 0 of seed 0): the reach to the drawn-back
+# pose is within 5 mm of it after 3 s (1 mm at 4 s) and needs no more, since the reach in
+# follows; the guarded move has all three tips on the roll 1.7 s after it starts (its position
+# targets lie inside the object, so it never converges and always ran its old 4 s limit).
+REACH_AWAY_S = 3.0
+# Side start: the first reach ends this far back along the approach axis [m], then the reach in
+# slides the open fingers past the object's sides; tilts under VIA_BELOW_TILT_RAD go there via the
+# untilted pose (see trial_program).
+BACK_M = 0.10
+VIA_BELOW_TILT_RAD = -0.5
+GUARD_S = 2.5
 
 
 class TrialOutcome(BaseModel):
@@ -80,12 +91,12 @@ def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> S
 
     def horizontal(f):
         q = kin.q(params.ready_pose_rad)
-        for joint, v in hand_joints(f, params).items():
+        for joint, v in hand_joints(f, params, pose.spread_rad).items():
             q[kin.index(joint)] = v
         palm = kin.frame_pose(q, "right_palm")
         tips = [palm.rotation.T @ (kin.frame_pose(q, contact_frame(c)).position - palm.position)
                 for c in ("r1", "r2", "r3")]
-        centre = (tips[0] + (tips[1] + tips[2]) / 2) / 2
+        centre = (tips[0] + (tips[1] + tips[2]) / 2) / 2 if pose.spread_rad == 0 else np.mean(tips, axis=0)
         rot = pose.palm_rotation()
         return min(float(np.linalg.norm((rot @ (t - centre))[:2])) for t in tips)
 
@@ -98,11 +109,26 @@ def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> S
     return dataclasses.replace(pose, flexion_rad=lo)
 
 
+def clear_of_table(kin, params, pose: StartPose, clearance_m: float = 0.008) -> StartPose:
+    """The start pose raised just enough that the lowest fingertip stays ``clearance_m`` above the
+    table (a side approach tilted 55 deg puts the low tip 9 cm under the centroid)."""
+    import dataclasses
+
+    floor = params.layout.table_top_z_m + params.hand.tip_radius_m + clearance_m
+    low = pose.height_m + min(float(o[2]) for o in tip_offsets(kin, params, pose))
+    return pose if low >= floor else dataclasses.replace(pose, height_m=pose.height_m + floor - low)
+
+
 def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radius_m: float = 0.05) -> str:
     """The trial's cbl program text."""
     pose = open_for_tilt(kin, params, pose)
-    lift = 0.10 + 0.07 * abs(math.sin(pose.tilt_rad))  # the low side's tips clear the roll's top
-    q_up, _ = solve_start(kin, params, pose, axis_point, lift_m=lift)
+    if pose.approach == "side":
+        # Drawn back along the approach axis, then in: the open fingers pass beside the object.
+        pose = clear_of_table(kin, params, pose)
+        q_up, _ = solve_start(kin, params, pose, axis_point, back_m=BACK_M)
+    else:
+        lift = 0.10 + 0.07 * abs(math.sin(pose.tilt_rad))  # the low side's tips clear the roll's top
+        q_up, _ = solve_start(kin, params, pose, axis_point, lift_m=lift)
     q_st, _ = solve_start(kin, params, pose, axis_point, seed_q=q_up)
     tips = lambda q: [kin.frame_pose(q, contact_frame(c)).position for c in ("r1", "r2", "r3")]  # noqa: E731
     up, st = tips(q_up), tips(q_st)
@@ -121,25 +147,37 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radiu
     # The reach moves the arm only: the open hand posture is its superior (tau_k's task null
     # space leaves the fingers still), as the thesis's reach preshaped the hand.
     f = pose.flexion_rad
-    hand = f"phi_k|tau_k(right_hand)^sigma_k(right_hand)([0, {f:.4f}, {f:.4f}, {f:.4f}])"
+    hand = f"phi_k|tau_k(right_hand)^sigma_k(right_hand)([{pose.spread_rad:.4f}, {f:.4f}, {f:.4f}, {f:.4f}])"
     reach = "phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)"  # its own gain key (see REACH_KEY)
     up, st = up[::-1], st[::-1]
+    steps = [f"{reach}({_vec(up)}) <| {hand} timeout {REACH_AWAY_S:g}"]
+    if pose.approach == "side" and pose.tilt_rad < VIA_BELOW_TILT_RAD:
+        # Via the untilted drawn-back pose: from the ready pose (palm down) the fingertip reach
+        # straight to a side pose tilted under -0.75 rad stalled 6 cm short with the hand over
+        # the roll (3 of the first 13 trials of seed 0 ended with no tip touching, the roll
+        # pushed 5-7 cm); a joint-space reach to the solved pose swept the hand through the roll.
+        import dataclasses
+
+        q_via, _ = solve_start(kin, params, dataclasses.replace(pose, tilt_rad=0.0), axis_point, back_m=BACK_M)
+        via = tips(q_via)[::-1]
+        steps.insert(0, f"{reach}({_vec(via)}) <| {hand} timeout {REACH_AWAY_S:g}")
     return (f"use dexter\n"
             f"objective grasped = phi_fr^sigma_fr{res} & phi_mr^sigma_mr{res}\n"
-            f"run {reach}({_vec(up)}) <| {hand} timeout 4\n"
+            + "".join(f"run {step}\n" for step in steps) +
             f"run {reach}({_vec(st)}) <| {hand} timeout 3\n"
-            f"run pi_gm|(r1, r2, r3)({_vec(gm)}) timeout 4\n"
+            f"run pi_gm|(r1, r2, r3)({_vec(gm)}) timeout {GUARD_S:g}\n"
             f"run pi_sgx|{res} until grasped timeout 20\n")
 
 
 def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: int,
-              object_id: str) -> TrialOutcome:
-    """Reset the scene and run one trial on it."""
+              object_id: str, observe=None, radius_m: float = 0.05) -> TrialOutcome:
+    """Reset the scene and run one trial on it; ``observe(step_index, executor, step_outcome)``, if given, runs
+    after each program step (for pictures and measurements while debugging)."""
     wall0 = time.perf_counter()
     scene_world.reset()
     robot.servo.hold_current()
     axis_point, _ = scene_world.world.object_pose(object_id)
-    text = trial_program(robot.kin, robot.params, pose, axis_point, contacts)
+    text = trial_program(robot.kin, robot.params, pose, axis_point, contacts, radius_m)
     check = check_source(text, f"trial_{index}.cbl")
     if not check.ok:  # pragma: no cover - generated text
         raise RuntimeError([d.message for d in check.diagnostics])
@@ -154,14 +192,16 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
     for ls in program.steps:
         out = ex.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s)
         status = out.status
-        if ls.index == 2:
+        if observe:
+            observe(ls.index, ex, out)
+        if ls.index == len(program.steps) - 2:  # the reach to the start pose
             c = robot.sense()
             before = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts)
             reached = ex.track(plan_primitives(ls.plan)[0].ident).low
-        if ls.index == 3:
+        if ls.index == len(program.steps) - 1:  # the guarded move
             c = robot.sense()
             touched = sum(c.readings[n].in_contact for n in names) >= contacts
-        if ls.index == 4:
+        if ls.index == len(program.steps):  # the sliding grasp
             converged = out.converged
             force_track = next(ex.track(p.ident) for p in plan_primitives(ls.plan) if p.potential.name == "phi_f")
     grasped = [ex.track(i) for i in program.steps[-1].until]

@@ -68,10 +68,13 @@ def _potentials() -> dict[str, PotentialGains]:
 
 
 def _tolerances() -> dict[str, float]:
-    # Displacement (tau_frx, tau_mrx): the force residual's gradient at its low-error threshold
-    # (0.1 x gain 0.05) is about 5 mm/s; at 1 mm/s a sliding grasp whose residuals were ten
-    # times under their thresholds never counted as converged (load-cell noise keeps it there).
-    return {"Joint": 0.004, "Displacement": 0.005, "Surface": 0.001, "Rotation": 0.005,
+    # Displacement (tau_frx, tau_mrx): the force residual's gradient at its low-error threshold.
+    # Measured under pi_sgx|(r1, r23) on the towel roll (session 6): gradient = 0.07/s x error,
+    # so 14 mm/s at phi_fr's 0.2. With 5 mm/s (right for the old 0.1 threshold) "converged"
+    # meant a force residual under about 0.07: residuals at 0.05-0.09, under the 0.2 threshold
+    # and still, never held, and 1 of the first 8 side-start trials of seed 0 converged (3 of 8
+    # at 14 mm/s). At 1 mm/s, residuals ten times under their thresholds never converged.
+    return {"Joint": 0.004, "Displacement": 0.014, "Surface": 0.001, "Rotation": 0.005,
             "Position": 0.001, "Force": 0.02, "Moment": 0.002, "Orientation": 0.005,
             "Posture": 0.004, "ImagePosition": 0.5}
 

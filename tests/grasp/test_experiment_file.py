@@ -1,9 +1,19 @@
-"""grasp.json: small without traces, and a trial whose residuals have no value reads back."""
+"""grasp.json: small without traces, and a trial whose residuals have no value reads back; start poses:
+the side approach tilts the contact line in the vertical plane across the approach, and the right arm
+reaches the sampled poses; every experiment object has a scene."""
 
 from __future__ import annotations
 
-from cbl.experiments.grasp import GraspExperiment
-from cbl.experiments.grasp_trial import TrialOutcome
+import math
+
+import numpy as np
+import pytest
+
+from cbl.experiments.grasp import SCENES, GraspExperiment, half_width_m, sample_poses
+from cbl.experiments.grasp_trial import TrialOutcome, clear_of_table, contact_line_orientation, open_for_tilt
+from cbl.experiments.start_pose import StartPose, grasp_params, solve_start
+from cbl.robot.resources import contact_frame
+from cbl.world.scene import load_scene
 
 
 def _outcome(**kw) -> TrialOutcome:
@@ -24,3 +34,57 @@ def test_grasp_json_without_traces_round_trips_with_no_value_residuals():
     assert len(text) < 2000
     back = GraspExperiment.model_validate_json(text)
     assert back.outcomes[0].force_residual is None and back.outcomes[0].force_residual_trace == []
+
+
+AXIS = np.array([0.5, -0.15, 0.851])  # the towel roll's centre in scenes/towel_roll.json
+
+
+@pytest.fixture(scope="module")
+def kin_params():
+    pytest.importorskip("pinocchio")
+    from cbl.robot.kinematics import Kinematics
+
+    p = grasp_params()
+    return Kinematics(p), p
+
+
+def _tips(kin, q):
+    return [kin.frame_pose(q, contact_frame(c)).position for c in ("r1", "r2", "r3")]
+
+
+@pytest.mark.parametrize("tilt_deg", [-50, -25, 0, 25, 50])
+def test_side_start_orientation_is_right_angle_minus_tilt(kin_params, tilt_deg):
+    """A side start tilted by t puts the virtual fingers' line at pi/2 - |t| from the vertical,
+    palm z horizontal, and every tip centre outside the roll horizontally and above the table."""
+    kin, p = kin_params
+    pose = StartPose(math.radians(tilt_deg), 0.2, (0.0, 0.0), AXIS[2], approach="side")
+    assert abs(pose.palm_rotation()[2, 2]) < 1e-12  # the palm faces horizontally
+    pose = clear_of_table(kin, p, open_for_tilt(kin, p, pose))
+    q, err = solve_start(kin, p, pose, AXIS)
+    assert err < 1e-3
+    tips = _tips(kin, q)
+    orientation = contact_line_orientation(tips, 2)
+    assert abs(orientation - (math.pi / 2 - abs(math.radians(tilt_deg)))) < 0.02
+    for t in tips:
+        assert math.hypot(t[0] - AXIS[0], t[1] - AXIS[1]) > 0.06
+        assert t[2] > p.layout.table_top_z_m + p.hand.tip_radius_m
+
+
+def test_sampled_side_starts_are_reachable(kin_params):
+    """The first ten sampled side starts of seed 0 (tilts up to 60 deg) solve with the arm."""
+    kin, p = kin_params
+    for pose in sample_poses(10, 0, math.radians(60), AXIS[2], "side"):
+        if abs(pose.tilt_rad) > math.radians(52):  # the span no longer fits the 20 cm roll
+            continue
+        pose = clear_of_table(kin, p, open_for_tilt(kin, p, pose))
+        _, err = solve_start(kin, p, pose, AXIS, back_m=0.10)
+        assert err < 1e-3
+
+
+@pytest.mark.parametrize("name", sorted(SCENES))
+def test_experiment_scenes_load_with_their_object(name):
+    """Every experiment object has a scene holding it and a half width for the guarded move."""
+    path, oid = SCENES[name]
+    scene = load_scene(path)
+    assert [o.id for o in scene.objects] == [oid]
+    assert 0.02 < half_width_m(name) < 0.06
