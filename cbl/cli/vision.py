@@ -2,9 +2,11 @@
 ``cbl vision trials [-n N] [--seed S] [--program FILE] [--out DIR]``: localize-reach-grasp runs.
 
 ``trials`` runs ``programs/localize_reach_grasp.cbl`` (or FILE) with the towel roll at N seeded
-table positions, prints one line per run (steps, reached, grasped, why not) and the count that
-ended grasped, and writes ``vision_trials.json``. "Grasped" is judged against the true pose:
-the program ended ok, r1 and r23 touch the roll, and it stands upright where it stood.
+table positions, prints one line per run (steps, reached, grasped, how far the roll moved, the
+r1-r23 line's angle to the roll's axis, the last step's named objective errors, why not) and the
+count that ended grasped, and writes ``vision_trials.json``. "Grasped" is judged against the
+true pose: the program ended ok, r1 and r23 touch the roll (load cells over the runtime's
+contact threshold), and it stands upright within 3 cm of where it stood.
 
 Places each library object alone at a few table poses, looks at it with the stereo head and
 prints, per object (mean over poses): centroid error [mm] of the sensors' method and of eq.
@@ -171,6 +173,14 @@ def run(args) -> int:
     return 0
 
 
+def _errors_text(errors: dict | None) -> str:
+    """The last step's objective errors for a progress line: '; opposed 0.012, grasped[2] 0.0006'."""
+    if not errors:
+        return ""
+    return "; " + ", ".join(f"{k} {'no value' if v is None else f'{v:.3g}'}" for k, v in errors.items()
+                            if not k.startswith(("phi_", "pi_")))
+
+
 def run_trials(args) -> int:
     """``cbl vision trials``: localize-reach-grasp at seeded towel-roll positions."""
     from dataclasses import asdict
@@ -191,8 +201,11 @@ def run_trials(args) -> int:
         o = lrg_trial(text, str(path), xy, seed=args.seed + i)
         outcomes.append(o)
         steps = " ".join(f"{s}({t:.1f}s)" for s, t in o.steps)
+        angle = "n/a" if o.opposition_deg is None else f"{o.opposition_deg:.1f} deg"
         print(f"[{i + 1}/{args.n}] roll at ({o.x_m:.3f}, {o.y_m:.3f}): {steps}; "
               f"reached {'yes' if o.reached else 'no'}, grasped {'yes' if o.grasped else 'no'}"
+              f" (roll moved {o.roll_moved_m * 100:.1f} cm, opposition {angle}"
+              f"{_errors_text(o.final_errors)})"
               + (f" -- {o.reason}" if o.reason else "") + f" [{o.wall_s:.0f} s wall]", flush=True)
     reached = sum(o.reached for o in outcomes)
     grasped = sum(o.grasped for o in outcomes)

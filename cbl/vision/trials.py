@@ -149,6 +149,8 @@ class LrgOutcome:
             of vertical at the end.
         reason: why it did not end grasped (None if it did).
         wall_s: wall time [s].
+        final_errors: the last step's objectives, name -> |e| at its end (None: no value, a
+            contact touching nothing).
     """
 
     seed: int
@@ -162,6 +164,7 @@ class LrgOutcome:
     upright: bool
     reason: str | None
     wall_s: float
+    final_errors: dict | None = None
 
 
 def trial_positions(n: int, seed: int = 0) -> list[tuple[float, float]]:
@@ -220,5 +223,7 @@ def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 4, params=
             reason = f"grasp objective holds but contacts touching: {touch}"
         if not upright and "knocked" not in reason:
             reason += f"; the roll was knocked over ({moved * 100:.1f} cm)"
+    final = ({o.name: o.error for o in trial.result.steps[-1].objectives}
+             if trial.result and trial.result.steps else None)
     return LrgOutcome(seed, float(xy[0]), float(xy[1]), steps, reached, grasped, angle, moved,
-                      upright, reason, trial.wall_s)
+                      upright, reason, trial.wall_s, final)
