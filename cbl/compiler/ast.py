@@ -255,12 +255,19 @@ class ObjectiveDecl:
 
 @dataclass(frozen=True)
 class RunStep:
-    """``run CONTROLLER [until converged | until OBJECTIVE] [timeout SECONDS]``."""
+    """``run CONTROLLER [until converged | until OBJECTIVE] [while OBJECTIVE] [timeout SECONDS |
+    for SECONDS]``.
+
+    ``holding`` (``while``) must keep a low error at every cycle of the step, or the step fails;
+    ``duration_s`` (``for``) runs the step for exactly that long, without ending it on
+    convergence (a hold, a squeeze)."""
 
     controller: Expr
     until: Expr | None
     timeout_s: float | None
     span: Span = _span()
+    holding: Expr | None = None
+    duration_s: float | None = None
 
 
 # Vocabulary declarations

@@ -34,6 +34,8 @@ class TypedStep:
     executable: bool
     source: ast.RunStep
     expanded: object = field(compare=False, default=None)
+    holding: TypedController | None = None  # ``while``
+    duration_s: float | None = None  # ``for``
 
 
 @dataclass
@@ -467,21 +469,40 @@ def check_steps(module, ctx: Ctx, result: CheckResult):
             ctx.report("internal", f"{fmt(st.controller)} could not be checked and no reason was found "
                        "(a bug in cbl)", st.span)
             continue
-        until = None
+        until = holding = None
         if st.until is not None and not (isinstance(st.until, ast.Name) and st.until.name == "converged"):
             u = expand(st.until, ctx.scope, ctx.diags)
             until = ctx.objective(u) if u is not None else None
             if until is None:
                 continue
-        if st.timeout_s is not None and not (0 < st.timeout_s < 1e6):
-            ctx.report("type", f"timeout {st.timeout_s:g} s is not a positive duration", st.span,
-                       "write the time limit in seconds, e.g. timeout 10")
+        if st.holding is not None:
+            h = expand(st.holding, ctx.scope, ctx.diags)
+            holding = ctx.objective(h) if h is not None else None
+            if holding is None:
+                continue
+        if not _step_clauses_fit(st, ctx):
             continue
         if typed is None:
             continue
         executable = check_executable(typed, st.controller, ctx)
         if executable:
-            result.steps.append(TypedStep(typed, until, st.timeout_s, True, st, e))
+            result.steps.append(TypedStep(typed, until, st.timeout_s, True, st, e, holding, st.duration_s))
+
+
+def _step_clauses_fit(st: ast.RunStep, ctx: Ctx) -> bool:
+    """Durations are positive; ``for`` runs its whole time, so it takes no ``until``."""
+    for word, seconds, example in (("timeout", st.timeout_s, "timeout 10"), ("for", st.duration_s, "for 2")):
+        if seconds is not None and not (0 < seconds < 1e6):
+            ctx.report("type", f"{word} {seconds:g} s is not a positive duration", st.span,
+                       f"write the time in seconds, e.g. {example}")
+            return False
+    if st.duration_s is not None and st.until is not None:
+        ctx.report("step", f"a step with `for {st.duration_s:g}` runs its whole time, so it cannot also end "
+                   "`until` an objective", st.span,
+                   "use `until OBJECTIVE timeout SECONDS` to end on the objective, or `for SECONDS` "
+                   "(with `while OBJECTIVE` to require it) to run a fixed time")
+        return False
+    return True
 
 
 def check_executable(typed, node, ctx: Ctx) -> bool:

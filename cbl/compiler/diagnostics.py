@@ -35,6 +35,7 @@ CODES: dict[str, str] = {
     "not-controller": "an expression used as a controller that is not one",
     "not-objective": "an expression used as an objective that is not one",
     "not-executable": "a controller whose output is not an actuator space, run on its own",
+    "step": "a run step whose clauses do not fit together (until with for)",
     "pattern": "a malformed class pattern",
     "class-overlap": "two classes of one file share a controller (eq. 6.15 wants them disjoint)",
     "vocabulary": "an inconsistent vocabulary declaration",

@@ -239,8 +239,12 @@ class _Printer:
             text = f"run {self.expr(st.controller, 1)}"
             if st.until is not None:
                 text += " until " + e(st.until)
+            if st.holding is not None:
+                text += " while " + e(st.holding)
             if st.timeout_s is not None:
                 text += f" timeout {number_text(st.timeout_s, True)}"
+            if st.duration_s is not None:
+                text += f" for {number_text(st.duration_s, True)}"
             return text
         if k == "KindDecl":
             return " ".join(("kind", st.name) + st.flags)

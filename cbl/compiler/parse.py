@@ -99,7 +99,8 @@ def parse_expr(text: str, path: str = "<expr>") -> ast.Expr:
 
         raise ParseFailed([dataclasses.replace(d, span=_shift_span(d.span, -4)) for d in exc.diagnostics]) from None
     if module is None or len(module.statements) != 1 or not isinstance(module.statements[0], ast.RunStep) \
-            or module.statements[0].until is not None or module.statements[0].timeout_s is not None:
+            or module.statements[0].until is not None or module.statements[0].timeout_s is not None \
+            or module.statements[0].holding is not None or module.statements[0].duration_s is not None:
         raise ParseFailed([error("syntax", "expected exactly one controller expression",
                                  ast.Span(path, 1, 1, 1, max(2, len(text) + 1)))])
     return _shift(module.statements[0].controller, -4)
@@ -181,7 +182,21 @@ class _ToAst(Transformer):
         return ast.ObjectiveDecl(normalize_name(c[0]), c[1], self._s(meta))
 
     def run_step(self, meta, c):
-        return ast.RunStep(c[0], c[1], c[2], self._s(meta))
+        controller, until, holding, (kind, seconds) = c
+        return ast.RunStep(controller, until, seconds if kind == "timeout" else None, self._s(meta),
+                           holding, seconds if kind == "for" else None)
+
+    def run_while(self, meta, c):
+        return c[0] if c and c[0] is not None else None
+
+    def run_limit(self, meta, c):
+        return c[0] if c and c[0] is not None else (None, None)
+
+    def timeout_limit(self, meta, c):
+        return ("timeout", float(c[0]))
+
+    def for_limit(self, meta, c):
+        return ("for", float(c[0]))
 
     def run_until(self, meta, c):
         if not c or c[0] is None:
@@ -189,9 +204,6 @@ class _ToAst(Transformer):
         if isinstance(c[0], Token) and c[0].type == "CONVERGED":
             return ast.Name("converged", _tok_span(self.path, c[0]))
         return c[0]
-
-    def run_timeout(self, meta, c):
-        return float(c[0]) if c and c[0] is not None else None
 
     def kind_decl(self, meta, c):
         return ast.KindDecl(str(c[0]), tuple(str(x) for x in c[1:]), self._s(meta))

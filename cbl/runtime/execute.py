@@ -14,6 +14,7 @@ Each control cycle (``Settings.control_period_s``):
 
 from __future__ import annotations
 
+import math
 import time
 from collections import deque
 from dataclasses import dataclass
@@ -134,8 +135,14 @@ class Executor:
                     continue
                 track.update(cycle.time_s, float(np.linalg.norm(e)), None, settle)
 
-    def run_step(self, node, until: list[str] | None, timeout_s: float, interrupted=None) -> StepOutcome:
-        """Run ``node`` until it converges (``until`` None) or the ``until`` objectives hold."""
+    def run_step(self, node, until: list[str] | None, timeout_s: float, interrupted=None,
+                 holding: list[str] | None = None, duration_s: float | None = None) -> StepOutcome:
+        """Run ``node`` until it converges (``until`` None) or the ``until`` objectives hold; with
+        ``duration_s`` (``for``) for exactly that long instead. ``holding`` (``while``) objectives
+        must keep a low error at every cycle: the step ends ``dropped`` at the first cycle one
+        does not (or has no value). Low error, not p = 1 (eq. 3.37): an objective kept while
+        something moves, a grasp force while the object is lifted, changes as it is kept, and
+        its rate then says nothing about whether it is still met."""
         s, robot = self.settings, self.robot
         running = {p.ident: p for p in plan_primitives(node)}
         for t in self.tracks:
@@ -143,6 +150,7 @@ class Executor:
             t.start_step(p is not None, p.tolerance if p is not None else None)
         mine = [self.track(i) for i in running]
         ends = [self.track(i) for i in until] if until else []
+        keeps = [self.track(i) for i in holding] if holding else []
         watched = mine + [t for t in ends if t not in mine]
         t0, wall0, cycles = robot.time_s, time.perf_counter(), 0
         history: deque = deque()
@@ -158,7 +166,13 @@ class Executor:
             elapsed = robot.time_s - t0
             converged = all(t.converged for t in mine)
             outcome = None
-            if until is None and converged:
+            if keeps and not all(t.low for t in keeps):
+                names = ", ".join(f"{t.name} ({_value(t.error)} >= {t.low_error:g})" for t in keeps if not t.low)
+                outcome = ("dropped", False, f"{names}: no longer low {elapsed:.2f} s into the step")
+            elif duration_s is not None:
+                if elapsed >= duration_s - 1e-9:
+                    outcome = ("completed", True, None)
+            elif until is None and converged:
                 outcome = ("converged", True, None)
             elif until is not None and all(t.holds for t in ends):
                 outcome = ("objective-holds", True, None)
@@ -191,3 +205,7 @@ class Executor:
                                    time.perf_counter() - wall0, outcome[2])
             robot.command(dq)
             robot.step(s.control_period_s)
+
+
+def _value(x: float) -> str:
+    return "no value" if math.isnan(x) else f"{x:.3g}"

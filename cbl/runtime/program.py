@@ -33,6 +33,9 @@ class LoweredStep:
     until: tuple[str, ...] | None
     until_text: str
     timeout_s: float
+    holding: tuple[str, ...] | None = None
+    holding_text: str | None = None
+    duration_s: float | None = None
 
 
 class Program:
@@ -82,9 +85,19 @@ class Program:
                     add(probe.ident, probe)
                 until = tuple(p.ident for p in probes)
                 until_text = fmt(step.source.until)
-            timeout = step.timeout_s if step.timeout_s is not None else self.settings.default_timeout_s
+            holding = holding_text = None
+            if step.holding is not None:
+                probes = lower_objective(step.holding, ctx)
+                for probe in probes:
+                    add(probe.ident, probe)
+                holding = tuple(p.ident for p in probes)
+                holding_text = fmt(step.source.holding)
+            if step.duration_s is not None:
+                until_text, timeout = f"{step.duration_s:g} s", step.duration_s
+            else:
+                timeout = step.timeout_s if step.timeout_s is not None else self.settings.default_timeout_s
             self.steps.append(LoweredStep(i + 1, step, plan, fmt(step.source.controller), until, until_text,
-                                          timeout))
+                                          timeout, holding, holding_text, step.duration_s))
 
     def run(self, robot, *, progress=None, plot_dir: Path | None = None, program_path: str = "",
             scene_path: str = "", seed: int = 0, interrupted=None) -> RunResult:
@@ -97,11 +110,10 @@ class Program:
         self.interrupted = False
         for ls in self.steps:
             if progress:
-                progress(f"step {ls.index}/{len(self.steps)}: run {ls.controller_text} until {ls.until_text} "
-                         f"timeout {ls.timeout_s:g}")
+                progress(f"step {ls.index}/{len(self.steps)}: {_step_text(ls)}")
             try:
                 outcome = executor.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s,
-                                            interrupted)
+                                            interrupted, list(ls.holding) if ls.holding else None, ls.duration_s)
                 fault = None
             except RuntimeFailure as exc:
                 fault = _at_step(exc, ls.step)
@@ -137,7 +149,7 @@ class Program:
     def _step_result(self, ls: LoweredStep, outcome, executor: Executor, plot_dir) -> StepResult:
         from cbl.runtime.convergence import state_bits
 
-        idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ())
+        idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ()) + list(ls.holding or ())
         idents = list(dict.fromkeys(idents))
         tracks = [executor.track(i) for i in idents]
         objectives = [ObjectiveResult(name=t.name, error=None if math.isnan(t.error) else float(t.error), low_error_threshold=t.low_error,
@@ -149,11 +161,23 @@ class Program:
             plot = f"step_{ls.index:02d}.png"
             plot_step(Path(plot_dir) / plot, f"step {ls.index}: {ls.controller_text}", tracks)
         return StepResult(index=ls.index, line=ls.step.source.span.line, controller=ls.controller_text,
-                          until=ls.until_text, timeout_s=ls.timeout_s, status=outcome.status,
+                          until=ls.until_text, timeout_s=ls.timeout_s, holding=ls.holding_text,
+                          duration_s=ls.duration_s, status=outcome.status,
                           converged=outcome.converged, low_error=all(o.low_error for o in objectives),
                           cycles=outcome.cycles, simulated_s=round(outcome.simulated_s, 6),
                           wall_s=outcome.wall_s, objectives=objectives, state_bits=state_bits(executor.tracks),
                           message=outcome.message, plot=plot)
+
+
+def _step_text(ls: LoweredStep) -> str:
+    """The step as its progress line names it: ``run C until X [while H] timeout T`` or
+    ``run C [while H] for T``."""
+    text = f"run {ls.controller_text}"
+    if ls.duration_s is None:
+        text += f" until {ls.until_text}"
+    if ls.holding_text:
+        text += f" while {ls.holding_text}"
+    return text + (f" for {ls.duration_s:g}" if ls.duration_s is not None else f" timeout {ls.timeout_s:g}")
 
 
 def _refuse_dropped_steps(check) -> None:

@@ -8,8 +8,8 @@ from pydantic import BaseModel, ConfigDict
 
 SCHEMA_VERSION = 1
 
-Status = Literal["converged", "objective-holds", "converged-without-objective", "stalled", "timeout",
-                 "fault", "interrupted"]
+Status = Literal["converged", "objective-holds", "completed", "converged-without-objective", "stalled",
+                 "timeout", "dropped", "fault", "interrupted"]
 
 
 class _Model(BaseModel):
@@ -36,7 +36,10 @@ class StepResult(_Model):
     Attributes:
         controller: canonical text of the controller as written (``cbl fmt`` form).
         until: the objective name or text, or "converged".
-        status: how the step ended; ``converged`` and ``objective-holds`` succeed.
+        status: how the step ended; ``converged``, ``objective-holds`` and ``completed`` (a ``for``
+            step that ran its time) succeed; ``dropped``: a ``while`` objective stopped holding.
+        holding: the ``while`` objective's name or text, if any.
+        duration_s: a ``for`` step's time [s] (then ``timeout_s`` is the same).
         converged: the step's end condition was met.
         low_error: every objective of the step ended with low error.
         simulated_s, wall_s: simulated and wall-clock time of the step [s].
@@ -49,6 +52,8 @@ class StepResult(_Model):
     controller: str
     until: str
     timeout_s: float
+    holding: str | None = None
+    duration_s: float | None = None
     status: Status
     converged: bool
     low_error: bool

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 
+from cbl.compiler.api import check_source
 from cbl.compiler.format import ASCII, UNICODE, fmt, fmt_module
 from cbl.compiler.parse import parse, parse_expr
 from strategies import top_level
@@ -51,3 +53,16 @@ def test_grouping_is_preserved():
     assert a != b
     assert fmt(a).startswith("(") and not fmt(b).startswith("(")
     assert len(b.terms) == 3 and len(a.terms) == 2
+
+
+@pytest.mark.parametrize("step", ["run pi_gf|(r1, r23) while held for 2",
+                                  "run pi_trans|(r1, r23)([0.5, -0.2, 0.95], [0.5, -0.1, 0.95]) until lifted while held timeout 10",
+                                  "run pi_gf|(r1, r23) until held timeout 5"])
+def test_step_clauses_round_trip(step):
+    """until / while / timeout / for print in canonical order and parse back to the same step."""
+    text = "use dexter\nobjective held = phi_f^sigma_f(r1, r23)(sigma_c(r1, r23))\n" \
+           "objective lifted = phi_p^sigma_p(r1, r23)([0.5, -0.2, 0.95], [0.5, -0.1, 0.95])\n" + step + "\n"
+    once = fmt_module(parse(text))
+    assert once == text
+    assert parse(once).statements == parse(text).statements
+    assert check_source(text, "s.cbl").ok

@@ -32,3 +32,10 @@ run phi_f^sigma_f(r1)  # E: not-executable objective
 run phi_p|tau_p(r1)  # E: missing-sensor
 # arithmetic that does not agree
 run phi_p|tau_p(r1)^sigma_p(r1)(sigma_p(r1) + sigma_f(r1))  # E: type cannot add
+
+# step clauses: while takes an objective, for runs a fixed positive time and takes no until
+objective held = phi_f^sigma_f(left, right)(sigma_c(left, right))
+run pi_gf|(left, right) while held for 2
+run pi_gf|(left, right) until held while held timeout 3
+run pi_gf|(left, right) until held for 2  # E: step cannot also end `until`
+run pi_gf|(left, right) while held for 0  # E: type for 0 s is not a positive duration

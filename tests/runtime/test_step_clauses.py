@@ -1,0 +1,32 @@
+"""``for`` and ``while`` steps on the simulated Dexter: a fixed-time step that succeeds when its
+time is up, and a step that fails the moment an objective it must keep leaves its low error."""
+
+from __future__ import annotations
+
+import pytest
+
+from runtime_helpers import run_text
+
+HERE = "[0.50, -0.30, 0.90]"
+REACH = f"phi_p|tau_p(r1)^sigma_p(r1)({HERE})"
+PROGRAM = f"use dexter\nobjective here = phi_p^sigma_p(r1)({HERE})\nrun {REACH} until converged timeout 5\n"
+
+
+def test_for_runs_its_whole_time_and_succeeds():
+    """A converged controller under ``for 1`` keeps running 1 s, then the step is completed."""
+    run, program, _ = run_text(PROGRAM + f"run {REACH} while here for 1\n")
+    reach, hold = run.steps
+    assert reach.status == "converged"
+    assert hold.status == "completed" and hold.converged and run.ok
+    assert hold.simulated_s == pytest.approx(1.0, abs=0.006)
+    assert hold.holding == "here" and hold.duration_s == 1.0
+    assert run.state_bits.endswith("1")
+
+
+def test_while_drops_the_step_when_its_objective_stops_holding():
+    """Moving the fingertip away from where ``here`` holds ends the step ``dropped`` early."""
+    run, _, _ = run_text(PROGRAM + "run phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.80]) while here timeout 5\n")
+    away = run.steps[1]
+    assert away.status == "dropped" and not away.converged and not run.ok
+    assert "here" in away.message and "no longer low" in away.message
+    assert away.simulated_s < 1.0  # well before the reach away would converge (about 1.7 s)
