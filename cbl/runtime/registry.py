@@ -53,7 +53,7 @@ def default_registry() -> Registry:
     """The implementations shipped with cbl."""
     from cbl.runtime.effectors import force, grasp, kinematic as ek
     from cbl.runtime.potentials.quadratic import POTENTIALS
-    from cbl.runtime.sensors import contact, kinematic as sk, residual
+    from cbl.runtime.sensors import contact, internal, kinematic as sk, residual
     from cbl.runtime.sensors.vision import VISION_SENSORS
 
     reg = Registry()
@@ -61,7 +61,7 @@ def default_registry() -> Registry:
         reg.add_potential(p())
     for s in (sk.ContactPosition, sk.HeadGaze, sk.ContactOrientation, sk.Posture, contact.ContactForce,
               contact.ContactMoment, contact.ContactNormal, residual.ForceResidual,
-              residual.MomentResidual, residual.GraspForceReference) + VISION_SENSORS:
+              residual.MomentResidual, residual.GraspForceReference, internal.InternalForce) + VISION_SENSORS:
         reg.add_sensor(s())
     for e in (ek.PositionJacobian, ek.HeadImageJacobian, ek.OrientationJacobian, ek.JointSelection,
               force.ForceJacobian, force.MomentJacobian, force.GraspForceJacobian,

@@ -48,6 +48,9 @@ sensor sigma_n(contact+) -> Direction each   # unit surface normals (eq. 4.10)
 sensor sigma_fr(contact|gravity+) -> Force   # force residual (eq. 4.11)
 sensor sigma_mr(contact|gravity+) -> Moment  # moment residual (eq. 4.15)
 sensor sigma_c(contact+) -> Force each       # grasp force reference (eq. 5.4-5.5)
+# Internal contact forces: each contact's force less an equal share of their net force, what a
+# hold is judged on once the contacts carry the object's weight (cbl's; section 7.4.2).
+sensor sigma_fi(contact+) -> Force each
 # vision (section 7.1.1); triangulation is internal to the three-dimensional transforms
 sensor sigma_cent2(camera) -> ImagePosition           # blob centroid in one image
 sensor sigma_maj2(camera) -> ImageDisplacement        # blob major half-axis in one image
