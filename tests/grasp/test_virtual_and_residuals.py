@@ -99,3 +99,19 @@ def test_lost_contact_keeps_last_normal_briefly():
     s.read(SimpleNamespace(readings=touching, robot=robot, time_s=1.0), (R1,))
     assert np.allclose(s.read(SimpleNamespace(readings=lost, robot=robot, time_s=1.3), (R1,)), [-1, 0, 0])
     assert np.allclose(s.read(SimpleNamespace(readings=lost, robot=robot, time_s=1.6), (R1,)), 0.0)
+
+
+def test_internal_force_removes_an_equal_share_of_the_weight_and_keeps_a_couple():
+    """sigma_fi: two tips squeezing 3 N while carrying a 2.45 N weight equally read the squeeze
+    alone; carried unequally (a grasp off the centre of gravity) the difference stays."""
+    from cbl.runtime.sensors.internal import InternalForce
+
+    r2 = BoundResource("r2", "contact", None, (("r2", 1.0),))
+    up = np.array([0.0, 0.0, 2.45 / 2])
+    even = _cycle({"r1": _reading(np.array([3.0, 0, 0]) + up), "r2": _reading(np.array([-3.0, 0, 0]) + up)})
+    assert np.allclose(InternalForce().read(even, (R1, r2)), [3, 0, 0, -3, 0, 0], atol=1e-12)
+    skew_up = np.array([0.0, 0.0, 0.8])
+    uneven = _cycle({"r1": _reading(np.array([3.0, 0, 0]) + up + skew_up),
+                     "r2": _reading(np.array([-3.0, 0, 0]) + up - skew_up)})
+    fi = InternalForce().read(uneven, (R1, r2)).reshape(2, 3)
+    assert np.allclose(fi[0], [3, 0, 0.8]) and np.allclose(fi[1], [-3, 0, -0.8])
