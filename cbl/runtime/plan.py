@@ -198,7 +198,8 @@ def lower_primitive(p: T.TypedPrimitive, ctx: PlanContext, probe: bool = False) 
     return PlanPrimitive(f"{p.potential}^{sensor.text}{ref_text}", potential, sensor, effector, reference,
                          tuple(neutral.tolist()) if neutral is not None else None,
                          s.gain(p.potential, key), inverse, null_space,
-                         s.low_error(p.potential, p.domain.kind), s.tolerance(out_kind), key, key + ref_text,
+                         override.low_error or s.low_error(p.potential, p.domain.kind), s.tolerance(out_kind),
+                         key, key + ref_text,
                          p.domain.kind, p.span)
 
 

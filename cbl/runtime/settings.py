@@ -45,9 +45,12 @@ class PotentialGains(_Model):
 
 
 class Override(_Model):
-    """Per-controller settings; None keeps the default."""
+    """Per-controller settings; None keeps the default. The key is the controller without its
+    reference (``phi_p|tau_p(r1)^sigma_p(r1)``), or for an objective the potential and sensor
+    (``phi_f^sigma_fi(r1, r23)``); ``low_error`` replaces the potential's threshold there."""
 
     gain: float | None = Field(default=None, gt=0)
+    low_error: float | None = Field(default=None, gt=0)
     inverse: Inverse | None = None
     null_space: NullSpace | None = None
 
