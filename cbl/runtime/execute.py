@@ -139,10 +139,13 @@ class Executor:
                  holding: list[str] | None = None, duration_s: float | None = None) -> StepOutcome:
         """Run ``node`` until it converges (``until`` None) or the ``until`` objectives hold; with
         ``duration_s`` (``for``) for exactly that long instead. ``holding`` (``while``) objectives
-        must keep a low error at every cycle: the step ends ``dropped`` at the first cycle one
-        does not (or has no value). Low error, not p = 1 (eq. 3.37): an objective kept while
+        must keep a low error: the step ends ``dropped`` once one has been at or above its
+        threshold (or without a value) for a whole settling window, the same window that
+        convergence is judged over. Low error, not p = 1 (eq. 3.37): an objective kept while
         something moves, a grasp force while the object is lifted, changes as it is kept, and
-        its rate then says nothing about whether it is still met."""
+        its rate then says nothing about whether it is still met. A window, not one cycle:
+        contact forces jitter (measured lifting the towel roll: the hold's internal-force error
+        sits at 0.02-0.23 N with single 5 ms samples at 0.6-0.75 N)."""
         s, robot = self.settings, self.robot
         running = {p.ident: p for p in plan_primitives(node)}
         for t in self.tracks:
@@ -151,6 +154,7 @@ class Executor:
         mine = [self.track(i) for i in running]
         ends = [self.track(i) for i in until] if until else []
         keeps = [self.track(i) for i in holding] if holding else []
+        not_low: dict[str, float | None] = {}  # since when each kept objective is not low
         watched = mine + [t for t in ends if t not in mine]
         t0, wall0, cycles = robot.time_s, time.perf_counter(), 0
         history: deque = deque()
@@ -166,9 +170,15 @@ class Executor:
             elapsed = robot.time_s - t0
             converged = all(t.converged for t in mine)
             outcome = None
-            if keeps and not all(t.low for t in keeps):
-                names = ", ".join(f"{t.name} ({_value(t.error)} >= {t.low_error:g})" for t in keeps if not t.low)
-                outcome = ("dropped", False, f"{names}: no longer low {elapsed:.2f} s into the step")
+            for t in keeps:
+                before = not_low.get(t.ident)
+                not_low[t.ident] = None if t.low else (elapsed if before is None else before)
+            gone = [t for t in keeps if not_low[t.ident] is not None
+                    and elapsed - not_low[t.ident] >= s.settling_window_s - 1e-9]
+            if gone:
+                names = ", ".join(f"{t.name} ({_value(t.error)} >= {t.low_error:g})" for t in gone)
+                outcome = ("dropped", False, f"{names}: not low for {s.settling_window_s:g} s, "
+                           f"{elapsed:.2f} s into the step")
             elif duration_s is not None:
                 if elapsed >= duration_s - 1e-9:
                     outcome = ("completed", True, None)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pytest
 
+from cbl.runtime.settings import Override, Settings
 from runtime_helpers import run_text
 
 HERE = "[0.50, -0.30, 0.90]"
@@ -28,5 +29,22 @@ def test_while_drops_the_step_when_its_objective_stops_holding():
     run, _, _ = run_text(PROGRAM + "run phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.80]) while here timeout 5\n")
     away = run.steps[1]
     assert away.status == "dropped" and not away.converged and not run.ok
-    assert "here" in away.message and "no longer low" in away.message
+    assert "here" in away.message and "not low for 0.25 s" in away.message
     assert away.simulated_s < 1.0  # well before the reach away would converge (about 1.7 s)
+
+
+@pytest.mark.parametrize("away_m,status", [(0.015, "completed"), (0.04, "dropped")])
+def test_while_allows_an_excursion_shorter_than_the_settling_window(away_m, status):
+    """Starting 1.5 cm from ``here`` (threshold 1 cm by a settings override) the reach back is
+    under the threshold within the 0.25 s window and the step completes; from 4 cm it takes
+    longer and the step is dropped."""
+    x = 0.50 + away_m
+    settings = Settings(overrides={"phi_p^sigma_p(r1)": Override(low_error=0.01)})
+    run, program, _ = run_text("use dexter\n"
+                               f"objective here = phi_p^sigma_p(r1)({HERE})\n"
+                               f"run phi_p|tau_p(r1)^sigma_p(r1)([{x:.3f}, -0.30, 0.90]) timeout 5\n"
+                               f"run {REACH} while here for 1\n", settings=settings)
+    assert run.steps[0].status == "converged"
+    here = next(t for t in program.executor.tracks if t.name == "here")
+    assert here.low_error == 0.01  # the override reached the objective
+    assert run.steps[1].status == status
