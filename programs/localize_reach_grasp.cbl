@@ -30,8 +30,10 @@
 # 1.2 cm below r23, a 0.01 N m moment residual: 5/10 grasped). No offset compensates the visual
 # bias: the per-finger close absorbs the centroid's 4-7 mm along the opposition line.
 # Measured, `cbl vision trials -n 10` (seed 0): reached 10/10, grasped 10/10, the roll moved at
-# most 0.1 mm, opposition 89.2-90.0 deg, 34-56 s wall per run with two other simulations on the
-# two cores.
+# most 0.13 mm, opposition 89.2-90.0 deg, force residual 0.008-0.082, moment residual
+# 0.0002-0.0024 N m, 32-41 s wall per run with other simulations sharing the two cores;
+# `--seed 1` (ten other positions): grasped 10/10, the roll moved at most 0.12 mm. The same
+# runs with the Displacement tolerance at its former 5 mm/s: 5/5 grasped (seed 0, runs 1-5).
 use dexter
 scene "scenes/towel_roll.json"
 
