@@ -262,31 +262,44 @@ def lower_ref(ref: T.TypedRef, ctx: PlanContext):
 
 # ---- readable forms ----------------------------------------------------------------------------
 
+_PRECEDENCE = {"pm": 1, "+": 2, "-": 2, "*": 3, "/": 3, "neg": 4}  # as cbl/grammar.lark binds them
+_ATOM = 5
+
+
 def describe_ref(ref: T.TypedRef) -> str:
-    """A short readable form of a checked reference."""
+    """A short readable form of a checked reference (parenthesised where the grammar needs it)."""
+    return _describe_ref(ref)[0]
+
+
+def _describe_ref(ref: T.TypedRef) -> tuple[str, int]:
     from cbl.compiler.format import number_text
 
     op = ref.op
     if ref.value is not None and op not in ("set", "pm"):
         vals = [number_text(v) for v in ref.value]
-        return vals[0] if len(vals) == 1 else "[" + ", ".join(vals) + "]"
+        return (vals[0] if len(vals) == 1 else "[" + ", ".join(vals) + "]"), _ATOM
     if op == "sensor":
         t = ref.transform
-        return f"{t.name}({', '.join(r.name for r in t.resources)})"
+        return f"{t.name}({', '.join(r.name for r in t.resources)})", _ATOM
     if op == "controller":
-        return describe_controller(ref.controller)
-    a = [describe_ref(x) for x in ref.args]
-    if op == "neg":
-        return f"-{a[0]}"
-    if op in "+-*/":
-        return f"{a[0]} {op} {a[1]}"
-    if op == "pm":
-        return f"{a[0]} +- {a[1]}"
+        return describe_controller(ref.controller), _ATOM
+    parts = [_describe_ref(x) for x in ref.args]
+    if op in _PRECEDENCE:
+        mine = _PRECEDENCE[op]
+
+        def wrap(i: int, tighter: bool) -> str:
+            text, prec = parts[i]
+            return f"({text})" if prec < mine or (tighter and prec == mine) else text
+
+        if op == "neg":
+            return f"-{wrap(0, False)}", mine
+        return f"{wrap(0, False)} {'+-' if op == 'pm' else op} {wrap(1, True)}", mine
+    a = [text for text, _ in parts]
     if op == "set":
-        return "{" + ", ".join(a) + "}"
+        return "{" + ", ".join(a) + "}", _ATOM
     if op == "stack":
-        return "(" + ", ".join(a) + ")"
-    return f"{op}({', '.join(a)})"
+        return "(" + ", ".join(a) + ")", _ATOM
+    return f"{op}({', '.join(a)})", _ATOM
 
 
 def describe_controller(c) -> str:

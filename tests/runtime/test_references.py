@@ -51,3 +51,18 @@ def test_guarded_move_force_reference_kind_is_force():
         if p.reference is not None:
             walk(p.reference)
     assert kinds == {"Force"}
+
+
+def test_reference_text_keeps_the_parentheses_it_needs():
+    """Progress lines and result.json name a computed reference as the grammar reads it."""
+    from cbl.compiler.api import check_source
+    from cbl.runtime.execute import plan_primitives
+    from cbl.runtime.program import Program
+
+    refs = ["sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) + 0.4 * sigma_maj3(cam_l, cam_r) - sigma_p(r1))",
+            "sigma_p(r1) - (sigma_p(r2) - sigma_p(r3))", "-(sigma_p(r2) + sigma_p(r3))",
+            "sigma_p(r2) - sigma_p(r3) + sigma_p(r1)", "2.0 * sigma_p(r1) / 2.0"]
+    text = "use dexter\n" + "".join(f"run phi_p|tau_p(r1)^sigma_p(r1)({r})\n" for r in refs)
+    program = Program(check_source(text, "refs.cbl"))
+    got = [plan_primitives(ls.plan)[0].ident for ls in program.steps]
+    assert got == [f"phi_p^sigma_p(r1)({r})" for r in refs]
