@@ -5,8 +5,8 @@
 # (fully open is flat; the default hand, and cbl.vision.trials.barrett_params): with the old
 # upright rest the open fingertips are 3.2 cm apart and cannot straddle the 10 cm towel roll.
 #
-# pi_open holds the fingers at flexion 0.7 (fingertips about 8.7 cm from the hand's axis): as the
-# superior of each reach it takes the hand joints, so tau_p(r1, r23) moves the arm only and the
+# pi_open (cbl/vocab/dexter.cbl) holds the fingers at flexion 0.7 (fingertips about 8.7 cm from
+# the hand's axis): as the superior of each reach it takes the hand joints, so tau_p(r1, r23) moves the arm only and the
 # hand does not close on the way (the runtime gives subordinates of tau_k the task null space).
 # The reach targets c + kappa * maj3, the upper end of the major axis (sigma_maj3 points up),
 # rather than eq. 7.8's nearer of c +- kappa * maj3: from the ready pose the hand is below the
@@ -38,7 +38,6 @@ use dexter
 scene "scenes/towel_roll.json"
 
 def pi_above|G(kappa) = phi_p|tau_p(G)^sigma_p(G)(sigma_cent3(cam_l, cam_r) + kappa * sigma_maj3(cam_l, cam_r))
-def pi_open|H = phi_k|tau_k(H)^sigma_k(H)([0.0, 0.7, 0.7, 0.7])
 
 objective tracked = phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))
 objective opposed = phi_fr^sigma_fr(r1, r23)
