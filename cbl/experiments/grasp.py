@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import io
 import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +41,7 @@ def half_width_m(object_name: str) -> float:
 # that trial, but the first 9 trials of seed 0 converged no more often (0/9 either way).
 START_HEIGHT_M = 0.89
 CONTACT_THRESHOLD_N = 0.15
+STALL_WINDOW_S = 8.0
 # Spread of F1 and F2 for three contacts: at flexion 0.9 the tips sit 126, 126 and 108 deg apart
 # around their centroid (spread 0: F1 and F2 side by side, 2.5 cm apart, opposing F3).
 THREE_FINGER_SPREAD_RAD = 0.5
@@ -60,6 +62,8 @@ class GraspExperiment(BaseModel):
     converged: int
     good: int
     good_band_rad: float
+    # pi/2 for two virtual fingers (Fig. 4.4), 0 for three (Fig. 4.8: the hand above the roll)
+    good_orientation_rad: float = math.pi / 2
     mean_wall_s: float
     outcomes: list[TrialOutcome]
 
@@ -76,6 +80,12 @@ def sample_poses(n: int, seed: int, max_tilt_rad: float, height_m: float,
                              tuple(float(v) for v in rng.uniform(-0.01, 0.01, 2)), height_m,
                              approach=approach, spread_rad=spread_rad))
     return out
+
+
+def good_orientation(contacts: int) -> float:
+    """The good grasp's orientation [rad]: the contact line perpendicular to the axis for two
+    virtual fingers, the contact plane's normal along it for three."""
+    return math.pi / 2 if contacts == 2 else 0.0
 
 
 def _fmt(x: float | None, digits: int) -> str:
@@ -100,13 +110,16 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     scene = load_scene(root / scene_path)
     # The guarded move's position term (the reach steps have their own key) approaches slowly:
     # a 0.25 kg roll tips over under about 0.9 N at grasp height. The sliding grasp's progress
-    # is not monotonic (a contact's force dips while the hand turns): it is judged over 4 s.
+    # is not monotonic (a contact's force dips while the hand turns): it is judged over
+    # STALL_WINDOW_S (the thesis's trials took about 20 s to converge). Session 6: with 8 s
+    # instead of 4 s, 3 of the first 8 trials that had stalled at 4 s converged (a trial that
+    # converges within 4 s runs identically either way).
     # The load-cell contact threshold is 0.15 N here (the default 0.25 N guards against a tip
     # moving fast through air, up to 0.15 N): sliding members of r23 press about 0.5 N each and
     # dipped under 0.25 N for a few cycles, dropping out of the virtual contact (measured,
     # session 6: 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
     settings = Settings(overrides={"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)},
-                        stall_window_s=4.0, contact_threshold_n=CONTACT_THRESHOLD_N)
+                        stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
     from cbl.experiments.start_pose import grasp_params
 
     sw = SceneWorld(scene, grasp_params(), seed=seed)
@@ -126,10 +139,11 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     finally:
         sw.close()
     band = 0.35
-    good = sum(1 for o in outcomes if o.converged and abs(o.orientation_after_rad - math.pi / 2) < band)
+    aim = good_orientation(contacts)
+    good = sum(1 for o in outcomes if o.converged and abs(o.orientation_after_rad - aim) < band)
     return GraspExperiment(object=object_name, contacts=contacts, approach=approach, trials=trials, seed=seed,
                            max_tilt_rad=max_tilt_rad, converged=sum(o.converged for o in outcomes), good=good,
-                           good_band_rad=band, mean_wall_s=float(np.mean([o.wall_s for o in outcomes])),
+                           good_band_rad=band, good_orientation_rad=aim, mean_wall_s=float(np.mean([o.wall_s for o in outcomes])),
                            outcomes=outcomes)
 
 
@@ -170,19 +184,31 @@ def plot_residuals(result: GraspExperiment) -> bytes:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
-    groups = {"good grasp (near pi/2)": [], "the rest": []}
+    near = "pi/2" if result.good_orientation_rad > 0.1 else "0"
+    groups = {f"good grasp (near {near})": [], "the rest": []}
     for o in result.outcomes:
-        good = o.converged and abs(o.orientation_after_rad - math.pi / 2) < result.good_band_rad
-        groups["good grasp (near pi/2)" if good else "the rest"].append(o)
+        good = o.converged and abs(o.orientation_after_rad - result.good_orientation_rad) < result.good_band_rad
+        groups[f"good grasp (near {near})" if good else "the rest"].append(o)
     for col, (name, trials) in enumerate(groups.items()):
         for row, key, label in ((0, "force_residual_trace", "force residual"),
                                 (1, "moment_residual_trace", "moment residual [N m]")):
             ax = axes[row, col]
-            traces = [getattr(o, key) for o in trials if getattr(o, key)]
+            traces = [np.asarray(getattr(o, key), float) for o in trials if getattr(o, key)]
             if traces:
+                # Cycles where a virtual finger touched nothing have no value (NaN): the mean is
+                # over the trials that have one; a trial that ended early holds its last value.
                 n = max(len(t) for t in traces)
-                padded = np.array([t + [t[-1]] * (n - len(t)) for t in traces])
-                ax.plot(padded.mean(axis=0), color="C1")
+                padded = np.full((len(traces), n), np.nan)
+                for k, t in enumerate(traces):
+                    padded[k, :len(t)] = t
+                    finite = np.flatnonzero(np.isfinite(t))
+                    if finite.size:
+                        padded[k, len(t):] = t[finite[-1]]
+                with np.errstate(all="ignore"), warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    mean = np.nanmean(padded, axis=0)
+                ok = np.isfinite(mean)
+                ax.plot(np.flatnonzero(ok), mean[ok], color="C1")
             ax.set_title(f"{name}: {len(trials)} trials", fontsize=9)
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)

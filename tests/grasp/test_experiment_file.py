@@ -88,3 +88,12 @@ def test_experiment_scenes_load_with_their_object(name):
     scene = load_scene(path)
     assert [o.id for o in scene.objects] == [oid]
     assert 0.02 < half_width_m(name) < 0.06
+
+
+def test_good_orientation_is_perpendicular_for_two_fingers_and_along_the_axis_for_three():
+    """Two virtual fingers grasp well with their line across the axis (Fig. 4.4), three with
+    their plane's normal along it (Fig. 4.8)."""
+    from cbl.experiments.grasp import good_orientation
+
+    assert good_orientation(2) == pytest.approx(math.pi / 2)
+    assert good_orientation(3) == 0.0
