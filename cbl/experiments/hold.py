@@ -5,13 +5,17 @@ as the reach that preceded the thesis's grasps did), then cbl steps run on the s
 
 1. ``pi_gm|(r1, r2, r3)`` guarded move, each fingertip toward the object (eq. 5.13);
 2. ``pi_sgx|(r1, r23) until grasped``, the sliding grasp (eq. 4.31);
-3. ``pi_gf|(r1, r23)``, the grasp force controller squeezes (eq. 5.8, reference sigma_c eq. 5.5);
-4. ``pi_trans|(r1, r23)(x + 10 cm up) until lifted``, the transport in the null space of the grasp
-   force controller (eq. 5.9);
-5. the same transport for ``HOLD_S`` more, holding the object up there.
+3. ``pi_gf|(r1, r23) until held``, the grasp force controller squeezes (eq. 5.8, reference
+   sigma_c eq. 5.5);
+4. ``pi_trans|(r1, r23)(x + 10 cm up) until lifted while held``, the transport in the null space
+   of the grasp force controller (eq. 5.9);
+5. ``pi_trans|(r1, r23)(x + 10 cm up) while held for 2``, holding the object up there.
 
-The hold objective is the grasp force controller's, ``phi_f^sigma_f(r1, r23)(sigma_c(r1, r23))``.
-Its error e = sigma_c - sigma_f has parts of three kinds (:func:`hold_errors`):
+The hold objective is ``held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))``: the grasp force
+controller's, on the internal part of the contact forces (sigma_fi, the weight share removed),
+with the low-error threshold :data:`HOLD_THRESHOLD_N`. Steps 4 and 5 end "dropped" when it has
+not been low for a settling window: that is the lift failing, the verdict ``held`` reports. The
+trace also decomposes the error of the raw objective e = sigma_c - sigma_f (:func:`hold_errors`):
 
 * the mean of its items: the net force the contacts apply to the object (sigma_c's net is zero,
   eq. 5.2). Once lifted this is the weight, m g / 2 per virtual finger (1.2 N for the roll);
@@ -23,8 +27,7 @@ Its error e = sigma_c - sigma_f has parts of three kinds (:func:`hold_errors`):
   about the contact centroid. Gravity acting far from the contacts (a grasp far from the CG,
   thesis 7.4.2) shows up here, as "large non-reference forces".
 
-The hold is judged on the *internal-force error* |e - mean(e)| (squeeze plus moment, the weight
-share removed) against :data:`HOLD_THRESHOLD_N`; the raw |e| and the squeeze part are recorded.
+The internal-force error |e - mean(e)| (squeeze plus moment) is the hold objective's error.
 
 Writes ``hold.json`` (a :class:`HoldResult`) and ``hold.png`` (object height, hold-objective
 error, per-side forces over time).
@@ -89,6 +92,8 @@ OBJECTS = {
 # per virtual finger the near-centre box settles at 0.17-0.3 N (measured), the roll at 0.1 N.
 HOLD_THRESHOLD_N = 0.4
 TRANSPORT_KEY = "phi_p|tau_p(r1, r23)^sigma_p(r1, r23)"
+HOLD_KEY = "phi_f^sigma_fi(r1, r23)"  # the hold objective's settings key (its low-error threshold)
+HELD = "objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))\n"
 RAMP_S = 0.25  # the first part of the transport, while the servo ramps in (Settings.ramp_s)
 
 
@@ -143,8 +148,8 @@ class HoldResult(BaseModel):
     hold_error_median_hold_n: float
     raw_error_median_hold_n: float  # |sigma_c - sigma_f| [N]
     squeeze_error_max_hold_n: float  # |P e| [N]
-    held: bool  # hold error under threshold_n through the hold, not dropped (the lift's success)
-    held_throughout: bool  # ... and through the transport after RAMP_S
+    held: bool  # the program's `while held for 2` step completed and nothing fell (the lift's success)
+    held_throughout: bool  # ... and the transport's `while held` did not drop either
     first_exceeded_s: float | None  # time into the transport the hold error first crossed it
     still_hold_fraction: float  # cycles of the hold with the hold objective's gradient under tolerance
     object_tilt_max_rad: float  # rotation of the object in the grasp during transport and hold
@@ -175,7 +180,8 @@ def default_settings(object_name: str):
     from cbl.runtime.settings import Override, Settings
 
     return Settings(kappa_gf=OBJECTS[object_name].kappa_gf_n_per_m,
-                    overrides={GM_KEY: Override(gain=1.5), TRANSPORT_KEY: Override(gain=2.0)})
+                    overrides={GM_KEY: Override(gain=1.5), TRANSPORT_KEY: Override(gain=2.0),
+                               HOLD_KEY: Override(low_error=HOLD_THRESHOLD_N)})
 
 
 def start_program(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_rad: float,
@@ -202,7 +208,7 @@ def start_program(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_r
         gm.append(p + setup.guard_m * h / np.linalg.norm(h))
     text = ("use dexter\n"
             "objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)\n"
-            "objective held = phi_f^sigma_f(r1, r23)(sigma_c(r1, r23))\n"
+            + HELD +
             f"run pi_gm|(r1, r2, r3)({_vec(gm)}) timeout 3\n"
             "run pi_sgx|(r1, r23) until grasped timeout 8\n"
             "run pi_gf|(r1, r23) until held timeout 3\n")
@@ -210,13 +216,13 @@ def start_program(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_r
 
 
 def lift_program(targets) -> str:
-    """The transport 10 cm up and the hold there, as cbl text."""
+    """The transport 10 cm up and the hold there, as cbl text: both steps fail ("dropped") once
+    the hold objective has not been low for a settling window."""
     x = _vec(targets)
-    return ("use dexter\n"
-            "objective held = phi_f^sigma_f(r1, r23)(sigma_c(r1, r23))\n"
+    return ("use dexter\n" + HELD +
             f"objective lifted = phi_p^sigma_p(r1, r23)({x})\n"
-            f"run pi_trans|(r1, r23)({x}) until lifted timeout 6\n"
-            f"run pi_trans|(r1, r23)({x}) timeout {HOLD_S:g}\n")
+            f"run pi_trans|(r1, r23)({x}) until lifted while held timeout 6\n"
+            f"run pi_trans|(r1, r23)({x}) while held for {HOLD_S:g}\n")
 
 
 def side_point(cycle, names) -> np.ndarray:
@@ -316,8 +322,13 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
     from cbl.sim.scene_world import SceneWorld
     from cbl.world.scene import load_scene
 
+    from cbl.runtime.settings import Override
+
     setup = _check_args(object_name, offset_m)
     settings = settings or default_settings(object_name)
+    hold_override = settings.overrides.get(HOLD_KEY) or Override()
+    settings = settings.model_copy(update={"overrides": {
+        **settings.overrides, HOLD_KEY: hold_override.model_copy(update={"low_error": threshold_n})}})
     wall0 = time.perf_counter()
     scene = load_scene(root / setup.scene)
     sw = SceneWorld(scene, grasp_params(), seed=seed)
@@ -346,14 +357,8 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
             for ls, phase in zip(program.steps, phases):
                 rec.phase = phase
                 t0 = robot.time_s
-                out = ex.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s)
-                # The hold lasts its whole timeout: a transport that has converged again keeps
-                # running, without a new ramp (a ramp restarting from zero command jolted the
-                # box: its internal-force error jumped 0.71 -> 0.95 N).
-                if phase == "hold":
-                    ex.settings = settings.model_copy(update={"ramp_s": 0.0})
-                while phase == "hold" and out.converged and robot.time_s - t0 < ls.timeout_s - 1e-9:
-                    out = ex.run_step(ls.plan, None, ls.timeout_s - (robot.time_s - t0))
+                out = ex.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s, None,
+                                  list(ls.holding) if ls.holding else None, ls.duration_s)
                 steps.append(StepRecord(controller=ls.controller_text, status=out.status,
                                         simulated_s=robot.time_s - t0))
                 statuses.append(out.status)
@@ -394,7 +399,9 @@ def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, tra
         return float(max((getattr(s, key) for s in samples), default=math.inf))
 
     over = [s.t_s - up[0].t_s for s in transport + hold if s.hold_error_n >= threshold]
-    held = bool(hold) and not dropped and top(hold) < threshold
+    # the verdict is the program's: its transport and hold steps run `while held`
+    lift_steps = [s.status for s in steps[-2:]] if len(steps) >= 5 else []
+    held = bool(hold) and not dropped and lift_steps[-1:] == ["completed"]
     return HoldResult(
         object=object_name, offset_m=offset_m, seed=seed, kappa_gf_n_per_m=kappa, threshold_n=threshold,
         steps=steps, grasped=grasped, grasp_contacts_m=local, lift_m=lift, dropped=dropped,
@@ -403,7 +410,7 @@ def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, tra
         hold_error_median_hold_n=float(np.median([s.hold_error_n for s in hold])) if hold else math.inf,
         raw_error_median_hold_n=float(np.median([s.raw_error_n for s in hold])) if hold else math.inf,
         squeeze_error_max_hold_n=top(hold, "squeeze_error_n"),
-        held=held, held_throughout=held and top(transport) < threshold,
+        held=held, held_throughout=held and lift_steps[0] != "dropped",
         first_exceeded_s=over[0] if over else None,
         still_hold_fraction=float(np.mean([s.still for s in hold])) if hold else 0.0,
         object_tilt_max_rad=float(max((s.tilt_rad for s in up), default=0.0)),

@@ -89,6 +89,7 @@ class Executor:
         self.probes = [p for _, p in probes]
         self.tracks = [Track(p.ident, name, p.low_error, settings.tolerance(p.domain)) for name, p in probes]
         self.cycle_cost_s: list[float] = []
+        self._last_controller: tuple | None = None  # what the previous step ran (see run_step)
 
     def track(self, ident: str) -> Track:
         return next(t for t in self.tracks if t.ident == ident)
@@ -157,12 +158,18 @@ class Executor:
         not_low: dict[str, float | None] = {}  # since when each kept objective is not low
         watched = mine + [t for t in ends if t not in mine]
         t0, wall0, cycles = robot.time_s, time.perf_counter(), 0
+        # A step that goes on running the previous step's controller (a lift, then a hold at
+        # the top) does not ramp in again: restarting its command from zero jolted a held box
+        # (measured: its hold error 0.71 -> 0.95 N).
+        controller = tuple(p.text for p in plan_primitives(node))
+        ramp_s = 0.0 if controller == self._last_controller else s.ramp_s
+        self._last_controller = controller
         history: deque = deque()
         while True:
             c0 = time.perf_counter()
             cycle = robot.sense()
             records: dict = {}
-            ramp = min(1.0, (robot.time_s - t0 + s.control_period_s) / s.ramp_s) if s.ramp_s > 0 else 1.0
+            ramp = min(1.0, (robot.time_s - t0 + s.control_period_s) / ramp_s) if ramp_s > 0 else 1.0
             dq = self.joint_command(node, cycle, records, ramp)
             self.observe(cycle, records)
             self.cycle_cost_s.append(time.perf_counter() - c0)

@@ -86,6 +86,7 @@ def test_towel_roll_is_lifted_10_cm_and_held(roll):
     assert roll.grasped and roll.lifted and not roll.dropped
     assert roll.lift_m >= 0.95 * LIFT_M
     assert roll.held and roll.hold_error_max_hold_n < HOLD_THRESHOLD_N
+    assert [s.status for s in roll.steps[-2:]] == ["objective-holds", "completed"]
     hold = [s for s in roll.trace if s.phase == "hold"]
     assert hold[-1].t_s - hold[0].t_s >= 1.9
     assert min(roll.force_mean_n) > 2.1
@@ -105,6 +106,9 @@ def test_box_far_from_its_centre_drops_the_hold_objective_near_it_holds(box):
     near, far = box
     assert near.grasped and far.grasped
     assert near.lifted and near.held
+    assert [s.status for s in near.steps[-2:]] == ["objective-holds", "completed"]
+    # far: the transport's `while held` ends it, the thesis's drop-out, in the program itself
+    assert far.steps[-2].status == "dropped"
     assert near.object_tilt_max_rad < math.radians(5)
     assert not far.held and far.hold_error_median_hold_n > HOLD_THRESHOLD_N
     assert far.hold_error_median_hold_n > 3 * near.hold_error_median_hold_n
