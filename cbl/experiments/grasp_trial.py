@@ -8,6 +8,7 @@ Every phase is a cbl program step run by :class:`cbl.runtime.execute.Executor`; 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 
@@ -29,12 +30,12 @@ GUARD_DEPTH_M = 0.005
 # follows; the guarded move has all three tips on the roll 1.7 s after it starts (its position
 # targets lie inside the object, so it never converges and always ran its old 4 s limit).
 REACH_AWAY_S = 3.0
+GUARD_S = 2.5
 # Side start: the first reach ends this far back along the approach axis [m], then the reach in
 # slides the open fingers past the object's sides; tilts under VIA_BELOW_TILT_RAD go there via the
 # untilted pose (see trial_program).
 BACK_M = 0.10
 VIA_BELOW_TILT_RAD = -0.5
-GUARD_S = 2.5
 
 
 class TrialOutcome(BaseModel):
@@ -112,8 +113,6 @@ def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> S
 def clear_of_table(kin, params, pose: StartPose, clearance_m: float = 0.008) -> StartPose:
     """The start pose raised just enough that the lowest fingertip stays ``clearance_m`` above the
     table (a side approach tilted 55 deg puts the low tip 9 cm under the centroid)."""
-    import dataclasses
-
     floor = params.layout.table_top_z_m + params.hand.tip_radius_m + clearance_m
     low = pose.height_m + min(float(o[2]) for o in tip_offsets(kin, params, pose))
     return pose if low >= floor else dataclasses.replace(pose, height_m=pose.height_m + floor - low)
@@ -154,10 +153,9 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radiu
     if pose.approach == "side" and pose.tilt_rad < VIA_BELOW_TILT_RAD:
         # Via the untilted drawn-back pose: from the ready pose (palm down) the fingertip reach
         # straight to a side pose tilted under -0.75 rad stalled 6 cm short with the hand over
-        # the roll (3 of the first 13 trials of seed 0 ended with no tip touching, the roll
-        # pushed 5-7 cm); a joint-space reach to the solved pose swept the hand through the roll.
-        import dataclasses
-
+        # the roll (trial 8 of seed 0; measured while clear_of_table still raised such starts by
+        # up to 7 cm, not re-measured since); a joint-space reach to the solved pose swept the
+        # hand through the roll.
         q_via, _ = solve_start(kin, params, dataclasses.replace(pose, tilt_rad=0.0), axis_point, back_m=BACK_M)
         via = tips(q_via)[::-1]
         steps.insert(0, f"{reach}({_vec(via)}) <| {hand} timeout {REACH_AWAY_S:g}")
