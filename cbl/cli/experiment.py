@@ -1,5 +1,6 @@
 """``cbl experiment grasp``: the grasp experiments of thesis section 4.5 (see
-:mod:`cbl.experiments.grasp`). Progress per trial on stderr; results in ``--out``."""
+:mod:`cbl.experiments.grasp`), and ``cbl experiment hold``: grasp, hold and lift (see
+:mod:`cbl.cli.experiment_hold`). Progress on stderr; results in ``--out``."""
 
 from __future__ import annotations
 
@@ -24,11 +25,24 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--traces", action="store_true",
                    help="store every trial's per-cycle residual traces in grasp.json (MBs for 30 trials)")
     g.add_argument("--out", metavar="DIR", help="output folder (default runs/grasp_OBJECT_N)")
+    from cbl.cli.experiment_hold import add_parser
+
+    add_parser(sub)
 
 
 def run(args) -> int:
+    if args.experiment == "hold":
+        from cbl.cli.experiment_hold import run as run_hold
+
+        return run_hold(args)
     from cbl.cli.common import write_atomic
+    from cbl.errors import UsageError
     from cbl.experiments.grasp import plot_orientations, plot_residuals, run_experiment
+
+    if args.trials < 1:
+        raise UsageError(f"--trials must be at least 1, got {args.trials}")
+    if not 0 < args.max_tilt_deg <= 90:
+        raise UsageError(f"--max-tilt-deg must be in (0, 90], got {args.max_tilt_deg:g}")
 
     out = Path(args.out) if args.out else Path("runs") / f"grasp_{args.object}_{args.contacts}"
     out.mkdir(parents=True, exist_ok=True)

@@ -59,6 +59,12 @@ def test_bad_arguments_are_diagnosed_with_exit_2():
     assert r.returncode == 2 and "invalid choice" in r.stderr
     r = run("--object", "cracker_box", "--offset-m", "0.3")
     assert r.returncode == 2 and "too far" in r.stderr and "Traceback" not in r.stderr
+    cli = lambda *a: subprocess.run([sys.executable, "-m", "cbl", "experiment", *a],  # noqa: E731
+                                    capture_output=True, text=True, timeout=60)
+    r = cli("hold", "--object", "towel_roll", "--offset-m", "0.05")
+    assert r.returncode == 2 and "stands upright" in r.stderr and "Traceback" not in r.stderr
+    r = cli("grasp", "--trials", "0")
+    assert r.returncode == 2 and "--trials must be at least 1" in r.stderr
 
 
 pytest.importorskip("pybullet")
