@@ -1,0 +1,49 @@
+"""programs/sliding_grasp.cbl, the README's main job: from a start tilted 0.39 rad the sliding
+grasp turns the contact line to perpendicular to the roll's axis and ends grasped."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("pybullet")
+
+from cbl.compiler.api import check_file  # noqa: E402
+from cbl.experiments.grasp_trial import contact_line_orientation  # noqa: E402
+from cbl.robot.resources import contact_frame  # noqa: E402
+from cbl.runtime.program import Program  # noqa: E402
+from cbl.runtime.settings import load_settings  # noqa: E402
+from cbl.runtime.state import Robot  # noqa: E402
+from cbl.sim.scene_world import SceneWorld  # noqa: E402
+from cbl.world.scene import load_scene  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_sliding_grasp_program_ends_grasped_perpendicular_to_the_roll():
+    check = check_file(str(ROOT / "programs/sliding_grasp.cbl"))
+    settings = load_settings(ROOT / "programs/sliding_grasp.settings.json")
+    scene = load_scene(ROOT / "scenes/towel_roll.json")
+    program = Program(check, settings, scene)
+    sw = SceneWorld(scene)
+    try:
+        robot = Robot(sw, settings)
+        names = ("r1", "r2", "r3")
+        before = []
+
+        def tips():
+            c = robot.sense()
+            return [c.frame_position(contact_frame(n)) for n in names], c
+
+        result = program.run(robot, progress=lambda line: before.append(tips()[0]) if line.startswith("step 4/") else None)
+        points, c = tips()
+        assert result.ok and result.steps[-1].status == "objective-holds"
+        assert all(c.readings[n].in_contact for n in ("r1",)) and any(c.readings[n].in_contact for n in ("r2", "r3"))
+        start = contact_line_orientation(before[0], 2)
+        end = contact_line_orientation(points, 2)
+        assert start < 1.35  # the slide starts tilted
+        assert abs(end - math.pi / 2) < 0.13  # and ends in the thesis's peak
+    finally:
+        sw.close()
