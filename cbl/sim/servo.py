@@ -7,6 +7,16 @@ tau = clip(kp (q_ref - q) - kd dq, +-effort) + g(q) as joint torques. The coupli
 not with PyBullet gear constraints, because a gear constraint spoils the fingertip load-cell
 readings (shared/DEXTER.md).
 
+Arm damping: libbarrett's derivative gains were tuned on the real WAM, whose motors' reflected
+inertia and cable drives add damping the simulated links lack; with those gains alone the
+simulated arm rings (damping ratio kd / (2 sqrt(kp M_ii)) 0.08-0.28 at 5-11 Hz, J7 0.10, J4 0.08).
+Measured under the sliding grasp on the towel roll (experiments/grasp/README.md, "Session 6,
+lead's follow-up"): the slide's wrist commands rang the hand at 6-7 Hz (J7 tracking error 10 mrad
+rms), the r23 members' forces swung 0.02-1.3 N and the tips lost contact. Each arm joint's kd is
+raised to at least ``2 arm_damping_ratio sqrt(kp M_ii(q))`` (M_ii: the joint's diagonal of the
+mass matrix at q), damping dq as a drive's friction does. 0.5, not 0.7: at 0.7 the lag behind a
+moving target (kd v / kp) let a posture motion in tau_p's null space move the fingertip 5.8 mm.
+
 Finger clutch: the proximal joint can only take ``breakaway_torque_nm``; when it sits saturated
 and still for ``breakaway_time_s`` while the motor asks it to close further, the clutch breaks
 away: the proximal target freezes where the link stopped and the distal joint alone keeps
@@ -40,16 +50,21 @@ class JointServo:
         kinematics: Pinocchio model for gravity compensation (built if not given).
         finger_rate_rad_s: maximum speed of the finger and spread references [rad/s].
         breakaway_time_s: how long the proximal joint must be saturated and still to break away.
+        arm_damping_ratio: least damping ratio of each arm joint's PD loop (0 keeps libbarrett's
+            kd as it is).
     """
 
     def __init__(self, world, kinematics: Kinematics | None = None, *,
-                 finger_rate_rad_s: float = 1.5, breakaway_time_s: float = 0.02):
+                 finger_rate_rad_s: float = 1.5, breakaway_time_s: float = 0.02,
+                 arm_damping_ratio: float = 0.5):
         self.world = world
         p = world.params
         self.kin = kinematics or Kinematics(urdf_path=world.urdf_path)
         self.dofs = actuated_dofs()
         self.finger_rate = finger_rate_rad_s
         self.breakaway_time_s = breakaway_time_s
+        self.arm_damping_ratio = arm_damping_ratio
+        self._mass_data = self.kin.model.createData()  # kept apart from the runtime's kinematics
         self.ratio = p.hand.distal_per_proximal
         self.breakaway_torque = p.hand.breakaway_torque_nm
         self.hold_gains = p.hand.clutch_hold_gains
@@ -84,6 +99,8 @@ class JointServo:
             kp[r], kd[r], effort[r] = gains.kp, gains.kd, lim.effort_nm
             lo[r], hi[r] = lim.lower_rad, lim.upper_rad
         self.kp, self.kd, self.effort, self.lower, self.upper = kp, kd, effort, lo, hi
+        self._arm_rows = np.array([self._row[names.arm_joint(s, i + 1)]
+                                   for s in names.SIDES for i in range(7)])
         self._fingers = {finger_dof(s, f): (self._row[names.proximal_joint(s, f)],
                                             self._row[names.distal_joint(s, f)])
                          for s in names.SIDES for f in names.FINGERS}
@@ -155,8 +172,15 @@ class JointServo:
                 self.reference[d] += float(np.clip(self.target[d] - self.reference[d],
                                                    -step, step))
         q, dq = self.world.joint_state()
+        q_pin = np.zeros(self.kin.nq)
+        q_pin[self._pin_order] = q
         ref = self._joint_reference(q)
         kp, kd, effort = self.kp.copy(), self.kd.copy(), self.effort.copy()
+        if self.arm_damping_ratio > 0:
+            rows = self._arm_rows
+            mass = np.diag(self.kin._pin.crba(self.kin.model, self._mass_data, q_pin))  # noqa: SLF001
+            m = mass[self._pin_order[rows]]
+            kd[rows] = np.maximum(kd[rows], 2 * self.arm_damping_ratio * np.sqrt(kp[rows] * m))
         for d, (prox, _) in self._fingers.items():
             if self._tracks[d].clutch.broken:
                 kp[prox], kd[prox] = self.hold_gains.kp, self.hold_gains.kd
@@ -176,8 +200,6 @@ class JointServo:
                     track.clutch = FingerClutch(True, float(q[prox]))
             else:
                 track.stuck_s = 0.0
-        q_pin = np.zeros(self.kin.nq)
-        q_pin[self._pin_order] = q
         tau += self.kin.gravity_torques(q_pin)[self._pin_order]
         pb = self.world.pb
         pb.setJointMotorControlArray(self.world.robot_id, self.world.movable_indices,
