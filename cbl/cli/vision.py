@@ -31,8 +31,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     m = sub.add_parser("measure", help="measure library objects with the stereo head")
     m.add_argument("--objects", nargs="+", metavar="NAME",
                    help="library objects (default: all)")
-    m.add_argument("--out", default="vision_out", metavar="DIR",
-                   help="directory for vision_measure.json and .png (default vision_out)")
+    m.add_argument("--out", default="runs/vision", metavar="DIR",
+                   help="directory for vision_measure.json and .png (default runs/vision)")
     m.add_argument("--poses", type=int, default=4, metavar="N",
                    help="table poses per object, 1-4 (default 4)")
     t = sub.add_parser("trials", help="run localize-reach-grasp at seeded towel-roll positions")
@@ -40,8 +40,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     t.add_argument("--seed", type=int, default=0, help="seed of the positions (default 0)")
     t.add_argument("--program", default=None, metavar="FILE",
                    help="program (default programs/localize_reach_grasp.cbl)")
-    t.add_argument("--out", default="vision_out", metavar="DIR",
-                   help="directory for vision_trials.json (default vision_out)")
+    t.add_argument("--out", default="runs/vision", metavar="DIR",
+                   help="directory for vision_trials.json (default runs/vision)")
 
 
 def _atomic_write(path: Path, write) -> None:
