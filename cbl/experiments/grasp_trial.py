@@ -16,7 +16,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 from cbl.compiler.api import check_source
-from cbl.experiments.start_pose import StartPose, hand_joints, solve_start, tip_offsets
+from cbl.experiments.start_pose import StartPose, solve_start, tip_offsets
 from cbl.robot.resources import contact_frame
 from cbl.runtime.execute import Executor, plan_primitives
 from cbl.runtime.program import Program
@@ -88,18 +88,10 @@ def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> S
     from the object's axis horizontally: a tilted contact line brings the tips cos(tilt) closer
     (measured: at 0.77 rad tilt the flexion-0.9 hand put the tips 4.7 cm from the axis, inside
     the roll's 5 cm radius, and the reach down knocked it)."""
-    import dataclasses
 
     def horizontal(f):
-        q = kin.q(params.ready_pose_rad)
-        for joint, v in hand_joints(f, params, pose.spread_rad).items():
-            q[kin.index(joint)] = v
-        palm = kin.frame_pose(q, "right_palm")
-        tips = [palm.rotation.T @ (kin.frame_pose(q, contact_frame(c)).position - palm.position)
-                for c in ("r1", "r2", "r3")]
-        centre = (tips[0] + (tips[1] + tips[2]) / 2) / 2 if pose.spread_rad == 0 else np.mean(tips, axis=0)
-        rot = pose.palm_rotation()
-        return min(float(np.linalg.norm((rot @ (t - centre))[:2])) for t in tips)
+        offsets = tip_offsets(kin, params, dataclasses.replace(pose, flexion_rad=f))
+        return min(float(np.linalg.norm(d[:2])) for d in offsets)
 
     lo, hi = 0.0, pose.flexion_rad  # smaller flexion opens the hand
     if horizontal(hi) >= clearance_m:
