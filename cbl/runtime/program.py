@@ -63,6 +63,15 @@ class Program:
                 seen.add(probe.ident)
                 self.objectives.append((name, probe))
 
+        def watched(objective) -> tuple[str, ...] | None:
+            """Track a step's ``until`` / ``while`` objective; its idents, or None."""
+            if objective is None:
+                return None
+            probes = lower_objective(objective, ctx)
+            for probe in probes:
+                add(probe.ident, probe)
+            return tuple(p.ident for p in probes)
+
         for name, objective in check.objectives.items():
             probes = lower_objective(objective, ctx)
             for i, probe in enumerate(probes):
@@ -77,21 +86,9 @@ class Program:
                 raise _at_step(exc, step) from None
             for p in plan_primitives(plan):
                 add(p.ident, _probe_of(p))
-            until = None
-            until_text = "converged"
-            if step.until is not None:
-                probes = lower_objective(step.until, ctx)
-                for probe in probes:
-                    add(probe.ident, probe)
-                until = tuple(p.ident for p in probes)
-                until_text = fmt(step.source.until)
-            holding = holding_text = None
-            if step.holding is not None:
-                probes = lower_objective(step.holding, ctx)
-                for probe in probes:
-                    add(probe.ident, probe)
-                holding = tuple(p.ident for p in probes)
-                holding_text = fmt(step.source.holding)
+            until, holding = watched(step.until), watched(step.holding)
+            until_text = fmt(step.source.until) if step.until is not None else "converged"
+            holding_text = fmt(step.source.holding) if step.holding is not None else None
             if step.duration_s is not None:
                 until_text, timeout = f"{step.duration_s:g} s", step.duration_s
             else:
