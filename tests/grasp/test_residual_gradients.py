@@ -65,6 +65,11 @@ def _eps_mr(points, normals, origin):
     return float(m @ m)
 
 
+def _central(f) -> float:
+    """d f(h) / dh at h = 0 by central differences."""
+    return (f(H) - f(-H)) / (2 * H)
+
+
 def _random_dirs(rng, k=3):
     return [rng.normal(size=3) for _ in range(k)]
 
@@ -83,12 +88,13 @@ def test_force_residual_gradient_matches_eq_4_5_on_a_unit_sphere(seed):
         basis = tangent_basis(normals[i])
         for j in range(2):
             t = basis[:, j]
-            moved = []
-            for h in (H, -H):
+
+            def eps(h, i=i, t=t):
                 p, n = list(points), list(normals)
                 p[i], n[i] = _on_sphere(points[i], t, h, 1.0)
-                moved.append(_eps_fr(p, n))
-            numeric = (moved[0] - moved[1]) / (2 * H)
+                return _eps_fr(p, n)
+
+            numeric = _central(eps)
             assert 2 * rho @ cart[i] @ t == pytest.approx(numeric, abs=1e-6)
             assert 2 * rho @ surf[i][:, j] == pytest.approx(numeric, abs=1e-6)  # surface coordinates
 
@@ -149,12 +155,13 @@ def test_moment_residual_gradient_matches_eq_4_8_on_flat_faces(seed):
         basis = tangent_basis(faces[i])
         for j in range(2):
             t = basis[:, j]
-            moved = []
-            for h in (H, -H):
+
+            def eps(h, i=i, t=t):
                 p = list(points)
                 p[i] = points[i] + h * t
-                moved.append(_eps_mr(p, faces, origin))
-            numeric = (moved[0] - moved[1]) / (2 * H)
+                return _eps_mr(p, faces, origin)
+
+            numeric = _central(eps)
             assert 2 * m @ cart[i] @ t == pytest.approx(numeric, abs=1e-8)
             assert 2 * m @ surf[i][:, j] == pytest.approx(numeric, abs=1e-8)
 
