@@ -178,8 +178,7 @@ class JointServo:
         kp, kd, effort = self.kp.copy(), self.kd.copy(), self.effort.copy()
         if self.arm_damping_ratio > 0:
             rows = self._arm_rows
-            mass = np.diag(self.kin._pin.crba(self.kin.model, self._mass_data, q_pin))  # noqa: SLF001
-            m = mass[self._pin_order[rows]]
+            m = self.kin.mass_diagonal(q_pin, self._mass_data)[self._pin_order[rows]]
             kd[rows] = np.maximum(kd[rows], 2 * self.arm_damping_ratio * np.sqrt(kp[rows] * m))
         for d, (prox, _) in self._fingers.items():
             if self._tracks[d].clutch.broken:
