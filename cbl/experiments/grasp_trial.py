@@ -24,7 +24,10 @@ from cbl.runtime.program import Program
 CONTROLLERS = {2: "(r1, r23)", 3: "(r1, r2, r3)"}
 # How far inside the object's surface the guarded move aims each fingertip centre [m] (the tips
 # start 5 mm or more outside it; the set-up knows the object's radius, the controller does not).
-GUARD_DEPTH_M = 0.005
+# Session 8, seed 0: at 5 mm a roll nudged 1.4 cm by the reach in left every target in free air
+# (trial 13 ended with no tip touching) and a high F3 stopped short of the roll's top; at 15 mm
+# 26/30 trials converged, against 24/30.
+GUARD_DEPTH_M = 0.015
 # Step time limits [s] (session 6, side start, trial 0 of seed 0): the reach to the drawn-back
 # pose is within 5 mm of it after 3 s (1 mm at 4 s) and needs no more, since the reach in
 # follows; the guarded move has all three tips on the roll 1.7 s after it starts (its position
@@ -124,12 +127,23 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radiu
     tips = lambda q: [kin.frame_pose(q, contact_frame(c)).position for c in ("r1", "r2", "r3")]  # noqa: E731
     up, st = tips(q_up), tips(q_st)
 
+    stop = radius_m + params.hand.tip_radius_m - GUARD_DEPTH_M
+    centre = (st[0] + (st[1] + st[2]) / 2) / 2 if pose.spread_rad == 0 else np.mean(st, axis=0)
+
     def inward(p):
-        # to GUARD_DEPTH_M inside the surface, horizontally toward the axis
-        h = np.array([axis_point[0] - p[0], axis_point[1] - p[1], 0.0])
-        dist = float(np.linalg.norm(h))
-        stop = radius_m + params.hand.tip_radius_m - GUARD_DEPTH_M
-        return p + max(dist - stop, 0.0) * h / dist
+        # Toward the fingers' centre, as a closing hand moves its tips, until the tip centre is
+        # GUARD_DEPTH_M inside the surface (horizontal distance ``stop`` from the axis). Moving
+        # horizontally instead left F3 above the roll's top whenever a tilt under -0.8 rad put
+        # it there (5 of 30 trials of seed 0, session 7, never touched).
+        d = centre - p
+        a = np.array([p[0] - axis_point[0], p[1] - axis_point[1]])
+        # |a + s d_xy| = stop, the smaller root s in [0, 1]
+        qa, qb, qc = float(d[:2] @ d[:2]), 2 * float(a @ d[:2]), float(a @ a) - stop ** 2
+        if qc <= 0 or qa < 1e-12:
+            return p
+        disc = qb * qb - 4 * qa * qc
+        s = 1.0 if disc < 0 else min(1.0, (-qb - math.sqrt(disc)) / (2 * qa))
+        return p + max(s, 0.0) * d
 
     res = CONTROLLERS[contacts]
     # Every fingertip guards its own approach (a virtual contact's average would stop when one
