@@ -44,6 +44,8 @@ from pathlib import Path
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from cbl.robot.transforms import matrix_from_quat
+
 SCHEMA_VERSION = 1
 LIFT_M = 0.10
 HOLD_S = 2.0
@@ -162,13 +164,6 @@ def _vec(points) -> str:
     return ", ".join("[" + ", ".join(f"{v:.4f}" for v in p) + "]" for p in points)
 
 
-def _quat_matrix(q) -> np.ndarray:
-    x, y, z, w = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-
-
 def _angle(r: np.ndarray) -> float:
     return math.acos(max(-1.0, min(1.0, (np.trace(r) - 1) / 2)))
 
@@ -274,7 +269,7 @@ class _Recorder:
 
     def relative_rotation(self, cycle) -> np.ndarray:
         """The object's rotation in the palm frame."""
-        return cycle.frame_rotation("right_palm").T @ _quat_matrix(self.world.object_pose(self.instance)[1])
+        return cycle.frame_rotation("right_palm").T @ matrix_from_quat(self.world.object_pose(self.instance)[1])
 
     def record(self):
         c = self.robot.sense()
@@ -338,7 +333,7 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
         robot = Robot(sw, settings)
         world = sw.world
         point, quat = world.object_pose(setup.instance)
-        r0 = _quat_matrix(quat)
+        r0 = matrix_from_quat(quat)
         yaw = math.atan2(r0[1, 1], r0[0, 1]) - math.pi / 2  # the object's local y from world y
         q, text = start_program(robot.kin, robot.params, setup, point, yaw, offset_m)
         world.set_joint_positions({n: float(q[robot.kin.index(n)]) for n in world.movable_joints})
@@ -374,7 +369,7 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
             c = rec.record()
             rec.grip = rec.relative_rotation(c)
             pos, quat = world.object_pose(setup.instance)
-            local = [(_quat_matrix(quat).T @ (side_point(c, s) - pos)).tolist() for s in SIDES]
+            local = [(matrix_from_quat(quat).T @ (side_point(c, s) - pos)).tolist() for s in SIDES]
             targets = [side_point(c, s) + np.array([0.0, 0.0, LIFT_M]) for s in SIDES]
             run_program(lift_program(targets), "hold_lift.cbl", ["transport", "hold"])
         rec.close()

@@ -76,6 +76,14 @@ def dh_chain(rows: Sequence[DHRow], q: Sequence[float]) -> list[np.ndarray]:
     return frames
 
 
+def matrix_from_quat(q) -> np.ndarray:
+    """Rotation matrix of a unit quaternion (x, y, z, w), PyBullet's order."""
+    x, y, z, w = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
 def quat_from_matrix(r: np.ndarray) -> tuple[float, float, float, float]:
     """Unit quaternion (x, y, z, w) of a rotation matrix (PyBullet's order)."""
     r = np.asarray(r, float)
