@@ -36,9 +36,11 @@ REACH_AWAY_S = 3.0
 GUARD_S = 2.5
 # Side start: the first reach ends this far back along the approach axis [m], then the reach in
 # slides the open fingers past the object's sides; tilts under VIA_BELOW_TILT_RAD go there via the
-# untilted pose (see trial_program).
+# untilted pose (see trial_program). Session 8: at -0.5 a start tilted -0.47 rad (trial 15 of
+# seed 1) was still swinging its fingers round the roll when the 3 s reach ended, and the reach in
+# knocked the roll off the table; via the untilted pose it converges.
 BACK_M = 0.10
-VIA_BELOW_TILT_RAD = -0.5
+VIA_BELOW_TILT_RAD = -0.3
 
 
 class TrialOutcome(BaseModel):
@@ -75,11 +77,15 @@ def _vec(points) -> str:
     return ", ".join("[" + ", ".join(f"{v:.4f}" for v in p) + "]" for p in points)
 
 
-def contact_line_orientation(points: list[np.ndarray], contacts: int) -> float:
+def contact_line_orientation(points: list[np.ndarray], contacts: int,
+                             touching: list[bool] | None = None) -> float:
     """Fig. 4.4 / 4.8: angle [rad] in [0, pi/2] between the object's (vertical) axis and the line
-    through the two virtual contacts, or the normal of the three contacts' plane."""
+    through the two virtual contacts, or the normal of the three contacts' plane. With
+    ``touching`` (per r1, r2, r3), r23 is where its touching members are, as the virtual contact
+    averages them (eq. 4.32): a member off the object's top does not tilt the line."""
     if contacts == 2:
-        d = points[0] - (points[1] + points[2]) / 2
+        members = [p for p, t in zip(points[1:], (touching or [])[1:]) if t] or points[1:]
+        d = points[0] - np.mean(members, axis=0)
     else:
         d = np.cross(points[1] - points[0], points[2] - points[0])
     c = abs(d[2]) / max(float(np.linalg.norm(d)), 1e-12)
@@ -200,7 +206,8 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
             observe(ls.index, ex, out)
         if ls.index == len(program.steps) - 2:  # the reach to the start pose
             c = robot.sense()
-            before = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts)
+            before = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts,
+                                              [c.readings[n].in_contact for n in names])
             reached = ex.track(plan_primitives(ls.plan)[0].ident).low
         if ls.index == len(program.steps) - 1:  # the guarded move
             c = robot.sense()
@@ -214,7 +221,8 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
     # trial counts as converged only with every virtual finger on the object.
     sides = (("r1",), ("r2", "r3")) if contacts == 2 else (("r1",), ("r2",), ("r3",))
     converged = converged and all(any(c.readings[n].in_contact for n in side) for side in sides)
-    after = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts)
+    after = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts,
+                                     [c.readings[n].in_contact for n in names])
     moved = float(np.linalg.norm(scene_world.world.object_pose(object_id)[0] - axis_point))
     return TrialOutcome(
         index=index, tilt_rad=pose.tilt_rad, azimuth_rad=pose.azimuth_rad,

@@ -97,3 +97,13 @@ def test_good_orientation_is_perpendicular_for_two_fingers_and_along_the_axis_fo
 
     assert good_orientation(2) == pytest.approx(math.pi / 2)
     assert good_orientation(3) == 0.0
+
+
+def test_orientation_uses_the_touching_members_of_r23():
+    """r1 and r2 level across the object, r3 4 cm higher and off it: the virtual contacts' line
+    is horizontal (pi/2), not tilted by the member in the air."""
+    r1, r2, r3 = np.array([0.05, 0, 0.0]), np.array([-0.05, 0, 0.0]), np.array([-0.05, 0.01, 0.04])
+    assert abs(contact_line_orientation([r1, r2, r3], 2, [True, True, False]) - math.pi / 2) < 1e-9
+    assert contact_line_orientation([r1, r2, r3], 2, [True, True, True]) < math.pi / 2 - 0.1
+    # nothing touching on r23's side: both members, as before contact
+    assert contact_line_orientation([r1, r2, r3], 2, [True, False, False]) == contact_line_orientation([r1, r2, r3], 2)
