@@ -5,7 +5,7 @@
 # sliding grasp controller then turns the contacts over the roll's surface, by load-cell
 # feedback alone, until the force and moment residuals vanish: the line ends perpendicular to
 # the axis (pi/2). Run it with the experiment's settings (guarded-move gain 1.5/s, contact
-# threshold 0.15 N, stall window 8 s; cbl/experiments/grasp.py says why):
+# threshold 0.15 N, stall window 8 s, moment-residual gain 1.0; cbl/experiments/grasp.py says why):
 #   cbl run programs/sliding_grasp.cbl --settings programs/sliding_grasp.settings.json
 # The reach targets were solved by the experiment's set-up from where the roll stands (0.5,
 # -0.15); no controller reads the roll's pose. The reaches name their contacts r3, r2, r1 so

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
-from cbl.experiments.grasp_trial import TrialOutcome, run_trial
+from cbl.experiments.grasp_trial import CONTROLLERS, TrialOutcome, run_trial
 from cbl.experiments.start_pose import StartPose
 
 SCHEMA_VERSION = 1
@@ -42,6 +42,12 @@ def half_width_m(object_name: str) -> float:
 START_HEIGHT_M = 0.89
 CONTACT_THRESHOLD_N = 0.15
 STALL_WINDOW_S = 8.0
+# Gain of phi_mr inside the sliding grasp (default 0.5). Session 8, measured: at 0.5 the moment
+# residual's gradient at its 0.005 threshold is 4.5 mm/s, a third of the Displacement tolerance
+# (14 mm/s); the tips' static friction then holds them 6-7 mm from the good grasp, and the step
+# stalls at a moment residual of 0.0055-0.0071 (2 of 4 failures on seed 0 and on seed 1). At 1.0:
+# seed 0 26 -> 28/30, seed 1 26 -> 27/30; at 1.5 seed 0 failed 3 of the first 28 trials.
+MOMENT_RESIDUAL_GAIN = 1.0
 # Spread of F1 and F2 for three contacts: at flexion 0.9 the tips sit 126, 126 and 108 deg apart
 # around their centroid (spread 0: F1 and F2 side by side, 2.5 cm apart, opposing F3).
 THREE_FINGER_SPREAD_RAD = 0.5
@@ -118,7 +124,10 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     # moving fast through air, up to 0.15 N): sliding members of r23 press about 0.5 N each and
     # dipped under 0.25 N for a few cycles, dropping out of the virtual contact (measured,
     # session 6: 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
-    settings = Settings(overrides={"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)},
+    # The moment residual's gain is doubled (MOMENT_RESIDUAL_GAIN says why).
+    res = CONTROLLERS[contacts]
+    settings = Settings(overrides={"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5),
+                                   f"phi_mr|tau_mrx{res}^sigma_mr{res}": Override(gain=MOMENT_RESIDUAL_GAIN)},
                         stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
     from cbl.experiments.start_pose import grasp_params
 
