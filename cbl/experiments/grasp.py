@@ -46,7 +46,8 @@ STALL_WINDOW_S = 8.0
 # residual's gradient at its 0.005 threshold is 4.5 mm/s, a third of the Displacement tolerance
 # (14 mm/s); the tips' static friction then holds them 6-7 mm from the good grasp, and the step
 # stalls at a moment residual of 0.0055-0.0071 (2 of 4 failures on seed 0 and on seed 1). At 1.0:
-# seed 0 26 -> 28/30, seed 1 26 -> 27/30; at 1.5 seed 0 failed 3 of the first 28 trials.
+# seed 0 26 -> 28/30, seed 1 26 -> 27/30; at 1.5 seed 0 failed 3 of the first 28 trials. Three
+# fingers keep 0.5: with 1.0 Experiment 2 converged 11/30 (15/30 at 0.5).
 MOMENT_RESIDUAL_GAIN = 1.0
 # Spread of F1 and F2 for three contacts: at flexion 0.9 the tips sit 126, 126 and 108 deg apart
 # around their centroid (spread 0: F1 and F2 side by side, 2.5 cm apart, opposing F3).
@@ -124,11 +125,11 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     # moving fast through air, up to 0.15 N): sliding members of r23 press about 0.5 N each and
     # dipped under 0.25 N for a few cycles, dropping out of the virtual contact (measured,
     # session 6: 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
-    # The moment residual's gain is doubled (MOMENT_RESIDUAL_GAIN says why).
-    res = CONTROLLERS[contacts]
-    settings = Settings(overrides={"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5),
-                                   f"phi_mr|tau_mrx{res}^sigma_mr{res}": Override(gain=MOMENT_RESIDUAL_GAIN)},
-                        stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
+    # Two virtual fingers: the moment residual's gain is doubled (MOMENT_RESIDUAL_GAIN says why).
+    overrides = {"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)}
+    if contacts == 2:
+        overrides[f"phi_mr|tau_mrx{CONTROLLERS[2]}^sigma_mr{CONTROLLERS[2]}"] = Override(gain=MOMENT_RESIDUAL_GAIN)
+    settings = Settings(overrides=overrides, stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
     from cbl.experiments.start_pose import grasp_params
 
     sw = SceneWorld(scene, grasp_params(), seed=seed)
