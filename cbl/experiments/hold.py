@@ -7,13 +7,15 @@ as the reach that preceded the thesis's grasps did), then cbl steps run on the s
 2. ``pi_sgx|(r1, r23) until grasped``, the sliding grasp (eq. 4.31);
 3. ``pi_gf|(r1, r23) until held``, the grasp force controller squeezes (eq. 5.8, reference
    sigma_c eq. 5.5);
-4. ``pi_trans|(r1, r23)(x + 10 cm up) until lifted while held``, the transport in the null space
-   of the grasp force controller (eq. 5.9);
-5. ``pi_trans|(r1, r23)(x + 10 cm up) while held for 2``, holding the object up there.
+4. ``pi_trans|(r1, r23)(x + 1.5 cm up) until clear``, the transport in the null space of the
+   grasp force controller (eq. 5.9), off the table (not judged by the hold objective: on the
+   table the table's reaction is part of the contact forces);
+5. ``pi_trans|(r1, r23)(x + 10 cm up) until lifted while held``, the lift;
+6. ``pi_trans|(r1, r23)(x + 10 cm up) while held for 2``, holding the object up there.
 
 The hold objective is ``held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))``: the grasp force
 controller's, on the internal part of the contact forces (sigma_fi, the weight share removed),
-with the low-error threshold :data:`HOLD_THRESHOLD_N`. Steps 4 and 5 end "dropped" when it has
+with the low-error threshold :data:`HOLD_THRESHOLD_N`. Steps 5 and 6 end "dropped" when it has
 not been low for a settling window: that is the lift failing, the verdict ``held`` reports. The
 trace also decomposes the error of the raw objective e = sigma_c - sigma_f (:func:`hold_errors`):
 
@@ -48,6 +50,7 @@ from cbl.robot.transforms import matrix_from_quat
 
 SCHEMA_VERSION = 1
 LIFT_M = 0.10
+CLEAR_M = 0.015  # the first, unjudged part of the lift: off the table
 HOLD_S = 2.0
 SIDES = (("r1",), ("r2", "r3"))
 GM_KEY = "phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)"
@@ -96,7 +99,6 @@ HOLD_THRESHOLD_N = 0.4
 TRANSPORT_KEY = "phi_p|tau_p(r1, r23)^sigma_p(r1, r23)"
 HOLD_KEY = "phi_f^sigma_fi(r1, r23)"  # the hold objective's settings key (its low-error threshold)
 HELD = "objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))\n"
-RAMP_S = 0.25  # the first part of the transport, while the servo ramps in (Settings.ramp_s)
 
 
 class Sample(BaseModel):
@@ -145,7 +147,7 @@ class HoldResult(BaseModel):
     lift_m: float  # object height gain at the end of the hold [m]
     dropped: bool  # a virtual finger lost the object after the lift began, or it fell back
     lifted: bool  # lift_m >= 95% of LIFT_M and not dropped
-    hold_error_max_transport_n: float  # internal-force error, max over the transport after RAMP_S [N]
+    hold_error_max_transport_n: float  # internal-force error, max over the transport (after the clear step) [N]
     hold_error_max_hold_n: float  # ... over the 2 s hold [N]
     hold_error_median_hold_n: float
     raw_error_median_hold_n: float  # |sigma_c - sigma_f| [N]
@@ -211,11 +213,18 @@ def start_program(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_r
 
 
 def lift_program(targets) -> str:
-    """The transport 10 cm up and the hold there, as cbl text: both steps fail ("dropped") once
-    the hold objective has not been low for a settling window."""
-    x = _vec(targets)
+    """The transport CLEAR_M up, off the table; then on to LIFT_M and the hold there, as cbl text.
+    Those two steps fail ("dropped") once the hold objective has not been low for a settling
+    window. The first is not judged by it: on the table, the table's reaction is part of the
+    contact forces (measured, session 8: 0.57-0.67 N of internal-force error after the squeeze of
+    the lying box, at its centre as at 4-8 cm from it; 0.10 N once the centre grasp is 1.2 cm
+    up)."""
+    clear = [np.asarray(t) - np.array([0.0, 0.0, LIFT_M - CLEAR_M]) for t in targets]
+    x, xc = _vec(targets), _vec(clear)
     return ("use dexter\n" + HELD +
+            f"objective clear = phi_p^sigma_p(r1, r23)({xc})\n"
             f"objective lifted = phi_p^sigma_p(r1, r23)({x})\n"
+            f"run pi_trans|(r1, r23)({xc}) until clear timeout 3\n"
             f"run pi_trans|(r1, r23)({x}) until lifted while held timeout 6\n"
             f"run pi_trans|(r1, r23)({x}) while held for {HOLD_S:g}\n")
 
@@ -371,7 +380,7 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
             pos, quat = world.object_pose(setup.instance)
             local = [(matrix_from_quat(quat).T @ (side_point(c, s) - pos)).tolist() for s in SIDES]
             targets = [side_point(c, s) + np.array([0.0, 0.0, LIFT_M]) for s in SIDES]
-            run_program(lift_program(targets), "hold_lift.cbl", ["transport", "hold"])
+            run_program(lift_program(targets), "hold_lift.cbl", ["clear", "transport", "hold"])
         rec.close()
     finally:
         sw.close()
@@ -382,9 +391,8 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
 def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, trace, local, wall_s) -> HoldResult:
     """The figures of one trial from its trace."""
     transport = [s for s in trace if s.phase == "transport"]
-    transport = [s for s in transport if s.t_s - transport[0].t_s >= RAMP_S] if transport else []
     hold = [s for s in trace if s.phase == "hold"]
-    up = [s for s in trace if s.phase in ("transport", "hold")]
+    up = [s for s in trace if s.phase in ("clear", "transport", "hold")]
     lift = trace[-1].lift_m if trace else 0.0
     peak = max((s.lift_m for s in up), default=0.0)
     lost = any(not all(s.touching) for s in transport + hold)
@@ -393,9 +401,9 @@ def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, tra
     def top(samples, key="hold_error_n"):
         return float(max((getattr(s, key) for s in samples), default=math.inf))
 
-    over = [s.t_s - up[0].t_s for s in transport + hold if s.hold_error_n >= threshold]
+    over = [s.t_s - transport[0].t_s for s in transport + hold if s.hold_error_n >= threshold]
     # the verdict is the program's: its transport and hold steps run `while held`
-    lift_steps = [s.status for s in steps[-2:]] if len(steps) >= 5 else []
+    lift_steps = [s.status for s in steps[-2:]] if len(steps) >= 6 else []
     held = bool(hold) and not dropped and lift_steps[-1:] == ["completed"]
     return HoldResult(
         object=object_name, offset_m=offset_m, seed=seed, kappa_gf_n_per_m=kappa, threshold_n=threshold,
@@ -425,7 +433,7 @@ def plot_hold(results: list[HoldResult]) -> bytes:
         t = np.array([s.t_s for s in res.trace])
         t = t - t[0] if t.size else t
         ax_z, ax_e, ax_f = axes[:, col]
-        for phase, color in (("transport", "C2"), ("hold", "C3")):
+        for phase, color in (("clear", "C8"), ("transport", "C2"), ("hold", "C3")):
             ts = [ti for ti, s in zip(t, res.trace) if s.phase == phase]
             if ts:
                 for ax in (ax_z, ax_e, ax_f):

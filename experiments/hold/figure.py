@@ -1,4 +1,4 @@
-"""Run the three trials of the README (towel roll; box at its centre; box 8 cm from it) and
+"""Run the trials of the README (towel roll; box at its centre, 4, 6 and 8 cm from it) and
 write ``experiments/hold/hold.png`` (side by side) and ``experiments/hold/summary.json`` (the
 results without their traces).
 
@@ -16,7 +16,7 @@ from cbl.experiments.hold import describe, plot_hold, run_hold
 HERE = Path(__file__).parent
 
 if __name__ == "__main__":
-    results = [run_hold("towel_roll"), run_hold("cracker_box", 0.0), run_hold("cracker_box", 0.08)]
+    results = [run_hold("towel_roll")] + [run_hold("cracker_box", off) for off in (0.0, 0.04, 0.06, 0.08)]
     for r in results:
         print(describe(r), flush=True)
     write_atomic(HERE / "hold.png", plot_hold(results))

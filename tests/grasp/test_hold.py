@@ -113,8 +113,12 @@ def test_box_far_from_its_centre_drops_the_hold_objective_near_it_holds(box):
     assert near.grasped and far.grasped
     assert near.lifted and near.held
     assert [s.status for s in near.steps[-2:]] == ["objective-holds", "completed"]
-    # far: the transport's `while held` ends it, the thesis's drop-out, in the program itself
-    assert far.steps[-2].status == "dropped"
+    # far: the transport's `while held` ends it, the thesis's drop-out, in the program itself,
+    # once the box is off the table (the clear step lifted it first)
+    assert far.steps[-3].status == "objective-holds" and far.steps[-2].status == "dropped"
+    lift = [s for s in far.trace if s.phase == "transport"]
+    assert lift and all(s.lift_m > 0.005 and s.hold_error_n > HOLD_THRESHOLD_N for s in lift)
+    assert all(s.hold_error_n < HOLD_THRESHOLD_N for s in near.trace if s.phase == "transport")
     assert near.object_tilt_max_rad < math.radians(5)
     assert not far.held and far.hold_error_median_hold_n > HOLD_THRESHOLD_N
     assert far.hold_error_median_hold_n > 3 * near.hold_error_median_hold_n
