@@ -52,8 +52,8 @@ def test_sliding_grasp_program_ends_grasped_perpendicular_to_the_roll():
         end = contact_line_orientation(points, 2)
         assert start < 1.35  # the slide starts tilted
         assert abs(end - math.pi / 2) < 0.13  # and ends in the thesis's peak
-        # Sliding, not pushing (measured: r2 and r3 each moved 5.5-6.2 cm down the roll's side,
-        # the roll 0.3 cm): r23's members travel over the surface and the roll stays.
+        # Sliding, not pushing (measured: r2 and r3 each moved 6.1-6.8 cm down the roll's side,
+        # the roll 0.12 cm): r23's members travel over the surface and the roll stays.
         r23_travel = np.linalg.norm((end_local[1] + end_local[2]) / 2 - (start_local[1] + start_local[2]) / 2)
         assert r23_travel > 0.03
         assert np.linalg.norm(roll_end - roll_start) < 0.01
