@@ -122,8 +122,8 @@ class Kinematics:
         return np.array(self._pin.computeGeneralizedGravity(self.model, self.data,
                                                             np.asarray(q, float)))
 
-    def mass_diagonal(self, q: np.ndarray, data=None) -> np.ndarray:
+    def mass_diagonal(self, q: np.ndarray) -> np.ndarray:
         """Diagonal of the joint-space mass matrix M(q) [kg m^2] (Pinocchio's CRBA), in
-        Pinocchio's joint order; ``data`` keeps the computation apart from this model's data."""
-        m = self._pin.crba(self.model, self.data if data is None else data, np.asarray(q, float))
+        Pinocchio's joint order."""
+        m = self._pin.crba(self.model, self.data, np.asarray(q, float))
         return np.diagonal(m).copy()

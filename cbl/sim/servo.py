@@ -47,7 +47,8 @@ class JointServo:
 
     Args:
         world: the world to drive; the servo registers itself as a pre-step hook.
-        kinematics: Pinocchio model for gravity compensation (built if not given).
+        kinematics: Pinocchio model for gravity compensation and the arm damping's mass matrix
+            (built if not given).
         finger_rate_rad_s: maximum speed of the finger and spread references [rad/s].
         breakaway_time_s: how long the proximal joint must be saturated and still to break away.
         arm_damping_ratio: least damping ratio of each arm joint's PD loop (0 keeps libbarrett's
@@ -64,7 +65,6 @@ class JointServo:
         self.finger_rate = finger_rate_rad_s
         self.breakaway_time_s = breakaway_time_s
         self.arm_damping_ratio = arm_damping_ratio
-        self._mass_data = self.kin.model.createData()  # kept apart from the runtime's kinematics
         self.ratio = p.hand.distal_per_proximal
         self.breakaway_torque = p.hand.breakaway_torque_nm
         self.hold_gains = p.hand.clutch_hold_gains
@@ -178,7 +178,7 @@ class JointServo:
         kp, kd, effort = self.kp.copy(), self.kd.copy(), self.effort.copy()
         if self.arm_damping_ratio > 0:
             rows = self._arm_rows
-            m = self.kin.mass_diagonal(q_pin, self._mass_data)[self._pin_order[rows]]
+            m = self.kin.mass_diagonal(q_pin)[self._pin_order[rows]]
             kd[rows] = np.maximum(kd[rows], 2 * self.arm_damping_ratio * np.sqrt(kp[rows] * m))
         for d, (prox, _) in self._fingers.items():
             if self._tracks[d].clutch.broken:
