@@ -73,7 +73,8 @@ def _value(x: float) -> float | None:
     return None if math.isnan(x) else float(x)
 
 
-def _vec(points) -> str:
+def cbl_points(points) -> str:
+    """Points [m] as the comma-separated cbl vector literals of a reference, 0.1 mm digits."""
     return ", ".join("[" + ", ".join(f"{v:.4f}" for v in p) + "]" for p in points)
 
 
@@ -161,7 +162,7 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radiu
     hand = f"phi_k|tau_k(right_hand)^sigma_k(right_hand)([{pose.spread_rad:.4f}, {f:.4f}, {f:.4f}, {f:.4f}])"
     reach = "phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)"  # its own gain key (see REACH_KEY)
     up, st = up[::-1], st[::-1]
-    steps = [f"{reach}({_vec(up)}) <| {hand} timeout {REACH_AWAY_S:g}"]
+    steps = [f"{reach}({cbl_points(up)}) <| {hand} timeout {REACH_AWAY_S:g}"]
     if pose.approach == "side" and pose.tilt_rad < VIA_BELOW_TILT_RAD:
         # Via the untilted drawn-back pose: from the ready pose (palm down) the fingertip reach
         # straight to a side pose tilted under -0.75 rad stalled 6 cm short with the hand over
@@ -170,12 +171,12 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radiu
         # hand through the roll.
         q_via, _ = solve_start(kin, params, dataclasses.replace(pose, tilt_rad=0.0), axis_point, back_m=BACK_M)
         via = tips(q_via)[::-1]
-        steps.insert(0, f"{reach}({_vec(via)}) <| {hand} timeout {REACH_AWAY_S:g}")
+        steps.insert(0, f"{reach}({cbl_points(via)}) <| {hand} timeout {REACH_AWAY_S:g}")
     return (f"use dexter\n"
             f"objective grasped = phi_fr^sigma_fr{res} & phi_mr^sigma_mr{res}\n"
             + "".join(f"run {step}\n" for step in steps) +
-            f"run {reach}({_vec(st)}) <| {hand} timeout 3\n"
-            f"run pi_gm|(r1, r2, r3)({_vec(gm)}) timeout {GUARD_S:g}\n"
+            f"run {reach}({cbl_points(st)}) <| {hand} timeout 3\n"
+            f"run pi_gm|(r1, r2, r3)({cbl_points(gm)}) timeout {GUARD_S:g}\n"
             f"run pi_sgx|{res} until grasped timeout 20\n")
 
 

@@ -46,7 +46,9 @@ from pathlib import Path
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from cbl.experiments.grasp_trial import cbl_points
 from cbl.robot.transforms import matrix_from_quat
+from cbl.runtime.sensors.contact import ContactForce
 
 SCHEMA_VERSION = 1
 LIFT_M = 0.10
@@ -162,10 +164,6 @@ class HoldResult(BaseModel):
     trace: list[Sample]
 
 
-def _vec(points) -> str:
-    return ", ".join("[" + ", ".join(f"{v:.4f}" for v in p) + "]" for p in points)
-
-
 def _angle(r: np.ndarray) -> float:
     return math.acos(max(-1.0, min(1.0, (np.trace(r) - 1) / 2)))
 
@@ -206,7 +204,7 @@ def start_program(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_r
     text = ("use dexter\n"
             "objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)\n"
             + HELD +
-            f"run pi_gm|(r1, r2, r3)({_vec(gm)}) timeout 3\n"
+            f"run pi_gm|(r1, r2, r3)({cbl_points(gm)}) timeout 3\n"
             "run pi_sgx|(r1, r23) until grasped timeout 8\n"
             "run pi_gf|(r1, r23) until held timeout 3\n")
     return q, text
@@ -220,7 +218,7 @@ def lift_program(targets) -> str:
     the lying box, at its centre as at 4-8 cm from it; 0.10 N once the centre grasp is 1.2 cm
     up)."""
     clear = [np.asarray(t) - np.array([0.0, 0.0, LIFT_M - CLEAR_M]) for t in targets]
-    x, xc = _vec(targets), _vec(clear)
+    x, xc = cbl_points(targets), cbl_points(clear)
     return ("use dexter\n" + HELD +
             f"objective clear = phi_p^sigma_p(r1, r23)({xc})\n"
             f"objective lifted = phi_p^sigma_p(r1, r23)({x})\n"
@@ -268,6 +266,7 @@ class _Recorder:
         self.trace: list[Sample] = []
         self._step = robot.step
         robot.step = self.step
+        self._force = ContactForce()
 
     def step(self, seconds: float) -> None:
         self._step(seconds)
@@ -284,7 +283,7 @@ class _Recorder:
         c = self.robot.sense()
         x = [side_point(c, s) for s in SIDES]
         ref = [self.kappa * (np.mean(x, axis=0) - xj) for xj in x]
-        f = [sum(-(c.readings[n].rotation @ c.readings[n].force_n) for n in s) for s in SIDES]
+        f = [sum(self._force.leaf(c, n) for n in s) for s in SIDES]  # sigma_f of each side
         internal, raw, squeeze = hold_errors(x, f, self.kappa)
         tilt = _angle(self.grip.T @ self.relative_rotation(c)) if self.grip is not None else 0.0
         held = self.held
