@@ -20,7 +20,7 @@ import pytest
 
 from cbl.runtime.effectors.grasp import (ForceResidualCartesian, ForceResidualRotation, ForceResidualSurface,
                                          MomentResidualCartesian, MomentResidualRotation, MomentResidualSurface)
-from cbl.runtime.linalg import tangent_basis
+from cbl.runtime.linalg import skew, tangent_basis
 from cbl.runtime.resources import BoundResource
 from cbl.runtime.sensors.residual import ForceResidual, MomentResidual
 
@@ -70,6 +70,13 @@ def _central(f) -> float:
     return (f(H) - f(-H)) / (2 * H)
 
 
+def _tangents(normals):
+    """(contact i, tangent j, unit tangent t) for both tangent-plane directions of every contact."""
+    for i, n in enumerate(normals):
+        for j, t in enumerate(tangent_basis(n).T):
+            yield i, j, t
+
+
 def _random_dirs(rng, k=3):
     return [rng.normal(size=3) for _ in range(k)]
 
@@ -84,19 +91,16 @@ def test_force_residual_gradient_matches_eq_4_5_on_a_unit_sphere(seed):
     rho = ForceResidual().read(c, RES)
     cart = ForceResidualCartesian().blocks(c, RES)
     surf = ForceResidualSurface().blocks(c, RES)
-    for i in range(3):
-        basis = tangent_basis(normals[i])
-        for j in range(2):
-            t = basis[:, j]
+    for i, j, t in _tangents(normals):
 
-            def eps(h, i=i, t=t):
-                p, n = list(points), list(normals)
-                p[i], n[i] = _on_sphere(points[i], t, h, 1.0)
-                return _eps_fr(p, n)
+        def eps(h, i=i, t=t):
+            p, n = list(points), list(normals)
+            p[i], n[i] = _on_sphere(points[i], t, h, 1.0)
+            return _eps_fr(p, n)
 
-            numeric = _central(eps)
-            assert 2 * rho @ cart[i] @ t == pytest.approx(numeric, abs=1e-6)
-            assert 2 * rho @ surf[i][:, j] == pytest.approx(numeric, abs=1e-6)  # surface coordinates
+        numeric = _central(eps)
+        assert 2 * rho @ cart[i] @ t == pytest.approx(numeric, abs=1e-6)
+        assert 2 * rho @ surf[i][:, j] == pytest.approx(numeric, abs=1e-6)  # surface coordinates
 
 
 def test_force_residual_gradient_sign_on_a_small_sphere_and_a_cylinder():
@@ -108,15 +112,14 @@ def test_force_residual_gradient_sign_on_a_small_sphere_and_a_cylinder():
         points, normals = _sphere(_random_dirs(rng), radius=0.05)
         c = _cycle(points, normals)
         rho, cart = ForceResidual().read(c, RES), ForceResidualCartesian().blocks(c, RES)
-        for i in range(3):
-            for t in tangent_basis(normals[i]).T:
-                p, n = list(points), list(normals)
-                p[i], n[i] = _on_sphere(points[i], t, 1e-5, 0.05)
-                change = _eps_fr(p, n) - _eps_fr(points, normals)
-                predicted = 2 * rho @ cart[i] @ t
-                if abs(predicted) > 1e-3:
-                    assert np.sign(change) == np.sign(predicted)
-                    checked += 1
+        for i, _, t in _tangents(normals):
+            p, n = list(points), list(normals)
+            p[i], n[i] = _on_sphere(points[i], t, 1e-5, 0.05)
+            change = _eps_fr(p, n) - _eps_fr(points, normals)
+            predicted = 2 * rho @ cart[i] @ t
+            if abs(predicted) > 1e-3:
+                assert np.sign(change) == np.sign(predicted)
+                checked += 1
     for _ in range(20):
         angles = rng.uniform(-math.pi, math.pi, 3)
         heights = rng.uniform(0.0, 0.2, 3)
@@ -151,19 +154,16 @@ def test_moment_residual_gradient_matches_eq_4_8_on_flat_faces(seed):
     m = np.sum([np.cross(p - origin, n) for p, n in zip(points, faces)], axis=0)
     cart = MomentResidualCartesian().blocks(c, RES)
     surf = MomentResidualSurface().blocks(c, RES)
-    for i in range(3):
-        basis = tangent_basis(faces[i])
-        for j in range(2):
-            t = basis[:, j]
+    for i, j, t in _tangents(faces):
 
-            def eps(h, i=i, t=t):
-                p = list(points)
-                p[i] = points[i] + h * t
-                return _eps_mr(p, faces, origin)
+        def eps(h, i=i, t=t):
+            p = list(points)
+            p[i] = points[i] + h * t
+            return _eps_mr(p, faces, origin)
 
-            numeric = _central(eps)
-            assert 2 * m @ cart[i] @ t == pytest.approx(numeric, abs=1e-8)
-            assert 2 * m @ surf[i][:, j] == pytest.approx(numeric, abs=1e-8)
+        numeric = _central(eps)
+        assert 2 * m @ cart[i] @ t == pytest.approx(numeric, abs=1e-8)
+        assert 2 * m @ surf[i][:, j] == pytest.approx(numeric, abs=1e-8)
 
 
 def test_descending_the_blocks_lowers_both_residuals():
@@ -207,7 +207,7 @@ def test_rotation_blocks_match_a_rigid_turn_of_the_contacts():
     bm = MomentResidualRotation().blocks(c, RES)[0]
     for w in np.eye(3):
         def turned(ang):
-            k = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+            k = skew(w)
             rot = np.eye(3) + math.sin(ang) * k + (1 - math.cos(ang)) * k @ k
             p = [centre + rot @ (x - centre) for x in points]
             n = [rot @ v for v in normals]
