@@ -201,7 +201,7 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
     force_track = None
     before = None
     for ls in program.steps:
-        out = ex.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s)
+        out = ls.run(ex)
         status = out.status
         if observe:
             observe(ls.index, ex, out)

@@ -360,8 +360,7 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
             for ls, phase in zip(program.steps, phases):
                 rec.phase = phase
                 t0 = robot.time_s
-                out = ex.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s, None,
-                                  list(ls.holding) if ls.holding else None, ls.duration_s)
+                out = ls.run(ex)
                 steps.append(StepRecord(controller=ls.controller_text, status=out.status,
                                         simulated_s=robot.time_s - t0))
                 statuses.append(out.status)

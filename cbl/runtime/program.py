@@ -37,6 +37,11 @@ class LoweredStep:
     holding_text: str | None = None
     duration_s: float | None = None
 
+    def run(self, executor: Executor, interrupted=None) -> StepOutcome:
+        """Run this step on ``executor``, with its ``until``, ``while``, ``timeout`` or ``for``."""
+        return executor.run_step(self.plan, list(self.until) if self.until else None, self.timeout_s,
+                                 interrupted, list(self.holding) if self.holding else None, self.duration_s)
+
 
 class Program:
     """A checked program lowered against a registry (raises :class:`RuntimeFailure` with the
@@ -109,8 +114,7 @@ class Program:
             if progress:
                 progress(f"step {ls.index}/{len(self.steps)}: {_step_text(ls)}")
             try:
-                outcome = executor.run_step(ls.plan, list(ls.until) if ls.until else None, ls.timeout_s,
-                                            interrupted, list(ls.holding) if ls.holding else None, ls.duration_s)
+                outcome = ls.run(executor, interrupted)
                 fault = None
             except RuntimeFailure as exc:
                 fault = _at_step(exc, ls.step)
