@@ -41,6 +41,29 @@ class SimulationError(CblError):
     """The simulator failed or was driven outside its contract."""
 
 
+class PhysicsFault(SimulationError):
+    """The physics watchdog saw the simulation leave its valid regime (a blow-up, not an outcome).
+
+    A step that raises this ends with status ``physics-fault``; experiments count it apart from
+    control outcomes and learners keep it out of experience.
+
+    Attributes:
+        body: name of the body or link at fault (e.g. ``towel_roll``, ``right_f1_tip``).
+        quantity: what was over its bound: ``speed``, ``penetration`` or ``non-finite``.
+        value: the measured figure (m/s for speed, m for penetration; nan for non-finite).
+        bound: the bound it exceeded, in the same unit.
+        sim_time_s: simulated time of the step at which it was seen.
+    """
+
+    def __init__(self, body: str, quantity: str, value: float, bound: float, sim_time_s: float = 0.0):
+        self.body = body
+        self.quantity = quantity
+        self.value = value
+        self.bound = bound
+        self.sim_time_s = sim_time_s
+        super().__init__(f"physics fault: {body} {quantity} {value:.4g} over the bound {bound:.4g}")
+
+
 class RuntimeFailure(CblError):
     """The runtime refused a program or a controller failed while running.
 
