@@ -1,13 +1,13 @@
-"""Helpers shared by subcommands: reading inputs, atomic writes, printing diagnostics."""
+"""Helpers shared by subcommands: reading inputs, printing diagnostics (atomic writes are
+:func:`cbl.fileio.write_atomic`, re-exported here for the subcommands)."""
 
 from __future__ import annotations
 
-import os
 import sys
-import tempfile
 from pathlib import Path
 
 from cbl.errors import UsageError
+from cbl.fileio import write_atomic  # noqa: F401 - the subcommands write through it
 
 
 def read_text(path: str) -> str:
@@ -21,31 +21,6 @@ def read_text(path: str) -> str:
         raise UsageError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
     except OSError as exc:
         raise UsageError(f"{path}: {exc.strerror}") from None
-
-
-def write_atomic(path: str | Path, data: str | bytes) -> None:
-    """Write through a temporary file in the same folder and rename it into place, so a
-    crash or a bad input never leaves a half-written file."""
-    path = Path(path)
-    mode = "wb" if isinstance(data, bytes) else "w"
-    fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, mode, **({} if mode == "wb" else {"encoding": "utf-8"})) as f:
-            f.write(data)
-        # mkstemp makes the file private (0600); give it the mode a plain open() would, or keep
-        # the mode of the file it replaces.
-        os.chmod(tmp, path.stat().st_mode & 0o7777 if path.exists() else 0o666 & ~_umask())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def _umask() -> int:
-    current = os.umask(0)
-    os.umask(current)
-    return current
 
 
 def print_diagnostics(diagnostics, sources: dict[str, str], stream=None) -> None:

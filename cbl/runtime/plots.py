@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from cbl.fileio import write_atomic
+
 
 def plot_step(path: Path, title: str, tracks) -> None:
     """Write a PNG with the error |e| (top) and gradient magnitude (bottom) of each track."""
@@ -13,8 +15,6 @@ def plot_step(path: Path, title: str, tracks) -> None:
     import io
 
     import matplotlib.pyplot as plt
-
-    from cbl.cli.common import write_atomic
 
     fig, (ax_e, ax_g) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for i, t in enumerate(tracks):
