@@ -27,7 +27,6 @@ and objects out of reach of both arms.
 from __future__ import annotations
 
 import difflib
-import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,6 +36,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from cbl.errors import SceneError
+from cbl.fileio import FileReadError, describe_value, parse_user_json, read_user_json
 from cbl.robot.params import RobotParams, default_params
 
 SCHEMA_VERSION = 1
@@ -144,7 +144,8 @@ def _pydantic_issues(exc: ValidationError) -> list[SceneIssue]:
         if err["type"] == "extra_forbidden":
             msg = "unknown field"
         elif "input" in err and err["type"] not in ("missing",):
-            msg = f"{msg} (got {json.dumps(err['input'], default=str)})"
+            # the type, not the value: a scene file named by mistake may hold anything
+            msg = f"{msg} (got {describe_value(err['input'])})"
         issues.append(SceneIssue(_loc(loc), msg))
     return issues
 
@@ -263,12 +264,14 @@ def validate_scene_text(text: str, params: RobotParams | None = None
                         ) -> tuple[Scene | None, list[SceneIssue]]:
     """Parse and check scene JSON text; returns the scene (None if unusable) and the issues."""
     try:
-        data = json.loads(text, parse_constant=_refuse_constant)
-    except json.JSONDecodeError as exc:
-        return None, [SceneIssue(f"line {exc.lineno} column {exc.colno}",
-                                 f"invalid JSON: {exc.msg}")]
-    except ValueError as exc:
-        return None, [SceneIssue("(number)", str(exc))]
+        data = parse_user_json(text, "<scene>")
+    except FileReadError as exc:
+        return None, [_read_issue(exc)]
+    return validate_scene_data(data, params)
+
+
+def validate_scene_data(data, params: RobotParams | None = None) -> tuple[Scene | None, list[SceneIssue]]:
+    """Check parsed scene JSON; returns the scene (None if unusable) and the issues."""
     if not isinstance(data, dict):
         return None, [SceneIssue("(top level)", "a scene is a JSON object")]
     try:
@@ -279,25 +282,34 @@ def validate_scene_text(text: str, params: RobotParams | None = None
     return (None if issues else scene), issues
 
 
-def _refuse_constant(name: str):
-    raise ValueError(f"{name} is not a number a scene may contain")
+def _read_issue(exc: FileReadError) -> SceneIssue:
+    where = f"line {exc.line} column {exc.column}" if exc.line > 0 else "(file)"
+    return SceneIssue(where, exc.reason)
 
 
 def load_scene(path: str | Path, params: RobotParams | None = None) -> Scene:
-    """Read and validate a scene file.
+    """Read and validate a scene file: a regular UTF-8 JSON file of at most
+    :data:`cbl.fileio.MAX_USER_FILE_BYTES` (see :func:`cbl.fileio.read_user_json`).
 
     Raises:
-        SceneError: naming the file and the first offending field; ``issues`` lists all.
+        SceneError: naming the file and the first offending field; ``issues`` lists all, and
+            ``line`` and ``column`` (1-based, 0 if unknown) locate a fault in the file's text.
+            Messages name fields and the types of bad values, never the file's content.
     """
     path = Path(path)
     try:
-        text = path.read_text()
-    except OSError as exc:
-        raise SceneError(f"{path}: cannot read scene file: {exc.strerror}", str(path)) from exc
-    scene, issues = validate_scene_text(text, params)
+        data = read_user_json(path)
+    except FileReadError as exc:
+        issue = _read_issue(exc)
+        message = (f"{path}: {issue.field}: {issue.message}" if exc.line > 0
+                   else f"{path}: cannot read scene file: {exc.reason}")
+        err = SceneError(message, str(path), issue.field)
+        err.issues, err.line, err.column = [issue], exc.line, exc.column
+        raise err from None
+    scene, issues = validate_scene_data(data, params)
     if issues:
         err = SceneError("\n".join(f"{path}: {i.field}: {i.message}" for i in issues),
                          str(path), issues[0].field)
-        err.issues = issues
+        err.issues, err.line, err.column = issues, 0, 0
         raise err
     return scene
