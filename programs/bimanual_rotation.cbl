@@ -1,7 +1,7 @@
 # The beach-ball rotation gait Dexter learned (Table 5.7): regrasps that keep the ball held,
 # each controller running in the null space of one that preserves force closure (section 5.5).
 use dexter
-scene "scenes/beach_ball.json"
+scene "../scenes/beach_ball.json"
 
 objective held = phi_f^sigma_f(left, right)(sigma_c(left, right))
 const f_r = [0.0, 1.0, 0.0]

@@ -10,7 +10,7 @@
 # from its axis at z 0.889 (measured, experiments/hold/README.md); the transport's targets are
 # those points 10 cm up.
 use dexter
-scene "scenes/towel_roll.json"
+scene "../scenes/towel_roll.json"
 
 const open_hand = [0, 0.9, 0.9, 0.9]
 

@@ -35,7 +35,7 @@
 # `--seed 1` (ten other positions): grasped 10/10, the roll moved at most 0.12 mm. The same
 # runs with the Displacement tolerance at its former 5 mm/s: 5/5 grasped (seed 0, runs 1-5).
 use dexter
-scene "scenes/towel_roll.json"
+scene "../scenes/towel_roll.json"
 
 def pi_above|G(kappa) = phi_p|tau_p(G)^sigma_p(G)(sigma_cent3(cam_l, cam_r) + kappa * sigma_maj3(cam_l, cam_r))
 

@@ -11,7 +11,7 @@
 # -0.15); no controller reads the roll's pose. The reaches name their contacts r3, r2, r1 so
 # that their gain key differs from the guarded move's (r1, r2, r3), which the settings slow down.
 use dexter
-scene "scenes/towel_roll.json"
+scene "../scenes/towel_roll.json"
 
 const open_hand = [0.0, 0.7621, 0.7621, 0.7621]
 # Watched, not run: F3's tip (r1) is at its reach target. The reach's own objective settles only

@@ -6,7 +6,7 @@
 # each tip 2 cm toward the axis, 1.3 cm inside the surface (at 1 cm the servo's sag left the tips
 # short of the roll and the step timed out without a contact).
 use dexter
-scene "scenes/towel_roll.json"
+scene "../scenes/towel_roll.json"
 
 const open_hand = [0, 0.9, 0.9, 0.9]
 

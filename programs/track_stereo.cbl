@@ -2,7 +2,7 @@
 # the right camera's vergence, subject to them, centres it in the right image (verge_r is one of
 # Dexter's head resources).
 use dexter
-scene "scenes/towel_roll.json"
+scene "../scenes/towel_roll.json"
 
 objective tracked_l = phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))
 objective tracked_r = phi_p^sigma_p(verge_r)(sigma_cent2(cam_r))

@@ -25,6 +25,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 def run(args) -> int:
     from cbl.compiler.api import check_expr, check_source
     from cbl.compiler.diagnostics import sort_key
+    from cbl.runtime.preflight import preflight
 
     if not args.files and not args.expr:
         raise UsageError("give one or more FILEs or --expr CONTROLLER")
@@ -39,6 +40,8 @@ def run(args) -> int:
         text = read_text(path)
         sources[path] = text
         result = check_source(text, path)
+        # what run would refuse at start-up: the scene file, resources the robot lacks
+        result.diagnostics += preflight(result, path).diagnostics
         diagnostics += result.diagnostics
         oks.append((path, result.diagnostics, ""))
         if args.dump and result.ok:

@@ -39,6 +39,8 @@ CODES: dict[str, str] = {
     "pattern": "a malformed class pattern",
     "class-overlap": "two classes of one file share a controller (eq. 6.15 wants them disjoint)",
     "vocabulary": "an inconsistent vocabulary declaration",
+    "scene": "the scene file a program names is missing or not a valid scene (cbl/runtime/preflight.py)",
+    "no-implementation": "a declared resource the robot named by 'use' does not have (cbl/runtime/preflight.py)",
     "unused-param": "a definition parameter that the body never uses",
     "internal": "a bug in cbl",
 }
