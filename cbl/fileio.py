@@ -220,3 +220,23 @@ def describe_value(value) -> str:
     if isinstance(value, dict):
         return f"an object of {len(value)} field{'s' if len(value) != 1 else ''}"
     return "a value"
+
+
+def field_errors(errors: list[dict]) -> list[tuple[str, str]]:
+    """(dotted field path, message) for each of pydantic's ``ValidationError.errors()``, naming a
+    bad value by its type where the type is what is wrong, never by its content."""
+    out = []
+    for err in errors:
+        loc = ""
+        for part in err["loc"]:
+            if isinstance(part, str) and part.startswith("function"):
+                continue
+            loc += f"[{part}]" if isinstance(part, int) else ("." if loc else "") + str(part)
+        msg = err["msg"].removeprefix("Value error, ")
+        kind = err["type"]
+        if kind == "extra_forbidden":
+            msg = "unknown field"
+        elif "input" in err and (kind.endswith(("_type", "_parsing")) or kind in ("literal_error", "enum")):
+            msg += f" (got {describe_value(err['input'])})"
+        out.append((loc or "(top level)", msg))
+    return out

@@ -1,22 +1,41 @@
 """``cbl run PROGRAM``: run a .cbl program on the simulated Dexter, headless.
 
-Prints a progress line per step, writes ``result.json`` (see :mod:`cbl.runtime.result`) and a
-PNG per step into ``--out`` (default ``runs/<program name>``). Exit status: 0 every step
-succeeded, 1 the program has errors, was refused, or a step failed, 2 bad usage, 130 Ctrl-C
-(results so far are written).
+Before simulating, the program is checked as ``cbl check`` checks it (the front end, then
+:mod:`cbl.runtime.preflight`: the scene file and the robot's resources) and lowered. The scene
+is ``--scene FILE`` (relative to the current directory) or the program's ``scene "..."``
+(relative to the program's folder); without either, an empty table.
 
-The scene is ``--scene FILE`` or the program's ``scene "..."``, looked up relative to the
-current directory, then the program's folder and its parents; without either, an empty table.
+The results folder ``--out`` (default ``runs/<program name>``) belongs to one run at a time: it
+is locked for the run (a second run into it is refused with a message), the previous run's
+``result.json`` and ``step_NN.png`` are removed at start, and ``result.json`` (see
+:mod:`cbl.runtime.result`) is written at start and after every step with status ``running``,
+then with the outcome; each write is atomic and fsync'd (:func:`cbl.fileio.write_atomic`), so a
+killed run leaves the steps it finished, marked ``running``, and never a stale ``ok``.
+
+Exit status: 0 every step succeeded, 1 the program has errors, was refused, or a step failed,
+2 bad usage (an unusable ``--out``, ``--settings`` or ``--scene`` file), 130 SIGINT (Ctrl-C),
+143 SIGTERM. The first SIGINT or SIGTERM ends the running step at its next control cycle and the
+results so far are written with status ``interrupted``; one that arrives after the last cycle
+still makes the run interrupted (never ``ok``); a second one stops at once, writing the steps
+finished so far.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import fcntl
 import os
 import signal
 import sys
 from pathlib import Path
+
+from cbl.cli.common import read_text
+from cbl.errors import RuntimeFailure, UsageError
+from cbl.fileio import fsync_folder, write_atomic
+
+LOCK_NAME = ".cbl-run.lock"
+SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -34,96 +53,161 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
-    from cbl.cli.common import print_diagnostics, read_text, write_atomic
     from cbl.compiler.api import check_source
-    from cbl.errors import RuntimeFailure, SceneError, UsageError
     from cbl.runtime.diagnostics import failure_diagnostic_text
+    from cbl.runtime.preflight import preflight
+    from cbl.runtime.settings import settings_warnings
 
     if args.gui and not os.environ.get("DISPLAY"):
         raise UsageError("--gui needs a display (DISPLAY is not set); run headless and open the plots")
     text = read_text(args.program)
     sources = {args.program: text}
-    check = check_source(text, args.program)
-    if not check.ok:
-        print_diagnostics(check.diagnostics, sources, sys.stderr if args.json else sys.stdout)
-        return 1
     out = sys.stderr if args.json else sys.stdout
 
     def say(line: str) -> None:
         print(line, file=out, flush=True)
 
+    check = check_source(text, args.program)
     settings = _settings(args)
+    pre = preflight(check, args.program, args.scene, default_robot="dexter")
+    diagnostics = check.diagnostics + pre.diagnostics
+    if any(d.is_error for d in diagnostics):
+        for d in diagnostics:
+            say(render_diagnostic(d, sources))
+        return 1
     try:
-        scene, scene_path = _scene(args, check)
         from cbl.runtime.program import Program
 
-        program = Program(check, settings, scene)
-    except SceneError as exc:
-        say(failure_diagnostic_text(RuntimeFailure(str(exc), _scene_span(check), code="scene",
-                                                   hint="check the path and the scene file "
-                                                   "(cbl scene check FILE)"), sources))
-        return 1
+        program = Program(check, settings, pre.scene)
     except RuntimeFailure as exc:
         say(failure_diagnostic_text(exc, sources))
         return 1
+    for d in diagnostics:
+        say(render_diagnostic(d, sources))
+    for warning in settings_warnings(settings, program):
+        say(f"{args.settings}: warning: {warning}")
     out_dir = Path(args.out) if args.out else Path("runs") / Path(args.program).stem
-    out_dir.mkdir(parents=True, exist_ok=True)
+    with _results_folder(out_dir) as folder, _signals_end_the_step() as signalled:
+        return _simulate(args, program, pre, settings, folder, signalled, say, sources)
 
+
+def _simulate(args, program, pre, settings, out_dir: Path, signalled, say, sources) -> int:
+    from cbl.runtime.diagnostics import failure_diagnostic_text
+    from cbl.runtime.result import RunResult
     from cbl.runtime.state import Robot
     from cbl.sim.scene_world import SceneWorld
 
-    say(f"{args.program}: {len(program.steps)} step(s), scene {scene_path}, seed {args.seed}")
-    world = SceneWorld(scene, seed=args.seed, gui=args.gui)
+    def store(result) -> None:
+        nonlocal last
+        last = result
+        write_atomic(out_dir / "result.json", result.model_dump_json(indent=2) + "\n")
+
+    last = RunResult(program=args.program, scene=pre.scene_path, seed=args.seed, status="running", ok=False,
+                     steps=[], objectives=[name for name, _ in program.objectives], state_bits="",
+                     simulated_s=0.0, wall_s=0.0, real_time_factor=0.0)
+    store(last)
+    say(f"{args.program}: {len(program.steps)} step(s), scene {pre.scene_path}, seed {args.seed}")
     code = 0
     try:
-        robot = Robot(world, settings)
+        world = SceneWorld(pre.scene, seed=args.seed, gui=args.gui)
         try:
-            with _first_ctrl_c_ends_the_step() as interrupted:
+            robot = Robot(world, settings)
+            try:
                 result = program.run(robot, progress=say, plot_dir=out_dir, program_path=args.program,
-                                     scene_path=scene_path, seed=args.seed, interrupted=interrupted)
-        except RuntimeFailure as exc:
-            say(failure_diagnostic_text(exc, sources))
-            result = getattr(exc, "partial", None)
-            code = 1
-        if getattr(program, "interrupted", False):
-            say("interrupted: results so far written")
-            code = 130
-    finally:
-        world.close()
-    if result is not None:
-        data = result.model_dump_json(indent=2)
-        write_atomic(out_dir / "result.json", data + "\n")
-        if code == 0:
-            code = 0 if result.ok else 1
-        say(f"{'ok' if result.ok else 'FAILED'}: state bits {result.state_bits} over "
-            f"{len(result.objectives)} objective(s); {result.simulated_s:.3f} s simulated in "
-            f"{result.wall_s:.2f} s wall (real-time factor {result.real_time_factor:.2f}); "
-            f"results in {out_dir}")
-        if args.json:
-            print(data)
+                                     scene_path=pre.scene_path, seed=args.seed, interrupted=lambda: bool(signalled),
+                                     on_step=store)
+            except RuntimeFailure as exc:
+                say(failure_diagnostic_text(exc, sources))
+                result = getattr(exc, "partial", None) or last
+                code = 1
+        finally:
+            world.close()
+    except KeyboardInterrupt:  # a second signal: stop at once, keep the steps finished so far
+        result = last
+    while True:  # a signal that arrives while the outcome is written makes it interrupted too
+        if signalled and result.status != "interrupted":
+            result = result.model_copy(update={"status": "interrupted", "ok": False})
+        try:
+            store(result)
+        except KeyboardInterrupt:
+            continue  # the write was cut short by a further signal: it must still happen
+        if not signalled or result.status == "interrupted":
+            break
+    if signalled:
+        code = 128 + signalled[0]
+        say(f"interrupted ({signal.Signals(signalled[0]).name}): results so far written")
+    if code == 0:
+        code = 0 if result.ok else 1
+    say(f"{'ok' if result.ok else 'FAILED'}: state bits {result.state_bits or '(none)'} over "
+        f"{len(result.objectives)} objective(s); {result.simulated_s:.3f} s simulated in "
+        f"{result.wall_s:.2f} s wall (real-time factor {result.real_time_factor:.2f}); "
+        f"results in {out_dir}")
+    if args.json:
+        print(result.model_dump_json(indent=2))
     return code
 
 
 @contextlib.contextmanager
-def _first_ctrl_c_ends_the_step():
-    """The first Ctrl-C ends the running step at its next control cycle, so the steps so far and
-    the interrupted one are reported and written; a second Ctrl-C interrupts at once."""
-    pressed = []
+def _signals_end_the_step():
+    """Yield a list that holds the signal numbers received: the first SIGINT or SIGTERM is only
+    recorded (the running step ends at its next control cycle, and the run is reported
+    interrupted however late it arrived); a second raises KeyboardInterrupt at once."""
+    received: list[int] = []
 
     def handler(signum, frame):
-        if pressed:
+        received.append(signum)
+        if len(received) > 1:
             raise KeyboardInterrupt
-        pressed.append(signum)
 
     try:
-        previous = signal.signal(signal.SIGINT, handler)
-    except ValueError:  # not the main thread (an embedding caller): leave Ctrl-C alone
-        yield lambda: False
+        previous = {s: signal.signal(s, handler) for s in SIGNALS}
+    except ValueError:  # not the main thread (an embedding caller): leave signals alone
+        yield received
         return
     try:
-        yield lambda: bool(pressed)
+        yield received
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for s, h in previous.items():
+            signal.signal(s, h)
+
+
+@contextlib.contextmanager
+def _results_folder(path: Path):
+    """Take ``path`` for one run: create it, lock it (refusing one another run holds), and
+    remove the files a previous run left (its result.json and step plots, nothing else)."""
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"--out {path}: is a file, not a folder; name a folder for the results")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        fd = os.open(path / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise UsageError(f"--out {path}: cannot use the folder: {exc.strerror}") from None
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            owner = os.pread(fd, 32, 0).decode("ascii", "replace").strip()
+            raise UsageError(f"--out {path}: another cbl run is writing there"
+                             + (f" (process {owner})" if owner.isdigit() else "")
+                             + "; wait for it or choose another --out") from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        for old in [path / "result.json", *path.glob("step_[0-9][0-9].png")]:
+            old.unlink(missing_ok=True)
+        fsync_folder(path)
+        yield path
+    finally:
+        os.close(fd)  # releases the lock (as the process's death would)
+
+
+def render_diagnostic(d, sources: dict[str, str]) -> str:
+    """A diagnostic as ``cbl check`` prints it; one about a file as a whole (no line: a scene
+    given with --scene with a bad field) is ``file: severity[code]: message``."""
+    from cbl.compiler.diagnostics import render
+
+    if d.span.line > 0:
+        return render(d, sources)
+    return f"{d.span.file}: {d.severity}[{d.code}]: {d.message}" + (f"\n  help: {d.hint}" if d.hint else "")
 
 
 def _settings(args):
@@ -136,35 +220,3 @@ def _settings(args):
     if args.inverse:
         updates["inverse"] = args.inverse
     return settings.model_copy(update=updates) if updates else settings
-
-
-def _scene(args, check):
-    from cbl.world.scene import Scene, load_scene
-
-    if args.scene:
-        return load_scene(args.scene), args.scene
-    if check.scene is None:
-        return Scene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready"}}), "(empty)"
-    path = resolve_scene(check.scene, args.program)
-    return load_scene(path), str(path)
-
-
-def resolve_scene(name: str, program: str) -> Path:
-    """A program's scene path: as written (relative to the current directory), else relative to
-    the program's folder or one of its parents; the path as written if none exists."""
-    p = Path(name)
-    if p.is_absolute() or p.exists():
-        return p
-    for folder in Path(program).resolve().parents:
-        if (folder / p).exists():
-            return folder / p
-    return p
-
-
-def _scene_span(check):
-    from cbl.compiler import ast
-
-    for st in check.module.statements:
-        if isinstance(st, ast.SceneDecl):
-            return st.span
-    return None

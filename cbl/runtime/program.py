@@ -102,8 +102,10 @@ class Program:
                                           timeout, holding, holding_text, step.duration_s))
 
     def run(self, robot, *, progress=None, plot_dir: Path | None = None, program_path: str = "",
-            scene_path: str = "", seed: int = 0, interrupted=None) -> RunResult:
-        """Run every step on ``robot`` in order; a failed step ends the program."""
+            scene_path: str = "", seed: int = 0, interrupted=None, on_step=None) -> RunResult:
+        """Run every step on ``robot`` in order; a failed step ends the program. ``on_step`` is
+        called with the result so far (status ``running``) after each step that is not the last
+        one run, so a caller can store it before the next step starts."""
         executor = Executor(robot, self.settings, self.objectives)
         self.executor = executor
         results: list[StepResult] = []
@@ -134,15 +136,22 @@ class Program:
             if not result.converged:
                 ok = False
                 break
+            if on_step is not None and len(results) < len(self.steps):
+                on_step(self._run_result(results, False, program_path, scene_path, seed, robot, wall0, sim0,
+                                         status="running"))
         return self._run_result(results, ok, program_path, scene_path, seed, robot, wall0, sim0)
 
-    def _run_result(self, results, ok, program_path, scene_path, seed, robot, wall0, sim0) -> RunResult:
+    def _run_result(self, results, ok, program_path, scene_path, seed, robot, wall0, sim0,
+                    status: str | None = None) -> RunResult:
         from cbl.runtime.convergence import state_bits
 
         wall = time.perf_counter() - wall0
         sim = robot.time_s - sim0
         stepping = sum(r.wall_s for r in results) or wall
-        return RunResult(program=program_path, scene=scene_path, seed=seed, ok=ok and len(results) == len(self.steps),
+        ok = ok and len(results) == len(self.steps) and not self.interrupted
+        if status is None:
+            status = "interrupted" if self.interrupted else "completed" if ok else "failed"
+        return RunResult(program=program_path, scene=scene_path, seed=seed, status=status, ok=ok,
                          steps=results, objectives=[name for name, _ in self.objectives],
                          state_bits=state_bits(self.executor.tracks), simulated_s=round(sim, 6), wall_s=wall,
                          real_time_factor=sim / stepping if stepping > 0 else 0.0)

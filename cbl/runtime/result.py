@@ -6,10 +6,16 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 Status = Literal["converged", "objective-holds", "completed", "converged-without-objective", "stalled",
                  "timeout", "dropped", "fault", "interrupted"]
+
+
+# How a run stands: ``running`` while steps remain (result.json is rewritten after every step, so
+# a killed run leaves the steps it finished under this status), then ``completed`` (every step
+# succeeded), ``failed`` (a step failed) or ``interrupted`` (SIGINT or SIGTERM, at any time).
+RunStatus = Literal["running", "completed", "failed", "interrupted"]
 
 
 class _Model(BaseModel):
@@ -70,9 +76,11 @@ class RunResult(_Model):
     """A program run.
 
     Attributes:
+        status: see :data:`RunStatus`; a file with ``running`` is of a run that is still going
+            or was killed.
         objectives: M, the objectives the state bits are over, in bit order (first = rightmost).
-        state_bits: b(s) at the end of the run.
-        ok: every step succeeded.
+        state_bits: b(s) at the end of the last step run (empty before the first ends).
+        ok: every step succeeded and the run was not interrupted (``status`` ``completed``).
         real_time_factor: simulated seconds per wall second spent running steps (set-up and
             plotting excluded).
     """
@@ -81,6 +89,7 @@ class RunResult(_Model):
     program: str
     scene: str
     seed: int
+    status: RunStatus
     ok: bool
     steps: list[StepResult]
     objectives: list[str]

@@ -18,16 +18,31 @@ control period by the executor. A nested reference controller's output times
 ``nested_horizon_s`` is the displacement that defines its superior's reference (eq. 3.29).
 
 ``cbl run --settings FILE`` loads a JSON file of this model (``schema_version`` 1); fields left
-out keep their defaults.
+out keep their defaults, and so do the entries of ``potentials`` and ``output_tolerance`` a file
+leaves out (a file's ``potentials`` table merges into the defaults, down to each potential's
+``low_error`` table). Values are validated with a message naming the field: thresholds and
+tolerances positive, the control period a whole number of physics steps, a known schema
+version. :func:`settings_warnings` names overrides and table entries a program never uses.
 """
 
 from __future__ import annotations
 
-from typing import Literal
+import difflib
+import math
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from cbl.errors import UsageError
+from cbl.fileio import FileReadError, describe_value, field_errors, read_user_json
 
 SCHEMA_VERSION = 1
+# The simulator's physics step [s] (cbl.sim.world.World's default timestep_s); a control cycle
+# is a whole number of them (a shorter period still steps once, so the command, scaled by the
+# period, would fall short of what the cycle simulates).
+PHYSICS_STEP_S = 1e-3
+
+Positive = Annotated[float, Field(gt=0)]
 
 Inverse = Literal["auto", "transpose", "pinv"]
 NullSpace = Literal["auto", "gradient", "task", "direction"]
@@ -41,7 +56,7 @@ class PotentialGains(_Model):
     """Gain [1/s] and low-error thresholds on |e| by domain kind (units of the domain)."""
 
     gain: float = Field(gt=0)
-    low_error: dict[str, float]
+    low_error: dict[str, Positive]
 
 
 class Override(_Model):
@@ -114,7 +129,7 @@ class Settings(_Model):
     control_period_s: float = Field(default=0.005, gt=0)
     settling_window_s: float = Field(default=0.25, ge=0)
     stall_window_s: float = Field(default=2.0, gt=0)
-    stall_progress: float = Field(default=0.02, ge=0)
+    stall_progress: float = Field(default=0.02, ge=0, lt=1)
     default_timeout_s: float = Field(default=30.0, gt=0)
     inverse: Inverse = "auto"
     damping: float = Field(default=0.02, ge=0)
@@ -127,8 +142,55 @@ class Settings(_Model):
     contact_memory_s: float = Field(default=0.5, ge=0)
     contact_threshold_n: float = Field(default=0.25, ge=0)
     potentials: dict[str, PotentialGains] = Field(default_factory=_potentials)
-    output_tolerance: dict[str, float] = Field(default_factory=_tolerances)
+    output_tolerance: dict[str, Positive] = Field(default_factory=_tolerances)
     overrides: dict[str, Override] = Field(default_factory=dict)
+
+    # ---- validation (kept apart from the look-ups below) -----------------------------------
+
+    @model_validator(mode="before")
+    @classmethod
+    def _tables_merge_into_the_defaults(cls, data):
+        """A file's ``potentials`` and ``output_tolerance`` add to and change the default
+        tables; they do not replace them (a ``potentials`` table naming only phi_f left
+        phi_p without a gain)."""
+        if not isinstance(data, dict):
+            return data
+        data = dict(data)
+        given = data.get("potentials")
+        if isinstance(given, dict):
+            merged: dict = {name: pg.model_dump() for name, pg in _potentials().items()}
+            for name, entry in given.items():
+                base = merged.get(name)
+                if isinstance(entry, PotentialGains):
+                    entry = entry.model_dump()
+                if base is not None and isinstance(entry, dict):
+                    low = entry.get("low_error", {})
+                    entry = {**base, **entry,
+                             "low_error": {**base["low_error"], **low} if isinstance(low, dict) else low}
+                merged[name] = entry
+            data["potentials"] = merged
+        tolerances = data.get("output_tolerance")
+        if isinstance(tolerances, dict):
+            data["output_tolerance"] = {**_tolerances(), **tolerances}
+        return data
+
+    @field_validator("schema_version")
+    @classmethod
+    def _known_version(cls, v: int) -> int:
+        if v != SCHEMA_VERSION:
+            raise ValueError(f"settings version {v} is not one this cbl reads (it reads {SCHEMA_VERSION})")
+        return v
+
+    @field_validator("control_period_s")
+    @classmethod
+    def _whole_physics_steps(cls, v: float) -> float:
+        steps = v / PHYSICS_STEP_S
+        if steps < 1 - 1e-9 or not math.isclose(steps, round(steps), abs_tol=1e-6):
+            raise ValueError(f"the control period must be a whole number of {PHYSICS_STEP_S * 1e3:g} ms "
+                             f"physics steps (at least {PHYSICS_STEP_S:g} s)")
+        return v
+
+    # ---- look-ups ---------------------------------------------------------------------------
 
     def gain(self, potential: str, key: str) -> float:
         """The gain of a primitive (override first, then the potential's)."""
@@ -151,16 +213,49 @@ class Settings(_Model):
 
 
 def load_settings(path) -> Settings:
-    """Read a settings JSON file (fields left out keep their defaults)."""
-    from pathlib import Path
+    """Read a settings JSON file (fields left out keep their defaults).
 
-    from cbl.errors import UsageError
+    Raises:
+        UsageError: the file is unreadable (see :func:`cbl.fileio.read_user_json`) or invalid;
+            the message names the file and each field at fault, and the type of a bad value,
+            not the value (the file may be anything the user named).
+    """
+    try:
+        data = read_user_json(path)
+    except FileReadError as exc:
+        raise UsageError(f"cannot read settings: {exc}") from None
+    if not isinstance(data, dict):
+        raise UsageError(f"{path}: invalid settings: a settings file is a JSON object, not {describe_value(data)}")
+    try:
+        return Settings.model_validate(data)
+    except ValidationError as exc:
+        raise UsageError(f"{path}: invalid settings:\n" + "\n".join(f"  {m}" for m in validation_messages(exc))) from None
 
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise UsageError(f"{path}: cannot read settings: {exc.strerror}") from None
-    try:
-        return Settings.model_validate_json(text)
-    except Exception as exc:  # pydantic ValidationError
-        raise UsageError(f"{path}: invalid settings: {exc}") from None
+
+def validation_messages(exc: ValidationError) -> list[str]:
+    """``field.path: what is wrong`` per error, without the values (see :func:`cbl.fileio.field_errors`)."""
+    return [f"{loc}: {msg}" for loc, msg in field_errors(exc.errors())]
+
+
+def settings_warnings(settings: Settings, program) -> list[str]:
+    """What a settings file says that the program never reads: overrides whose key matches no
+    controller or objective of the program, potentials and output spaces the vocabulary does
+    not declare. ``program`` is a lowered :class:`cbl.runtime.program.Program`."""
+    from cbl.runtime.execute import plan_primitives
+
+    keys = {p.key for step in program.steps for p in plan_primitives(step.plan)}
+    keys |= {probe.key for _, probe in program.objectives}
+    out = []
+    for key in settings.overrides:
+        if key not in keys:
+            close = difflib.get_close_matches(key, sorted(keys), n=1, cutoff=0.8)
+            out.append(f"overrides: {key!r} matches no controller or objective of this program"
+                       + (f"; did you mean {close[0]!r}?" if close else ""))
+    scope = program.check.scope
+    for name in settings.potentials:
+        if name not in scope.potentials:
+            out.append(f"potentials: {name!r} is not a declared potential")
+    for kind in settings.output_tolerance:
+        if kind not in scope.spaces:
+            out.append(f"output_tolerance: {kind!r} is not a declared space")
+    return out

@@ -36,7 +36,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from cbl.errors import SceneError
-from cbl.fileio import FileReadError, describe_value, parse_user_json, read_user_json
+from cbl.fileio import FileReadError, field_errors, parse_user_json, read_user_json
 from cbl.robot.params import RobotParams, default_params
 
 SCHEMA_VERSION = 1
@@ -126,28 +126,10 @@ class SceneIssue:
     message: str
 
 
-def _loc(loc) -> str:
-    out = ""
-    for part in loc:
-        if isinstance(part, int):
-            out += f"[{part}]"
-        else:
-            out += ("." if out else "") + str(part)
-    return out or "(top level)"
-
-
 def _pydantic_issues(exc: ValidationError) -> list[SceneIssue]:
-    issues = []
-    for err in exc.errors():
-        loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function")))
-        msg = err["msg"]
-        if err["type"] == "extra_forbidden":
-            msg = "unknown field"
-        elif "input" in err and err["type"] not in ("missing",):
-            # the type, not the value: a scene file named by mistake may hold anything
-            msg = f"{msg} (got {describe_value(err['input'])})"
-        issues.append(SceneIssue(_loc(loc), msg))
-    return issues
+    # field names and the types of bad values, not the values: a scene file named by mistake
+    # may hold anything
+    return [SceneIssue(loc, msg) for loc, msg in field_errors(exc.errors())]
 
 
 def _shoulders(params: RobotParams) -> list[np.ndarray]:

@@ -7,6 +7,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[2]
 REACH = "use dexter\nrun phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) until converged timeout 5\n"
 
@@ -23,6 +25,7 @@ def _strip_wall(data: dict) -> dict:
     return data
 
 
+@pytest.mark.sim
 def test_run_writes_results_and_plot(tmp_path):
     """A reach program exits 0, reports its step, and leaves result.json and a PNG per step."""
     out = tmp_path / "out"
@@ -30,7 +33,7 @@ def test_run_writes_results_and_plot(tmp_path):
     assert r.returncode == 0, r.stdout + r.stderr
     assert "step 1/1" in r.stdout and "converged (low error)" in r.stdout
     data = json.loads((out / "result.json").read_text())
-    assert data["schema_version"] == 1 and data["ok"] is True
+    assert data["schema_version"] == 2 and data["ok"] is True and data["status"] == "completed"
     step = data["steps"][0]
     assert step["controller"] == "phi_p|tau_p(r1)^sigma_p(r1)([0.5, -0.3, 0.9])"
     assert step["converged"] and step["low_error"] and step["cycles"] > 0 and step["simulated_s"] > 0
@@ -40,6 +43,7 @@ def test_run_writes_results_and_plot(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.sim
 def test_json_flag_prints_the_result(tmp_path):
     """--json prints the same result.json on stdout, progress going to stderr."""
     prog = tmp_path / "reach.cbl"
@@ -50,6 +54,7 @@ def test_json_flag_prints_the_result(tmp_path):
     assert "step 1/1" in r.stderr
 
 
+@pytest.mark.sim
 def test_same_seed_same_result(tmp_path):
     """Two runs under one seed give identical results apart from wall-clock times."""
     prog = tmp_path / "reach.cbl"
@@ -82,6 +87,7 @@ def test_refused_controller_names_the_program_line(tmp_path):
     assert not (tmp_path / "o" / "result.json").exists()
 
 
+@pytest.mark.sim
 def test_failed_step_ends_the_program_with_exit_1(tmp_path):
     """A step that stalls ends the program: exit 1, later steps never run."""
     prog = tmp_path / "p.cbl"
@@ -102,6 +108,7 @@ def test_checker_errors_exit_1_and_missing_program_exits_2(tmp_path):
     assert cbl("run", tmp_path / "missing.cbl").returncode == 2
 
 
+@pytest.mark.sim
 def test_ctrl_c_writes_the_results_so_far(tmp_path):
     """Ctrl-C during a step ends the run with exit 130 and a result.json holding the finished step
     and the interrupted one (written atomically: it parses)."""
@@ -122,8 +129,8 @@ def test_ctrl_c_writes_the_results_so_far(tmp_path):
     rest, err = proc.communicate(timeout=60)
     text = "".join(lines) + rest
     assert proc.returncode == 130, text + err
-    assert "interrupted: results so far written" in text and "Traceback" not in err
+    assert "interrupted (SIGINT): results so far written" in text and "Traceback" not in err
     data = json.loads((out / "result.json").read_text())
-    assert data["ok"] is False
+    assert data["ok"] is False and data["status"] == "interrupted"
     assert [s["status"] for s in data["steps"]][0].startswith("converged")
     assert data["steps"][1]["status"] == "interrupted"
