@@ -1,0 +1,110 @@
+"""Settings files that used to be accepted but wrong are refused with the field named, or merged,
+or warned about."""
+
+from __future__ import annotations
+
+import inspect
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from cbl.compiler.api import check_source
+from cbl.errors import UsageError
+from cbl.runtime.program import Program
+from cbl.runtime.settings import PHYSICS_STEP_S, Settings, load_settings, settings_warnings
+
+ROOT = Path(__file__).resolve().parents[2]
+REACH = "use dexter\nrun phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) until converged timeout 5\n"
+
+
+def write(tmp_path: Path, data) -> Path:
+    f = tmp_path / "settings.json"
+    f.write_text(json.dumps(data))
+    return f
+
+
+def test_a_potentials_table_merges_into_the_defaults(tmp_path):
+    """A file's potentials table naming only phi_f keeps phi_p's gain, so a reach lowers (it
+    failed with KeyError 'phi_p'); a partial low_error table keeps the other domains."""
+    s = load_settings(write(tmp_path, {"potentials": {"phi_f": {"gain": 20.0},
+                                                      "phi_p": {"low_error": {"Position": 0.01}}}}))
+    assert s.potentials["phi_f"].gain == 20.0 and s.potentials["phi_f"].low_error == {"Force": 0.15}
+    assert s.potentials["phi_p"].gain == Settings().potentials["phi_p"].gain
+    assert s.potentials["phi_p"].low_error == {"Position": 0.01, "ImagePosition": 4.0}
+    program = Program(check_source(REACH, "r.cbl"), s)
+    assert program.steps[0].plan.gain == Settings().potentials["phi_p"].gain
+    t = load_settings(write(tmp_path, {"output_tolerance": {"Joint": 0.01}}))
+    assert t.output_tolerance["Joint"] == 0.01 and t.output_tolerance["Position"] == Settings().output_tolerance["Position"]
+
+
+@pytest.mark.parametrize("data, field, text", [
+    ({"control_period_s": 0.0005}, "control_period_s", "whole number of 1 ms physics steps"),
+    ({"control_period_s": 0.0025}, "control_period_s", "whole number of 1 ms physics steps"),
+    ({"output_tolerance": {"Position": -0.001}}, "output_tolerance.Position", "greater than 0"),
+    ({"potentials": {"phi_p": {"low_error": {"Position": -0.005}}}}, "potentials.phi_p.low_error.Position",
+     "greater than 0"),
+    ({"overrides": {"phi_p|tau_p(r1)^sigma_p(r1)": {"low_error": -1.0}}},
+     "overrides.phi_p|tau_p(r1)^sigma_p(r1).low_error", "greater than 0"),
+    ({"schema_version": 7}, "schema_version", "settings version 7 is not one this cbl reads"),
+    ({"stall_progress": 1.0}, "stall_progress", "less than 1"),
+    ({"potentials": {"phi_q": {"gain": 1.0}}}, "potentials.phi_q.low_error", "Field required"),
+])
+def test_wrong_settings_are_refused_naming_the_field(tmp_path, data, field, text):
+    """Each value that was accepted and then silently broke a run is refused, naming its field."""
+    with pytest.raises(UsageError) as info:
+        load_settings(write(tmp_path, data))
+    assert f"  {field}: " in str(info.value) and text in str(info.value)
+
+
+def test_whole_periods_are_accepted_and_the_physics_step_is_the_simulators():
+    """Control periods of whole physics steps pass; the step is the simulator's own."""
+    from cbl.sim.world import World
+
+    assert Settings.model_validate({"control_period_s": 0.001}).control_period_s == 0.001
+    assert Settings.model_validate({"control_period_s": 0.003}).control_period_s == 0.003
+    assert inspect.signature(World).parameters["timestep_s"].default == PHYSICS_STEP_S
+
+
+def test_settings_errors_do_not_echo_the_file(tmp_path):
+    """A file that is not settings (a token, a password line) is refused without its content."""
+    f = tmp_path / "s.json"
+    for content in ('{"inverse": "ghp_SECRETTOKEN"}', "root:x:0:0:root:/root:/bin/bash", '["SECRET"]'):
+        f.write_text(content)
+        with pytest.raises(UsageError) as info:
+            load_settings(f)
+        assert "SECRET" not in str(info.value) and "root:x" not in str(info.value) and str(f) in str(info.value)
+
+
+def test_unknown_overrides_potentials_and_spaces_are_warned_about():
+    """Override keys that match no controller of the program, and table entries naming no
+    declared potential or space, are warnings with a did-you-mean where one is close."""
+    check = check_source(REACH, "r.cbl")
+    s = Settings.model_validate({
+        "overrides": {"phi_p|tau_p(r1)^sigma_p(r1)": {"gain": 2.0}, "phi_p|tau_p(r2)^sigma_p(r1)": {"gain": 1.0},
+                      "phi_f^sigma_fi(r1, r23)": {"low_error": 0.4}},
+        "potentials": {"phi_zz": {"gain": 1.0, "low_error": {"Force": 1.0}}},
+        "output_tolerance": {"Positoin": 0.01}})
+    warnings = settings_warnings(s, Program(check, s))
+    assert warnings == [
+        "overrides: 'phi_p|tau_p(r2)^sigma_p(r1)' matches no controller or objective of this program; "
+        "did you mean 'phi_p|tau_p(r1)^sigma_p(r1)'?",
+        "overrides: 'phi_f^sigma_fi(r1, r23)' matches no controller or objective of this program",
+        "potentials: 'phi_zz' is not a declared potential",
+        "output_tolerance: 'Positoin' is not a declared space",
+    ]
+    assert settings_warnings(Settings(), Program(check)) == []
+
+
+def test_cli_refuses_bad_settings_with_exit_2(tmp_path):
+    """cbl run --settings with a period under the physics step exits 2 naming the field, before
+    any simulation and without an internal error."""
+    prog = tmp_path / "r.cbl"
+    prog.write_text(REACH)
+    r = subprocess.run([sys.executable, "-m", "cbl", "run", str(prog), "--out", str(tmp_path / "o"),
+                        "--settings", str(write(tmp_path, {"control_period_s": 0.0002}))],
+                       cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "control_period_s: the control period must be" in r.stderr, r.stderr
+    assert "internal error" not in r.stderr and not (tmp_path / "o").exists()
