@@ -26,6 +26,7 @@ from cbl.errors import RuntimeFailure
 from cbl.runtime import references as R
 from cbl.runtime.compose import Evaluator
 from cbl.runtime.convergence import Track
+from cbl.runtime.limits import limit_blocked, limits_message
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 
 
@@ -90,6 +91,12 @@ class Executor:
         self.tracks = [Track(p.ident, name, p.low_error, settings.tolerance(p.domain)) for name, p in probes]
         self.cycle_cost_s: list[float] = []
         self._last_controller: tuple | None = None  # what the previous step ran (see run_step)
+
+    def _blocked(self, node, cycle, mine) -> list[str]:
+        """The joint limits that alone hold the step's controller back (see
+        :mod:`cbl.runtime.limits`); empty when every running objective is at low error."""
+        not_low = {t.ident for t in mine if not t.low}
+        return limit_blocked(self.evaluator, node, cycle, self.robot, not_low) if not_low else []
 
     def track(self, ident: str) -> Track:
         return next(t for t in self.tracks if t.ident == ident)
@@ -189,10 +196,12 @@ class Executor:
             elif duration_s is not None:
                 if elapsed >= duration_s - 1e-9:
                     outcome = ("completed", True, None)
-            elif until is None and converged:
-                outcome = ("converged", True, None)
             elif until is not None and all(t.holds for t in ends):
                 outcome = ("objective-holds", True, None)
+            elif converged and (blocked := self._blocked(node, cycle, mine)):
+                outcome = ("stalled", False, limits_message(blocked))
+            elif until is None and converged:
+                outcome = ("converged", True, None)
             elif until is not None and converged:
                 outcome = ("converged-without-objective", False,
                            "the controller converged but the objective does not hold")
@@ -213,8 +222,10 @@ class Executor:
                 judged = ends if until else watched
                 if elapsed - old_t >= s.stall_window_s - 1e-9 and score > keep * old and push > keep * old_push \
                         and not all(t.low for t in judged):
+                    blocked = self._blocked(node, cycle, mine)
                     outcome = ("stalled", False, f"no progress in {s.stall_window_s:g} s "
-                               f"(errors {old:.3g} -> {score:.3g} thresholds)")
+                               f"(errors {old:.3g} -> {score:.3g} thresholds)"
+                               + (f"; {limits_message(blocked)}" if blocked else ""))
             if outcome is None and interrupted is not None and interrupted():
                 outcome = ("interrupted", False, "interrupted (Ctrl-C)")
             if outcome is not None:
