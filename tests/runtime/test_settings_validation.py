@@ -108,3 +108,24 @@ def test_cli_refuses_bad_settings_with_exit_2(tmp_path):
                        cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert r.returncode == 2 and "control_period_s: the control period must be" in r.stderr, r.stderr
     assert "internal error" not in r.stderr and not (tmp_path / "o").exists()
+
+
+@pytest.mark.parametrize("data, expect", [
+    (b'{"schema_version": 1, "damping": "\xff"}', ":1:35: not UTF-8 text"),
+    (b'{"overrides": ' + b"[" * 100_000 + b"]" * 100_000 + b"}", ":1:78: nested more than 64 brackets deep"),
+    (b'{"damping": NaN}', ": invalid JSON: NaN is not a JSON number"),
+])
+def test_unreadable_settings_are_located_usage_errors(tmp_path, data, expect):
+    """A non-UTF-8 settings file, one nested 100,000 brackets deep and one with NaN are usage
+    errors located in the file, not internal errors."""
+    f = tmp_path / "s.json"
+    f.write_bytes(data)
+    with pytest.raises(UsageError) as info:
+        load_settings(f)
+    assert f"cannot read settings: {f}{expect}" in str(info.value)
+
+
+def test_device_settings_are_refused():
+    """--settings /dev/zero is refused as not a regular file instead of read until memory runs out."""
+    with pytest.raises(UsageError, match="not a regular file"):
+        load_settings("/dev/zero")
