@@ -28,7 +28,8 @@ from cbl.robot.resources import ACTUATED_GROUPS, CAMERAS, CONTACTS, GRAVITY
 from cbl.runtime.sensors.kinematic import HEAD_RESOURCES
 from cbl.world.scene import Scene, load_scene
 
-SCENE_HINT = "the path is relative to the program's folder; check it with cbl scene check FILE"
+SCENE_HINT = "check the file with cbl scene check FILE"
+PATH_HINT = "a scene path is relative to the program's folder; " + SCENE_HINT
 
 
 def dexter_resources() -> dict[str, tuple[str, int | None]]:
@@ -123,8 +124,8 @@ def _scene_diagnostics(exc: SceneError, path: Path, span) -> list[Diagnostic]:
     messages = str(exc).splitlines()
     if span is None:
         at = ast.Span(str(path), line, column, line, column + 1 if line else 0)
-        return [error("scene", m, at, SCENE_HINT.split("; ")[1]) for m in messages]
-    return [error("scene", m, span, SCENE_HINT) for m in messages]
+        return [error("scene", m, at, SCENE_HINT) for m in messages]
+    return [error("scene", m, span, PATH_HINT) for m in messages]
 
 
 def resource_problems(check, default_robot: str | None = None) -> list[Diagnostic]:
