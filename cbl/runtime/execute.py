@@ -95,8 +95,7 @@ class Executor:
     def _blocked(self, node, cycle, mine) -> list[str]:
         """The joint limits that alone hold the step's controller back (see
         :mod:`cbl.runtime.limits`); empty when every running objective is at low error."""
-        not_low = {t.ident for t in mine if not t.low}
-        return limit_blocked(self.evaluator, node, cycle, self.robot, not_low) if not_low else []
+        return [] if all(t.low for t in mine) else limit_blocked(self.evaluator, node, cycle, self.robot)
 
     def track(self, ident: str) -> Track:
         return next(t for t in self.tracks if t.ident == ident)

@@ -6,13 +6,15 @@ so a controller whose reference lies beyond the limits sees its output fall to z
 look converged (a posture reference beyond every joint's limit, "converged, error not low"),
 while a position target out of reach makes no progress and stalls. A step whose controller is
 converged only because of the locks is therefore ``stalled`` too: :func:`limit_blocked`
-evaluates the controller once more with every DOF free and, if a primitive that is not at low
-error would still move, names the limits it pushes against.
+evaluates the controller once more with every DOF free and, if its highest-priority primitive
+is not at low error and would still move, names the limits it pushes against.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from cbl.runtime.plan import PlanSubjectTo
 
 
 def pushing_limits(robot, y: np.ndarray, settings) -> list[str]:
@@ -34,14 +36,28 @@ def pushing_limits(robot, y: np.ndarray, settings) -> list[str]:
     return out
 
 
-def limit_blocked(evaluator, node, cycle, robot, not_low: set[str]) -> list[str]:
-    """The joint limits that alone keep the step's controller from moving: empty unless some
-    primitive whose objective (ident) is in ``not_low`` has, with no DOF locked, a gradient over
-    its tolerance and the free command pushes a DOF at a limit outward."""
+def superior(node):
+    """The highest-priority primitive of a plan: the node itself, or the first term of a
+    subject-to list (highest priority first), recursively."""
+    while isinstance(node, PlanSubjectTo):
+        node = node.terms[0]
+    return node
+
+
+def limit_blocked(evaluator, node, cycle, robot) -> list[str]:
+    """The joint limits that alone keep the step's controller from its reference: empty unless
+    the controller's highest-priority primitive is not at low error and, with no DOF locked,
+    has a gradient over its tolerance, and the free command pushes a DOF past a limit.
+
+    Only the superior is judged: a subordinate that ends away from its reference is at the best
+    its superiors leave it (eq. 3.30), limits or not."""
+    top = superior(node)
     records: dict = {}
     y, _ = evaluator.output(node, cycle, None, records)
-    moving = [p for p, rec in records.values() if p.ident in not_low and rec.gradient > p.tolerance]
-    return pushing_limits(robot, y, evaluator.settings) if moving else []
+    rec = records.get(id(top))
+    if rec is None or not rec[1].error >= top.low_error or rec[1].gradient <= top.tolerance:
+        return []
+    return pushing_limits(robot, y, evaluator.settings)
 
 
 def limits_message(limits: list[str]) -> str:
