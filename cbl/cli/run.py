@@ -124,6 +124,9 @@ def _simulate(args, program, pre, settings, out_dir: Path, signalled, say, sourc
             world.close()
     except KeyboardInterrupt:  # a second signal: stop at once, keep the steps finished so far
         result = last
+    except Exception:  # an error cbl did not expect: the stored result must not say running
+        store(last.model_copy(update={"status": "failed", "ok": False}))
+        raise
     while True:  # a signal that arrives while the outcome is written makes it interrupted too
         if signalled and result.status != "interrupted":
             result = result.model_copy(update={"status": "interrupted", "ok": False})

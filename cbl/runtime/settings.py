@@ -151,8 +151,8 @@ class Settings(_Model):
     @classmethod
     def _tables_merge_into_the_defaults(cls, data):
         """A file's ``potentials`` and ``output_tolerance`` add to and change the default
-        tables; they do not replace them (a ``potentials`` table naming only phi_f left
-        phi_p without a gain)."""
+        tables; they do not replace them (a ``potentials`` table naming only phi_f would
+        leave phi_p without a gain)."""
         if not isinstance(data, dict):
             return data
         data = dict(data)

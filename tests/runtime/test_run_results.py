@@ -147,3 +147,26 @@ def test_ctrl_c_after_the_last_cycle_is_not_swallowed(tmp_path):
     data = json.loads((out / "result.json").read_text())
     assert data["status"] == "interrupted" and data["ok"] is False
     assert data["steps"][0]["status"] == "converged"
+
+
+CRASH_WHILE_PLOTTING = """
+import sys
+import cbl.runtime.plots as plots
+def broken(*args, **kw):
+    raise RuntimeError("plotting failed")
+plots.plot_step = broken
+from cbl.cli.main import main
+sys.exit(main(["run", sys.argv[1], "--out", sys.argv[2]]))
+"""
+
+
+@pytest.mark.sim
+def test_an_internal_error_leaves_a_failed_result_not_a_running_one(tmp_path):
+    """An error cbl did not expect (here in plotting) is reported as internal (exit 2) and the
+    stored result says failed, not running."""
+    out = tmp_path / "o"
+    r = subprocess.run([sys.executable, "-c", CRASH_WHILE_PLOTTING, str(program(tmp_path, REACH)), str(out)],
+                       cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2 and "internal error" in r.stderr, r.stdout + r.stderr
+    data = json.loads((out / "result.json").read_text())
+    assert data["status"] == "failed" and data["ok"] is False
