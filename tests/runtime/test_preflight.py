@@ -15,23 +15,34 @@ ROOT = Path(__file__).resolve().parents[2]
 STEP = "run phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) until converged timeout 5\n"
 
 
-def cbl(*args, cwd=ROOT, **kw) -> subprocess.CompletedProcess:
-    """Run the cbl command line in a fresh interpreter."""
-    return subprocess.run([sys.executable, "-m", "cbl", *map(str, args)], cwd=cwd, capture_output=True,
-                          text=True, timeout=kw.pop("timeout", 120), **kw)
+@pytest.fixture
+def cbl(capsys, monkeypatch):
+    """Run the cbl command line in this process (what is tested is refused before any
+    simulation), from a chosen current directory; returns exit code and output."""
+
+    def run(*args, cwd=ROOT) -> subprocess.CompletedProcess:
+        from cbl.cli.main import main
+
+        monkeypatch.chdir(cwd)
+        capsys.readouterr()
+        code = main([str(a) for a in args])
+        out = capsys.readouterr()
+        return subprocess.CompletedProcess(args, code, out.out, out.err)
+
+    return run
 
 
-def both(prog: Path, *run_args, cwd=ROOT):
+def both(cbl, prog: Path, *run_args, cwd=ROOT):
     """(check, run) of one program, run into a results folder next to it."""
     return cbl("check", prog, cwd=cwd), cbl("run", prog, "--out", prog.parent / "out", *run_args, cwd=cwd)
 
 
-def test_unimplemented_resource_is_a_located_error_in_check_and_run(tmp_path):
+def test_unimplemented_resource_is_a_located_error_in_check_and_run(cbl, tmp_path):
     """A declared contact Dexter does not have (r7) is an error at its declaration, with a note at
     its use, from check and from run (which never reaches the KeyError of robot/resources.py)."""
     prog = tmp_path / "r7.cbl"
     prog.write_text("use dexter\nresource contact r7\nrun phi_p|tau_p(r7)^sigma_p(r7)([0.5, -0.3, 0.9]) timeout 1\n")
-    check, run = both(prog)
+    check, run = both(cbl, prog)
     for r, stream in ((check, check.stdout), (run, run.stdout)):
         assert r.returncode == 1, r.stdout + r.stderr
         assert f"{prog}:2:1: error[no-implementation]: resource r7 (contact) has no implementation on dexter" in stream
@@ -53,17 +64,17 @@ def test_joint_group_with_the_wrong_number_of_joints_is_refused(tmp_path):
     assert preflight(check_source("use dexter\nresource head verge_r(1)\n", "v.cbl"), "v.cbl").ok
 
 
-def test_missing_scene_is_reported_by_check_at_the_scene_line(tmp_path):
+def test_missing_scene_is_reported_by_check_at_the_scene_line(cbl, tmp_path):
     """A scene file that does not exist is a check error at the program's scene line, as in run."""
     prog = tmp_path / "p.cbl"
     prog.write_text('use dexter\nscene "nowhere.json"\n' + STEP)
-    check, run = both(prog)
+    check, run = both(cbl, prog)
     for r in (check, run):
         assert r.returncode == 1
         assert f"{prog}:2:1: error[scene]: {tmp_path / 'nowhere.json'}: cannot read scene file: no such file" in r.stdout
 
 
-def test_shipped_programs_and_their_scenes_check_clean():
+def test_shipped_programs_and_their_scenes_check_clean(cbl):
     """Every shipped program's scene exists and is valid (bimanual_rotation's beach ball included)."""
     files = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "programs").glob("*.cbl"))
     r = cbl("check", *files)
@@ -71,7 +82,7 @@ def test_shipped_programs_and_their_scenes_check_clean():
     assert "programs/bimanual_rotation.cbl: OK" in r.stdout
 
 
-def test_scene_paths_are_relative_to_the_program_wherever_it_is_run_from(tmp_path):
+def test_scene_paths_are_relative_to_the_program_wherever_it_is_run_from(cbl, tmp_path):
     """A relative scene path is found next to the program from any current directory, and a file
     of that name in the current directory is never used instead."""
     (tmp_path / "sub").mkdir()
@@ -87,7 +98,7 @@ def test_scene_paths_are_relative_to_the_program_wherever_it_is_run_from(tmp_pat
         assert r.returncode == 0, (cwd, r.stdout)
 
 
-def test_invalid_scene_is_reported_by_check_with_the_field(tmp_path):
+def test_invalid_scene_is_reported_by_check_with_the_field(cbl, tmp_path):
     """A scene file with a bad field fails check at the scene line, naming the file and field."""
     scene = tmp_path / "bad.json"
     scene.write_text(json.dumps({"schema_version": 1, "objects": [
@@ -99,7 +110,7 @@ def test_invalid_scene_is_reported_by_check_with_the_field(tmp_path):
     assert f"{prog}:2:1: error[scene]: {scene}: objects[0].mass_kg: mass must be positive" in r.stdout
 
 
-def test_scene_option_is_located_in_the_file_at_fault(tmp_path):
+def test_scene_option_is_located_in_the_file_at_fault(cbl, tmp_path):
     """With --scene BAD.json a JSON error points at BAD.json's line and column, a bad field names
     BAD.json and the field, and neither points at the program's own scene line."""
     prog = tmp_path / "p.cbl"
@@ -116,8 +127,8 @@ def test_scene_option_is_located_in_the_file_at_fault(tmp_path):
     assert r.stdout.startswith(f"{bad}: error[scene]: {bad}: objects[0].position_m"), r.stdout
 
 
-@pytest.mark.parametrize("device", ["/dev/zero", "/dev/stdin", "/dev/urandom"])
-def test_device_scenes_are_refused_at_once(tmp_path, device):
+@pytest.mark.parametrize("device", ["/dev/zero", "/dev/urandom"])
+def test_device_scenes_are_refused_at_once(cbl, tmp_path, device):
     """scene "/dev/zero" (endless) and "/dev/stdin" (blocks) are refused as not regular files,
     by check and by run, without reading them."""
     if not os.path.exists(device):
@@ -125,10 +136,18 @@ def test_device_scenes_are_refused_at_once(tmp_path, device):
     prog = tmp_path / "p.cbl"
     prog.write_text(f'use dexter\nscene "{device}"\n' + STEP)
     for args in (["check", prog], ["run", prog, "--out", tmp_path / "o"]):
-        # stdin is a pipe nobody writes to: reading it would block until the timeout
-        r = cbl(*args, timeout=60, stdin=subprocess.PIPE)
+        r = cbl(*args)
         assert r.returncode == 1, r.stdout + r.stderr
         assert "is not a regular file" in r.stdout and f"{prog}:2:1: error[scene]" in r.stdout
+
+
+def test_stdin_as_a_scene_does_not_block(tmp_path):
+    """scene "/dev/stdin" with a pipe nobody writes to is refused at once instead of blocking."""
+    prog = tmp_path / "p.cbl"
+    prog.write_text('use dexter\nscene "/dev/stdin"\n' + STEP)
+    r = subprocess.run([sys.executable, "-m", "cbl", "check", str(prog)], cwd=ROOT, capture_output=True, text=True,
+                       timeout=60, stdin=subprocess.PIPE)
+    assert r.returncode == 1 and "is not a regular file (a pipe)" in r.stdout, r.stdout + r.stderr
 
 
 @pytest.mark.parametrize("content", [
@@ -136,7 +155,7 @@ def test_device_scenes_are_refused_at_once(tmp_path, device):
     b'{"schema_version": 1, "description": "x", "objects": "ghp_SECRETTOKEN1234567890"}',
     b'{"schema_version": 1, "objects": [{"name": "towel_roll", "position_m": ["ghp_SECRETTOKEN", 0, 0.9]}]}',
 ])
-def test_scene_errors_name_fields_and_types_not_contents(tmp_path, content):
+def test_scene_errors_name_fields_and_types_not_contents(cbl, tmp_path, content):
     """A file named as a scene is never echoed: neither a password line nor a token appears."""
     (tmp_path / "s.json").write_bytes(content)
     prog = tmp_path / "p.cbl"
@@ -146,7 +165,7 @@ def test_scene_errors_name_fields_and_types_not_contents(tmp_path, content):
     assert "root:x" not in r.stdout and "SECRET" not in r.stdout
 
 
-def test_non_utf8_and_deeply_nested_scenes_are_located_errors(tmp_path):
+def test_non_utf8_and_deeply_nested_scenes_are_located_errors(cbl, tmp_path):
     """A non-UTF-8 scene and one nested 100,000 brackets deep are located errors, not internal ones."""
     prog = tmp_path / "p.cbl"
     prog.write_text('use dexter\nscene "s.json"\n' + STEP)
