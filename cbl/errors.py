@@ -82,5 +82,18 @@ class RuntimeFailure(CblError):
     exit_code = 1
 
 
+class SettingsError(RuntimeFailure):
+    """The settings do not fit the program: a potential without a gain, an override key that
+    names no definition or objective."""
+
+    def __init__(self, message: str, hint: str | None = None):
+        super().__init__(message, None, code="settings", hint=hint)
+
+
+class SensorUnavailable(RuntimeFailure):
+    """A sensor has no value this cycle (the camera sees no blob): an objective only watched
+    records "no value" instead of ending the step; a running controller's step ends as a fault."""
+
+
 class VocabularyMismatch(RuntimeFailure):
     """The declared vocabulary and the runtime's registry of implementations disagree."""

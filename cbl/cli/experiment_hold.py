@@ -2,8 +2,7 @@
 of 7.4.2; see :mod:`cbl.experiments.hold`). Progress on stderr; ``hold.json`` and ``hold.png``
 in ``--out``.
 
-Wiring into ``cbl experiment`` (:mod:`cbl.cli.experiment`): ``add_parser(sub)`` next to the
-grasp subparser, and ``run(args)`` when ``args.experiment == "hold"``.
+:mod:`cbl.cli.experiment` adds it with ``add_parser(sub)`` and calls ``run(args)``.
 """
 
 from __future__ import annotations
@@ -12,7 +11,12 @@ import argparse
 import sys
 from pathlib import Path
 
-OBJECT_CHOICES = ("towel_roll", "cracker_box")
+from cbl.cli.common import write_atomic
+from cbl.errors import UsageError
+from cbl.experiments.hold import HOLD_THRESHOLD_N, OBJECTS, describe, plot_hold, run_hold
+from cbl.runtime.settings import load_settings
+
+OBJECT_CHOICES = tuple(OBJECTS)
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -38,11 +42,7 @@ def add_parser(sub) -> argparse.ArgumentParser:
 
 
 def run(args) -> int:
-    from cbl.cli.common import write_atomic
-    from cbl.errors import UsageError
-    from cbl.experiments.hold import HOLD_THRESHOLD_N, describe, plot_hold, run_hold
-    from cbl.runtime.settings import load_settings
-
+    """Run the trial; exit 2 on bad usage."""
     try:
         settings = load_settings(args.settings) if args.settings else None
         out = Path(args.out) if args.out else Path("runs") / f"hold_{args.object}"

@@ -24,6 +24,12 @@ def check_source(text: str, path: str = "<input>") -> CheckResult:
         module = parse(text, path)
     except ParseFailed as exc:
         return CheckResult(None, None, sorted(exc.diagnostics, key=sort_key))
+    return check_parsed(module)
+
+
+def check_parsed(module: ast.Module) -> CheckResult:
+    """Check a parsed module (its ``use`` lines name the vocabularies in scope)."""
+    path = module.path
     diags: list[Diagnostic] = []
     uses = []
     vocabularies = available()

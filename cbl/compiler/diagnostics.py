@@ -40,6 +40,7 @@ CODES: dict[str, str] = {
     "class-overlap": "two classes of one file share a controller (eq. 6.15 wants them disjoint)",
     "vocabulary": "an inconsistent vocabulary declaration",
     "unused-param": "a definition parameter that the body never uses",
+    "bind": "a value bound from Python to a constant the program does not declare, or of another shape",
     "internal": "a bug in cbl",
 }
 

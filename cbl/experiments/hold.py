@@ -1,7 +1,9 @@
 """``cbl experiment hold``: grasp, hold and lift (thesis section 5.2, the lift of 7.4.2).
 
 One trial: the open right hand is placed around the object (the set-up knows where the object is,
-as the reach that preceded the thesis's grasps did), then cbl steps run on the simulated Dexter:
+as the reach that preceded the thesis's grasps did), then the steps of two checked programs run on
+the simulated Dexter, ``programs/hold_grasp.cbl`` with the set-up's guarded-move targets bound to
+its constants, then ``programs/hold_lift.cbl`` with the grasped contacts' positions raised:
 
 1. ``pi_gm|(r1, r2, r3)`` guarded move, each fingertip toward the object (eq. 5.13);
 2. ``pi_sgx|(r1, r23) until grasped``, the sliding grasp (eq. 4.31);
@@ -43,19 +45,33 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import matplotlib
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
-from cbl.experiments.grasp_trial import cbl_points
+from cbl.errors import UsageError
+from cbl.experiments.start_pose import StartPose, grasp_params, solve_start
+from cbl.experiments.templates import points, program
+from cbl.robot.resources import contact_frame
 from cbl.robot.transforms import matrix_from_quat
+from cbl.runtime.effectors.force import rigid_motions
+from cbl.runtime.program import Hooks
 from cbl.runtime.sensors.contact import ContactForce
+from cbl.runtime.settings import Override, Settings
+from cbl.runtime.state import Robot
+from cbl.sim.scene_world import SceneWorld
+from cbl.world.scene import load_scene
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (after choosing the headless backend)
 
 SCHEMA_VERSION = 1
 LIFT_M = 0.10
 CLEAR_M = 0.015  # the first, unjudged part of the lift: off the table
-HOLD_S = 2.0
 SIDES = (("r1",), ("r2", "r3"))
-GM_KEY = "phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)"
+# The trace's phase of each named step of the two programs (programs/hold_grasp.cbl, hold_lift.cbl).
+PHASES = {"pi_gm": "guarded move", "grasped": "grasp", "held": "grasp force",
+          "clear": "clear", "lifted": "transport", "pi_trans": "hold"}
 
 
 @dataclass(frozen=True)
@@ -98,9 +114,6 @@ OBJECTS = {
 # threshold (0.15 N) is sized for the 0.5-1 N of guarded moves and sliding; holding at 3.6-5.4 N
 # per virtual finger the near-centre box settles at 0.17-0.3 N (measured), the roll at 0.1 N.
 HOLD_THRESHOLD_N = 0.4
-TRANSPORT_KEY = "phi_p|tau_p(r1, r23)^sigma_p(r1, r23)"
-HOLD_KEY = "phi_f^sigma_fi(r1, r23)"  # the hold objective's settings key (its low-error threshold)
-HELD = "objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))\n"
 
 
 class Sample(BaseModel):
@@ -168,24 +181,20 @@ def _angle(r: np.ndarray) -> float:
     return math.acos(max(-1.0, min(1.0, (np.trace(r) - 1) / 2)))
 
 
-def default_settings(object_name: str):
+def default_settings(object_name: str) -> Settings:
     """The runtime settings of the experiment (experiments/hold/README.md says why): the
     object's kappa_gf, the guarded move's position term at 1.5/s as in the sliding-grasp test,
-    the transport's at 2/s (half the default: a gentler start of the lift)."""
-    from cbl.runtime.settings import Override, Settings
-
+    the transport's and the sliding grasp's position terms at 2/s (half the default: a gentler
+    start of the lift), and the hold objective's threshold."""
     return Settings(kappa_gf=OBJECTS[object_name].kappa_gf_n_per_m,
-                    overrides={GM_KEY: Override(gain=1.5), TRANSPORT_KEY: Override(gain=2.0),
-                               HOLD_KEY: Override(low_error=HOLD_THRESHOLD_N)})
+                    overrides={"pi_gm.phi_p": Override(gain=1.5), "pi_trans.phi_p": Override(gain=2.0),
+                               "pi_s.phi_p": Override(gain=2.0), "held": Override(low_error=HOLD_THRESHOLD_N)})
 
 
-def start_program(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_rad: float,
-                  offset_m: float):
-    """The joint configuration of the open hand around the object and the grasp program text
-    (guarded move, sliding grasp, grasp force)."""
-    from cbl.experiments.start_pose import StartPose, solve_start
-    from cbl.robot.resources import contact_frame
-
+def start_pose(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_rad: float,
+               offset_m: float) -> tuple[np.ndarray, dict]:
+    """The joint configuration of the open hand around the object, and the guarded-move
+    targets of ``programs/hold_grasp.cbl`` (each fingertip ``guard_m`` toward the object)."""
     if setup.long_axis:
         along = np.array([-math.sin(yaw_rad), math.cos(yaw_rad), 0.0])  # box long axis: local y
         across = np.array([math.cos(yaw_rad), math.sin(yaw_rad), 0.0])
@@ -201,36 +210,18 @@ def start_program(kin, params, setup: ObjectSetup, pose_point: np.ndarray, yaw_r
         if across is not None:  # toward the box's mid-plane, not its centre
             h = float(h @ across) * across
         gm.append(p + setup.guard_m * h / np.linalg.norm(h))
-    text = ("use dexter\n"
-            "objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)\n"
-            + HELD +
-            f"run pi_gm|(r1, r2, r3)({cbl_points(gm)}) timeout 3\n"
-            "run pi_sgx|(r1, r23) until grasped timeout 8\n"
-            "run pi_gf|(r1, r23) until held timeout 3\n")
-    return q, text
+    return q, points("gm", ("r1", "r2", "r3"), gm)
 
 
-def lift_program(targets) -> str:
-    """The transport CLEAR_M up, off the table; then on to LIFT_M and the hold there, as cbl text.
-    Those two steps fail ("dropped") once the hold objective has not been low for a settling
-    window. The first is not judged by it: on the table, the table's reaction is part of the
-    contact forces (measured, session 8: 0.57-0.67 N of internal-force error after the squeeze of
-    the lying box, at its centre as at 4-8 cm from it; 0.10 N once the centre grasp is 1.2 cm
-    up)."""
+def lift_targets(targets) -> dict:
+    """The constants of ``programs/hold_lift.cbl``: r1 and r23 at ``targets`` (LIFT_M up) and
+    CLEAR_M up."""
     clear = [np.asarray(t) - np.array([0.0, 0.0, LIFT_M - CLEAR_M]) for t in targets]
-    x, xc = cbl_points(targets), cbl_points(clear)
-    return ("use dexter\n" + HELD +
-            f"objective clear = phi_p^sigma_p(r1, r23)({xc})\n"
-            f"objective lifted = phi_p^sigma_p(r1, r23)({x})\n"
-            f"run pi_trans|(r1, r23)({xc}) until clear timeout 3\n"
-            f"run pi_trans|(r1, r23)({x}) until lifted while held timeout 6\n"
-            f"run pi_trans|(r1, r23)({x}) while held for {HOLD_S:g}\n")
+    return {**points("clear", ("r1", "r23"), clear), **points("lift", ("r1", "r23"), targets)}
 
 
 def side_point(cycle, names) -> np.ndarray:
     """A virtual finger's position: its members' mean tip centre [m] (sigma_p, eq. 4.32)."""
-    from cbl.robot.resources import contact_frame
-
     return np.mean([cycle.frame_position(contact_frame(n)) for n in names], axis=0)
 
 
@@ -245,8 +236,6 @@ def hold_errors(points, forces, kappa: float) -> tuple[float, float, float]:
     >>> [round(v, 3) for v in hold_errors(p, f, 60.0)]
     [0.0, 1.697, 0.0]
     """
-    from cbl.runtime.effectors.force import rigid_motions
-
     centre = np.mean(points, axis=0)
     e = np.concatenate([kappa * (centre - x) - f for x, f in zip(points, forces)])  # eq. 5.5
     items = e.reshape(-1, 3)
@@ -255,25 +244,39 @@ def hold_errors(points, forces, kappa: float) -> tuple[float, float, float]:
             float(np.linalg.norm(e - q @ (q.T @ e))))
 
 
-class _Recorder:
-    """Samples one cycle after every control step (wraps :meth:`Robot.step`)."""
+class Trace(Hooks):
+    """The hooks of both programs: a :class:`Sample` after every control step, the phase named
+    by the running step, and how each step ended."""
 
-    def __init__(self, robot, instance: str, kappa: float):
-        self.robot, self.instance, self.kappa = robot, instance, kappa
+    def __init__(self, robot, instance: str, kappa: float, progress=None):
+        self.robot, self.instance, self.kappa, self.progress = robot, instance, kappa, progress
         self.world = robot.world
         self.z0 = float(self.world.object_pose(instance)[0][2])
         self.phase, self.grip, self.held = "", None, None
-        self.trace: list[Sample] = []
-        self._step = robot.step
-        robot.step = self.step
+        self.samples: list[Sample] = []
+        self.steps: list[StepRecord] = []
+        self.status: dict[str, str] = {}  # step name -> status
         self._force = ContactForce()
 
-    def step(self, seconds: float) -> None:
-        self._step(seconds)
+    def before_step(self, step, executor) -> None:
+        self.phase = PHASES[step.name]
+        self.held = executor.objective("held")[0]
+
+    def after_cycle(self, step, executor) -> None:
         self.record()
 
-    def close(self) -> None:
-        self.robot.step = self._step
+    def after_step(self, step, outcome, executor) -> None:
+        self.steps.append(StepRecord(controller=step.controller_text, status=str(outcome.status),
+                                     simulated_s=outcome.simulated_s))
+        self.status[step.name] = str(outcome.status)
+        if self.progress:
+            self.progress(f"{self.phase}: {outcome.status} after {outcome.simulated_s:.2f} s simulated")
+
+    def go_on(self, step, outcome) -> bool:
+        """Every step runs but the sliding grasp's failure ends the trial: the guarded move ends
+        on a stall or its time limit (its targets lie inside the object), and the lift's steps
+        are all measured even after the hold objective dropped."""
+        return step.name != "grasped"
 
     def relative_rotation(self, cycle) -> np.ndarray:
         """The object's rotation in the palm frame."""
@@ -287,7 +290,7 @@ class _Recorder:
         internal, raw, squeeze = hold_errors(x, f, self.kappa)
         tilt = _angle(self.grip.T @ self.relative_rotation(c)) if self.grip is not None else 0.0
         held = self.held
-        self.trace.append(Sample(
+        self.samples.append(Sample(
             t_s=self.robot.time_s, phase=self.phase,
             lift_m=float(self.world.object_pose(self.instance)[0][2]) - self.z0, tilt_rad=tilt,
             hold_error_n=internal, raw_error_n=raw, squeeze_error_n=squeeze,
@@ -298,9 +301,8 @@ class _Recorder:
         return c
 
 
-def _check_args(object_name: str, offset_m: float) -> ObjectSetup:
-    from cbl.errors import UsageError
-
+def check_args(object_name: str, offset_m: float) -> ObjectSetup:
+    """The object's set-up; raises UsageError for an unknown object or an offset it cannot take."""
     if object_name not in OBJECTS:
         raise UsageError(f"unknown object {object_name!r}; choose one of {', '.join(OBJECTS)}")
     setup = OBJECTS[object_name]
@@ -314,28 +316,21 @@ def _check_args(object_name: str, offset_m: float) -> ObjectSetup:
     return setup
 
 
+def with_threshold(settings: Settings, threshold_n: float) -> Settings:
+    """``settings`` with the hold objective's low-error threshold set to ``threshold_n``."""
+    held = settings.overrides.get("held") or Override()
+    return settings.model_copy(update={"overrides": {
+        **settings.overrides, "held": held.model_copy(update={"low_error": threshold_n})}})
+
+
 def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=None,
              threshold_n: float = HOLD_THRESHOLD_N, root: Path = Path("."), progress=None) -> HoldResult:
     """Run one grasp-hold-lift trial and measure it (raises UsageError on bad arguments)."""
-    from cbl.compiler.api import check_source
-    from cbl.experiments.start_pose import grasp_params
-    from cbl.runtime.execute import Executor
-    from cbl.runtime.program import Program
-    from cbl.runtime.state import Robot
-    from cbl.sim.scene_world import SceneWorld
-    from cbl.world.scene import load_scene
-
-    from cbl.runtime.settings import Override
-
-    setup = _check_args(object_name, offset_m)
-    settings = settings or default_settings(object_name)
-    hold_override = settings.overrides.get(HOLD_KEY) or Override()
-    settings = settings.model_copy(update={"overrides": {
-        **settings.overrides, HOLD_KEY: hold_override.model_copy(update={"low_error": threshold_n})}})
+    setup = check_args(object_name, offset_m)
+    settings = with_threshold(settings or default_settings(object_name), threshold_n)
     wall0 = time.perf_counter()
     scene = load_scene(root / setup.scene)
     sw = SceneWorld(scene, grasp_params(), seed=seed)
-    steps: list[StepRecord] = []
     local: list[list[float]] = []
     try:
         robot = Robot(sw, settings)
@@ -343,51 +338,29 @@ def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=No
         point, quat = world.object_pose(setup.instance)
         r0 = matrix_from_quat(quat)
         yaw = math.atan2(r0[1, 1], r0[0, 1]) - math.pi / 2  # the object's local y from world y
-        q, text = start_program(robot.kin, robot.params, setup, point, yaw, offset_m)
+        q, gm = start_pose(robot.kin, robot.params, setup, point, yaw, offset_m)
         world.set_joint_positions({n: float(q[robot.kin.index(n)]) for n in world.movable_joints})
         sw.servo.hold_current()
         world.step(100)
-        rec = _Recorder(robot, setup.instance, settings.kappa_gf)
-
-        def run_program(source: str, name: str, phases: list[str]) -> list[str]:
-            check = check_source(source, name)
-            if not check.ok:  # pragma: no cover - generated text
-                raise RuntimeError([d.message for d in check.diagnostics])
-            program = Program(check, settings, scene)
-            ex = Executor(robot, program.settings, program.objectives)
-            rec.held = next(t for t in ex.tracks if t.name == "held")
-            statuses = []
-            for ls, phase in zip(program.steps, phases):
-                rec.phase = phase
-                t0 = robot.time_s
-                out = ls.run(ex)
-                steps.append(StepRecord(controller=ls.controller_text, status=out.status,
-                                        simulated_s=robot.time_s - t0))
-                statuses.append(out.status)
-                if progress:
-                    progress(f"{phase}: {out.status} after {robot.time_s - t0:.2f} s simulated")
-                if phase == "grasp" and out.status != "objective-holds":
-                    break
-            return statuses
-
-        statuses = run_program(text, "hold_grasp.cbl", ["guarded move", "grasp", "grasp force"])
-        grasped = len(statuses) == 3
+        trace = Trace(robot, setup.instance, settings.kappa_gf, progress)
+        program("hold_grasp", gm, settings, scene).run(robot, hooks=trace)
+        grasped = trace.status.get("grasped") == "objective-holds"
         if grasped:
-            c = rec.record()
-            rec.grip = rec.relative_rotation(c)
+            c = trace.record()
+            trace.grip = trace.relative_rotation(c)
             pos, quat = world.object_pose(setup.instance)
             local = [(matrix_from_quat(quat).T @ (side_point(c, s) - pos)).tolist() for s in SIDES]
             targets = [side_point(c, s) + np.array([0.0, 0.0, LIFT_M]) for s in SIDES]
-            run_program(lift_program(targets), "hold_lift.cbl", ["clear", "transport", "hold"])
-        rec.close()
+            program("hold_lift", lift_targets(targets), settings, scene).run(robot, hooks=trace)
     finally:
         sw.close()
-    return summarise(object_name, offset_m, seed, settings.kappa_gf, threshold_n, steps, grasped,
-                     rec.trace, local, time.perf_counter() - wall0)
+    return summarise(object_name, offset_m, seed, settings.kappa_gf, threshold_n, trace, grasped, local,
+                     time.perf_counter() - wall0)
 
 
-def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, trace, local, wall_s) -> HoldResult:
+def summarise(object_name, offset_m, seed, kappa, threshold, run: Trace, grasped, local, wall_s) -> HoldResult:
     """The figures of one trial from its trace."""
+    trace = run.samples
     transport = [s for s in trace if s.phase == "transport"]
     hold = [s for s in trace if s.phase == "hold"]
     up = [s for s in trace if s.phase in ("clear", "transport", "hold")]
@@ -401,17 +374,16 @@ def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, tra
 
     over = [s.t_s - transport[0].t_s for s in transport + hold if s.hold_error_n >= threshold]
     # the verdict is the program's: its transport and hold steps run `while held`
-    lift_steps = [s.status for s in steps[-2:]] if len(steps) >= 6 else []
-    held = bool(hold) and not dropped and lift_steps[-1:] == ["completed"]
+    held = bool(hold) and not dropped and run.status.get("pi_trans") == "completed"
     return HoldResult(
         object=object_name, offset_m=offset_m, seed=seed, kappa_gf_n_per_m=kappa, threshold_n=threshold,
-        steps=steps, grasped=grasped, grasp_contacts_m=local, lift_m=lift, dropped=dropped,
+        steps=run.steps, grasped=grasped, grasp_contacts_m=local, lift_m=lift, dropped=dropped,
         lifted=bool(up) and not dropped and lift >= 0.95 * LIFT_M,
         hold_error_max_transport_n=top(transport), hold_error_max_hold_n=top(hold),
         hold_error_median_hold_n=float(np.median([s.hold_error_n for s in hold])) if hold else math.inf,
         raw_error_median_hold_n=float(np.median([s.raw_error_n for s in hold])) if hold else math.inf,
         squeeze_error_max_hold_n=top(hold, "squeeze_error_n"),
-        held=held, held_throughout=held and lift_steps[0] != "dropped",
+        held=held, held_throughout=held and run.status.get("lifted") != "dropped",
         first_exceeded_s=over[0] if over else None,
         still_hold_fraction=float(np.mean([s.still for s in hold])) if hold else 0.0,
         object_tilt_max_rad=float(max((s.tilt_rad for s in up), default=0.0)),
@@ -421,11 +393,6 @@ def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, tra
 
 def plot_hold(results: list[HoldResult]) -> bytes:
     """Object height, hold-objective error and per-side forces over time (one column per trial)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     fig, axes = plt.subplots(3, len(results), figsize=(5 * len(results), 7), sharex="col", squeeze=False)
     for col, res in enumerate(results):
         t = np.array([s.t_s for s in res.trace])
@@ -480,18 +447,3 @@ def describe(res: HoldResult) -> str:
             f"gradient still {res.still_hold_fraction:.0%} of the hold; "
             f"object tilt in grasp {math.degrees(res.object_tilt_max_rad):.1f} deg; hold forces "
             f"r1 {res.force_mean_n[0]:.2f} N, r23 {res.force_mean_n[1]:.2f} N; {res.wall_s:.1f} s wall")
-
-
-def main(argv=None) -> int:
-    """``python -m cbl.experiments.hold``: the same arguments as ``cbl experiment hold``."""
-    import argparse
-
-    from cbl.cli.experiment_hold import add_arguments, run
-
-    p = argparse.ArgumentParser(prog="python -m cbl.experiments.hold", description=__doc__.splitlines()[0])
-    add_arguments(p)
-    return run(p.parse_args(argv))
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -14,24 +14,17 @@ Each control cycle (``Settings.control_period_s``):
 
 from __future__ import annotations
 
-import math
 import time
-from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
 
-from cbl.errors import RuntimeFailure
-
+from cbl.errors import PhysicsFault, SensorUnavailable
 from cbl.runtime import references as R
 from cbl.runtime.compose import Evaluator
 from cbl.runtime.convergence import Track
+from cbl.runtime.endings import Cycle, Ending, Status, conditions_of, first_ending
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
-
-
-# Failure codes of sensors that have no value for a while (the camera sees no blob): an
-# objective that is only watched records "no value" instead of ending the step.
-UNAVAILABLE = frozenset({"vision", "no-blob"})
 
 
 def plan_primitives(node) -> list[PlanPrimitive]:
@@ -65,7 +58,7 @@ def plan_primitives(node) -> list[PlanPrimitive]:
 class StepOutcome:
     """How a step ended."""
 
-    status: str
+    status: Status
     converged: bool
     cycles: int
     simulated_s: float
@@ -92,7 +85,16 @@ class Executor:
         self._last_controller: tuple | None = None  # what the previous step ran (see run_step)
 
     def track(self, ident: str) -> Track:
+        """The track of the objective ``ident`` (``potential^sensor(reference)``)."""
         return next(t for t in self.tracks if t.ident == ident)
+
+    def objective(self, name: str) -> list[Track]:
+        """The tracks of the program's objective ``name``: one, or one per term of a
+        conjunction (``grasped[1]``, ``grasped[2]``)."""
+        found = [t for t in self.tracks if t.name == name or t.name.startswith(f"{name}[")]
+        if not found:
+            raise KeyError(f"no objective {name!r}; the program's are {', '.join(t.name for t in self.tracks)}")
+        return found
 
     def joint_command(self, node, cycle, records: dict, ramp: float = 1.0) -> np.ndarray:
         """The displacement [rad] to send this cycle (times ``ramp``), inside the joint limits."""
@@ -127,9 +129,7 @@ class Executor:
             else:
                 try:
                     e = self.evaluator.error(probe, cycle, probe_records)
-                except RuntimeFailure as exc:
-                    if exc.code not in UNAVAILABLE:
-                        raise
+                except SensorUnavailable:
                     # A watched objective whose sensor has no value now (no blob in view) does
                     # not hold; it must not end the step that is running something else.
                     track.update(cycle.time_s, float("nan"), None, settle)
@@ -137,16 +137,20 @@ class Executor:
                 track.update(cycle.time_s, float(np.linalg.norm(e)), None, settle)
 
     def run_step(self, node, until: list[str] | None, timeout_s: float, interrupted=None,
-                 holding: list[str] | None = None, duration_s: float | None = None) -> StepOutcome:
-        """Run ``node`` until it converges (``until`` None) or the ``until`` objectives hold; with
-        ``duration_s`` (``for``) for exactly that long instead. ``holding`` (``while``) objectives
+                 holding: list[str] | None = None, duration_s: float | None = None,
+                 on_cycle=None) -> StepOutcome:
+        """Run ``node`` until one of its end conditions (:func:`cbl.runtime.endings.conditions_of`)
+        ends the step: it converges (``until`` None) or the ``until`` objectives hold; with
+        ``duration_s`` (``for``) exactly that long instead. ``holding`` (``while``) objectives
         must keep a low error: the step ends ``dropped`` once one has been at or above its
         threshold (or without a value) for a whole settling window, the same window that
         convergence is judged over. Low error, not p = 1 (eq. 3.37): an objective kept while
         something moves, a grasp force while the object is lifted, changes as it is kept, and
         its rate then says nothing about whether it is still met. A window, not one cycle:
         contact forces jitter (measured lifting the towel roll: the hold's internal-force error
-        sits at 0.02-0.23 N with single 5 ms samples at 0.6-0.75 N)."""
+        sits at 0.02-0.23 N with single 5 ms samples at 0.6-0.75 N). ``on_cycle()``, if given,
+        runs after every physics step of the step. A :class:`cbl.errors.PhysicsFault` from the
+        physics ends the step with status ``physics-fault``."""
         s, robot = self.settings, self.robot
         running = {p.ident: p for p in plan_primitives(node)}
         for t in self.tracks:
@@ -155,16 +159,19 @@ class Executor:
         mine = [self.track(i) for i in running]
         ends = [self.track(i) for i in until] if until else []
         keeps = [self.track(i) for i in holding] if holding else []
-        not_low: dict[str, float | None] = {}  # since when each kept objective is not low
-        watched = mine + [t for t in ends if t not in mine]
+        conditions = conditions_of(mine, ends, keeps, s, timeout_s, duration_s)
         t0, wall0, cycles = robot.time_s, time.perf_counter(), 0
         # A step that goes on running the previous step's controller (a lift, then a hold at
         # the top) does not ramp in again: restarting its command from zero jolted a held box
         # (measured: its hold error 0.71 -> 0.95 N).
         controller = tuple(p.text for p in plan_primitives(node))
         ramp_s = 0.0 if controller == self._last_controller else s.ramp_s
+
+        def outcome(ending: Ending) -> StepOutcome:
+            return StepOutcome(ending.status, ending.converged, cycles, robot.time_s - t0,
+                               time.perf_counter() - wall0, ending.message)
+
         self._last_controller = controller
-        history: deque = deque()
         while True:
             c0 = time.perf_counter()
             cycle = robot.sense()
@@ -174,55 +181,15 @@ class Executor:
             self.observe(cycle, records)
             self.cycle_cost_s.append(time.perf_counter() - c0)
             cycles += 1
-            elapsed = robot.time_s - t0
-            converged = all(t.converged for t in mine)
-            outcome = None
-            for t in keeps:
-                before = not_low.get(t.ident)
-                not_low[t.ident] = None if t.low else (elapsed if before is None else before)
-            gone = [t for t in keeps if not_low[t.ident] is not None
-                    and elapsed - not_low[t.ident] >= s.settling_window_s - 1e-9]
-            if gone:
-                names = ", ".join(f"{t.name} ({_value(t.error)} >= {t.low_error:g})" for t in gone)
-                outcome = ("dropped", False, f"{names}: not low for {s.settling_window_s:g} s, "
-                           f"{elapsed:.2f} s into the step")
-            elif duration_s is not None:
-                if elapsed >= duration_s - 1e-9:
-                    outcome = ("completed", True, None)
-            elif until is None and converged:
-                outcome = ("converged", True, None)
-            elif until is not None and all(t.holds for t in ends):
-                outcome = ("objective-holds", True, None)
-            elif until is not None and converged:
-                outcome = ("converged-without-objective", False,
-                           "the controller converged but the objective does not hold")
-            elif elapsed >= timeout_s - 1e-9:
-                outcome = ("timeout", False, f"no convergence within {timeout_s:g} s")
-            else:
-                # Progress is a falling error or a falling gradient (a subordinate approaching
-                # its constrained optimum keeps its error but its projected gradient decays).
-                score = sum(t.error / t.low_error for t in watched)
-                push = sum(t.gradient / t.tolerance for t in mine)
-                history.append((elapsed, score, push))
-                while len(history) > 1 and history[1][0] <= elapsed - s.stall_window_s:
-                    history.popleft()
-                old_t, old, old_push = history[0]
-                keep = 1 - s.stall_progress
-                # With an ``until``, a step whose end objectives are all at low error is settling,
-                # not stalled (a sliding grasp's force term stays noisy while its residuals hold).
-                judged = ends if until else watched
-                if elapsed - old_t >= s.stall_window_s - 1e-9 and score > keep * old and push > keep * old_push \
-                        and not all(t.low for t in judged):
-                    outcome = ("stalled", False, f"no progress in {s.stall_window_s:g} s "
-                               f"(errors {old:.3g} -> {score:.3g} thresholds)")
-            if outcome is None and interrupted is not None and interrupted():
-                outcome = ("interrupted", False, "interrupted (Ctrl-C)")
-            if outcome is not None:
-                return StepOutcome(outcome[0], outcome[1], cycles, robot.time_s - t0,
-                                   time.perf_counter() - wall0, outcome[2])
+            ending = first_ending(conditions, Cycle(robot.time_s - t0, all(t.converged for t in mine)))
+            if ending is None and interrupted is not None and interrupted():
+                ending = Ending(Status.INTERRUPTED, "interrupted (Ctrl-C)")
+            if ending is not None:
+                return outcome(ending)
             robot.command(dq)
-            robot.step(s.control_period_s)
-
-
-def _value(x: float) -> str:
-    return "no value" if math.isnan(x) else f"{x:.3g}"
+            try:
+                robot.step(s.control_period_s)
+            except PhysicsFault as exc:
+                return outcome(Ending(Status.PHYSICS_FAULT, str(exc)))
+            if on_cycle is not None:
+                on_cycle()

@@ -85,7 +85,7 @@ class PlanPrimitive:
         tolerance: gradient magnitude under which it counts as converged.
         ident: the objective, ``potential^sensor(reference)``: the (phi, sigma) pair of eq. 3.37
             with its reference; the same for a running primitive and a probe of it.
-        key: ``potential|effector^sensor``, the key of ``Settings.overrides``.
+        key: ``potential|effector^sensor``, its readable form without the reference.
         text: readable form with the reference.
     """
 
@@ -127,19 +127,20 @@ class PlanSubjectTo:
 PlanNode = PlanPrimitive | PlanSubjectTo
 
 
-def lower(controller, ctx: PlanContext) -> PlanNode:
-    """Lower a checked controller (:mod:`cbl.compiler.typed`)."""
+def lower(controller, ctx: PlanContext, names: tuple[str, ...] = ()) -> PlanNode:
+    """Lower a checked controller (:mod:`cbl.compiler.typed`); ``names`` are the defined
+    controllers it sits in, outermost first (they key its settings overrides)."""
     if isinstance(controller, T.TypedCall):
-        node = lower(controller.body, ctx)
+        node = lower(controller.body, ctx, names + (controller.name,))
         return dataclasses.replace(node, calls=(controller.name,) + node.calls)
     if isinstance(controller, T.TypedSubjectTo):
         terms: list = []
         for t in reversed(controller.terms):
-            node = lower(t, ctx)
+            node = lower(t, ctx, names)
             terms += list(node.terms) if isinstance(node, PlanSubjectTo) else [node]
         return PlanSubjectTo(tuple(terms), controller.span)
     if isinstance(controller, T.TypedPrimitive):
-        return lower_primitive(controller, ctx)
+        return lower_primitive(controller, ctx, names=names)
     raise RuntimeFailure(f"cannot lower {type(controller).__name__}", getattr(controller, "span", None))
 
 
@@ -153,9 +154,10 @@ def objective_terms(objective) -> list[T.TypedPrimitive]:
     return T.objectives(objective)
 
 
-def lower_objective(objective, ctx: PlanContext) -> list[PlanPrimitive]:
-    """An objective's primitives lowered as probes (no effector)."""
-    return [lower_primitive(p, ctx, probe=True) for p in objective_terms(objective)]
+def lower_objective(objective, ctx: PlanContext, name: str | None = None) -> list[PlanPrimitive]:
+    """An objective's primitives lowered as probes (no effector); ``name``, the objective's,
+    keys their settings overrides."""
+    return [lower_primitive(p, ctx, probe=True, names=(name,) if name else ()) for p in objective_terms(objective)]
 
 
 def bind_transform(t: T.TypedTransform, role: str, ctx: PlanContext, span):
@@ -176,7 +178,8 @@ def bind_transform(t: T.TypedTransform, role: str, ctx: PlanContext, span):
     return BoundEffector(t.name, impl, resources, t.output.kind, text)
 
 
-def lower_primitive(p: T.TypedPrimitive, ctx: PlanContext, probe: bool = False) -> PlanPrimitive:
+def lower_primitive(p: T.TypedPrimitive, ctx: PlanContext, probe: bool = False,
+                    names: tuple[str, ...] = ()) -> PlanPrimitive:
     s = ctx.settings
     potential = ctx.registry.potentials.get(p.potential)
     if potential is None:
@@ -184,7 +187,7 @@ def lower_primitive(p: T.TypedPrimitive, ctx: PlanContext, probe: bool = False) 
     sensor = bind_transform(p.sensor, "sensor", ctx, p.span)
     effector = None if probe or p.effector is None else bind_transform(p.effector, "effector", ctx, p.span)
     key = f"{p.potential}|{effector.text}^{sensor.text}" if effector else f"{p.potential}^{sensor.text}"
-    override = s.override(key)
+    override = s.override(p.potential, names)
     inverse, null_space = "transpose", "gradient"
     if effector is not None:
         inverse = override.inverse or (s.inverse if s.inverse != "auto" else effector.impl.inverse)
@@ -192,12 +195,12 @@ def lower_primitive(p: T.TypedPrimitive, ctx: PlanContext, probe: bool = False) 
         null_space = override.null_space or (s.null_space if s.null_space != "auto" else effector.impl.null_space)
         null_space = effector.impl.null_space if null_space == "auto" else null_space
     neutral = sensor.impl.neutral(sensor.resources, _LimitsOnly(ctx)) if p.reference is None else None
-    reference = lower_ref(p.reference, ctx) if p.reference is not None else None
+    reference = lower_ref(p.reference, ctx, names) if p.reference is not None else None
     out_kind = effector.output_kind if effector else p.domain.kind
     ref_text = f"({describe_ref(p.reference)})" if p.reference is not None else ""
     return PlanPrimitive(f"{p.potential}^{sensor.text}{ref_text}", potential, sensor, effector, reference,
                          tuple(neutral.tolist()) if neutral is not None else None,
-                         s.gain(p.potential, key), inverse, null_space,
+                         s.gain(p.potential, override), inverse, null_space,
                          override.low_error or s.low_error(p.potential, p.domain.kind), s.tolerance(out_kind),
                          key, key + ref_text,
                          p.domain.kind, p.span)
@@ -235,7 +238,7 @@ def _actuated_limits(p) -> dict[str, tuple[float, float]]:
     return lim
 
 
-def lower_ref(ref: T.TypedRef, ctx: PlanContext):
+def lower_ref(ref: T.TypedRef, ctx: PlanContext, names: tuple[str, ...] = ()):
     op = ref.op
     if op in ("const", "name"):
         return R.RefConst(tuple(ref.value))
@@ -244,8 +247,8 @@ def lower_ref(ref: T.TypedRef, ctx: PlanContext):
     if op == "sensor":
         return R.RefSensor(bind_transform(ref.transform, "sensor", ctx, ref.span))
     if op == "controller":
-        return R.RefController(lower(ref.controller, ctx))
-    args = tuple(lower_ref(a, ctx) for a in ref.args)
+        return R.RefController(lower(ref.controller, ctx, names))
+    args = tuple(lower_ref(a, ctx, names) for a in ref.args)
     if op == "set":
         return R.RefSet(args)
     if op == "pm":

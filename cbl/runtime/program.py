@@ -1,22 +1,32 @@
 """Programs: checked ``run`` steps lowered before the simulator starts, then run in order.
 
-A failed step (not converged, stalled, timed out, a fault) ends the program. The objectives M
-of the state bits (eq. 3.39) are the program's named objectives (a conjunction contributes each
-term, ``grasped[1]``, ``grasped[2]``) followed by every objective of every step's controller not
-named already, in order of appearance.
+A failed step (not converged, stalled, timed out, a fault) ends the program, unless the
+:class:`Hooks` a harness passes to :meth:`Program.run` say to go on. The objectives M of the
+state bits (eq. 3.39) are the program's named objectives (a conjunction contributes each term,
+``grasped[1]``, ``grasped[2]``) followed by every objective of every step's controller not named
+already, in order of appearance.
+
+A step is named by the objective it runs ``until`` (``run pi_sgx|(r1, r23) until grasped`` is
+the step ``grasped``), else by the defined controller it runs (``run pi_gm|(r1, r2, r3)(x)`` is
+``pi_gm``); :meth:`Program.step` finds a step by that name, so a harness never counts steps.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
-
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from cbl.errors import RuntimeFailure
+from cbl.compiler import ast
+from cbl.compiler.format import fmt
+from cbl.errors import PhysicsFault, RuntimeFailure
+from cbl.runtime.convergence import state_bits
+from cbl.runtime.endings import Status
 from cbl.runtime.execute import Executor, StepOutcome, plan_primitives
 from cbl.runtime.plan import PlanContext, check_executable, lower, lower_objective
+from cbl.runtime.plots import plot_step
 from cbl.runtime.registry import check_vocabulary
 from cbl.runtime.result import ObjectiveResult, RunResult, StepResult
 from cbl.runtime.settings import Settings
@@ -24,7 +34,7 @@ from cbl.runtime.settings import Settings
 
 @dataclass(frozen=True)
 class LoweredStep:
-    """A step ready to run."""
+    """A step ready to run; ``name`` as the module docstring says (None: neither)."""
 
     index: int
     step: object  # TypedStep
@@ -36,11 +46,46 @@ class LoweredStep:
     holding: tuple[str, ...] | None = None
     holding_text: str | None = None
     duration_s: float | None = None
+    name: str | None = None
 
-    def run(self, executor: Executor, interrupted=None) -> StepOutcome:
+    def run(self, executor: Executor, interrupted=None, on_cycle=None) -> StepOutcome:
         """Run this step on ``executor``, with its ``until``, ``while``, ``timeout`` or ``for``."""
         return executor.run_step(self.plan, list(self.until) if self.until else None, self.timeout_s,
-                                 interrupted, list(self.holding) if self.holding else None, self.duration_s)
+                                 interrupted, list(self.holding) if self.holding else None, self.duration_s,
+                                 on_cycle)
+
+    def tracks(self, executor: Executor, potential: str) -> list:
+        """The tracks of this step's running primitives of ``potential`` (``phi_f``)."""
+        return [executor.track(p.ident) for p in plan_primitives(self.plan) if p.potential.name == potential]
+
+
+class Hooks:
+    """What a harness sees of a running program (:meth:`Program.run`); override what you need.
+
+    Every method gets the step and the program's :class:`Executor` (its tracks: ``executor.objective(name)``).
+    """
+
+    def before_step(self, step: LoweredStep, executor: Executor) -> None:
+        """Before ``step`` starts."""
+
+    def after_cycle(self, step: LoweredStep, executor: Executor) -> None:
+        """After every physics step of ``step`` (one control period)."""
+
+    def after_step(self, step: LoweredStep, outcome: StepOutcome, executor: Executor) -> None:
+        """After ``step`` ended with ``outcome``."""
+
+    def go_on(self, step: LoweredStep, outcome: StepOutcome) -> bool:
+        """Whether the program goes on after ``step``: by default only when it succeeded."""
+        return outcome.converged
+
+
+def step_name(step) -> str | None:
+    """A checked step's name: its ``until`` objective's, else its defined controller's."""
+    if isinstance(step.source.until, ast.Name):
+        return step.source.until.name
+    if isinstance(step.source.controller, ast.Call):
+        return step.source.controller.name
+    return None
 
 
 class Program:
@@ -54,11 +99,10 @@ class Program:
     """
 
     def __init__(self, check, settings: Settings | None = None, scene=None, registry=None):
-        from cbl.compiler.format import fmt
-
         self.check = check
         self.settings = settings or Settings()
         self.registry = check_vocabulary(check.scope, registry)
+        self.settings.check_names(list(check.scope.defs) + list(check.objectives), check.scope.potentials)
         ctx = PlanContext(check.scope, self.registry, self.settings, scene)
         self.objectives: list[tuple[str, object]] = []
         seen: set[str] = set()
@@ -68,17 +112,17 @@ class Program:
                 seen.add(probe.ident)
                 self.objectives.append((name, probe))
 
-        def watched(objective) -> tuple[str, ...] | None:
+        def watched(objective, source) -> tuple[str, ...] | None:
             """Track a step's ``until`` / ``while`` objective; its idents, or None."""
             if objective is None:
                 return None
-            probes = lower_objective(objective, ctx)
+            probes = lower_objective(objective, ctx, source.name if isinstance(source, ast.Name) else None)
             for probe in probes:
                 add(probe.ident, probe)
             return tuple(p.ident for p in probes)
 
         for name, objective in check.objectives.items():
-            probes = lower_objective(objective, ctx)
+            probes = lower_objective(objective, ctx, name)
             for i, probe in enumerate(probes):
                 add(name if len(probes) == 1 else f"{name}[{i + 1}]", probe)
         _refuse_dropped_steps(check)
@@ -91,7 +135,7 @@ class Program:
                 raise _at_step(exc, step) from None
             for p in plan_primitives(plan):
                 add(p.ident, _probe_of(p))
-            until, holding = watched(step.until), watched(step.holding)
+            until, holding = watched(step.until, step.source.until), watched(step.holding, step.source.holding)
             until_text = fmt(step.source.until) if step.until is not None else "converged"
             holding_text = fmt(step.source.holding) if step.holding is not None else None
             if step.duration_s is not None:
@@ -99,11 +143,21 @@ class Program:
             else:
                 timeout = step.timeout_s if step.timeout_s is not None else self.settings.default_timeout_s
             self.steps.append(LoweredStep(i + 1, step, plan, fmt(step.source.controller), until, until_text,
-                                          timeout, holding, holding_text, step.duration_s))
+                                          timeout, holding, holding_text, step.duration_s, step_name(step)))
+
+    def step(self, name: str) -> LoweredStep:
+        """The step named ``name`` (see the module docstring); raises KeyError if no step or
+        several have that name."""
+        found = [ls for ls in self.steps if ls.name == name]
+        if len(found) != 1:
+            names = ", ".join(ls.name for ls in self.steps if ls.name) or "none"
+            raise KeyError(f"{'no' if not found else 'several'} steps named {name!r}; the named steps are {names}")
+        return found[0]
 
     def run(self, robot, *, progress=None, plot_dir: Path | None = None, program_path: str = "",
-            scene_path: str = "", seed: int = 0, interrupted=None) -> RunResult:
-        """Run every step on ``robot`` in order; a failed step ends the program."""
+            scene_path: str = "", seed: int = 0, interrupted=None, hooks: Hooks | None = None) -> RunResult:
+        """Run the steps on ``robot`` in order; a failed step ends the program unless
+        ``hooks.go_on`` says otherwise. ``hooks`` see every step and cycle."""
         executor = Executor(robot, self.settings, self.objectives)
         self.executor = executor
         results: list[StepResult] = []
@@ -113,16 +167,24 @@ class Program:
         for ls in self.steps:
             if progress:
                 progress(f"step {ls.index}/{len(self.steps)}: {_step_text(ls)}")
+            on_cycle = None
+            if hooks is not None:
+                hooks.before_step(ls, executor)
+                on_cycle = lambda ls=ls: hooks.after_cycle(ls, executor)  # noqa: E731
+            fault = None
             try:
-                outcome = ls.run(executor, interrupted)
-                fault = None
+                outcome = ls.run(executor, interrupted, on_cycle)
             except RuntimeFailure as exc:
                 fault = _at_step(exc, ls.step)
-                outcome = StepOutcome("fault", False, 0, 0.0, 0.0, str(exc))
+                outcome = StepOutcome(Status.FAULT, False, 0, 0.0, 0.0, str(exc))
+            except PhysicsFault as exc:
+                outcome = StepOutcome(Status.PHYSICS_FAULT, False, 0, 0.0, 0.0, str(exc))
             except KeyboardInterrupt:
-                outcome = StepOutcome("interrupted", False, 0, 0.0, 0.0, "interrupted (Ctrl-C)")
-            if outcome.status == "interrupted":
+                outcome = StepOutcome(Status.INTERRUPTED, False, 0, 0.0, 0.0, "interrupted (Ctrl-C)")
+            if outcome.status == Status.INTERRUPTED:
                 self.interrupted = True
+            if hooks is not None and fault is None:
+                hooks.after_step(ls, outcome, executor)
             result = self._step_result(ls, outcome, executor, plot_dir)
             results.append(result)
             if progress:
@@ -133,12 +195,12 @@ class Program:
                 raise fault
             if not result.converged:
                 ok = False
-                break
+                if self.interrupted or outcome.status == Status.PHYSICS_FAULT or hooks is None \
+                        or not hooks.go_on(ls, outcome):
+                    break
         return self._run_result(results, ok, program_path, scene_path, seed, robot, wall0, sim0)
 
     def _run_result(self, results, ok, program_path, scene_path, seed, robot, wall0, sim0) -> RunResult:
-        from cbl.runtime.convergence import state_bits
-
         wall = time.perf_counter() - wall0
         sim = robot.time_s - sim0
         stepping = sum(r.wall_s for r in results) or wall
@@ -148,8 +210,6 @@ class Program:
                          real_time_factor=sim / stepping if stepping > 0 else 0.0)
 
     def _step_result(self, ls: LoweredStep, outcome, executor: Executor, plot_dir) -> StepResult:
-        from cbl.runtime.convergence import state_bits
-
         idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ()) + list(ls.holding or ())
         idents = list(dict.fromkeys(idents))
         tracks = [executor.track(i) for i in idents]
@@ -157,13 +217,11 @@ class Program:
                                       converged=t.converged, low_error=bool(t.low)) for t in tracks]
         plot = None
         if plot_dir is not None and tracks and tracks[0].times:
-            from cbl.runtime.plots import plot_step
-
             plot = f"step_{ls.index:02d}.png"
             plot_step(Path(plot_dir) / plot, f"step {ls.index}: {ls.controller_text}", tracks)
         return StepResult(index=ls.index, line=ls.step.source.span.line, controller=ls.controller_text,
                           until=ls.until_text, timeout_s=ls.timeout_s, holding=ls.holding_text,
-                          duration_s=ls.duration_s, status=outcome.status,
+                          duration_s=ls.duration_s, status=str(outcome.status),
                           converged=outcome.converged, low_error=all(o.low_error for o in objectives),
                           cycles=outcome.cycles, simulated_s=round(outcome.simulated_s, 6),
                           wall_s=outcome.wall_s, objectives=objectives, state_bits=state_bits(executor.tracks),
@@ -184,8 +242,6 @@ def _step_text(ls: LoweredStep) -> str:
 def _refuse_dropped_steps(check) -> None:
     """Never run a program with fewer steps than it has ``run`` lines: a step the checker left
     out without a diagnostic is refused here, naming its line."""
-    from cbl.compiler import ast
-
     kept = {id(step.source) for step in check.steps}
     for st in check.module.statements if check.module is not None else ():
         if isinstance(st, ast.RunStep) and id(st) not in kept:
@@ -207,8 +263,6 @@ def _at_step(exc: RuntimeFailure, step) -> RuntimeFailure:
 
 def _probe_of(p):
     """A running primitive as an objective probe: the same (phi, sigma, reference), no effector."""
-    import dataclasses
-
     return dataclasses.replace(p, effector=None)
 
 
@@ -218,4 +272,4 @@ def _progress_line(r: StepResult) -> str:
     low = "low error" if r.low_error else "error not low"
     return (f"  {r.status} ({low}) after {r.cycles} cycles, {r.simulated_s:.3f} s simulated, "
             f"{r.wall_s:.2f} s wall; errors {errs}{more}; state {r.state_bits}"
-            + (f"\n  {r.message}" if r.message and r.status != "converged" else ""))
+            + (f"\n  {r.message}" if r.message and r.status != Status.CONVERGED else ""))

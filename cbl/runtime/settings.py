@@ -7,9 +7,12 @@ references the definitions use). The runtime's numbers are here:
   (eq. 3.11, 3.18, 3.25) and the low-error threshold on |e| per domain kind (eq. 3.37);
 * ``output_tolerance``: per output space kind, the gradient magnitude under which an objective
   counts as converged (section 3.4.2);
-* ``overrides``: per primitive controller, written ``potential|effector^sensor`` in canonical
-  form without its reference (``phi_p|tau_p(r1)^sigma_p(r1)``), a gain, an inverse, a
-  null-space mode;
+* ``overrides``: keyed by names the program declares, never by controller text:
+  ``DEF.POTENTIAL`` sets the primitive of that potential inside a defined controller's
+  expansion (``pi_gm.phi_p``: the guarded move's position term; the innermost enclosing
+  definition wins), ``OBJECTIVE`` or ``OBJECTIVE.POTENTIAL`` a named objective's terms
+  (``held``: its low-error threshold); a gain, a low-error threshold, an inverse, a null-space
+  mode. :meth:`Settings.check_names` refuses a key that names nothing;
 * loop settings: control period, settling and stall windows, damping, singular-value threshold,
   joint speed limit.
 
@@ -23,9 +26,13 @@ out keep their defaults.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
+from pathlib import Path
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
+
+from cbl.errors import SettingsError, UsageError
 
 SCHEMA_VERSION = 1
 
@@ -45,9 +52,8 @@ class PotentialGains(_Model):
 
 
 class Override(_Model):
-    """Per-controller settings; None keeps the default. The key is the controller without its
-    reference (``phi_p|tau_p(r1)^sigma_p(r1)``), or for an objective the potential and sensor
-    (``phi_f^sigma_fi(r1, r23)``); ``low_error`` replaces the potential's threshold there."""
+    """Settings of the primitives a key names (see the module docstring); None keeps the
+    default; ``low_error`` replaces the potential's threshold there."""
 
     gain: float | None = Field(default=None, gt=0)
     low_error: float | None = Field(default=None, gt=0)
@@ -130,11 +136,10 @@ class Settings(_Model):
     output_tolerance: dict[str, float] = Field(default_factory=_tolerances)
     overrides: dict[str, Override] = Field(default_factory=dict)
 
-    def gain(self, potential: str, key: str) -> float:
-        """The gain of a primitive (override first, then the potential's)."""
-        o = self.overrides.get(key)
-        if o is not None and o.gain is not None:
-            return o.gain
+    def gain(self, potential: str, override: Override | None = None) -> float:
+        """The gain of a primitive (its override first, then the potential's)."""
+        if override is not None and override.gain is not None:
+            return override.gain
         return self.potentials[potential].gain
 
     def low_error(self, potential: str, domain: str) -> float:
@@ -146,16 +151,47 @@ class Settings(_Model):
         """Gradient magnitude under which an objective is still [units of ``kind`` per s]."""
         return self.output_tolerance.get(kind, 1e-3)
 
-    def override(self, key: str) -> Override:
-        return self.overrides.get(key, Override())
+    def override(self, potential: str, names: Sequence[str]) -> Override:
+        """The override of a primitive of ``potential`` reached through ``names`` (the defined
+        controllers it was expanded from, outermost first, or the objective it is a term of):
+        ``NAME.POTENTIAL`` then ``NAME``, innermost name first.
+
+        >>> s = Settings(overrides={"pi_gm.phi_p": Override(gain=1.5), "held": Override(low_error=0.4)})
+        >>> s.override("phi_p", ("pi_gm",)).gain, s.override("phi_f", ("pi_gm",)).gain
+        (1.5, None)
+        >>> s.override("phi_f", ("held",)).low_error
+        0.4
+        """
+        for name in reversed(names):
+            for key in (f"{name}.{potential}", name):
+                o = self.overrides.get(key)
+                if o is not None:
+                    return o
+        return Override()
+
+    def check_names(self, names: Iterable[str], potentials: Iterable[str]) -> None:
+        """Refuse settings a program cannot use: a potential with no gain, or an override key
+        that names no definition or objective in ``names`` (or no potential after its dot).
+
+        Raises:
+            SettingsError: naming the potential or key, with the names that exist.
+        """
+        potentials, names = list(potentials), set(names)
+        missing = [p for p in potentials if p not in self.potentials]
+        if missing:
+            raise SettingsError(f"no gain for potential{'s' if len(missing) > 1 else ''} {', '.join(missing)}; "
+                                f"settings.potentials has {', '.join(self.potentials)}",
+                                hint=f'add "potentials": {{"{missing[0]}": {{"gain": ..., "low_error": {{...}}}}}}')
+        for key in self.overrides:
+            name, _, potential = key.partition(".")
+            if name not in names or (potential and potential not in potentials):
+                what = f"potential {potential}" if name in names else f"definition or objective {name}"
+                raise SettingsError(f"override {key!r} names no {what} of the program",
+                                    hint="keys are DEF.POTENTIAL (pi_gm.phi_p) or OBJECTIVE (held)")
 
 
 def load_settings(path) -> Settings:
     """Read a settings JSON file (fields left out keep their defaults)."""
-    from pathlib import Path
-
-    from cbl.errors import UsageError
-
     try:
         text = Path(path).read_text(encoding="utf-8")
     except OSError as exc:

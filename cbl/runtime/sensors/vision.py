@@ -18,7 +18,7 @@ used and the last clean one is held (:class:`cbl.vision.held.HeldStereoVision`):
 would otherwise chase the outline of its own fingers.
 
 No blob. When a camera sees no foreground blob (empty scene, object out of view, a blob cut
-by the image border) the sensor raises :class:`cbl.errors.RuntimeFailure` (code ``no-blob``)
+by the image border) the sensor raises :class:`cbl.errors.SensorUnavailable` (code ``no-blob``)
 naming the camera: the step ends as a fault, not converged, and nothing downstream runs on a
 made-up position.
 """
@@ -30,7 +30,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from cbl.errors import RuntimeFailure
+from cbl.errors import RuntimeFailure, SensorUnavailable
 from cbl.runtime.sensors.base import Sensor
 from cbl.vision.errors import NoBlobError, VisionError
 
@@ -52,11 +52,11 @@ def vision_of(robot, period_s: float = FRAME_PERIOD_S):
 
 def _failure(text: str, exc: VisionError) -> RuntimeFailure:
     if isinstance(exc, NoBlobError):
-        return RuntimeFailure(f"{text}: no blob in {exc.camera}: {exc.reason}", code="no-blob",
+        return SensorUnavailable(f"{text}: no blob in {exc.camera}: {exc.reason}", code="no-blob",
                               hint=f"the object is not (wholly) in view of {exc.camera}, or the scene "
                               "is empty; point the head at it first (pi_t|pan_tilt(sigma_cent2(cam_l))) "
                               "or move it into view")
-    return RuntimeFailure(f"{text}: {exc}", code="vision")
+    return SensorUnavailable(f"{text}: {exc}", code="vision")
 
 
 class VisionSensor(Sensor):
