@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
-from cbl.experiments.grasp_trial import CONTROLLERS, TrialOutcome, run_trial
+from cbl.experiments.grasp_trial import TrialOutcome, run_trial
 from cbl.experiments.start_pose import StartPose
 
 SCHEMA_VERSION = 1
@@ -126,9 +126,9 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     # dipped under 0.25 N for a few cycles, dropping out of the virtual contact (measured,
     # session 6: 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
     # Two virtual fingers: the moment residual's gain is doubled (MOMENT_RESIDUAL_GAIN says why).
-    overrides = {"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)}
+    overrides = {"pi_gm.phi_p": Override(gain=1.5)}
     if contacts == 2:
-        overrides[f"phi_mr|tau_mrx{CONTROLLERS[2]}^sigma_mr{CONTROLLERS[2]}"] = Override(gain=MOMENT_RESIDUAL_GAIN)
+        overrides["pi_gx.phi_mr"] = Override(gain=MOMENT_RESIDUAL_GAIN)
     settings = Settings(overrides=overrides, stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
     from cbl.experiments.start_pose import grasp_params
 

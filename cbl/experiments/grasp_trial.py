@@ -2,8 +2,10 @@
 the object (from above, then down), a guarded move until the fingertips touch (pi_gm, eq. 5.13),
 then the sliding grasp controller pi_sgx (eq. 4.31) until the force and moment residuals hold.
 
-Every phase is a cbl program step run by :class:`cbl.runtime.execute.Executor`; only the set-up
-(the start pose and the guarded move's inward targets) uses where the object is.
+Every phase is a step of a checked program (``programs/grasp_trial_2.cbl`` and its variants for
+three contacts and the via start) with the set-up's targets bound to its constants, run by
+:meth:`cbl.runtime.program.Program.run`; only the set-up (the start pose and the guarded move's
+inward targets) uses where the object is.
 """
 
 from __future__ import annotations
@@ -15,25 +17,18 @@ import time
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
-from cbl.compiler.api import check_source
 from cbl.experiments.start_pose import StartPose, solve_start, tip_offsets
+from cbl.experiments.templates import points, program
 from cbl.robot.resources import contact_frame
-from cbl.runtime.execute import Executor, plan_primitives
-from cbl.runtime.program import Program
+from cbl.runtime.program import Hooks
 
-CONTROLLERS = {2: "(r1, r23)", 3: "(r1, r2, r3)"}
+NAMES = ("r1", "r2", "r3")
 # How far inside the object's surface the guarded move aims each fingertip centre [m] (the tips
 # start 5 mm or more outside it; the set-up knows the object's radius, the controller does not).
 # Session 8, seed 0: at 5 mm a roll nudged 1.4 cm by the reach in left every target in free air
 # (trial 13 ended with no tip touching) and a high F3 stopped short of the roll's top; at 15 mm
 # 26/30 trials converged, against 24/30.
 GUARD_DEPTH_M = 0.015
-# Step time limits [s] (session 6, side start, trial 0 of seed 0): the reach to the drawn-back
-# pose is within 5 mm of it after 3 s (1 mm at 4 s) and needs no more, since the reach in
-# follows; the guarded move has all three tips on the roll 1.7 s after it starts (its position
-# targets lie inside the object, so it never converges and always ran its old 4 s limit).
-REACH_AWAY_S = 3.0
-GUARD_S = 2.5
 # Side start: the first reach ends this far back along the approach axis [m], then the reach in
 # slides the open fingers past the object's sides; tilts under VIA_BELOW_TILT_RAD go there via the
 # untilted pose (see trial_program). Session 8: at -0.5 a start tilted -0.47 rad (trial 15 of
@@ -71,11 +66,6 @@ class TrialOutcome(BaseModel):
 
 def _value(x: float) -> float | None:
     return None if math.isnan(x) else float(x)
-
-
-def cbl_points(points) -> str:
-    """Points [m] as the comma-separated cbl vector literals of a reference, 0.1 mm digits."""
-    return ", ".join("[" + ", ".join(f"{v:.4f}" for v in p) + "]" for p in points)
 
 
 def contact_line_orientation(points: list[np.ndarray], contacts: int,
@@ -120,8 +110,11 @@ def clear_of_table(kin, params, pose: StartPose, clearance_m: float = 0.008) -> 
     return pose if low >= floor else dataclasses.replace(pose, height_m=pose.height_m + floor - low)
 
 
-def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radius_m: float = 0.05) -> str:
-    """The trial's cbl program text."""
+def trial_values(kin, params, pose: StartPose, axis_point, radius_m: float = 0.05) -> tuple[bool, dict]:
+    """Whether the trial reaches via the untilted pose, and the values of its program's
+    constants (``programs/grasp_trial_*.cbl``): the
+    reach targets (via the untilted drawn-back pose for side starts tilted under
+    VIA_BELOW_TILT_RAD), the open hand and the guarded-move targets."""
     pose = open_for_tilt(kin, params, pose)
     if pose.approach == "side":
         # Drawn back along the approach axis, then in: the open fingers pass beside the object.
@@ -141,7 +134,7 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radiu
         # Toward the fingers' centre, as a closing hand moves its tips, until the tip centre is
         # GUARD_DEPTH_M inside the surface (horizontal distance ``stop`` from the axis). Moving
         # horizontally instead left F3 above the roll's top whenever a tilt under -0.8 rad put
-        # it there (5 of 30 trials of seed 0, session 7, never touched).
+        # it there (5 of 30 trials of seed 0 never touched).
         d = centre - p
         a = np.array([p[0] - axis_point[0], p[1] - axis_point[1]])
         # |a + s d_xy| = stop, the smaller root s in [0, 1]
@@ -152,86 +145,87 @@ def trial_program(kin, params, pose: StartPose, axis_point, contacts: int, radiu
         s = 1.0 if disc < 0 else min(1.0, (-qb - math.sqrt(disc)) / (2 * qa))
         return p + max(s, 0.0) * d
 
-    res = CONTROLLERS[contacts]
-    # Every fingertip guards its own approach (a virtual contact's average would stop when one
-    # member touches and leave the other in the air).
-    gm = [inward(p) for p in st]
-    # The reach moves the arm only: the open hand posture is its superior (tau_k's task null
-    # space leaves the fingers still), as the thesis's reach preshaped the hand.
     f = pose.flexion_rad
-    hand = f"phi_k|tau_k(right_hand)^sigma_k(right_hand)([{pose.spread_rad:.4f}, {f:.4f}, {f:.4f}, {f:.4f}])"
-    reach = "phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)"  # its own gain key (see REACH_KEY)
-    up, st = up[::-1], st[::-1]
-    steps = [f"{reach}({cbl_points(up)}) <| {hand} timeout {REACH_AWAY_S:g}"]
-    if pose.approach == "side" and pose.tilt_rad < VIA_BELOW_TILT_RAD:
+    reach = ("r3", "r2", "r1")  # the reach lists F3 first
+    values = {"hand": tuple(round(v, 4) for v in (pose.spread_rad, f, f, f)),
+              **points("away", reach, up[::-1]), **points("start", reach, st[::-1]),
+              # every fingertip guards its own approach (a virtual contact's average would stop
+              # when one member touches and leave the other in the air)
+              **points("gm", ("r1", "r2", "r3"), [inward(p) for p in st])}
+    via = pose.approach == "side" and pose.tilt_rad < VIA_BELOW_TILT_RAD
+    if via:
         # Via the untilted drawn-back pose: from the ready pose (palm down) the fingertip reach
         # straight to a side pose tilted under -0.75 rad stalled 6 cm short with the hand over
         # the roll (trial 8 of seed 0; measured while clear_of_table still raised such starts by
         # up to 7 cm, not re-measured since); a joint-space reach to the solved pose swept the
         # hand through the roll.
         q_via, _ = solve_start(kin, params, dataclasses.replace(pose, tilt_rad=0.0), axis_point, back_m=BACK_M)
-        via = tips(q_via)[::-1]
-        steps.insert(0, f"{reach}({cbl_points(via)}) <| {hand} timeout {REACH_AWAY_S:g}")
-    return (f"use dexter\n"
-            f"objective grasped = phi_fr^sigma_fr{res} & phi_mr^sigma_mr{res}\n"
-            + "".join(f"run {step}\n" for step in steps) +
-            f"run {reach}({cbl_points(st)}) <| {hand} timeout 3\n"
-            f"run pi_gm|(r1, r2, r3)({cbl_points(gm)}) timeout {GUARD_S:g}\n"
-            f"run pi_sgx|{res} until grasped timeout 20\n")
+        values.update(points("via", reach, tips(q_via)[::-1]))
+    return via, values
+
+
+class Measure(Hooks):
+    """What a trial measures, by step name: the orientation and the open hand's posture at the
+    start pose (before the guarded move), the contacts touching after it, the sliding grasp's
+    force-term track; every step runs (the reaches and the guarded move end on their time
+    limits or a stall; the sliding grasp is judged after the program)."""
+
+    def __init__(self, robot, contacts: int):
+        self.robot, self.contacts = robot, contacts
+        self.before: float | None = None
+        self.reached = self.touched = self.converged = False
+        self.status = "not-run"
+        self.force_track = None
+
+    def before_step(self, step, executor) -> None:
+        if step.name == "pi_gm":  # the reach to the start pose has ended
+            c = self.robot.sense()
+            self.before = contact_line_orientation([c.frame_position(contact_frame(n)) for n in NAMES], self.contacts,
+                                                   [c.readings[n].in_contact for n in NAMES])
+            self.reached = executor.objective("open")[0].low
+
+    def after_step(self, step, outcome, executor) -> None:
+        self.status = str(outcome.status)
+        if step.name == "pi_gm":
+            c = self.robot.sense()
+            self.touched = sum(c.readings[n].in_contact for n in NAMES) >= self.contacts
+        elif step.name == "grasped":
+            self.converged = outcome.converged
+            self.force_track = step.tracks(executor, "phi_f")[0]
+
+    def go_on(self, step, outcome) -> bool:
+        return True
 
 
 def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: int,
-              object_id: str, observe=None, radius_m: float = 0.05) -> TrialOutcome:
-    """Reset the scene and run one trial on it; ``observe(step_index, executor, step_outcome)``, if given, runs
-    after each program step (for pictures and measurements while debugging)."""
+              object_id: str, radius_m: float = 0.05) -> TrialOutcome:
+    """Reset the scene and run one trial on it."""
     wall0 = time.perf_counter()
     scene_world.reset()
     robot.servo.hold_current()
     axis_point, _ = scene_world.world.object_pose(object_id)
-    text = trial_program(robot.kin, robot.params, pose, axis_point, contacts, radius_m)
-    check = check_source(text, f"trial_{index}.cbl")
-    if not check.ok:  # pragma: no cover - generated text
-        raise RuntimeError([d.message for d in check.diagnostics])
-    program = Program(check, robot.settings, scene)
-    ex = Executor(robot, program.settings, program.objectives)
-    names = ("r1", "r2", "r3")
+    via, values = trial_values(robot.kin, robot.params, pose, axis_point, radius_m)
+    name = f"grasp_trial_{contacts}" + ("_via" if via else "")
+    prog = program(name, values, robot.settings, scene)
     t0 = robot.time_s
-    reached = touched = converged = False
-    status = "not-run"
-    force_track = None
-    before = None
-    for ls in program.steps:
-        out = ls.run(ex)
-        status = out.status
-        if observe:
-            observe(ls.index, ex, out)
-        if ls.index == len(program.steps) - 2:  # the reach to the start pose
-            c = robot.sense()
-            before = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts,
-                                              [c.readings[n].in_contact for n in names])
-            reached = ex.track(plan_primitives(ls.plan)[0].ident).low
-        if ls.index == len(program.steps) - 1:  # the guarded move
-            c = robot.sense()
-            touched = sum(c.readings[n].in_contact for n in names) >= contacts
-        if ls.index == len(program.steps):  # the sliding grasp
-            converged = out.converged
-            force_track = next(ex.track(p.ident) for p in plan_primitives(ls.plan) if p.potential.name == "phi_f")
-    grasped = [ex.track(i) for i in program.steps[-1].until]
+    m = Measure(robot, contacts)
+    prog.run(robot, hooks=m)
+    grasped = prog.executor.objective("grasped")
     c = robot.sense()
     # Residuals of contacts that touch nothing read zero: "grasped" then holds vacuously, so a
     # trial counts as converged only with every virtual finger on the object.
     sides = (("r1",), ("r2", "r3")) if contacts == 2 else (("r1",), ("r2",), ("r3",))
-    converged = converged and all(any(c.readings[n].in_contact for n in side) for side in sides)
-    after = contact_line_orientation([c.frame_position(contact_frame(n)) for n in names], contacts,
-                                     [c.readings[n].in_contact for n in names])
+    converged = m.converged and all(any(c.readings[n].in_contact for n in side) for side in sides)
+    after = contact_line_orientation([c.frame_position(contact_frame(n)) for n in NAMES], contacts,
+                                     [c.readings[n].in_contact for n in NAMES])
     moved = float(np.linalg.norm(scene_world.world.object_pose(object_id)[0] - axis_point))
     return TrialOutcome(
         index=index, tilt_rad=pose.tilt_rad, azimuth_rad=pose.azimuth_rad,
-        orientation_before_rad=before if before is not None else float("nan"),
-        orientation_after_rad=after, reached=reached, touched=touched, converged=converged, status=status,
+        orientation_before_rad=m.before if m.before is not None else float("nan"),
+        orientation_after_rad=after, reached=m.reached, touched=m.touched, converged=converged, status=m.status,
         force_residual=_value(grasped[0].error), moment_residual_nm=_value(grasped[1].error),
-        contacts_touching=int(sum(c.readings[n].in_contact for n in names)), object_moved_m=moved,
+        contacts_touching=int(sum(c.readings[n].in_contact for n in NAMES)), object_moved_m=moved,
         wall_s=time.perf_counter() - wall0, simulated_s=robot.time_s - t0,
         force_residual_trace=[float(e) for e in grasped[0].errors],
         moment_residual_trace=[float(e) for e in grasped[1].errors],
-        force_error_trace_n=[float(e) for e in force_track.errors] if force_track else [])
+        force_error_trace_n=[float(e) for e in m.force_track.errors] if m.force_track else [])
