@@ -13,6 +13,9 @@ use dexter
 scene "scenes/towel_roll.json"
 
 const open_hand = [0, 0.9, 0.9, 0.9]
+# The fingertips' reach with the hand held open (its settings key pi_reach.phi_p: 1.5/s, as the
+# guarded move's).
+def pi_reach|T(x) = phi_p|tau_p(T)^sigma_p(T)(x) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand)
 
 objective above = phi_p^sigma_p(r1)([0.5666, -0.15, 0.99])
 objective around = phi_p^sigma_p(r1)([0.5666, -0.15, 0.89])
@@ -24,8 +27,8 @@ objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)
 objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))
 objective lifted = phi_p^sigma_p(r1, r23)([0.56, -0.15, 0.989], [0.446, -0.15, 0.989])
 
-run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.5666, -0.15, 0.99], [0.4334, -0.175, 0.99], [0.4334, -0.125, 0.99]) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand) until above timeout 4
-run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.5666, -0.15, 0.89], [0.4334, -0.175, 0.89], [0.4334, -0.125, 0.89]) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand) until around timeout 3
+run pi_reach|(r1, r2, r3)([0.5666, -0.15, 0.99], [0.4334, -0.175, 0.99], [0.4334, -0.125, 0.99]) until above timeout 4
+run pi_reach|(r1, r2, r3)([0.5666, -0.15, 0.89], [0.4334, -0.175, 0.89], [0.4334, -0.125, 0.89]) until around timeout 3
 run pi_gm|(r1, r2, r3)([0.5466, -0.15, 0.89], [0.4521, -0.168, 0.89], [0.4521, -0.132, 0.89]) until opposed timeout 4
 run pi_sgx|(r1, r23) until grasped timeout 20
 run pi_gf|(r1, r23) until held timeout 5

@@ -2,7 +2,7 @@
 # lift the open hand clear of the table, reach the right hand's opposition (r1 against r23) over
 # the object perpendicular to its major axis, lower it around the object, close each finger
 # until it touches (the arm held still) and slide to a grasp. Needs Barrett's open finger rest
-# (fully open is flat; the default hand, and cbl.vision.trials.barrett_params): with the old
+# (fully open is flat; the default hand, and cbl.experiments.start_pose.grasp_params): with the old
 # upright rest the open fingertips are 3.2 cm apart and cannot straddle the 10 cm towel roll.
 #
 # pi_open (cbl/vocab/dexter.cbl) holds the fingers at flexion 0.7 (fingertips about 8.7 cm from

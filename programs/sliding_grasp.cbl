@@ -8,8 +8,9 @@
 # threshold 0.15 N, stall window 8 s, moment-residual gain 1.0; cbl/experiments/grasp.py says why):
 #   cbl run programs/sliding_grasp.cbl --settings programs/sliding_grasp.settings.json
 # The reach targets were solved by the experiment's set-up from where the roll stands (0.5,
-# -0.15); no controller reads the roll's pose. The reaches name their contacts r3, r2, r1 so
-# that their gain key differs from the guarded move's (r1, r2, r3), which the settings slow down.
+# -0.15); no controller reads the roll's pose. The reaches list their contacts r3, r2, r1, the
+# order the experiment's trial program lists them in; the settings slow the guarded move only
+# (pi_gm.phi_p).
 use dexter
 scene "scenes/towel_roll.json"
 

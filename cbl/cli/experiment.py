@@ -9,11 +9,16 @@ import math
 import sys
 from pathlib import Path
 
+from cbl.cli import experiment_hold
+from cbl.cli.common import write_atomic
+from cbl.errors import UsageError
+from cbl.experiments.grasp import SCENES, plot_orientations, plot_residuals, run_experiment
+
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     sub = p.add_subparsers(dest="experiment", required=True)
     g = sub.add_parser("grasp", help="sliding-grasp trials from many hand orientations (section 4.5)")
-    g.add_argument("--object", default="towel_roll", choices=("towel_roll", "squirt_bottle", "detergent_bottle"))
+    g.add_argument("--object", default="towel_roll", choices=tuple(SCENES))
     g.add_argument("--contacts", type=int, default=2, choices=(2, 3))
     g.add_argument("--trials", type=int, default=30)
     g.add_argument("--seed", type=int, default=0)
@@ -25,20 +30,13 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--traces", action="store_true",
                    help="store every trial's per-cycle residual traces in grasp.json (MBs for 30 trials)")
     g.add_argument("--out", metavar="DIR", help="output folder (default runs/grasp_OBJECT_N)")
-    from cbl.cli.experiment_hold import add_parser
-
-    add_parser(sub)
+    experiment_hold.add_parser(sub)
 
 
 def run(args) -> int:
+    """Run the chosen experiment; results in ``--out``."""
     if args.experiment == "hold":
-        from cbl.cli.experiment_hold import run as run_hold
-
-        return run_hold(args)
-    from cbl.cli.common import write_atomic
-    from cbl.errors import UsageError
-    from cbl.experiments.grasp import plot_orientations, plot_residuals, run_experiment
-
+        return experiment_hold.run(args)
     if args.trials < 1:
         raise UsageError(f"--trials must be at least 1, got {args.trials}")
     if not 0 < args.max_tilt_deg <= 90:

@@ -18,12 +18,18 @@ length-eccentricity plane, like the thesis's Fig. 7.15) to DIR. Progress goes to
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import math
-import os
 import sys
-import tempfile
+from dataclasses import asdict
 from pathlib import Path
+
+from cbl.cli.common import write_atomic
+from cbl.errors import CblError, UsageError
+from cbl.experiments.vision_trials import lrg_trial, trial_positions
+from cbl.vision.survey import POSES, degrees, survey
+from cbl.world.objects import library
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -44,18 +50,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                    help="directory for vision_trials.json (default runs/vision)")
 
 
-def _atomic_write(path: Path, write) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
 def _mean(values):
     vals = [v for v in values if v is not None and not math.isnan(v)]
     return sum(vals) / len(vals) if vals else math.nan
@@ -63,8 +57,6 @@ def _mean(values):
 
 def summarise(rows) -> list[dict]:
     """Per-object means of a survey's measurements."""
-    from cbl.vision.survey import degrees
-
     out = []
     for kind in dict.fromkeys(r.object for r in rows):
         rs = [r for r in rows if r.object == kind]
@@ -132,21 +124,19 @@ def plot(summary: list[dict], path: Path) -> None:
     ax.set_title("Objects in the length-eccentricity plane (cf. thesis Fig. 7.15)")
     ax.legend(fontsize=7, loc="upper left")
     ax.grid(alpha=0.3)
-    _atomic_write(path, lambda tmp: fig.savefig(tmp, format="png"))
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
     plt.close(fig)
+    write_atomic(path, buf.getvalue())
 
 
 def run(args) -> int:
-    from cbl.errors import UsageError
-
+    """``cbl vision measure`` or ``cbl vision trials``."""
     if getattr(args, "vision_command", None) == "trials":
         return run_trials(args)
     if getattr(args, "vision_command", None) != "measure":
         raise UsageError("usage: cbl vision measure [--objects NAME ...] [--out DIR] | "
                          "cbl vision trials [-n N] [--seed S] [--program FILE] [--out DIR]")
-    from cbl.vision.survey import POSES, survey
-    from cbl.world.objects import library
-
     lib = library()
     kinds = args.objects or list(lib)
     unknown = [k for k in kinds if k not in lib]
@@ -162,11 +152,8 @@ def run(args) -> int:
     doc = {"schema_version": 1, "poses": [list(p) for p in POSES[:args.poses]],
            "measurements": [r.to_dict() for r in rows], "summary": summary}
 
-    def write_json(tmp):
-        with open(tmp, "w") as fh:
-            json.dump(doc, fh, indent=1, allow_nan=True)
-
-    _atomic_write(out / "vision_measure.json", write_json)
+    out.mkdir(parents=True, exist_ok=True)
+    write_atomic(out / "vision_measure.json", json.dumps(doc, indent=1))
     plot(summary, out / "vision_measure.png")
     print(f"wrote {out / 'vision_measure.json'} and {out / 'vision_measure.png'}",
           file=sys.stderr)
@@ -183,11 +170,6 @@ def _errors_text(errors: dict | None) -> str:
 
 def run_trials(args) -> int:
     """``cbl vision trials``: localize-reach-grasp at seeded towel-roll positions."""
-    from dataclasses import asdict
-
-    from cbl.errors import UsageError
-    from cbl.vision.trials import lrg_trial, trial_positions
-
     if args.n < 1:
         raise UsageError("-n must be at least 1")
     default = Path(__file__).resolve().parents[2] / "programs" / "localize_reach_grasp.cbl"
@@ -214,18 +196,13 @@ def run_trials(args) -> int:
            "reached": reached, "grasped": grasped, "n": len(outcomes),
            "trials": [asdict(o) for o in outcomes]}
 
-    def write_json(tmp):
-        with open(tmp, "w") as fh:
-            json.dump(doc, fh, indent=1, allow_nan=True)
-
-    _atomic_write(Path(args.out) / "vision_trials.json", write_json)
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    write_atomic(Path(args.out) / "vision_trials.json", json.dumps(doc, indent=1))
     return 0
 
 
 def main(argv=None) -> int:
     """Run without the ``cbl`` dispatcher: ``python -m cbl.cli.vision measure ...``."""
-    from cbl.errors import CblError
-
     parser = argparse.ArgumentParser(prog="cbl vision")
     add_arguments(parser)
     try:

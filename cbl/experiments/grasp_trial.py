@@ -17,6 +17,7 @@ import time
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from cbl.experiments.opposition import contact_line_orientation
 from cbl.experiments.start_pose import StartPose, solve_start, tip_offsets
 from cbl.experiments.templates import points, program
 from cbl.robot.resources import contact_frame
@@ -66,21 +67,6 @@ class TrialOutcome(BaseModel):
 
 def _value(x: float) -> float | None:
     return None if math.isnan(x) else float(x)
-
-
-def contact_line_orientation(points: list[np.ndarray], contacts: int,
-                             touching: list[bool] | None = None) -> float:
-    """Fig. 4.4 / 4.8: angle [rad] in [0, pi/2] between the object's (vertical) axis and the line
-    through the two virtual contacts, or the normal of the three contacts' plane. With
-    ``touching`` (per r1, r2, r3), r23 is where its touching members are, as the virtual contact
-    averages them (eq. 4.32): a member off the object's top does not tilt the line."""
-    if contacts == 2:
-        members = [p for p, t in zip(points[1:], (touching or [])[1:]) if t] or points[1:]
-        d = points[0] - np.mean(members, axis=0)
-    else:
-        d = np.cross(points[1] - points[0], points[2] - points[0])
-    c = abs(d[2]) / max(float(np.linalg.norm(d)), 1e-12)
-    return float(math.acos(min(1.0, c)))
 
 
 def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> StartPose:

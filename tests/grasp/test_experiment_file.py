@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from cbl.experiments.grasp import SCENES, GraspExperiment, half_width_m, sample_poses
-from cbl.experiments.grasp_trial import TrialOutcome, clear_of_table, contact_line_orientation, open_for_tilt
+from cbl.experiments.grasp_trial import TrialOutcome, clear_of_table, open_for_tilt
+from cbl.experiments.opposition import contact_line_orientation
 from cbl.experiments.start_pose import StartPose, grasp_params, solve_start
 from cbl.robot.resources import contact_frame
 from cbl.world.scene import load_scene

@@ -51,7 +51,7 @@ def test_hold_error_ignores_the_weight_share_and_sees_a_couple():
 def test_bad_arguments_are_diagnosed_with_exit_2():
     """An offset on the upright roll and an unknown object end with a message and exit 2, not
     a traceback."""
-    run = lambda *a: subprocess.run([sys.executable, "-m", "cbl.experiments.hold", *a],  # noqa: E731
+    run = lambda *a: subprocess.run([sys.executable, "-m", "cbl.cli.main", "experiment", "hold", *a],  # noqa: E731
                                     capture_output=True, text=True, timeout=60)
     r = run("--object", "towel_roll", "--offset-m", "0.05")
     assert r.returncode == 2 and "stands upright" in r.stderr and "Traceback" not in r.stderr

@@ -19,7 +19,7 @@ from cbl.runtime.state import Robot  # noqa: E402
 from cbl.sim.scene_world import SceneWorld  # noqa: E402
 from cbl.world.scene import load_scene  # noqa: E402
 
-GM = "phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)"
+GM = "pi_gm.phi_p"
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,7 @@ import pytest
 pytest.importorskip("pybullet")
 
 from cbl.compiler.api import check_file  # noqa: E402
-from cbl.experiments.grasp_trial import contact_line_orientation  # noqa: E402
+from cbl.experiments.opposition import contact_line_orientation  # noqa: E402
 from cbl.robot.resources import contact_frame  # noqa: E402
 from cbl.robot.transforms import matrix_from_quat  # noqa: E402
 from cbl.runtime.program import Program  # noqa: E402

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cbl.vision.trials import (fingertips, object_truth, opposition_angle_deg, run_program,
+from cbl.experiments.vision_trials import (fingertips, object_truth, opposition_angle_deg, run_program,
                                towel_roll_scene)
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -58,7 +58,7 @@ def test_pregrasp_reach_straddles_the_roll_perpendicular_without_touching():
     open finger rest, end with the r1-r23 line within 10 degrees of perpendicular to the true
     axis, the {r1, r23} centroid within 2 cm of the true axis, the fingertips short of the
     roll's surface, no load on the load cells and the roll where it stood."""
-    from cbl.vision.trials import barrett_params
+    from cbl.experiments.start_pose import grasp_params as barrett_params
 
     trial = run_program(pregrasp_text(), "t.cbl", towel_roll_scene(0.53, -0.06), inspect=judge,
                         params=barrett_params())

@@ -39,7 +39,7 @@ def test_while_allows_an_excursion_shorter_than_the_settling_window(away_m, stat
     under the threshold within the 0.25 s window and the step completes; from 4 cm it takes
     longer and the step is dropped."""
     x = 0.50 + away_m
-    settings = Settings(overrides={"phi_p^sigma_p(r1)": Override(low_error=0.01)})
+    settings = Settings(overrides={"here": Override(low_error=0.01)})
     run, program, _ = run_text("use dexter\n"
                                f"objective here = phi_p^sigma_p(r1)({HERE})\n"
                                f"run phi_p|tau_p(r1)^sigma_p(r1)([{x:.3f}, -0.30, 0.90]) timeout 5\n"

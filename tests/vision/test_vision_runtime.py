@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cbl.vision.trials import run_program, towel_roll_scene
+from cbl.experiments.vision_trials import run_program, towel_roll_scene
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -64,7 +64,7 @@ def test_object_out_of_view_ends_tracking_naming_the_camera():
 def test_stereo_sensor_names_the_camera_that_lost_the_blob():
     """A roll seen by cam_l only (head panned so that it leaves cam_r's view): a reach that
     needs sigma_cent3 faults naming cam_r, and the fingertips have not moved."""
-    from cbl.vision.trials import fingertips
+    from cbl.experiments.vision_trials import fingertips
 
     start = {}
     text = "use dexter\nrun pi_pmaj|({r1, r2, r3})(0.0) until converged timeout 3\n"

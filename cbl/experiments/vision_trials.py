@@ -1,22 +1,38 @@
-"""Running vision programs on the simulated Dexter and measuring how they ended.
+"""``cbl vision trials``: the localize-reach-grasp program run at seeded towel-roll positions,
+judged against the true pose.
 
-:func:`run_program` checks, lowers and runs a ``.cbl`` program in a scene and hands the robot,
-before its world is closed, to an ``inspect`` callback; a runtime fault (no blob) is returned
-as the step result it produced, not raised. The measurements against truth
-(:func:`opposition_angle_deg`, :func:`object_truth`) read the simulator's true object pose:
-they judge a run afterwards and are never fed to a controller.
+:func:`run_program` checks, lowers and runs a ``.cbl`` program in a scene through
+:meth:`cbl.runtime.program.Program.run` and hands the robot, before its world is closed, to an
+``inspect`` callback; a runtime fault (no blob) is returned as the step result it produced, not
+raised. The measurements against truth (:func:`cbl.experiments.opposition.opposition_angle`,
+:func:`object_truth`) read the simulator's true object pose: they judge a run afterwards and are
+never fed to a controller.
 """
 
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from cbl.errors import CompileError, RuntimeFailure
+from cbl.compiler.api import check_source
+from cbl.errors import CompileError, RuntimeFailure, UsageError
+from cbl.experiments.opposition import opposition_angle
+from cbl.experiments.start_pose import grasp_params
+from cbl.robot.resources import contact_frame
+from cbl.runtime.program import Program
 from cbl.runtime.settings import Settings
+from cbl.runtime.state import Robot
+from cbl.sim.scene_world import SceneWorld
+from cbl.vision.placement import truth_of
+from cbl.world.objects import get_object
+from cbl.world.scene import Scene
+
+# The step that closes the hand: every step before it is the reach.
+CLOSE_STEP = "opposed"
 
 
 @dataclass
@@ -25,6 +41,7 @@ class Trial:
 
     Attributes:
         result: the :class:`cbl.runtime.result.RunResult` (also for a fault: the partial one).
+        program: the lowered :class:`cbl.runtime.program.Program` (its steps by name).
         failure: the fault, if a step raised one (e.g. ``no-blob``).
         measured: what ``inspect`` returned.
         wall_s: wall time of the whole trial [s].
@@ -34,6 +51,7 @@ class Trial:
     failure: RuntimeFailure | None
     measured: object
     wall_s: float
+    program: Program | None = None
 
 
 def run_program(text: str, path: str, scene, *, seed: int = 0, settings=None, plot_dir=None,
@@ -45,13 +63,6 @@ def run_program(text: str, path: str, scene, *, seed: int = 0, settings=None, pl
         inspect: called with the robot after the program ended; its value is ``measured``.
         params: the robot's :class:`cbl.robot.params.RobotParams` (default: the default table).
     """
-    import time
-
-    from cbl.compiler.api import check_source
-    from cbl.runtime.program import Program
-    from cbl.runtime.state import Robot
-    from cbl.sim.scene_world import SceneWorld
-
     t0 = time.perf_counter()
     check = check_source(text, path)
     if not check.ok:
@@ -73,13 +84,11 @@ def run_program(text: str, path: str, scene, *, seed: int = 0, settings=None, pl
         measured = inspect(robot) if inspect is not None else None
     finally:
         world.close()
-    return Trial(result, failure, measured, time.perf_counter() - t0)
+    return Trial(result, failure, measured, time.perf_counter() - t0, program)
 
 
 def towel_roll_scene(x_m: float, y_m: float, *, instance: str = "roll", joints_rad=None):
     """Dexter in the ready pose with the towel roll upright at (x, y) on the table."""
-    from cbl.world.scene import Scene
-
     robot = {"pose": "ready"}
     if joints_rad:
         robot["joints_rad"] = dict(joints_rad)
@@ -93,9 +102,6 @@ def towel_roll_scene(x_m: float, y_m: float, *, instance: str = "roll", joints_r
 
 def object_truth(world, instance: str):
     """(centre [m], unit major axis) of a scene object from its true pose (judging only)."""
-    from cbl.vision.placement import truth_of
-    from cbl.world.objects import get_object
-
     pos, quat = world.object_pose(instance)
     rot = np.array(world.pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
     truth = truth_of(get_object(world.objects[instance].kind), pos, rot)
@@ -104,22 +110,12 @@ def object_truth(world, instance: str):
 
 def fingertips(world, contacts) -> np.ndarray:
     """(k, 3) world positions of fingertip centres [m]."""
-    from cbl.robot.resources import contact_frame
-
     return np.array([world.link_pose(contact_frame(c))[0] for c in contacts])
 
 
 def opposition_angle_deg(points: np.ndarray, axis) -> float:
-    """Angle [deg] between an opposition's direction and ``axis``: for two contacts the line
-    through them (eq. 7.9), for three the normal of their plane (eq. 7.10); in [0, 90]."""
-    p = np.asarray(points, float)
-    if len(p) == 2:
-        n = p[1] - p[0]
-    else:
-        n = np.cross(p[1] - p[0], p[2] - p[0])
-    n = n / np.linalg.norm(n)
-    a = np.asarray(axis, float) / np.linalg.norm(axis)
-    return math.degrees(math.acos(min(1.0, abs(float(n @ a)))))
+    """:func:`cbl.experiments.opposition.opposition_angle` in degrees."""
+    return math.degrees(opposition_angle(points, axis))
 
 
 # ---- localize-reach-grasp trials (``cbl vision trials``) ----------------------------------------
@@ -140,8 +136,8 @@ class LrgOutcome:
         seed: trial seed (simulator noise and position).
         x_m, y_m: where the roll stood [m].
         steps: (status, simulated s) per step that ran.
-        reached: the track and reach steps (the first ``reach_steps``: track, lift, over the
-            roll, lowered around it) all converged.
+        reached: every step before the close (the step named ``opposed``: track, lift, over the
+            roll, lowered around it) converged.
         grasped: the last step ended with its objective holding, both r1 and a member of r23
             touch the roll, and the roll is still upright within 3 cm of where it stood.
         opposition_deg: angle of the r1-r23 line to the roll's true axis after the reach [deg].
@@ -174,21 +170,10 @@ def trial_positions(n: int, seed: int = 0) -> list[tuple[float, float]]:
     return [(float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1))) for _ in range(n)]
 
 
-def barrett_params():
-    """Dexter with Barrett's finger zero: fully open is flat (``proximal_rest_rad`` 87.5 deg), so
-    the open fingertips span 28 cm and close around the 10 cm towel roll at about 1 rad of
-    flexion. With the old upright rest (``proximal_rest_rad`` 0) the open fingertips are 3.2 cm
-    apart and cannot straddle the roll at all. The grasp experiments use the same table
-    (:func:`cbl.experiments.start_pose.grasp_params`); passing it explicitly keeps the trials
-    independent of which rest is the default."""
-    from cbl.experiments.start_pose import grasp_params
-
-    return grasp_params()
-
-
-def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 4, params=None) -> LrgOutcome:
+def lrg_trial(text: str, path: str, xy, seed: int, params=None) -> LrgOutcome:
     """Run the localize-reach-grasp program ``text`` with the roll at ``xy`` (robot ``params``,
-    default :func:`barrett_params`)."""
+    default :func:`cbl.experiments.start_pose.grasp_params`: Barrett's flat open finger rest,
+    whose open fingertips span 28 cm and close around the 10 cm roll at about 1 rad)."""
     start = towel_roll_scene(*xy)
 
     def inspect(robot):
@@ -201,10 +186,15 @@ def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 4, params=
         return centre, axis, opposition_angle_deg(line, axis), touch
 
     trial = run_program(text, path, start, seed=seed, inspect=inspect,
-                        params=params if params is not None else barrett_params())
+                        params=params if params is not None else grasp_params())
     centre, axis, angle, touch = trial.measured
     steps = tuple((s.status, s.simulated_s) for s in trial.result.steps) if trial.result else ()
     n_steps = len(trial.result.steps) if trial.result else 0
+    try:
+        reach_steps = trial.program.step(CLOSE_STEP).index - 1
+    except KeyError:
+        raise UsageError(f"{path}: no step runs until {CLOSE_STEP}; the trials judge every step before "
+                         "that close as the reach") from None
     reached = n_steps >= reach_steps and all(s.converged for s in trial.result.steps[:reach_steps])
     moved = float(np.linalg.norm(np.asarray(centre)[:2] - np.asarray(xy)))
     upright = abs(float(axis[2])) > math.cos(math.radians(10))
