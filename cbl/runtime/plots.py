@@ -14,7 +14,7 @@ def plot_step(path: Path, title: str, tracks) -> None:
 
     import matplotlib.pyplot as plt
 
-    from cbl.cli.common import write_atomic
+    from cbl.fileio import write_atomic
 
     fig, (ax_e, ax_g) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     for i, t in enumerate(tracks):

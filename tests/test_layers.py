@@ -1,0 +1,133 @@
+"""The import contract: every cbl module imports only from its own layer or the layers below it,
+and no modules import each other in a circle. Imports inside functions count: an import moved
+into a function to dodge a cycle is still a cycle."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+CBL = Path(__file__).resolve().parents[1] / "cbl"
+
+# The layers, lowest first. A module belongs to the longest prefix that names it; it may import
+# from its own layer and every layer before it. Vision is a sensor package the runtime loads
+# through its registry, so it sits below the runtime.
+LAYERS: tuple[tuple[str, ...], ...] = (
+    ("cbl", "cbl.errors", "cbl.fileio"),
+    ("cbl.compiler",),
+    ("cbl.robot", "cbl.world", "cbl.sim"),
+    ("cbl.vision",),
+    ("cbl.runtime",),
+    ("cbl.experiments", "cbl.learning"),
+    ("cbl.cli", "cbl.__main__"),
+)
+
+# Circular imports inside packages that belong to other work in progress; the test fails on any
+# cycle not listed here, and on a listed one that no longer exists (so the list only shrinks).
+KNOWN_CYCLES: frozenset[frozenset[str]] = frozenset({
+    frozenset({"cbl.compiler.parse", "cbl.compiler.syntax_errors"}),
+    frozenset({"cbl.compiler.check", "cbl.compiler.generate", "cbl.compiler.patterns", "cbl.compiler.vocabulary"}),
+    frozenset({"cbl.runtime.sensors.contact", "cbl.runtime.sensors.residual"}),
+})
+
+
+def modules() -> dict[str, Path]:
+    """Every module of the package, by dotted name."""
+    out = {}
+    for p in sorted(CBL.rglob("*.py")):
+        parts = p.relative_to(CBL.parent).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        out[name] = p
+    return out
+
+
+def imports(name: str, path: Path, known: dict[str, Path]) -> set[str]:
+    """The cbl modules ``name`` imports, anywhere in its file."""
+    out: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            targets = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                package = name.split(".") if path.name == "__init__.py" else name.split(".")[:-1]
+                base = ".".join(package[:len(package) - node.level + 1] + ([node.module] if node.module else []))
+            else:
+                base = node.module or ""
+            targets = [f"{base}.{a.name}" if f"{base}.{a.name}" in known else base for a in node.names]
+        else:
+            continue
+        for t in targets:
+            while t not in known and "." in t:
+                t = t.rsplit(".", 1)[0]
+            if t in known and t != name:
+                out.add(t)
+    return out
+
+
+def layer(name: str) -> int:
+    """The index in LAYERS of the layer ``name`` belongs to."""
+    best = max(((len(p), i) for i, group in enumerate(LAYERS) for p in group
+                if name == p or name.startswith(p + ".")), default=None)
+    assert best is not None, f"{name} is in no layer; add its package to LAYERS"
+    return best[1]
+
+
+def graph() -> dict[str, set[str]]:
+    known = modules()
+    return {name: imports(name, path, known) for name, path in known.items()}
+
+
+def cycles(edges: dict[str, set[str]]) -> set[frozenset[str]]:
+    """The strongly connected components of more than one module (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    found: set[frozenset[str]] = set()
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in edges.get(v, ()):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = set()
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.add(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                found.add(frozenset(comp))
+
+    for v in edges:
+        if v not in index:
+            visit(v)
+    return found
+
+
+def test_every_import_goes_down_the_layer_stack():
+    """No module imports from a layer above its own (compiler, robot/world/sim, vision,
+    runtime, experiments/learning, cli)."""
+    upward = sorted(f"{m} -> {t}" for m, ts in graph().items() for t in ts if layer(t) > layer(m))
+    assert not upward, "upward imports:\n" + "\n".join(upward)
+
+
+def test_no_circular_imports_beyond_the_known_ones():
+    """The module import graph has no cycle except the listed ones, each of which still exists."""
+    found = cycles(graph())
+    assert found - KNOWN_CYCLES == set(), f"new import cycles: {[sorted(c) for c in found - KNOWN_CYCLES]}"
+    assert KNOWN_CYCLES - found == set(), f"gone, remove from KNOWN_CYCLES: {[sorted(c) for c in KNOWN_CYCLES - found]}"
+
+
+def test_the_contract_sees_an_upward_and_a_circular_import():
+    """The checks find a planted upward import and a planted two-module cycle."""
+    edges = {"cbl.runtime.x": {"cbl.cli.y"}, "cbl.cli.y": {"cbl.runtime.x"}}
+    assert layer("cbl.cli.y") > layer("cbl.runtime.x")
+    assert cycles(edges) == {frozenset(edges)}
