@@ -42,7 +42,7 @@ def half_width_m(object_name: str) -> float:
 START_HEIGHT_M = 0.89
 CONTACT_THRESHOLD_N = 0.15
 STALL_WINDOW_S = 8.0
-# Gain of phi_mr inside the sliding grasp (default 0.5). Session 8, measured: at 0.5 the moment
+# Gain of phi_mr inside the sliding grasp (default 0.5). Measured: at 0.5 the moment
 # residual's gradient at its 0.005 threshold is 4.5 mm/s, a third of the Displacement tolerance
 # (14 mm/s); the tips' static friction then holds them 6-7 mm from the good grasp, and the step
 # stalls at a moment residual of 0.0055-0.0071 (2 of 4 failures on seed 0 and on seed 1). At 1.0:
@@ -102,8 +102,8 @@ def _fmt(x: float | None, digits: int) -> str:
 def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_tilt_rad: float,
                    progress=None, root: Path = Path("."), approach: str | None = None) -> GraspExperiment:
     """Run the trials (one world, reset before each). ``approach`` "side" starts the fingertip
-    centroid at the object's mid-height with the palm facing its axis (session 6); "above" is
-    the palm-down start of sessions 1-5 at ``START_HEIGHT_M``. None: "side" for two virtual
+    centroid at the object's mid-height with the palm facing its axis; "above" is
+    the palm-down start at ``START_HEIGHT_M``. None: "side" for two virtual
     fingers, "above" with F1 and F2 spread for three (Experiment 2: the thesis's good
     three-finger grasp has the hand directly above the roll)."""
     approach = approach or ("side" if contacts == 2 else "above")
@@ -118,13 +118,13 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     # The guarded move's position term (the reach steps have their own key) approaches slowly:
     # a 0.25 kg roll tips over under about 0.9 N at grasp height. The sliding grasp's progress
     # is not monotonic (a contact's force dips while the hand turns): it is judged over
-    # STALL_WINDOW_S (the thesis's trials took about 20 s to converge). Session 6: with 8 s
+    # STALL_WINDOW_S (the thesis's trials took about 20 s to converge). With 8 s
     # instead of 4 s, 3 of the first 8 trials that had stalled at 4 s converged (a trial that
     # converges within 4 s runs identically either way).
     # The load-cell contact threshold is 0.15 N here (the default 0.25 N guards against a tip
     # moving fast through air, up to 0.15 N): sliding members of r23 press about 0.5 N each and
     # dipped under 0.25 N for a few cycles, dropping out of the virtual contact (measured,
-    # session 6: 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
+    # 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
     # Two virtual fingers: the moment residual's gain is doubled (MOMENT_RESIDUAL_GAIN says why).
     overrides = {"pi_gm.phi_p": Override(gain=1.5)}
     if contacts == 2:

@@ -26,13 +26,13 @@ from cbl.runtime.program import Hooks
 NAMES = ("r1", "r2", "r3")
 # How far inside the object's surface the guarded move aims each fingertip centre [m] (the tips
 # start 5 mm or more outside it; the set-up knows the object's radius, the controller does not).
-# Session 8, seed 0: at 5 mm a roll nudged 1.4 cm by the reach in left every target in free air
+# Measured on seed 0: at 5 mm a roll nudged 1.4 cm by the reach in left every target in free air
 # (trial 13 ended with no tip touching) and a high F3 stopped short of the roll's top; at 15 mm
 # 26/30 trials converged, against 24/30.
 GUARD_DEPTH_M = 0.015
 # Side start: the first reach ends this far back along the approach axis [m], then the reach in
 # slides the open fingers past the object's sides; tilts under VIA_BELOW_TILT_RAD go there via the
-# untilted pose (see trial_program). Session 8: at -0.5 a start tilted -0.47 rad (trial 15 of
+# untilted pose (see trial_values). At -0.5 a start tilted -0.47 rad (trial 15 of
 # seed 1) was still swinging its fingers round the roll when the 3 s reach ended, and the reach in
 # knocked the roll off the table; via the untilted pose it converges.
 BACK_M = 0.10

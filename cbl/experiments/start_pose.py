@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cbl.robot.coupling import full_from_actuated
+from cbl.robot.params import default_params
 from cbl.robot.resources import contact_frame
 from cbl.robot.transforms import rot_axis
 
@@ -26,7 +27,7 @@ from cbl.robot.transforms import rot_axis
 PALM_DOWN = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
 # Palm facing world +y (the hand beside the object on the right arm's side), palm x up, F3 (palm
 # y) at +x: the fingers close along world x, F1 and F2 one above the other. Chosen by IK over
-# tilts +-60 deg and azimuths +-20 deg (session 6): approaching along +y every pose solved
+# tilts +-60 deg and azimuths +-20 deg (measured): approaching along +y every pose solved
 # with every arm joint at least 0.26 rad inside its limits; along +x (from the robot) the wrist
 # ran into its limits for negative tilts (palm errors up to 1.3 m + rad).
 PALM_SIDE = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
@@ -37,10 +38,8 @@ BARRETT_OPEN_REST_RAD = math.radians(90.0 - 2.46)
 
 def grasp_params():
     """Dexter with Barrett's finger zero (fully open is flat, ``proximal_rest_rad`` 87.5 deg),
-    so the open fingertips span 28 cm and close around a 10 cm roll at about 1 rad. Since
-    session 4 this is the default robot; kept so callers need not change."""
-    from cbl.robot.params import default_params
-
+    so the open fingertips span 28 cm and close around a 10 cm roll at about 1 rad. The
+    experiments pass it explicitly, so they do not depend on which rest the default table has."""
     p = default_params()
     return p.model_copy(update={"hand": p.hand.model_copy(update={"proximal_rest_rad": BARRETT_OPEN_REST_RAD})})
 
@@ -51,7 +50,7 @@ class StartPose:
     makes pi/2 - |tilt| with a vertical axis, turned by ``azimuth_rad`` about the vertical,
     fingertips centred ``offset_m`` from the object's axis at ``height_m``.
 
-    ``approach`` "above": palm down, tilt about the palm's x axis (the old set-up, sessions 1-5);
+    ``approach`` "above": palm down, tilt about the palm's x axis (the palm-down set-up);
     "side": palm facing the object's axis horizontally, tilt about the approach (palm z) axis,
     so the contact line tilts in the vertical plane across the approach.
 

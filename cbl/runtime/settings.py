@@ -78,7 +78,7 @@ def _potentials() -> dict[str, PotentialGains]:
 
 def _tolerances() -> dict[str, float]:
     # Displacement (tau_frx, tau_mrx): the force residual's gradient at its low-error threshold.
-    # Measured under pi_sgx|(r1, r23) on the towel roll (session 6): gradient = 0.07/s x error,
+    # Measured under pi_sgx|(r1, r23) on the towel roll: gradient = 0.07/s x error,
     # so 14 mm/s at phi_fr's 0.2. With 5 mm/s (right for the old 0.1 threshold) "converged"
     # meant a force residual under about 0.07: residuals at 0.05-0.09, under the 0.2 threshold
     # and still, never held, and 1 of the first 8 side-start trials of seed 0 converged (3 of 8

@@ -1,4 +1,1 @@
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).parent))
+"""Shared fixtures of the compiler tests (its helpers, strategies.py and thesis_controllers.py, are imported as tests.compiler modules)."""

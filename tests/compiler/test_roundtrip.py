@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings
 from cbl.compiler.api import check_source
 from cbl.compiler.format import ASCII, UNICODE, fmt, fmt_module
 from cbl.compiler.parse import parse, parse_expr
-from strategies import top_level
+from tests.compiler.strategies import top_level
 
 SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 

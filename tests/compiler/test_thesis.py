@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from cbl.compiler.api import check_expr, check_file, classes_of
-from thesis_controllers import ALL, TABLE_5_6
+from tests.compiler.thesis_controllers import ALL, TABLE_5_6
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cbl.robot.resources import contact_frame
-from runtime_helpers import empty_scene, run_text, upright_fingers_scene
+from tests.runtime.runtime_helpers import empty_scene, run_text, upright_fingers_scene
 
 
 def tip_position(robot, contact: str) -> np.ndarray:

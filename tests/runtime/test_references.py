@@ -32,7 +32,7 @@ def test_guarded_move_force_reference_kind_is_force():
     """sigma_f lowers to a sensor of kind Force, so the guarded move's unit(sigma_f(M)) uses the floor."""
     from cbl.compiler.api import check_source
     from cbl.runtime.program import Program
-    from runtime_helpers import empty_scene
+    from tests.runtime.runtime_helpers import empty_scene
 
     result = check_source("use dexter\nrun pi_gm|(r1)([0.5, -0.3, 0.9]) timeout 1\n", "t.cbl")
     assert result.ok

@@ -8,7 +8,7 @@ from cbl.compiler.vocabulary import load_scope
 from cbl.errors import VocabularyMismatch
 from cbl.runtime.registry import check_vocabulary, default_registry, vocabulary_problems
 from cbl.runtime.sensors.base import EachSensor
-from runtime_helpers import check
+from tests.runtime.runtime_helpers import check
 
 
 def test_shipped_registry_matches_vocabulary():

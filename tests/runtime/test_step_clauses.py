@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from cbl.runtime.settings import Override, Settings
-from runtime_helpers import run_text
+from tests.runtime.runtime_helpers import run_text
 
 HERE = "[0.50, -0.30, 0.90]"
 REACH = f"phi_p|tau_p(r1)^sigma_p(r1)({HERE})"

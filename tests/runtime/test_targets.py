@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from runtime_helpers import run_text
+from tests.runtime.runtime_helpers import run_text
 
 TARGETS = [("r1", (0.45, -0.25, 0.85)), ("r1", (0.60, -0.15, 0.80)), ("r23", (0.50, -0.35, 0.82)),
            ("l1", (0.45, 0.25, 0.85)), ("l1", (0.60, 0.15, 0.80)), ("l23", (0.50, 0.30, 0.82))]
