@@ -15,6 +15,7 @@ import sys
 import traceback
 
 from cbl.errors import CblError
+from cbl import __version__
 
 # (subcommand, module, one-line help). Order is the order `cbl --help` lists them.
 SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
@@ -48,8 +49,6 @@ def build_parser(selected: str | None = None) -> argparse.ArgumentParser:
 
 
 def _version() -> str:
-    from cbl import __version__
-
     return f"cbl {__version__}"
 
 

@@ -10,6 +10,9 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from cbl.robot import resources as res
+from cbl.robot.coupling import actuated_dofs
+from cbl.robot.urdf import build_model
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -20,10 +23,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def describe() -> dict:
     """The robot description :func:`run` prints, as plain data."""
-    from cbl.robot import resources as res
-    from cbl.robot.coupling import actuated_dofs
-    from cbl.robot.urdf import build_model
-
     model = build_model()
     joints = []
     for j in model.joints:

@@ -10,6 +10,13 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from cbl.errors import SceneError
+from cbl.world.scene import load_scene
+import io
+from cbl.cli.common import write_atomic
+from cbl.errors import UsageError
+from cbl.sim.camera import StereoHead, overview_pose, render_view
+from cbl.sim.scene_world import SceneWorld
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -25,9 +32,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _load(path: str):
-    from cbl.errors import SceneError
-    from cbl.world.scene import load_scene
-
     try:
         return load_scene(path)
     except SceneError as exc:
@@ -37,14 +41,11 @@ def _load(path: str):
 
 def write_png(image, out: Path) -> None:
     """Write an (H, W, 3) uint8 image as PNG atomically (temp file, then rename)."""
-    import io
-
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from cbl.cli.common import write_atomic
 
     out.parent.mkdir(parents=True, exist_ok=True)
     buf = io.BytesIO()
@@ -53,15 +54,11 @@ def write_png(image, out: Path) -> None:
 
 
 def _render(args) -> int:
-    from cbl.errors import UsageError
-
     if args.width < 16 or args.height < 16 or args.width > 4096 or args.height > 4096:
         raise UsageError("--width and --height must be between 16 and 4096 pixels")
     scene = _load(args.scene)
     if scene is None:
         return 1
-    from cbl.sim.camera import StereoHead, overview_pose, render_view
-    from cbl.sim.scene_world import SceneWorld
 
     sw = SceneWorld(scene, settle_s=0.5)
     try:

@@ -19,6 +19,12 @@ from pydantic import BaseModel, ConfigDict
 
 from cbl.experiments.grasp_trial import TrialOutcome, run_trial
 from cbl.experiments.start_pose import StartPose
+from cbl.world.objects import get_object
+from cbl.runtime.settings import Override, Settings
+from cbl.runtime.state import Robot
+from cbl.sim.scene_world import SceneWorld
+from cbl.world.scene import load_scene
+from cbl.experiments.start_pose import grasp_params
 
 SCHEMA_VERSION = 1
 # Object name -> (scene file, object id in it). Experiments 1-2: towel roll; 3: squirt bottle; 4:
@@ -31,8 +37,6 @@ SCENES = {"towel_roll": ("scenes/towel_roll.json", "roll"),
 def half_width_m(object_name: str) -> float:
     """How far the object's side is from its axis along the fingers' closing line (world x) [m]:
     a cylinder's radius, a box's half x size. The set-up's guarded move aims just inside it."""
-    from cbl.world.objects import get_object
-
     spec = get_object(object_name)
     return spec.dims[0] / 2 if spec.shape == "box" else spec.dims[0]
 # Height of the start pose's fingertip centroid [m] (the roll's top is at 0.952). At 0.89 the
@@ -108,10 +112,6 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     three-finger grasp has the hand directly above the roll)."""
     approach = approach or ("side" if contacts == 2 else "above")
     spread = THREE_FINGER_SPREAD_RAD if contacts == 3 else 0.0
-    from cbl.runtime.settings import Override, Settings
-    from cbl.runtime.state import Robot
-    from cbl.sim.scene_world import SceneWorld
-    from cbl.world.scene import load_scene
 
     scene_path, object_id = SCENES[object_name]
     scene = load_scene(root / scene_path)
@@ -130,7 +130,6 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     if contacts == 2:
         overrides["pi_gx.phi_mr"] = Override(gain=MOMENT_RESIDUAL_GAIN)
     settings = Settings(overrides=overrides, stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
-    from cbl.experiments.start_pose import grasp_params
 
     sw = SceneWorld(scene, grasp_params(), seed=seed)
     outcomes = []

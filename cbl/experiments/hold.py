@@ -45,7 +45,6 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-import matplotlib
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
@@ -57,13 +56,11 @@ from cbl.robot.transforms import matrix_from_quat
 from cbl.runtime.effectors.force import rigid_motions
 from cbl.runtime.program import Hooks
 from cbl.runtime.sensors.contact import ContactForce
+from cbl.runtime.sensors.residual import holding_forces
 from cbl.runtime.settings import Override, Settings
 from cbl.runtime.state import Robot
 from cbl.sim.scene_world import SceneWorld
 from cbl.world.scene import load_scene
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (after choosing the headless backend)
 
 SCHEMA_VERSION = 1
 LIFT_M = 0.10
@@ -236,8 +233,7 @@ def hold_errors(points, forces, kappa: float) -> tuple[float, float, float]:
     >>> [round(v, 3) for v in hold_errors(p, f, 60.0)]
     [0.0, 1.697, 0.0]
     """
-    centre = np.mean(points, axis=0)
-    e = np.concatenate([kappa * (centre - x) - f for x, f in zip(points, forces)])  # eq. 5.5
+    e = np.concatenate([c - f for c, f in zip(holding_forces(points, kappa), forces)])  # sigma_c - sigma_f
     items = e.reshape(-1, 3)
     q = rigid_motions(list(points))
     return (float(np.linalg.norm(items - items.mean(axis=0))), float(np.linalg.norm(e)),
@@ -285,7 +281,7 @@ class Trace(Hooks):
     def record(self):
         c = self.robot.sense()
         x = [side_point(c, s) for s in SIDES]
-        ref = [self.kappa * (np.mean(x, axis=0) - xj) for xj in x]
+        ref = holding_forces(x, self.kappa)  # sigma_c of each side
         f = [sum(self._force.leaf(c, n) for n in s) for s in SIDES]  # sigma_f of each side
         internal, raw, squeeze = hold_errors(x, f, self.kappa)
         tilt = _angle(self.grip.T @ self.relative_rotation(c)) if self.grip is not None else 0.0
@@ -393,6 +389,11 @@ def summarise(object_name, offset_m, seed, kappa, threshold, run: Trace, grasped
 
 def plot_hold(results: list[HoldResult]) -> bytes:
     """Object height, hold-objective error and per-side forces over time (one column per trial)."""
+    import matplotlib  # matplotlib, like pybullet, is imported where it is used (its import cost)
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     fig, axes = plt.subplots(3, len(results), figsize=(5 * len(results), 7), sharex="col", squeeze=False)
     for col, res in enumerate(results):
         t = np.array([s.t_s for s in res.trace])

@@ -17,6 +17,7 @@ import numpy as np
 
 from cbl.errors import RobotModelError
 from cbl.robot.params import RobotParams
+from cbl.robot.urdf import write_urdf
 
 
 @dataclass(frozen=True)
@@ -38,7 +39,6 @@ class Kinematics:
     def __init__(self, params: RobotParams | None = None, urdf_path: Path | None = None):
         import pinocchio as pin
 
-        from cbl.robot.urdf import write_urdf
 
         self._pin = pin
         path = Path(urdf_path) if urdf_path else write_urdf(params)

@@ -18,6 +18,7 @@ from cbl.errors import SimulationError
 from cbl.robot import names
 from cbl.robot.params import RobotParams, default_params
 from cbl.robot.urdf import write_urdf
+from cbl.world.objects import create_body, get_object
 
 
 @dataclass(frozen=True)
@@ -141,8 +142,6 @@ class World:
                    orientation_xyzw: Sequence[float] = (0, 0, 0, 1), *,
                    mass_kg: float | None = None, friction: float | None = None) -> ObjectHandle:
         """Create a library object (see :mod:`cbl.world.objects`) at a pose; return its handle."""
-        from cbl.world.objects import create_body, get_object
-
         if instance in self.objects:
             raise SimulationError(f"an object named {instance!r} is already in the world")
         spec = get_object(kind)

@@ -30,6 +30,8 @@ import numpy as np
 from cbl.vision.background import BackgroundCache, _head_key
 from cbl.vision.segment import DEFAULT_THRESHOLD, foreground_mask
 from cbl.vision.sensors import NoBlob, StereoVision
+from cbl.sim.camera import StereoHead
+from cbl.vision.sensors import measure_view
 
 FRAME_PERIOD_S = 0.1
 MARGIN_PX = 3
@@ -66,8 +68,6 @@ class HeldStereoVision(StereoVision):
     """
 
     def __init__(self, world, period_s: float = FRAME_PERIOD_S, margin_px: int = MARGIN_PX):
-        from cbl.sim.camera import StereoHead
-
         head = StereoHead(world)
         super().__init__(world, head, BackgroundCache(head, self_filter=True, max_images=8))
         self.period_s = period_s
@@ -118,8 +118,6 @@ class HeldStereoVision(StereoVision):
         return self._views
 
     def _measure(self) -> dict:
-        from cbl.vision.sensors import measure_view
-
         return {cam: measure_view(cam, self.head.render(cam), self.background.image(cam),
                                   axis_scale=self.axis_scale)
                 for cam in ("cam_l", "cam_r")}

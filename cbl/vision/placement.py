@@ -6,6 +6,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from cbl.sim.servo import JointServo
+from cbl.sim.world import World
+from cbl.vision.head import look_at
+from cbl.world.objects import get_object
 
 
 @dataclass(frozen=True)
@@ -53,11 +57,6 @@ def place_object(kind: str, xy_m, yaw_rad: float = 0.0, *, look: bool = True,
     Returns:
         (world, servo, truth) -- the caller closes the world.
     """
-    from cbl.sim.servo import JointServo
-    from cbl.sim.world import World
-    from cbl.vision.head import look_at
-    from cbl.world.objects import get_object
-
     world = World()
     servo = JointServo(world)
     spec = get_object(kind)

@@ -25,6 +25,7 @@ from cbl.vision.head import head_axes, image_centre_px, image_jacobian
 from cbl.vision.moments import AXIS_SCALE, Ellipse2, ellipse_of_mask
 from cbl.vision.segment import DEFAULT_MIN_AREA_PX, DEFAULT_THRESHOLD, blob_mask
 from cbl.vision.triangulate import PinholeCamera
+from cbl.sim.camera import StereoHead
 
 
 @dataclass(frozen=True)
@@ -86,7 +87,6 @@ class StereoVision:
         if method not in self.METHODS:
             raise ValueError(f"method must be one of {self.METHODS}, not {method!r}")
         self.method = method
-        from cbl.sim.camera import StereoHead
 
         self.world = world
         self.head = head or StereoHead(world)

@@ -15,6 +15,9 @@ from importlib import resources
 import numpy as np
 
 from cbl.vision.errors import VisionError
+from cbl.vision.features import features3
+from cbl.vision.placement import place_object
+from cbl.vision.sensors import StereoVision, ellipse
 
 # Table x, y [m], yaw [rad]. Between the hands (fingertips hang at x 0.45, y +-0.25, 6 cm
 # above the table in the ready pose), where no hand or forearm hides the object from the head.
@@ -65,10 +68,6 @@ def appendix_b() -> dict[str, tuple[float, float, float]]:
 
 def measure_object(kind: str, pose: tuple[float, float, float]) -> Measurement:
     """Place ``kind`` at ``pose`` and measure it with both methods."""
-    from cbl.vision.features import features3
-    from cbl.vision.placement import place_object
-    from cbl.vision.sensors import StereoVision, ellipse
-
     x, y, yaw = pose
     world, _, truth = place_object(kind, (x, y), yaw)
     book = appendix_b().get(kind, (None, None, None))

@@ -38,6 +38,11 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from cbl.errors import SceneError
 from cbl.robot.params import RobotParams, default_params
+from cbl.robot.coupling import actuated_dofs
+from cbl.robot.names import all_joints
+from cbl.world.objects import library
+from cbl.robot import names
+from cbl.robot.coupling import finger_dof, spread_dof
 
 SCHEMA_VERSION = 1
 
@@ -162,10 +167,6 @@ def _shoulders(params: RobotParams) -> list[np.ndarray]:
 
 def check_scene(scene: Scene, params: RobotParams | None = None) -> list[SceneIssue]:
     """Semantic checks of a parsed scene: objects, masses, poses, reach, joints."""
-    from cbl.robot.coupling import actuated_dofs
-    from cbl.robot.names import all_joints
-    from cbl.world.objects import library
-
     p = params or default_params()
     lay = p.layout
     lib = library()
@@ -234,9 +235,6 @@ def check_scene(scene: Scene, params: RobotParams | None = None) -> list[SceneIs
 
 
 def _limits(p: RobotParams) -> dict[str, tuple[float, float]]:
-    from cbl.robot import names
-    from cbl.robot.coupling import finger_dof, spread_dof
-
     lim: dict[str, tuple[float, float]] = {}
     for side in names.SIDES:
         for i, jl in enumerate(p.wam.limits):

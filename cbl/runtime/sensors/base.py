@@ -14,7 +14,6 @@ from typing import ClassVar
 
 import numpy as np
 
-from cbl.errors import RuntimeFailure
 from cbl.runtime.resources import BoundResource
 
 
@@ -54,18 +53,3 @@ class EachSensor(Sensor):
 
     def read(self, cycle, resources):
         return np.concatenate([self.item(cycle, r) for r in resources])
-
-
-class NotYetImplemented(Sensor):
-    """A declared transform whose physics belongs to a later issue: refused at plan time, with
-    the issue that will implement it (never a silent fake)."""
-
-    issue: ClassVar[str] = ""
-
-    def check(self, resources, context) -> None:
-        raise RuntimeFailure(f"not implemented yet: {self.name} ({self.issue})", code="not-implemented",
-                             hint="the vision transforms arrive with cbl.vision; use a constant "
-                             "reference for now")
-
-    def read(self, cycle, resources):  # pragma: no cover - check() refuses first
-        raise RuntimeFailure(f"not implemented yet: {self.name} ({self.issue})", code="not-implemented")

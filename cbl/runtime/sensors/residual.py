@@ -135,6 +135,14 @@ class GraspForceReference(Sensor):
 
     def read(self, cycle, resources):
         x = [self._position.item(cycle, r) for r in resources]
-        c = np.mean(x, axis=0)
-        k = cycle.robot.settings.kappa_gf
-        return np.concatenate([k * (c - xj) for xj in x])
+        return np.concatenate(holding_forces(x, cycle.robot.settings.kappa_gf))
+
+
+def holding_forces(points, kappa_gf: float) -> list[np.ndarray]:
+    """kappa_gf (centroid - x_j) for each contact position x_j [N] (eq. 5.5).
+
+    >>> [f.tolist() for f in holding_forces([np.zeros(3), np.array([0.1, 0.0, 0.0])], 20.0)]
+    [[1.0, 0.0, 0.0], [-1.0, 0.0, 0.0]]
+    """
+    c = np.mean(points, axis=0)
+    return [kappa_gf * (c - xj) for xj in points]
