@@ -6,10 +6,12 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict
 
+from cbl.runtime.endings import Status as StepStatus
+
 SCHEMA_VERSION = 1
 
-Status = Literal["converged", "objective-holds", "completed", "converged-without-objective", "stalled",
-                 "timeout", "dropped", "fault", "interrupted"]
+# The statuses of cbl.runtime.endings.Status, as the strings result.json stores.
+Status = Literal[tuple(s.value for s in StepStatus)]
 
 
 class _Model(BaseModel):
