@@ -3,8 +3,9 @@
 # open hand's fingertip reach via the untilted drawn-back pose (the set-up's choice for side
 # starts tilted under -0.3 rad) to the drawn-back pose, the reach in to the start pose, each
 # fingertip's guarded move toward the object (eq. 5.13, its targets inside the object, so it
-# ends on its time limit or a stall), then the sliding grasp (eq. 4.31) until the force and moment residuals hold. The reach moves the arm only: the open hand
-# posture is its superior (tau_k's task null space leaves the fingers still).
+# ends on its time limit or a stall), then the sliding grasp (eq. 4.31) until the force and
+# moment residuals hold. The reach moves the arm only: the open hand posture is its superior
+# (tau_k's task null space leaves the fingers still).
 use dexter
 
 # the open hand: spread and the three flexions [rad]
