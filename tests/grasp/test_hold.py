@@ -86,6 +86,7 @@ def box():
     return run_hold("cracker_box", 0.0), run_hold("cracker_box", 0.08)
 
 
+@pytest.mark.sim
 def test_towel_roll_is_lifted_10_cm_and_held(roll):
     """The roll ends at least 9.5 cm higher, never dropped, with the hold objective's internal-
     force error under its threshold for the whole 2 s hold and each side pressing over 2.1 N."""
@@ -98,6 +99,7 @@ def test_towel_roll_is_lifted_10_cm_and_held(roll):
     assert min(roll.force_mean_n) > 2.1
 
 
+@pytest.mark.sim
 def test_grasp_force_controller_drives_the_squeeze_to_its_reference(roll):
     """During the hold the squeeze along the contact line, the part of the error tau_gf acts on,
     stays within 0.1 N of sigma_c, and the roll turns less than 5 degrees in the grasp."""
@@ -105,6 +107,7 @@ def test_grasp_force_controller_drives_the_squeeze_to_its_reference(roll):
     assert roll.object_tilt_max_rad < math.radians(5)
 
 
+@pytest.mark.sim
 def test_box_far_from_its_centre_drops_the_hold_objective_near_it_holds(box):
     """Grasped at its centre the box is lifted and held; grasped 8 cm from it, the box pivots
     in the grasp, its internal-force error exceeds the threshold during the hold (several times

@@ -64,6 +64,7 @@ def slid():
     return log, fr, mr, moved
 
 
+@pytest.mark.sim
 def test_sliding_reaches_low_residuals(slid):
     """The force residual falls under 0.1 and the moment residual under 0.005 N m while both
     virtual fingers touch, and the roll is not pushed away (< 1 cm)."""
@@ -74,6 +75,7 @@ def test_sliding_reaches_low_residuals(slid):
     assert moved < 0.01
 
 
+@pytest.mark.sim
 def test_sliding_keeps_contact_with_a_light_force(slid):
     """During sliding both virtual fingers touch almost always, each pressing between 0.3 and
     2.5 N (kappa_f = 1 N)."""

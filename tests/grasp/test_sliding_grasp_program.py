@@ -25,6 +25,7 @@ from cbl.world.scene import load_scene  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.sim
 def test_sliding_grasp_program_ends_grasped_perpendicular_to_the_roll():
     check = check_file(str(ROOT / "programs/sliding_grasp.cbl"))
     settings = load_settings(ROOT / "programs/sliding_grasp.settings.json")

@@ -4,6 +4,7 @@ pre-grasp leaves the fingertips around the roll without touching it."""
 
 from __future__ import annotations
 
+import pytest
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +32,7 @@ def judge(robot):
     return centre, axis, fingertips(w, ("r1", "r2", "r3")), force
 
 
+@pytest.mark.sim
 def test_rmaj3_at_right_angle_makes_the_fingertip_plane_normal_perpendicular_to_the_axis():
     """pi_rmaj3|(r1, r2, r3)(pi / 2) from vision turns the hand until the normal of the
     fingertips' plane is within 10 degrees of perpendicular to the roll's true axis (the ready
@@ -52,6 +54,7 @@ def pregrasp_text() -> str:
     return "\n".join(lines[:runs[3] + 1]) + "\n"
 
 
+@pytest.mark.sim
 def test_pregrasp_reach_straddles_the_roll_perpendicular_without_touching():
     """The reach steps of programs/localize_reach_grasp.cbl (lift with the fingers held open,
     pi_rmaj2|(r1, r23)(pi / 2) over the roll, then lowered around it), on Dexter with Barrett's

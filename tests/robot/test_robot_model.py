@@ -65,6 +65,7 @@ def _pybullet_fk_and_jacobians(q_by_name):
         w.close()
 
 
+@pytest.mark.sim
 def test_pybullet_and_pinocchio_agree_on_fingertips(kin):
     """Fingertip positions, orientations and Jacobians agree between PyBullet and Pinocchio."""
     import pybullet as pb

@@ -11,6 +11,7 @@ from cbl.sim.contacts import merged_contact, tip_contacts
 from cbl.sim.loadcell import LoadCells, estimate_contact
 
 
+@pytest.mark.sim
 def test_servo_holds_ready_pose(world):
     """With gravity compensation the servo holds the ready pose to within 1e-4 rad."""
     q0, _ = world.joint_state()
@@ -19,6 +20,7 @@ def test_servo_holds_ready_pose(world):
     assert np.abs(q1 - q0).max() < 1e-4
 
 
+@pytest.mark.sim
 def test_servo_tracks_commands_and_clips_to_limits(world):
     """Arm and finger targets are reached and a target beyond a limit stops at the limit."""
     s = world.servo
@@ -31,6 +33,7 @@ def test_servo_tracks_commands_and_clips_to_limits(world):
     assert q["left_j6"] <= 1.6 + 1e-3 and q["left_j6"] == pytest.approx(1.6, abs=5e-3)
 
 
+@pytest.mark.sim
 def test_spread_moves_f1_and_f2_together(world):
     """One spread command turns F1 and F2 by the same angle."""
     world.servo.command({"right_spread": 0.8})
@@ -40,6 +43,7 @@ def test_spread_moves_f1_and_f2_together(world):
     assert q["right_f2_spread"] == pytest.approx(q["right_f1_spread"], abs=0.005)
 
 
+@pytest.mark.sim
 def test_breakaway_proximal_stops_distal_keeps_closing(world):
     """A finger closing on an obstacle at its proximal link breaks away: the proximal joint
     stops, the distal joint closes on alone."""
@@ -72,6 +76,7 @@ def test_breakaway_proximal_stops_distal_keeps_closing(world):
     assert q["right_f3_prox"] < 0.02 and q["right_f3_dist"] < 0.02
 
 
+@pytest.mark.sim
 def test_free_finger_does_not_break_away(world):
     """A finger closing in free space keeps distal = proximal / 3 all the way."""
     world.servo.command({"right_f2": 2.4})
@@ -119,6 +124,7 @@ def _press_case(world, kind, press):
 
 
 @pytest.mark.parametrize("kind", ["box", "towel_roll"])
+@pytest.mark.sim
 def test_loadcell_contact_matches_ground_truth(world, kind, press):
     """A fingertip pressed on a box and on the towel roll: the load-cell contact point lies
     within 2 mm of PyBullet's contact and its normal within 5 degrees."""
@@ -139,6 +145,7 @@ def test_loadcell_contact_matches_ground_truth(world, kind, press):
     assert 10 < np.degrees(np.arccos(-truth[1] @ direction)) or kind == "box"  # tilted normal
 
 
+@pytest.mark.sim
 def test_loadcell_reads_zero_without_contact(world):
     """With no contact the weight-compensated load cells read under the threshold."""
     world.settle(0.2)

@@ -26,6 +26,7 @@ def towel_world():
     sw.close()
 
 
+@pytest.mark.sim
 def test_head_cameras_see_the_towel_roll(towel_world):
     """Both head cameras show the towel roll in the segmentation mask where K projects it."""
     from cbl.sim.camera import StereoHead
@@ -45,6 +46,7 @@ def test_head_cameras_see_the_towel_roll(towel_world):
         assert image.rgb.shape == (240, 320, 3)
 
 
+@pytest.mark.sim
 def test_reset_is_bit_exact(towel_world):
     """After running and resetting, joint states and object poses equal the initial ones
     exactly, and replaying the same commands gives the same trajectory bit for bit."""
@@ -66,6 +68,7 @@ def test_reset_is_bit_exact(towel_world):
                           np.concatenate([*second[0], *second[1]]))
 
 
+@pytest.mark.sim
 def test_same_seed_same_noisy_readings():
     """Two worlds with the same seed give identical noisy load-cell readings."""
     from cbl.sim.loadcell import LoadCells
@@ -150,6 +153,7 @@ def test_cli_scene_check_bad_file(tmp_path):
     assert ok.returncode == 0 and "OK" in ok.stdout
 
 
+@pytest.mark.sim
 def test_cli_scene_render_writes_png(tmp_path):
     """`cbl scene render` writes a PNG image of the scene."""
     out = tmp_path / "towel.png"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 import json
 import subprocess
 import sys
@@ -23,6 +24,7 @@ def _strip_wall(data: dict) -> dict:
     return data
 
 
+@pytest.mark.sim
 def test_run_writes_results_and_plot(tmp_path):
     """A reach program exits 0, reports its step, and leaves result.json and a PNG per step."""
     out = tmp_path / "out"
@@ -40,6 +42,7 @@ def test_run_writes_results_and_plot(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.sim
 def test_json_flag_prints_the_result(tmp_path):
     """--json prints the same result.json on stdout, progress going to stderr."""
     prog = tmp_path / "reach.cbl"
@@ -50,6 +53,7 @@ def test_json_flag_prints_the_result(tmp_path):
     assert "step 1/1" in r.stderr
 
 
+@pytest.mark.sim
 def test_same_seed_same_result(tmp_path):
     """Two runs under one seed give identical results apart from wall-clock times."""
     prog = tmp_path / "reach.cbl"
@@ -82,6 +86,7 @@ def test_refused_controller_names_the_program_line(tmp_path):
     assert not (tmp_path / "o" / "result.json").exists()
 
 
+@pytest.mark.sim
 def test_failed_step_ends_the_program_with_exit_1(tmp_path):
     """A step that stalls ends the program: exit 1, later steps never run."""
     prog = tmp_path / "p.cbl"
@@ -102,6 +107,7 @@ def test_checker_errors_exit_1_and_missing_program_exits_2(tmp_path):
     assert cbl("run", tmp_path / "missing.cbl").returncode == 2
 
 
+@pytest.mark.sim
 def test_ctrl_c_writes_the_results_so_far(tmp_path):
     """Ctrl-C during a step ends the run with exit 130 and a result.json holding the finished step
     and the interrupted one (written atomically: it parses)."""

@@ -14,6 +14,7 @@ def tip_position(robot, contact: str) -> np.ndarray:
     return robot.world.link_pose(contact_frame(contact))[0]
 
 
+@pytest.mark.sim
 def test_eq_3_5_gradient_matches_finite_differences():
     """J^T K e of the position controller equals -d phi/d q by central differences (eq. 3.5, 3.14)."""
     from cbl.runtime.effectors.kinematic import PositionJacobian
@@ -53,6 +54,7 @@ def test_eq_3_5_gradient_matches_finite_differences():
 
 
 @pytest.mark.parametrize("contact,target", [("r1", (0.50, -0.30, 0.90)), ("l1", (0.45, 0.20, 0.85))])
+@pytest.mark.sim
 def test_position_reach_converges_within_millimetres(contact, target):
     """phi_p|tau_p(c)^sigma_p(c)(x) converges and the fingertip ends within 5 mm of x."""
     x = ", ".join(f"{v:.2f}" for v in target)
@@ -64,6 +66,7 @@ def test_position_reach_converges_within_millimetres(contact, target):
     assert step.objectives[0].error < 0.005
 
 
+@pytest.mark.sim
 def test_posture_subject_to_position_keeps_the_fingertip():
     """A posture controller under a position controller lowers the posture error while the
     fingertip stays within 5 mm of its target (task null space of tau_p)."""
@@ -79,6 +82,7 @@ def test_posture_subject_to_position_keeps_the_fingertip():
     assert posture.errors[-1] < 0.5 * posture.errors[0]
 
 
+@pytest.mark.sim
 def test_set_reference_servos_to_the_nearest_member():
     """With two reference positions the controller goes to the one nearer the fingertip (eq. 3.5)."""
     run, _, robot = run_text("use dexter\nrun phi_p|tau_p(r1)^sigma_p(r1)"
@@ -87,6 +91,7 @@ def test_set_reference_servos_to_the_nearest_member():
     assert np.linalg.norm(robot.final_tip["r1"] - [0.50, -0.30, 0.90]) < 0.005
 
 
+@pytest.mark.sim
 def test_plane_reference_puts_three_contacts_on_a_plane():
     """plane(centroid, cone(z, pi/2)) moves r1, r2, r3 onto a vertical plane through their
     centroid (eq. 7.10-7.13): the smallest spread of the contacts off that plane vanishes."""
@@ -101,6 +106,7 @@ def test_plane_reference_puts_three_contacts_on_a_plane():
     assert np.linalg.svd(horizontal, compute_uv=False)[-1] < 0.005
 
 
+@pytest.mark.sim
 def test_virtual_contact_moves_the_centroid_of_its_members():
     """phi_p on r23 = {r2, r3} moves the average of r2 and r3 to the target (eq. 4.32-4.34)."""
     run, _, robot = run_text("use dexter\nrun phi_p|tau_p(r23)^sigma_p(r23)([0.45, -0.30, 0.88]) timeout 5\n")
@@ -109,6 +115,7 @@ def test_virtual_contact_moves_the_centroid_of_its_members():
     assert np.linalg.norm(centroid - [0.45, -0.30, 0.88]) < 0.005
 
 
+@pytest.mark.sim
 def test_force_controller_presses_the_table_to_its_reference():
     """After a reach just above the table, phi_f on r1 reaches a 2 N downward force within 10%."""
     run, _, robot = run_text("use dexter\n"
@@ -121,6 +128,7 @@ def test_force_controller_presses_the_table_to_its_reference():
     assert abs(np.linalg.norm(f) - 2.0) < 0.2 and f[2] < -1.8
 
 
+@pytest.mark.sim
 def test_state_bit_drops_when_an_objective_stops_holding():
     """An objective that held after its step drops out of the state when the next step moves
     the fingertip away (eq. 3.38-3.39, re-evaluated for controllers no longer running)."""
@@ -135,6 +143,7 @@ def test_state_bit_drops_when_an_objective_stops_holding():
     assert run.state_bits == second.state_bits
 
 
+@pytest.mark.sim
 def test_unreachable_target_stalls_before_its_timeout():
     """A reach far outside the workspace ends as stalled (not converged) well before the limit."""
     run, _, _ = run_text("use dexter\nrun phi_p|tau_p(r1)^sigma_p(r1)([2.0, -0.30, 0.90]) timeout 20\n")

@@ -13,6 +13,7 @@ REACH = f"phi_p|tau_p(r1)^sigma_p(r1)({HERE})"
 PROGRAM = f"use dexter\nobjective here = phi_p^sigma_p(r1)({HERE})\nrun {REACH} until converged timeout 5\n"
 
 
+@pytest.mark.sim
 def test_for_runs_its_whole_time_and_succeeds():
     """A converged controller under ``for 1`` keeps running 1 s, then the step is completed."""
     run, program, _ = run_text(PROGRAM + f"run {REACH} while here for 1\n")
@@ -24,6 +25,7 @@ def test_for_runs_its_whole_time_and_succeeds():
     assert run.state_bits.endswith("1")
 
 
+@pytest.mark.sim
 def test_while_drops_the_step_when_its_objective_stops_holding():
     """Moving the fingertip away from where ``here`` holds ends the step ``dropped`` early."""
     run, _, _ = run_text(PROGRAM + "run phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.80]) while here timeout 5\n")
@@ -34,6 +36,7 @@ def test_while_drops_the_step_when_its_objective_stops_holding():
 
 
 @pytest.mark.parametrize("away_m,status", [(0.015, "completed"), (0.04, "dropped")])
+@pytest.mark.sim
 def test_while_allows_an_excursion_shorter_than_the_settling_window(away_m, status):
     """Starting 1.5 cm from ``here`` (threshold 1 cm by a settings override) the reach back is
     under the threshold within the 0.25 s window and the step completes; from 4 cm it takes

@@ -12,6 +12,7 @@ TARGETS = [("r1", (0.45, -0.25, 0.85)), ("r1", (0.60, -0.15, 0.80)), ("r23", (0.
 
 
 @pytest.mark.parametrize("contact,target", TARGETS, ids=[f"{c}-{t}" for c, t in TARGETS])
+@pytest.mark.sim
 def test_reach_table_targets_with_each_hand(contact, target):
     """Either hand's contact reaches points 5-10 cm above the table within 5 mm, as PyBullet measures it."""
     x = ", ".join(f"{v:.2f}" for v in target)
@@ -23,6 +24,7 @@ def test_reach_table_targets_with_each_hand(contact, target):
     assert np.linalg.norm(where - np.array(target)) < 0.005
 
 
+@pytest.mark.sim
 def test_orientation_controller_turns_the_fingertip_frame():
     """phi_r|tau_r(r1)^sigma_r(r1)(r) lowers the orientation error below its low-error threshold."""
     from cbl.compiler.api import check_expr
@@ -35,6 +37,7 @@ def test_orientation_controller_turns_the_fingertip_frame():
     assert track.errors[-1] < 0.5 * track.errors[0], (track.errors[0], track.errors[-1])
 
 
+@pytest.mark.sim
 def test_watched_vision_objective_without_a_blob_does_not_end_the_step():
     """An objective only watched (not running) whose camera sees no blob reads "no value" and
     does not hold, while the running reach converges."""

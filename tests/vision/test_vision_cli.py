@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import pytest
 import json
 import subprocess
 import sys
 
 
+@pytest.mark.sim
 def test_measure_writes_table_json_and_png(tmp_path):
     """Measuring the towel roll at one pose prints its row, exits 0 and writes JSON and PNG
     with a centroid error under 1 cm."""

@@ -3,11 +3,13 @@ grasped from vision alone (issue 6), judged against the simulator's true roll po
 
 from __future__ import annotations
 
+import pytest
 import json
 import subprocess
 import sys
 
 
+@pytest.mark.sim
 def test_one_trial_ends_grasped_with_the_roll_in_place(tmp_path):
     """At the first seeded trial position the shipped program ends grasped: the command prints
     'grasped 1/1' and writes vision_trials.json in which both virtual fingers' residuals have

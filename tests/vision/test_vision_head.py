@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 import numpy as np
 
 from cbl.vision.head import head_axes, image_jacobian, look_at
@@ -13,6 +14,7 @@ def _camera(head, name):
     return PinholeCamera(name, head.intrinsics, t)
 
 
+@pytest.mark.sim
 def test_image_jacobian_matches_finite_differences():
     """d(u, v)/d(pan, tilt) of world points agrees with central differences of the simulated
     head's camera poses to 0.1 % at seeded random head poses."""
@@ -41,6 +43,7 @@ def test_image_jacobian_matches_finite_differences():
                 assert np.allclose(jac, numeric, rtol=1e-3, atol=0.05)
 
 
+@pytest.mark.sim
 def test_look_at_centres_the_point_between_the_two_images():
     """After look_at a point projects onto the image centre's row in both cameras, and
     symmetrically about the centre column."""

@@ -18,6 +18,7 @@ CASES = [  # (object, table position [m], yaw [rad]); the roll stands, the box l
 
 
 @pytest.mark.parametrize("kind,xy,yaw", CASES)
+@pytest.mark.sim
 def test_features_match_the_objects_geometry(placed, kind, xy, yaw):
     """Centroid within 1 cm, length within 15 %, eccentricity within 20 % and elevation within
     10 degrees of the object's true geometry."""
@@ -29,6 +30,7 @@ def test_features_match_the_objects_geometry(placed, kind, xy, yaw):
     assert abs(f.elevation_rad - truth.elevation_rad) < math.radians(10)
 
 
+@pytest.mark.sim
 def test_background_subtraction_finds_exactly_the_object(placed):
     """The blob is the object's pixels in the simulator's segmentation (ground truth, tests
     only) in both cameras, and taking the background leaves the rendered image unchanged."""
@@ -42,6 +44,7 @@ def test_background_subtraction_finds_exactly_the_object(placed):
         assert np.array_equal(again.rgb, view.image.rgb)
 
 
+@pytest.mark.sim
 def test_empty_scene_says_no_blob_in_the_left_camera():
     """With nothing on the table every transform raises NoBlobError naming cam_l."""
     from cbl.sim.world import World
@@ -58,6 +61,7 @@ def test_empty_scene_says_no_blob_in_the_left_camera():
             vision.sigma_phi("cam_l", "cam_r")
 
 
+@pytest.mark.sim
 def test_object_out_of_view_says_no_blob_in_that_camera(placed):
     """With the head turned away from the object the transforms name the camera that lost it."""
     world, vision, _ = placed("towel_roll", (0.5, -0.15))
@@ -66,6 +70,7 @@ def test_object_out_of_view_says_no_blob_in_that_camera(placed):
         vision.sigma_cent3("cam_l", "cam_r")
 
 
+@pytest.mark.sim
 def test_thesis_axes_method_localises_the_box_within_three_centimetres(placed):
     """Eq. 7.2-7.4 as written (triangulating c and c +- maj2) is biased by perspective but
     still localises the lying box within 3 cm and finds it horizontal within 10 degrees."""
@@ -76,6 +81,7 @@ def test_thesis_axes_method_localises_the_box_within_three_centimetres(placed):
 
 
 @pytest.mark.parametrize("xy", [(0.48, -0.12), (0.56, -0.03)])
+@pytest.mark.sim
 def test_standing_roll_major_axis_is_within_two_degrees_of_its_axis(placed, xy):
     """The upright roll's sigma_maj3 (direction from the two images' major axes) is within 2
     degrees of its true axis, where the outline's principal axis leaned 3.5-5.2 degrees: a

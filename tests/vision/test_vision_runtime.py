@@ -41,6 +41,7 @@ def true_centroids_px(world, instance: str = "roll") -> dict[str, np.ndarray]:
     return out
 
 
+@pytest.mark.sim
 def test_empty_scene_ends_tracking_not_converged_naming_the_camera():
     """With nothing on the table the tracking step faults with no-blob naming cam_l, and the
     reach after it never runs."""
@@ -52,6 +53,7 @@ def test_empty_scene_ends_tracking_not_converged_naming_the_camera():
     assert "cam_l" in steps[0].message and not trial.result.ok
 
 
+@pytest.mark.sim
 def test_object_out_of_view_ends_tracking_naming_the_camera():
     """With the head turned away from the roll (pan 1.2 rad) no camera sees it: the tracking
     step ends not converged, naming cam_l, and nothing downstream runs."""
@@ -61,6 +63,7 @@ def test_object_out_of_view_ends_tracking_naming_the_camera():
     assert [s.status for s in trial.result.steps] == ["fault"]
 
 
+@pytest.mark.sim
 def test_stereo_sensor_names_the_camera_that_lost_the_blob():
     """A roll seen by cam_l only (head panned so that it leaves cam_r's view): a reach that
     needs sigma_cent3 faults naming cam_r, and the fingertips have not moved."""
@@ -76,6 +79,7 @@ def test_stereo_sensor_names_the_camera_that_lost_the_blob():
     assert np.abs(trial.measured - start["tips"]).max() < 1e-3
 
 
+@pytest.mark.sim
 def test_frames_are_held_for_a_tenth_of_a_second():
     """The stereo pair is measured at 10 Hz of simulated time, not every 5 ms cycle."""
     from cbl.runtime.sensors.vision import vision_of
@@ -87,6 +91,7 @@ def test_frames_are_held_for_a_tenth_of_a_second():
     assert abs(frames - time_s / 0.1) <= 2
 
 
+@pytest.mark.sim
 def test_tracking_centres_the_blob_in_the_left_image():
     """eq. 7.1 converges and leaves the roll's true blob centroid within 5 px of cam_l's
     image centre."""
@@ -96,6 +101,7 @@ def test_tracking_centres_the_blob_in_the_left_image():
     assert np.linalg.norm(trial.measured["cam_l"] - [160, 120]) < 5.0
 
 
+@pytest.mark.sim
 def test_tracking_with_vergence_centres_the_blob_in_both_images():
     """Pan-tilt on cam_l with cam_r's vergence subject to it (programs/track_stereo.cbl)
     centres the true blob centroid within 5 px in both images."""
