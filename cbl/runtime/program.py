@@ -102,7 +102,8 @@ class Program:
         self.check = check
         self.settings = settings or Settings()
         self.registry = check_vocabulary(check.scope, registry)
-        self.settings.check_names(list(check.scope.defs) + list(check.objectives), check.scope.potentials)
+        self.settings.check_names(list(check.scope.defs) + list(check.objectives), check.scope.potentials,
+                                  check.module.path if check.module is not None else "the program")
         ctx = PlanContext(check.scope, self.registry, self.settings, scene)
         self.objectives: list[tuple[str, object]] = []
         seen: set[str] = set()

@@ -26,6 +26,7 @@ out keep their defaults.
 
 from __future__ import annotations
 
+import difflib
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Literal
@@ -169,7 +170,7 @@ class Settings(_Model):
                     return o
         return Override()
 
-    def check_names(self, names: Iterable[str], potentials: Iterable[str]) -> None:
+    def check_names(self, names: Iterable[str], potentials: Iterable[str], program: str = "the program") -> None:
         """Refuse settings a program cannot use: a potential with no gain, or an override key
         that names no definition or objective in ``names`` (or no potential after its dot).
 
@@ -185,9 +186,12 @@ class Settings(_Model):
         for key in self.overrides:
             name, _, potential = key.partition(".")
             if name not in names or (potential and potential not in potentials):
-                what = f"potential {potential}" if name in names else f"definition or objective {name}"
-                raise SettingsError(f"override {key!r} names no {what} of the program",
-                                    hint="keys are DEF.POTENTIAL (pi_gm.phi_p) or OBJECTIVE (held)")
+                what, wrong, known = ((f"potential {potential}", potential, potentials) if name in names
+                                      else (f"definition or objective {name}", name, names))
+                near = difflib.get_close_matches(wrong, sorted(known), n=1)
+                raise SettingsError(f"override {key!r} names no {what} of {program}",
+                                    hint=(f"did you mean {near[0]}? " if near else "")
+                                    + "keys are DEF.POTENTIAL (pi_gm.phi_p) or OBJECTIVE (held)")
 
 
 def load_settings(path) -> Settings:
