@@ -10,7 +10,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from cbl.cli.common import write_atomic
+from cbl.fileio import write_atomic
 from cbl.experiments.hold import describe, plot_hold, run_hold
 
 HERE = Path(__file__).parent
