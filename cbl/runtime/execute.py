@@ -9,7 +9,8 @@ Each control cycle (``Settings.control_period_s``):
    from every Jacobian) and the plan is evaluated again, so the other DOFs make up for it;
    whatever remains is clipped, so a command never leaves the limits;
 4. update every objective's track (state bits cover objectives no longer running, eq. 3.39);
-5. stop when the step's end condition holds, when it stalls or times out, else command and step.
+5. stop when one of the step's end conditions (:mod:`cbl.runtime.endings`, one per clause,
+   checked in order) ends it, else command and step.
 """
 
 from __future__ import annotations
