@@ -6,8 +6,11 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from cbl.compiler.diagnostics import render
 from cbl.errors import UsageError
-from cbl.fileio import write_atomic  # noqa: F401 - the subcommands write through it
+from cbl.fileio import write_atomic
+
+__all__ = ["print_diagnostics", "read_text", "write_atomic"]
 
 
 def read_text(path: str) -> str:
@@ -24,8 +27,6 @@ def read_text(path: str) -> str:
 
 
 def print_diagnostics(diagnostics, sources: dict[str, str], stream=None) -> None:
-    from cbl.compiler.diagnostics import render
-
     stream = stream or sys.stdout
     for d in diagnostics:
         print(render(d, sources), file=stream)

@@ -42,6 +42,7 @@ CODES: dict[str, str] = {
     "scene": "the scene file a program names is missing or not a valid scene (cbl/runtime/preflight.py)",
     "no-implementation": "a declared resource the robot named by 'use' does not have (cbl/runtime/preflight.py)",
     "unused-param": "a definition parameter that the body never uses",
+    "bind": "a value bound from Python to a constant the program does not declare, or of another shape",
     "internal": "a bug in cbl",
 }
 

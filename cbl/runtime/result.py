@@ -6,10 +6,12 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict
 
+from cbl.runtime.endings import Status as StepStatus
+
 SCHEMA_VERSION = 2
 
-Status = Literal["converged", "objective-holds", "completed", "converged-without-objective", "stalled",
-                 "timeout", "dropped", "fault", "interrupted"]
+# The statuses of cbl.runtime.endings.Status, as the strings result.json stores.
+Status = Literal[tuple(s.value for s in StepStatus)]
 
 
 # How a run stands: ``running`` while steps remain (result.json is rewritten after every step, so

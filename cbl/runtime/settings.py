@@ -7,9 +7,12 @@ references the definitions use). The runtime's numbers are here:
   (eq. 3.11, 3.18, 3.25) and the low-error threshold on |e| per domain kind (eq. 3.37);
 * ``output_tolerance``: per output space kind, the gradient magnitude under which an objective
   counts as converged (section 3.4.2);
-* ``overrides``: per primitive controller, written ``potential|effector^sensor`` in canonical
-  form without its reference (``phi_p|tau_p(r1)^sigma_p(r1)``), a gain, an inverse, a
-  null-space mode;
+* ``overrides``: keyed by names the program declares, never by controller text:
+  ``DEF.POTENTIAL`` sets the primitive of that potential inside a defined controller's
+  expansion (``pi_gm.phi_p``: the guarded move's position term; the innermost enclosing
+  definition wins), ``OBJECTIVE`` or ``OBJECTIVE.POTENTIAL`` a named objective's terms
+  (``held``: its low-error threshold); a gain, a low-error threshold, an inverse, a null-space
+  mode. :meth:`Settings.check_names` refuses a key that names nothing;
 * loop settings: control period, settling and stall windows, damping, singular-value threshold,
   joint speed limit.
 
@@ -22,18 +25,19 @@ out keep their defaults, and so do the entries of ``potentials`` and ``output_to
 leaves out (a file's ``potentials`` table merges into the defaults, down to each potential's
 ``low_error`` table). Values are validated with a message naming the field: thresholds and
 tolerances positive, the control period a whole number of physics steps, a known schema
-version. :func:`settings_warnings` names overrides and table entries a program never uses.
+version. :func:`settings_warnings` names table entries the vocabulary does not declare.
 """
 
 from __future__ import annotations
 
 import difflib
 import math
+from collections.abc import Iterable, Sequence
 from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from cbl.errors import UsageError
+from cbl.errors import SettingsError, UsageError
 from cbl.fileio import FileReadError, describe_value, field_errors, read_user_json
 
 SCHEMA_VERSION = 1
@@ -60,9 +64,8 @@ class PotentialGains(_Model):
 
 
 class Override(_Model):
-    """Per-controller settings; None keeps the default. The key is the controller without its
-    reference (``phi_p|tau_p(r1)^sigma_p(r1)``), or for an objective the potential and sensor
-    (``phi_f^sigma_fi(r1, r23)``); ``low_error`` replaces the potential's threshold there."""
+    """Settings of the primitives a key names (see the module docstring); None keeps the
+    default; ``low_error`` replaces the potential's threshold there."""
 
     gain: float | None = Field(default=None, gt=0)
     low_error: float | None = Field(default=None, gt=0)
@@ -87,7 +90,7 @@ def _potentials() -> dict[str, PotentialGains]:
 
 def _tolerances() -> dict[str, float]:
     # Displacement (tau_frx, tau_mrx): the force residual's gradient at its low-error threshold.
-    # Measured under pi_sgx|(r1, r23) on the towel roll (session 6): gradient = 0.07/s x error,
+    # Measured under pi_sgx|(r1, r23) on the towel roll: gradient = 0.07/s x error,
     # so 14 mm/s at phi_fr's 0.2. With 5 mm/s (right for the old 0.1 threshold) "converged"
     # meant a force residual under about 0.07: residuals at 0.05-0.09, under the 0.2 threshold
     # and still, never held, and 1 of the first 8 side-start trials of seed 0 converged (3 of 8
@@ -192,11 +195,10 @@ class Settings(_Model):
 
     # ---- look-ups ---------------------------------------------------------------------------
 
-    def gain(self, potential: str, key: str) -> float:
-        """The gain of a primitive (override first, then the potential's)."""
-        o = self.overrides.get(key)
-        if o is not None and o.gain is not None:
-            return o.gain
+    def gain(self, potential: str, override: Override | None = None) -> float:
+        """The gain of a primitive (its override first, then the potential's)."""
+        if override is not None and override.gain is not None:
+            return override.gain
         return self.potentials[potential].gain
 
     def low_error(self, potential: str, domain: str) -> float:
@@ -208,8 +210,46 @@ class Settings(_Model):
         """Gradient magnitude under which an objective is still [units of ``kind`` per s]."""
         return self.output_tolerance.get(kind, 1e-3)
 
-    def override(self, key: str) -> Override:
-        return self.overrides.get(key, Override())
+    def override(self, potential: str, names: Sequence[str]) -> Override:
+        """The override of a primitive of ``potential`` reached through ``names`` (the defined
+        controllers it was expanded from, outermost first, or the objective it is a term of):
+        ``NAME.POTENTIAL`` then ``NAME``, innermost name first.
+
+        >>> s = Settings(overrides={"pi_gm.phi_p": Override(gain=1.5), "held": Override(low_error=0.4)})
+        >>> s.override("phi_p", ("pi_gm",)).gain, s.override("phi_f", ("pi_gm",)).gain
+        (1.5, None)
+        >>> s.override("phi_f", ("held",)).low_error
+        0.4
+        """
+        for name in reversed(names):
+            for key in (f"{name}.{potential}", name):
+                o = self.overrides.get(key)
+                if o is not None:
+                    return o
+        return Override()
+
+    def check_names(self, names: Iterable[str], potentials: Iterable[str], program: str = "the program") -> None:
+        """Refuse settings a program cannot use: a potential with no gain, or an override key
+        that names no definition or objective in ``names`` (or no potential after its dot).
+
+        Raises:
+            SettingsError: naming the potential or key, with the names that exist.
+        """
+        potentials, names = list(potentials), set(names)
+        missing = [p for p in potentials if p not in self.potentials]
+        if missing:
+            raise SettingsError(f"no gain for potential{'s' if len(missing) > 1 else ''} {', '.join(missing)}; "
+                                f"settings.potentials has {', '.join(self.potentials)}",
+                                hint=f'add "potentials": {{"{missing[0]}": {{"gain": ..., "low_error": {{...}}}}}}')
+        for key in self.overrides:
+            name, _, potential = key.partition(".")
+            if name not in names or (potential and potential not in potentials):
+                what, wrong, known = ((f"potential {potential}", potential, potentials) if name in names
+                                      else (f"definition or objective {name}", name, names))
+                near = difflib.get_close_matches(wrong, sorted(known), n=1)
+                raise SettingsError(f"override {key!r} names no {what} of {program}",
+                                    hint=(f"did you mean {near[0]}? " if near else "")
+                                    + "keys are DEF.POTENTIAL (pi_gm.phi_p) or OBJECTIVE (held)")
 
 
 def load_settings(path) -> Settings:
@@ -238,19 +278,9 @@ def validation_messages(exc: ValidationError) -> list[str]:
 
 
 def settings_warnings(settings: Settings, program) -> list[str]:
-    """What a settings file says that the program never reads: overrides whose key matches no
-    controller or objective of the program, potentials and output spaces the vocabulary does
-    not declare. ``program`` is a lowered :class:`cbl.runtime.program.Program`."""
-    from cbl.runtime.execute import plan_primitives
-
-    keys = {p.key for step in program.steps for p in plan_primitives(step.plan)}
-    keys |= {probe.key for _, probe in program.objectives}
-    out = []
-    for key in settings.overrides:
-        if key not in keys:
-            close = difflib.get_close_matches(key, sorted(keys), n=1, cutoff=0.8)
-            out.append(f"overrides: {key!r} matches no controller or objective of this program"
-                       + (f"; did you mean {close[0]!r}?" if close else ""))
+    """What a settings file says that the program never reads: potentials and output spaces the
+    vocabulary does not declare. ``program`` is a lowered :class:`cbl.runtime.program.Program`."""
+    out = []  # an override key that names nothing is an error (Settings.check_names)
     scope = program.check.scope
     for name in settings.potentials:
         if name not in scope.potentials:

@@ -13,7 +13,7 @@ import pytest
 pytest.importorskip("pybullet")
 
 from cbl.compiler.api import check_file  # noqa: E402
-from cbl.experiments.grasp_trial import contact_line_orientation  # noqa: E402
+from cbl.experiments.opposition import contact_line_orientation  # noqa: E402
 from cbl.robot.resources import contact_frame  # noqa: E402
 from cbl.robot.transforms import matrix_from_quat  # noqa: E402
 from cbl.runtime.program import Program  # noqa: E402
@@ -25,6 +25,7 @@ from cbl.world.scene import load_scene  # noqa: E402
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.sim
 def test_sliding_grasp_program_ends_grasped_perpendicular_to_the_roll():
     check = check_file(str(ROOT / "programs/sliding_grasp.cbl"))
     settings = load_settings(ROOT / "programs/sliding_grasp.settings.json")

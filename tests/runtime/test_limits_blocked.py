@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from runtime_helpers import run_text
+from tests.runtime.runtime_helpers import run_text
 
 ROOT = Path(__file__).resolve().parents[2]
 BEYOND = "run phi_k|tau_k(right_arm)^sigma_k(right_arm)([5.0, 5.0, 5.0, 5.0, 5.0, 5.0, 5.0]) timeout 10\n"

@@ -3,6 +3,7 @@ or warned about."""
 
 from __future__ import annotations
 
+import ast
 import inspect
 import json
 import subprocess
@@ -10,6 +11,8 @@ import sys
 from pathlib import Path
 
 import pytest
+
+from cbl.errors import SettingsError
 
 from cbl.compiler.api import check_source
 from cbl.errors import UsageError
@@ -65,7 +68,11 @@ def test_whole_periods_are_accepted_and_the_physics_step_is_the_simulators():
 
     assert Settings.model_validate({"control_period_s": 0.001}).control_period_s == 0.001
     assert Settings.model_validate({"control_period_s": 0.003}).control_period_s == 0.003
-    assert inspect.signature(World).parameters["timestep_s"].default == PHYSICS_STEP_S
+    # World's default step, read from its source: the fast lane's conftest replaces World.__init__
+    init = next(n for n in ast.walk(ast.parse(inspect.getsource(World))) if isinstance(n, ast.FunctionDef)
+                and n.name == "__init__")
+    defaults = {a.arg: d for a, d in zip(init.args.kwonlyargs, init.args.kw_defaults)}
+    assert ast.literal_eval(defaults["timestep_s"]) == PHYSICS_STEP_S
 
 
 def test_settings_errors_do_not_echo_the_file(tmp_path):
@@ -78,24 +85,21 @@ def test_settings_errors_do_not_echo_the_file(tmp_path):
         assert "SECRET" not in str(info.value) and "root:x" not in str(info.value) and str(f) in str(info.value)
 
 
-def test_unknown_overrides_potentials_and_spaces_are_warned_about():
-    """Override keys that match no controller of the program, and table entries naming no
-    declared potential or space, are warnings with a did-you-mean where one is close."""
+def test_unknown_potentials_and_spaces_are_warned_about_and_unknown_overrides_refused():
+    """Table entries naming no declared potential or space are warnings; an override key that
+    names nothing the program declares (controller text is no key) is a SettingsError."""
     check = check_source(REACH, "r.cbl")
     s = Settings.model_validate({
-        "overrides": {"phi_p|tau_p(r1)^sigma_p(r1)": {"gain": 2.0}, "phi_p|tau_p(r2)^sigma_p(r1)": {"gain": 1.0},
-                      "phi_f^sigma_fi(r1, r23)": {"low_error": 0.4}},
         "potentials": {"phi_zz": {"gain": 1.0, "low_error": {"Force": 1.0}}},
         "output_tolerance": {"Positoin": 0.01}})
-    warnings = settings_warnings(s, Program(check, s))
-    assert warnings == [
-        "overrides: 'phi_p|tau_p(r2)^sigma_p(r1)' matches no controller or objective of this program; "
-        "did you mean 'phi_p|tau_p(r1)^sigma_p(r1)'?",
-        "overrides: 'phi_f^sigma_fi(r1, r23)' matches no controller or objective of this program",
+    assert settings_warnings(s, Program(check, s)) == [
         "potentials: 'phi_zz' is not a declared potential",
         "output_tolerance: 'Positoin' is not a declared space",
     ]
     assert settings_warnings(Settings(), Program(check)) == []
+    keyed_by_text = Settings.model_validate({"overrides": {"phi_p|tau_p(r1)^sigma_p(r1)": {"gain": 2.0}}})
+    with pytest.raises(SettingsError, match="names no definition or objective"):
+        Program(check, keyed_by_text)
 
 
 def test_cli_refuses_bad_settings_with_exit_2(tmp_path):
