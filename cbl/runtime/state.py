@@ -10,9 +10,12 @@ from a cycle may be cached in ``cycle.cache`` under a key of the caller's choosi
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 
 from cbl.robot.coupling import actuated_dofs, actuated_from_full, coupling_matrix
+from cbl.robot.resources import CONTACTS
 from cbl.sim.loadcell import LoadCells
 
 
@@ -77,14 +80,15 @@ class Robot:
         return self._s
 
     def sense(self) -> "Cycle":
-        """Read the joints and load cells and run kinematics: the state of this cycle."""
+        """Read the joints and run kinematics: the state of this cycle. A load cell is read
+        when a transform first asks for it (most controllers use no force)."""
         q_movable, _ = self.world.joint_state()
         q = np.zeros(self.kin.nq)
         q[self._pin_of_movable] = q_movable
         model, data = self.kin.model, self.kin.data
         self.pin.computeJointJacobians(model, data, q)
         self.pin.updateFramePlacements(model, data)
-        return Cycle(self, q, self.cells.read_all(), self.world.time_s)
+        return Cycle(self, q, LazyReadings(self.cells), self.world.time_s)
 
     def targets(self) -> np.ndarray:
         """The servo's current actuated targets [rad]."""
@@ -98,6 +102,27 @@ class Robot:
     def step(self, seconds: float) -> None:
         """Simulate ``seconds`` (whole physics steps)."""
         self.world.step(max(1, int(round(seconds / self.world.timestep_s))))
+
+
+class LazyReadings(Mapping):
+    """Load-cell readings by contact name, each read from the simulator on first access in a
+    cycle (:meth:`cbl.sim.loadcell.LoadCells.read`; the same values as reading all six)."""
+
+    def __init__(self, cells: LoadCells):
+        self._cells = cells
+        self._read: dict = {}
+
+    def __getitem__(self, contact: str):
+        r = self._read.get(contact)
+        if r is None:
+            r = self._read[contact] = self._cells.read(contact)
+        return r
+
+    def __iter__(self):
+        return iter(CONTACTS)
+
+    def __len__(self) -> int:
+        return len(CONTACTS)
 
 
 class Cycle:

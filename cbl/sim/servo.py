@@ -110,8 +110,29 @@ class JointServo:
         self._direct = {d: self._row[d] for d in self.dofs
                         if d not in self._fingers and d not in self._spreads}
         self._dof_limits = self._actuated_limits()
+        self._index_arrays()
         self.hold_current()
         world.add_pre_step(self._apply, stateful=self)
+
+    def _index_arrays(self) -> None:
+        """Row and DOF index arrays so that the 1 kHz hook runs as array operations (the same
+        float operations per DOF as a loop, so states stay bit for bit)."""
+        order = list(self.dofs) + [d for d in self._dof_limits if d not in self.dofs]
+        self._order = tuple(order)
+        self._col = {d: i for i, d in enumerate(order)}
+        self._lo = np.array([self._dof_limits[d][0] for d in order])
+        self._hi = np.array([self._dof_limits[d][1] for d in order])
+        self._rate_limited = np.array([d not in self._direct for d in order])
+        self._direct_rows = np.array(list(self._direct.values()), int)
+        self._direct_cols = np.array([self._col[d] for d in self._direct], int)
+        self._spread_a = np.array([a for a, _ in self._spreads.values()], int)
+        self._spread_b = np.array([b for _, b in self._spreads.values()], int)
+        self._spread_cols = np.array([self._col[d] for d in self._spreads], int)
+        self._finger_names = tuple(self._fingers)
+        self._prox_rows = np.array([a for a, _ in self._fingers.values()], int)
+        self._dist_rows = np.array([b for _, b in self._fingers.values()], int)
+        self._finger_cols = np.array([self._col[d] for d in self._fingers], int)
+        self._arm_pin = self._pin_order[self._arm_rows]
 
     # -- commands ------------------------------------------------------------------------------
     def _actuated_limits(self) -> dict[str, tuple[float, float]]:
@@ -129,8 +150,18 @@ class JointServo:
         self.target = {d: float(v) for d, v in actuated_from_full(full).items()}
         for d, (a, _) in self._spreads.items():
             self.target[d] = float(q[a])
-        self.reference = dict(self.target)
+        self._set_arrays(self.target, self.target)
         self._tracks = {d: _FingerTrack(FingerClutch()) for d in self._fingers}
+
+    def _set_arrays(self, target: Mapping[str, float], reference: Mapping[str, float]) -> None:
+        self._tgt = np.array([target[d] for d in self._order])
+        self._ref = np.array([reference[d] for d in self._order])
+
+    @property
+    def reference(self) -> dict[str, float]:
+        """What each actuated DOF's joints follow now [rad]: the target, reached by the
+        fingers and spread at ``finger_rate_rad_s``."""
+        return dict(zip(self._order, self._ref.tolist()))
 
     def command(self, targets: Mapping[str, float]) -> None:
         """Set absolute targets [rad] by actuated DOF name; clipped to the joint limits."""
@@ -138,7 +169,9 @@ class JointServo:
             if dof not in self._dof_limits:
                 raise SimulationError(f"no actuated DOF named {dof!r}")
             lo, hi = self._dof_limits[dof]
-            self.target[dof] = float(np.clip(value, lo, hi))
+            v = min(max(float(value), lo), hi)  # np.clip's order, on floats
+            self.target[dof] = v
+            self._tgt[self._col[dof]] = v
 
     def command_delta(self, deltas: Mapping[str, float]) -> None:
         """Move targets by displacements [rad] by actuated DOF name."""
@@ -149,54 +182,52 @@ class JointServo:
         return {d: t.clutch for d, t in self._tracks.items()}
 
     # -- the control law -----------------------------------------------------------------------
-    def _joint_reference(self, q: np.ndarray) -> np.ndarray:
+    def _joint_reference(self, q: np.ndarray, broken: np.ndarray, hold: np.ndarray) -> np.ndarray:
         ref = q.copy()
-        for d, r in self._direct.items():
-            ref[r] = self.reference[d]
-        for d, (a, b) in self._spreads.items():
-            ref[a] = ref[b] = self.reference[d]
-        for d, (prox, dist) in self._fingers.items():
-            m = self.reference[d]
-            clutch = self._tracks[d].clutch
-            ref[prox] = min(m, clutch.proximal_hold_rad) if clutch.broken else m
-            ref[dist] = self.ratio * m
+        r = self._ref
+        ref[self._direct_rows] = r[self._direct_cols]
+        ref[self._spread_a] = ref[self._spread_b] = r[self._spread_cols]
+        m = r[self._finger_cols]
+        ref[self._prox_rows] = np.where(broken, np.minimum(m, hold), m)
+        ref[self._dist_rows] = self.ratio * m
         return np.clip(ref, self.lower, self.upper)
 
     def _apply(self) -> None:
         dt = self.world.timestep_s
         step = self.finger_rate * dt
-        for d in self.reference:
-            if d in self._direct:
-                self.reference[d] = self.target[d]
-            else:  # fingers and spread move at a bounded speed
-                self.reference[d] += float(np.clip(self.target[d] - self.reference[d],
-                                                   -step, step))
+        lim = self._rate_limited  # fingers and spread move at a bounded speed, the rest at once
+        self._ref = np.where(lim, self._ref + np.clip(self._tgt - self._ref, -step, step), self._tgt)
         q, dq = self.world.joint_state()
         q_pin = np.zeros(self.kin.nq)
         q_pin[self._pin_order] = q
-        ref = self._joint_reference(q)
+        tracks = [self._tracks[d] for d in self._finger_names]
+        broken = np.array([t.clutch.broken for t in tracks])
+        hold = np.array([t.clutch.proximal_hold_rad for t in tracks])
+        ref = self._joint_reference(q, broken, hold)
         kp, kd, effort = self.kp.copy(), self.kd.copy(), self.effort.copy()
         if self.arm_damping_ratio > 0:
             rows = self._arm_rows
-            m = self.kin.mass_diagonal(q_pin)[self._pin_order[rows]]
+            m = self.kin.mass_diagonal(q_pin)[self._arm_pin]
             kd[rows] = np.maximum(kd[rows], 2 * self.arm_damping_ratio * np.sqrt(kp[rows] * m))
-        for d, (prox, _) in self._fingers.items():
-            if self._tracks[d].clutch.broken:
-                kp[prox], kd[prox] = self.hold_gains.kp, self.hold_gains.kd
-                effort[prox] = self.hold_effort
+        if broken.any():
+            prox = self._prox_rows[broken]
+            kp[prox], kd[prox], effort[prox] = self.hold_gains.kp, self.hold_gains.kd, self.hold_effort
         tau = np.clip(kp * (ref - q) - kd * dq, -effort, effort)
-        for d, (prox, _) in self._fingers.items():
-            track = self._tracks[d]
-            limit = self.breakaway_torque
-            saturated = tau[prox] >= limit and abs(dq[prox]) < 0.05
-            tau[prox] = min(tau[prox], limit)
+        prox = self._prox_rows
+        limit = self.breakaway_torque
+        pushing = tau[prox].tolist()
+        speed = dq[prox].tolist()
+        q_prox = q[prox].tolist()
+        m_ref = self._ref[self._finger_cols].tolist()
+        tau[prox] = np.minimum(tau[prox], limit)
+        for k, track in enumerate(tracks):
             if track.clutch.broken:
-                if self.reference[d] < track.clutch.proximal_hold_rad - 1e-3:
+                if m_ref[k] < track.clutch.proximal_hold_rad - 1e-3:
                     track.clutch, track.stuck_s = FingerClutch(), 0.0
-            elif saturated:
+            elif pushing[k] >= limit and abs(speed[k]) < 0.05:
                 track.stuck_s += dt
                 if track.stuck_s >= self.breakaway_time_s:
-                    track.clutch = FingerClutch(True, float(q[prox]))
+                    track.clutch = FingerClutch(True, q_prox[k])
             else:
                 track.stuck_s = 0.0
         tau += self.kin.gravity_torques(q_pin)[self._pin_order]
@@ -214,5 +245,6 @@ class JointServo:
     def set_state(self, state) -> None:
         """Restore a state from :meth:`get_state`."""
         target, reference, tracks = state
-        self.target, self.reference = dict(target), dict(reference)
+        self.target = dict(target)
+        self._set_arrays(target, reference)
         self._tracks = {d: _FingerTrack(c, s) for d, (c, s) in tracks.items()}
