@@ -45,7 +45,7 @@ import numpy as np
 
 from cbl.errors import RuntimeFailure
 from cbl.runtime import references as R
-from cbl.runtime.linalg import damped_pinv, project_out
+from cbl.runtime.linalg import damped_pinv, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 
 
@@ -122,11 +122,17 @@ class Evaluator:
         """Whether the primitive's sensor has a value now (a residual over a contact that
         touches nothing has none)."""
         check = getattr(p.sensor.impl, "has_value", None)
-        return True if check is None else bool(check(cycle, p.sensor.resources))
+        if check is None:
+            return True
+        key = ("has_value", p.sensor.text)
+        has = cycle.cache.get(key)
+        if has is None:
+            has = cycle.cache[key] = bool(check(cycle, p.sensor.resources))
+        return has
 
     def _magnitude(self, p: PlanPrimitive, cycle, e: np.ndarray) -> float:
         """|e| for the objective's track, NaN when the sensor has no value."""
-        return float(np.linalg.norm(e)) if self._has_value(p, cycle) else float("nan")
+        return norm(e) if self._has_value(p, cycle) else float("nan")
 
     # -- outputs -------------------------------------------------------------------------------
     def primitive(self, p: PlanPrimitive, cycle, mask, records: dict):
@@ -150,7 +156,7 @@ class Evaluator:
             raise RuntimeFailure(f"controller {p.text} produced a non-finite gradient (objective "
                                  f"{p.ident})", p.span, code="non-finite",
                                  hint="a sensor returned NaN or a reference is degenerate")
-        n = float(np.linalg.norm(y))
+        n = norm(y)
         records[id(p)] = (p, Record(self._magnitude(p, cycle, e), n, n))
         if p.null_space == "direction":
             return y, self.direction_rows(p, cycle, mask, ref)
@@ -254,7 +260,7 @@ class Evaluator:
             c = project_out(np.vstack(rows), y, thr) if rows else y
             if i > 0 and isinstance(term, PlanPrimitive):
                 p, rec = records[id(term)]
-                rec.gradient = float(np.linalg.norm(c))
+                rec.gradient = norm(c)
             total = total + c
             rows.append(blocked)
         return total, np.vstack(rows)

@@ -26,6 +26,7 @@ from cbl.errors import RuntimeFailure
 from cbl.runtime import references as R
 from cbl.runtime.compose import Evaluator
 from cbl.runtime.convergence import Track
+from cbl.runtime.linalg import norm
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 
 
@@ -134,7 +135,7 @@ class Executor:
                     # not hold; it must not end the step that is running something else.
                     track.update(cycle.time_s, float("nan"), None, settle)
                     continue
-                track.update(cycle.time_s, float(np.linalg.norm(e)), None, settle)
+                track.update(cycle.time_s, norm(e), None, settle)
 
     def run_step(self, node, until: list[str] | None, timeout_s: float, interrupted=None,
                  holding: list[str] | None = None, duration_s: float | None = None) -> StepOutcome:

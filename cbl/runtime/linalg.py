@@ -7,7 +7,30 @@ used only where a command is computed (J^#), never in a projector.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+
+def norm(v: np.ndarray) -> float:
+    """|v| of a float vector, as ``np.linalg.norm`` computes it (sqrt of v . v), without its
+    argument handling (called several times per primitive per control cycle).
+
+    >>> norm(np.array([3.0, 4.0]))
+    5.0
+    """
+    return math.sqrt(float(v.dot(v)))
+
+
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b of two 3-vectors, the same products and differences ``np.cross`` takes.
+
+    >>> cross3(np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])).tolist()
+    [0.0, 0.0, 1.0]
+    """
+    a0, a1, a2 = a.tolist()
+    b0, b1, b2 = b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
 def damped_pinv(j: np.ndarray, damping: float, threshold: float) -> np.ndarray:
@@ -82,11 +105,14 @@ def matrix_to_rotvec(r: np.ndarray) -> np.ndarray:
 def tangent_basis(n: np.ndarray) -> np.ndarray:
     """3 x 2 orthonormal basis (r_theta, r_phi) of the plane normal to unit ``n`` (eq. 4.27),
     chosen deterministically; zeros when ``n`` is zero (no contact)."""
-    norm = float(np.linalg.norm(n))
-    if norm < 1e-9:
+    size = norm(n)
+    if size < 1e-9:
         return np.zeros((3, 2))
-    n = n / norm
-    helper = np.array([0.0, 0.0, 1.0]) if abs(n[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    a = np.cross(helper, n)
-    a /= np.linalg.norm(a)
-    return np.column_stack([a, np.cross(n, a)])
+    n = n / size
+    helper = _Z if abs(n[2]) < 0.9 else _X
+    a = cross3(helper, n)
+    a /= norm(a)
+    return np.column_stack([a, cross3(n, a)])
+
+
+_Z, _X = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0])

@@ -105,17 +105,30 @@ class Robot:
 
 
 class LazyReadings(Mapping):
-    """Load-cell readings by contact name, each read from the simulator on first access in a
-    cycle (:meth:`cbl.sim.loadcell.LoadCells.read`; the same values as reading all six)."""
+    """Load-cell readings by contact name. The six cells' raw wrenches and tip poses are taken
+    from the simulator when the cycle is sensed (two batched calls, so a cycle kept for later
+    still describes its own instant); the readings themselves (tip weight removed, contact
+    located, :meth:`cbl.sim.loadcell.LoadCells.read_all`) are worked out on first access,
+    since most controllers use no force. With force noise every reading is made at once, in
+    contact order, so the noise generator's draws do not depend on which cells are used."""
 
     def __init__(self, cells: LoadCells):
+        w, pb = cells.world, cells.world.pb
+        idx = [cells._joints[c] for c in CONTACTS]  # noqa: SLF001 - the cells' own joints
         self._cells = cells
+        self._raw = dict(zip(CONTACTS, zip(
+            pb.getJointStates(w.robot_id, idx, physicsClientId=w.cid),
+            pb.getLinkStates(w.robot_id, idx, computeForwardKinematics=True, physicsClientId=w.cid))))
         self._read: dict = {}
+        if cells.noise_n > 0:
+            for c in CONTACTS:
+                self[c]
 
     def __getitem__(self, contact: str):
         r = self._read.get(contact)
         if r is None:
-            r = self._read[contact] = self._cells.read(contact)
+            state, link = self._raw[contact]
+            r = self._read[contact] = self._cells._reading(contact, state[2], link[4], link[5])  # noqa: SLF001
         return r
 
     def __iter__(self):

@@ -23,7 +23,10 @@ backgrounds are kept.
 
 from __future__ import annotations
 
+import dataclasses
+
 from cbl.robot import names
+from cbl.sim.camera import paste_window
 
 
 def _head_key(world) -> tuple[float, ...]:
@@ -57,26 +60,46 @@ class BackgroundCache:
         """Forget every background (take new ones on next use)."""
         self._images.clear()
 
-    def image(self, camera: str):
+    def image(self, camera: str, region: tuple[int, int, int, int] | None = None):
         """The empty-scene :class:`~cbl.sim.camera.CameraImage` of ``camera`` at the current
-        head pose (robot pose, if ``self_filter``)."""
+        head pose (robot pose, if ``self_filter``); only ``region`` of it if given (see
+        :func:`cbl.sim.camera.render_view`)."""
         key = (_robot_key if self.self_filter else _head_key)(self.head.world)
+        if region is not None:
+            return self._cached((key, camera, region), lambda: self._render_empty(camera, region))
         if key not in self._images:
             while len(self._images) >= self.max_images:
                 self._images.pop(next(iter(self._images)))
-            self._images[key] = self._render_empty()
+            self._images[key] = self._render_empty_stereo()
         return self._images[key][camera]
 
-    def robot_free(self, camera: str):
+    def robot_free(self, camera: str, region: tuple[int, int, int, int] | None = None):
         """``camera``'s image of the table alone (objects and the robot's own links hidden) at
         the current head pose: where the self-filtered background differs from it, the image
-        shows the robot (:func:`robot_mask`)."""
+        shows the robot (:func:`robot_mask`). With ``region``, the whole image's window (the
+        pixels outside it as a window render leaves them), taken once per head pose."""
         key = ("robot-free",) + _head_key(self.head.world)
         if key not in self._images:
-            self._images[key] = self._render_empty(hide_robot=True)
-        return self._images[key][camera]
+            self._images[key] = self._render_empty_stereo(hide_robot=True)
+        full = self._images[key][camera]
+        return full if region is None else self._cached((key, camera, region), lambda: window(full, region))
 
-    def _render_empty(self, hide_robot: bool = False) -> dict[str, object]:
+    def _cached(self, key, render):
+        # One camera's window per entry; a window's entries count as a stereo pair's half.
+        if key not in self._images:
+            while len(self._images) >= 2 * self.max_images:
+                self._images.pop(next(iter(self._images)))
+            self._images[key] = render()
+        return self._images[key]
+
+    def _render_empty(self, camera: str, region, hide_robot: bool = False):
+        return self._hidden(lambda: self.head.render(camera, region), hide_robot, 1)
+
+    def _render_empty_stereo(self, hide_robot: bool = False) -> dict[str, object]:
+        left, right = self._hidden(self.head.render_stereo, hide_robot, 2)
+        return {"cam_l": left, "cam_r": right}
+
+    def _hidden(self, render, hide_robot: bool, images: int):
         world = self.head.world
         pb, cid = world.pb, world.cid
         bodies = [h.body_id for h in world.objects.values()] + ([world.robot_id] if hide_robot else [])
@@ -88,9 +111,21 @@ class BackgroundCache:
                 pb.changeVisualShape(body, link, rgbaColor=[rgba[0], rgba[1], rgba[2], 0.0],
                                      physicsClientId=cid)
         try:
-            left, right = self.head.render_stereo()
+            out = render()
         finally:
             for body, link, rgba in saved:
                 pb.changeVisualShape(body, link, rgbaColor=list(rgba), physicsClientId=cid)
-        self.renders += 2
-        return {"cam_l": left, "cam_r": right}
+        self.renders += images
+        return out
+
+
+def window(image, region: tuple[int, int, int, int]):
+    """``image`` as a render of only ``region`` would give it (see
+    :func:`cbl.sim.camera.render_view`)."""
+    u0, v0, w, h = region
+    cut = (slice(v0, v0 + h), slice(u0, u0 + w))
+    shape = image.rgb.shape[:2]
+    return dataclasses.replace(
+        image, rgb=paste_window(image.rgb[cut], 0, shape, u0, v0),
+        depth_m=paste_window(image.depth_m[cut], image.far_m, shape, u0, v0),
+        segmentation=paste_window(image.segmentation[cut], -1, shape, u0, v0), region=region)

@@ -29,17 +29,45 @@ import numpy as np
 
 from cbl.vision.background import BackgroundCache, _head_key
 from cbl.vision.segment import DEFAULT_THRESHOLD, foreground_mask
-from cbl.vision.sensors import NoBlob, StereoVision
+from cbl.vision.sensors import NoBlob, StereoVision, measure_view
 
 FRAME_PERIOD_S = 0.1
 MARGIN_PX = 3
+REGION_MARGIN_PX = 24  # window around the last blobs rendered for the next frame [px]
 
 
 def robot_mask(background: BackgroundCache, camera: str,
-               threshold: int = DEFAULT_THRESHOLD) -> np.ndarray:
-    """(H, W) bool: pixels of ``camera`` showing the robot's own links, from its self-model."""
-    return foreground_mask(background.image(camera).rgb, background.robot_free(camera).rgb,
-                           threshold)
+               threshold: int = DEFAULT_THRESHOLD, region=None) -> np.ndarray:
+    """(H, W) bool: pixels of ``camera`` showing the robot's own links, from its self-model
+    (within ``region`` only, if given)."""
+    return foreground_mask(background.image(camera, region).rgb,
+                           background.robot_free(camera, region).rgb, threshold)
+
+
+def blob_region(masks: list[np.ndarray], margin_px: int) -> tuple[int, int, int, int] | None:
+    """(u0, v0, width, height) [px]: the bounding box of the masks' pixels grown by
+    ``margin_px`` and kept inside the image; None if no mask has a pixel."""
+    if not masks:
+        return None
+    m = np.logical_or.reduce(masks)
+    rows, cols = np.flatnonzero(m.any(axis=1)), np.flatnonzero(m.any(axis=0))
+    if rows.size == 0:
+        return None
+    h, w = m.shape
+    v0, v1 = max(0, int(rows[0]) - margin_px), min(h, int(rows[-1]) + 1 + margin_px)
+    u0, u1 = max(0, int(cols[0]) - margin_px), min(w, int(cols[-1]) + 1 + margin_px)
+    return u0, v0, u1 - u0, v1 - v0
+
+
+def reaches_region_edge(mask: np.ndarray | None, region: tuple[int, int, int, int]) -> bool:
+    """Whether a blob found in ``region`` may go on outside it: it is missing, or it touches
+    an edge of the region that is not the image's border."""
+    if mask is None:
+        return True
+    u0, v0, w, h = region
+    hh, ww = mask.shape
+    return bool((v0 > 0 and mask[v0].any()) or (v0 + h < hh and mask[v0 + h - 1].any())
+                or (u0 > 0 and mask[:, u0].any()) or (u0 + w < ww and mask[:, u0 + w - 1].any()))
 
 
 def dilate(mask: np.ndarray, px: int) -> np.ndarray:
@@ -82,14 +110,14 @@ class HeldStereoVision(StereoVision):
         t = self.world.time_s
         if self.taken_s is None or t < self.taken_s - 1e-12 or t >= self.taken_s + self.period_s - 1e-9:
             if self.taken_s is not None and t < self.taken_s - 1e-12:
-                self._clean = None  # a reset: the old frames describe another world state
+                self._clean, self._views = None, {}  # a reset: the old frames describe another world state
             self.taken_s = t
         return self.taken_s
 
     def occluded(self, views: dict) -> bool:
         """Whether the robot's pixels come near the blob (fresh or last clean) in any camera."""
         for cam, view in views.items():
-            near = dilate(robot_mask(self.background, cam), self.margin_px)
+            near = dilate(robot_mask(self.background, cam, region=view.image.region), self.margin_px)
             if view.mask is not None and (near & view.mask).any():
                 return True
             clean = self._clean[cam].mask if self._clean is not None else None
@@ -118,11 +146,27 @@ class HeldStereoVision(StereoVision):
         return self._views
 
     def _measure(self) -> dict:
-        from cbl.vision.sensors import measure_view
-
-        return {cam: measure_view(cam, self.head.render(cam), self.background.image(cam),
-                                  axis_scale=self.axis_scale)
-                for cam in ("cam_l", "cam_r")}
+        """Both cameras' fresh views. Where the last frames had a blob, only a window around
+        it (and the last clean one) is rendered, image and background alike: the blob, the
+        robot pixels near it and the border test are all the frame needs, at a tenth of the
+        cost. A blob missing from its window or reaching the window's edge may lie outside
+        it: that camera is rendered whole."""
+        out = {}
+        for cam in ("cam_l", "cam_r"):
+            masks = [v[cam].mask for v in (self._views, self._clean)
+                     if v and v[cam].mask is not None and not isinstance(v[cam].blob, NoBlob)]
+            region = blob_region(masks, REGION_MARGIN_PX)
+            view = None
+            if region is not None:
+                view = measure_view(cam, self.head.render(cam, region),
+                                    self.background.image(cam, region), axis_scale=self.axis_scale)
+                if reaches_region_edge(view.mask, region):
+                    view = None
+            if view is None:
+                view = measure_view(cam, self.head.render(cam), self.background.image(cam),
+                                    axis_scale=self.axis_scale)
+            out[cam] = view
+        return out
 
     def features(self, left: str = "cam_l", right: str = "cam_r"):
         """As :meth:`StereoVision.features`, computed once per frame actually used."""

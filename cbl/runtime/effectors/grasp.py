@@ -22,15 +22,15 @@ from __future__ import annotations
 import numpy as np
 
 from cbl.runtime.effectors.base import Effector
-from cbl.runtime.linalg import skew, tangent_basis
+from cbl.runtime.linalg import cross3, norm, skew, tangent_basis
 
 
 def _normal(cycle, r) -> np.ndarray:
     from cbl.runtime.sensors.residual import touching_average
 
     n = touching_average(cycle, r)[1]
-    norm = float(np.linalg.norm(n))
-    return n / norm if norm > 1e-9 else np.zeros(3)
+    size = norm(n)
+    return n / size if size > 1e-9 else np.zeros(3)
 
 
 class _Grasp(Effector):
@@ -63,7 +63,7 @@ class MomentResidualSurface(_Grasp):
         for r in resources:
             n = _normal(cycle, r)
             t = tangent_basis(n)
-            out.append(np.column_stack([np.cross(t[:, 0], n), np.cross(t[:, 1], n)]))
+            out.append(np.column_stack([cross3(t[:, 0], n), cross3(t[:, 1], n)]))
         return out
 
 

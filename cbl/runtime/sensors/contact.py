@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cbl.runtime.linalg import norm
 from cbl.runtime.sensors.base import EachSensor
 
 
@@ -70,11 +71,11 @@ class ContactNormal(EachSensor):
         from cbl.runtime.sensors.residual import touching_average
 
         n = touching_average(cycle, r)[1]
-        if float(np.linalg.norm(n)) > 1e-9 or len(r.leaves) == 1:
+        if norm(n) > 1e-9 or len(r.leaves) == 1:
             return n if len(r.leaves) > 1 else self.leaf(cycle, r.leaves[0][0])
         n = sum(w * self.leaf(cycle, name) for name, w in r.leaves)
-        norm = float(np.linalg.norm(n))
-        return n / norm if norm > 1e-9 else n
+        size = norm(n)
+        return n / size if size > 1e-9 else n
 
 
 def remembered_normal(cycle, name: str) -> np.ndarray:
@@ -82,7 +83,7 @@ def remembered_normal(cycle, name: str) -> np.ndarray:
     robot = cycle.robot
     memory = robot.__dict__.setdefault("_normal_memory", {})
     n = contact_normal(cycle, name)
-    if float(np.linalg.norm(n)) > 1e-9:
+    if norm(n) > 1e-9:
         memory[name] = (cycle.time_s, n)
         return n
     last = memory.get(name)

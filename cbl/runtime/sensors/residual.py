@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from cbl.errors import RuntimeFailure
+from cbl.runtime.linalg import cross3
 from cbl.runtime.sensors.base import Sensor
 from cbl.runtime.sensors.contact import contact_normal, contact_point
 from cbl.runtime.sensors.kinematic import ContactPosition
@@ -48,7 +49,18 @@ def touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
     """A resource's contact point and normal: a virtual contact averages the members that touch
     (eq. 4.32), so a member off the surface does not halve the virtual finger's normal and
     leave a force residual no sliding can remove; with no member touching, the tip centres'
-    average and a zero normal."""
+    average and a zero normal. Computed once per cycle (force and moment terms share it)."""
+    cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
+    if cache is None:
+        return _touching_average(cycle, r)
+    key = ("touching", r.leaves)
+    found = cache.get(key)
+    if found is None:
+        found = cache[key] = _touching_average(cycle, r)
+    return found
+
+
+def _touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
     touching = [(n, w) for n, w in r.leaves if cycle.readings[n].estimate is not None]
     if not touching:
         return sum(w * contact_point(cycle, n) for n, w in r.leaves), np.zeros(3)
@@ -123,7 +135,7 @@ class MomentResidual(_Residual):
     def read(self, cycle, resources):
         points, normals = points_and_normals(cycle, resources)
         c = np.mean(points, axis=0)
-        return np.sum([np.cross(p - c, n) for p, n in zip(points, normals)], axis=0)
+        return np.sum([cross3(p - c, n) for p, n in zip(points, normals)], axis=0)
 
 
 class GraspForceReference(Sensor):
