@@ -25,6 +25,7 @@ SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
     ("robot", "cbl.cli.robot", "describe the simulated Dexter"),
     ("scene", "cbl.cli.scene", "validate and render scene files"),
     ("vision", "cbl.cli.vision", "measure objects with the stereo head"),
+    ("vocab", "cbl.cli.vocab", "list the vocabulary: types, equations, implementing classes"),
 )
 
 EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2

@@ -121,13 +121,10 @@ class Evaluator:
     def _has_value(p: PlanPrimitive, cycle) -> bool:
         """Whether the primitive's sensor has a value now (a residual over a contact that
         touches nothing has none)."""
-        check = getattr(p.sensor.impl, "has_value", None)
-        if check is None:
-            return True
         key = ("has_value", p.sensor.text)
         has = cycle.cache.get(key)
         if has is None:
-            has = cycle.cache[key] = bool(check(cycle, p.sensor.resources))
+            has = cycle.cache[key] = bool(p.sensor.impl.has_value(cycle, p.sensor.resources))
         return has
 
     def _magnitude(self, p: PlanPrimitive, cycle, e: np.ndarray) -> float:
@@ -172,14 +169,16 @@ class Evaluator:
         members sharing by their weights, every member presses and the net is the reference.
         None when no resource is virtual or the transforms have no members."""
         eff, sen = p.effector, p.sensor
-        blocks = getattr(eff.impl, "member_blocks", None)
-        leaf = getattr(sen.impl, "leaf", None)
-        if blocks is None or leaf is None or p.inverse != "transpose" \
+        if not sen.impl.per_member or p.inverse != "transpose" \
                 or all(len(r.leaves) == 1 for r in eff.resources):
             return None
+        blocks = eff.impl.member_blocks(cycle, eff.resources)
+        if blocks is None:
+            return None
+        leaf = sen.impl.leaf
         items = np.asarray(ref, float).reshape(len(eff.resources), -1)
         y = np.zeros(cycle.robot.n)
-        for r, item, members in zip(eff.resources, items, blocks(cycle, eff.resources)):
+        for r, item, members in zip(eff.resources, items, blocks):
             for (name, w), jl in zip(r.leaves, members):
                 e = p.potential.difference(w * self.member_item(cycle, r, name, item),
                                            np.asarray(leaf(cycle, name), float))
@@ -219,10 +218,8 @@ class Evaluator:
         that lost contact drifts away from the surface (measured: F2 opened 4 cm while F1 kept
         r23's average on the towel roll)."""
         eff = p.effector
-        members = getattr(eff.impl, "member_jacobians", None)
-        if members is not None:
-            blocks = members(cycle, eff.resources)
-        else:
+        blocks = eff.impl.member_jacobians(cycle, eff.resources)
+        if blocks is None:
             kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
             blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
         items = np.asarray(ref, float).reshape(-1, 3)

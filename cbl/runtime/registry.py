@@ -1,7 +1,8 @@
 """The registry of implementations, by name, and its agreement with the declared vocabulary.
 
-Every potential, sensor and effector the vocabulary declares must have an implementation here,
-and every implementation must be declared: :func:`check_vocabulary` runs at start-up (before a
+Every potential, sensor and effector the vocabulary declares must have an implementation
+(registered with :func:`cbl.runtime.implements.implements`), and every implementation must be
+declared: :func:`check_vocabulary` runs at start-up (before a
 plan is built or a simulator started) and raises :class:`cbl.errors.VocabularyMismatch` naming
 each transform that disagrees. Overloads by resource kind (``sigma_p(contact+)`` and
 ``sigma_p(head)``) are separate implementations of one name, told apart by the kinds they serve.
@@ -12,6 +13,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from cbl.errors import VocabularyMismatch
+from cbl.runtime.effectors import force, grasp, kinematic as effector_kinematic  # noqa: F401 - register
+from cbl.runtime.effectors.base import Effector
+from cbl.runtime.implements import IMPLEMENTED
+from cbl.runtime.potentials import quadratic  # noqa: F401 - registers the potentials
+from cbl.runtime.potentials.base import Potential
+from cbl.runtime.sensors import contact, internal, kinematic, residual, vision  # noqa: F401 - register
+from cbl.runtime.sensors.base import Sensor
 
 
 @dataclass
@@ -50,24 +58,16 @@ def _overload(table: dict[str, list], name: str, kinds: set[str]):
 
 
 def default_registry() -> Registry:
-    """The implementations shipped with cbl."""
-    from cbl.runtime.effectors import force, grasp, kinematic as ek
-    from cbl.runtime.potentials.quadratic import POTENTIALS
-    from cbl.runtime.sensors import contact, internal, kinematic as sk, residual
-    from cbl.runtime.sensors.vision import VISION_SENSORS
-
+    """The implementations shipped with cbl: every class registered with
+    :func:`cbl.runtime.implements.implements`."""
     reg = Registry()
-    for p in POTENTIALS:
-        reg.add_potential(p())
-    for s in (sk.ContactPosition, sk.HeadGaze, sk.ContactOrientation, sk.Posture, contact.ContactForce,
-              contact.ContactMoment, contact.ContactNormal, residual.ForceResidual,
-              residual.MomentResidual, residual.GraspForceReference, internal.InternalForce) + VISION_SENSORS:
-        reg.add_sensor(s())
-    for e in (ek.PositionJacobian, ek.HeadImageJacobian, ek.OrientationJacobian, ek.JointSelection,
-              force.ForceJacobian, force.MomentJacobian, force.GraspForceJacobian,
-              grasp.ForceResidualSurface, grasp.MomentResidualSurface, grasp.ForceResidualCartesian,
-              grasp.MomentResidualCartesian, grasp.ForceResidualRotation, grasp.MomentResidualRotation):
-        reg.add_effector(e())
+    for cls in IMPLEMENTED:
+        if issubclass(cls, Potential):
+            reg.add_potential(cls())
+        elif issubclass(cls, Sensor):
+            reg.add_sensor(cls())
+        elif issubclass(cls, Effector):
+            reg.add_effector(cls())
     return reg
 
 
@@ -112,6 +112,7 @@ def check_vocabulary(scope, registry: Registry | None = None) -> Registry:
     if problems:
         raise VocabularyMismatch("the vocabulary and the runtime disagree: " + "; ".join(problems),
                                  code="vocabulary",
-                                 hint="implement the transform in cbl/runtime and register it in "
-                                 "cbl/runtime/registry.py, or remove its declaration")
+                                 hint="implement the transform in cbl/runtime and register it with "
+                                 "@implements(name, equation) (cbl/runtime/implements.py), or remove "
+                                 "its declaration")
     return registry

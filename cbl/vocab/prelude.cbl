@@ -1,6 +1,7 @@
 # The control basis prelude: resource kinds, spaces, potentials, sensor and effector transforms,
 # and the defined controllers of the thesis (Appendix A). Types only: the runtime registers an
-# implementation for every transform declared here and refuses to start if one is missing.
+# implementation for every transform declared here and refuses to start if one is missing. The
+# equation each implements is stored with its implementation (`cbl vocab` lists both).
 #
 # A sensor's range and an effector's row space name a space; "each" means one item per resource
 # (sigma_p(r1, r23) yields Position[2], eq. 3.10); without it the transform yields one item for
@@ -29,25 +30,25 @@ space Direction(3)                       # a unit vector
 space Scalar(1)
 
 # ---- artificial potentials (chapter 3, 4) ----
-potential phi_p : Position | ImagePosition   # position (eq. 3.11)
+potential phi_p : Position | ImagePosition   # position
 potential phi_r : Orientation                # orientation
-potential phi_f : Force                      # force (eq. 3.18)
+potential phi_f : Force                      # force
 potential phi_m : Moment                     # moment
-potential phi_k : Posture                    # joint posture (eq. 3.25)
-potential phi_fr : Force                     # force residual (eq. 4.11)
-potential phi_mr : Moment                    # moment residual (eq. 4.15)
+potential phi_k : Posture                    # joint posture
+potential phi_fr : Force                     # force residual
+potential phi_mr : Moment                    # moment residual
 
 # ---- sensor transforms ----
-sensor sigma_p(contact+) -> Position each    # forward kinematics (eq. 3.10)
+sensor sigma_p(contact+) -> Position each    # forward kinematics
 sensor sigma_p(head) -> ImagePosition        # where the head looks, in the image plane
 sensor sigma_r(contact+) -> Orientation each
-sensor sigma_f(contact+) -> Force each       # contact forces (eq. 3.17)
+sensor sigma_f(contact+) -> Force each       # contact forces
 sensor sigma_m(contact+) -> Moment each
 sensor sigma_k(joints+) -> Posture           # joint angles
-sensor sigma_n(contact+) -> Direction each   # unit surface normals (eq. 4.10)
-sensor sigma_fr(contact|gravity+) -> Force   # force residual (eq. 4.11)
-sensor sigma_mr(contact|gravity+) -> Moment  # moment residual (eq. 4.15)
-sensor sigma_c(contact+) -> Force each       # grasp force reference (eq. 5.4-5.5)
+sensor sigma_n(contact+) -> Direction each   # unit surface normals
+sensor sigma_fr(contact|gravity+) -> Force   # force residual
+sensor sigma_mr(contact|gravity+) -> Moment  # moment residual
+sensor sigma_c(contact+) -> Force each       # grasp force reference
 # Internal contact forces: each contact's force less an equal share of their net force, what a
 # hold is judged on once the contacts carry the object's weight (cbl's; section 7.4.2).
 sensor sigma_fi(contact+) -> Force each
@@ -55,27 +56,27 @@ sensor sigma_fi(contact+) -> Force each
 sensor sigma_cent2(camera) -> ImagePosition           # blob centroid in one image
 sensor sigma_maj2(camera) -> ImageDisplacement        # blob major half-axis in one image
 sensor sigma_min2(camera) -> ImageDisplacement        # blob minor half-axis in one image
-sensor sigma_cent3(camera, camera) -> Position        # triangulated centroid (eq. 7.3)
-sensor sigma_maj3(camera, camera) -> Displacement     # major half-axis (eq. 7.4)
-sensor sigma_min3(camera, camera) -> Displacement     # minor half-axis (eq. 7.5)
+sensor sigma_cent3(camera, camera) -> Position        # triangulated centroid
+sensor sigma_maj3(camera, camera) -> Displacement     # major half-axis
+sensor sigma_min3(camera, camera) -> Displacement     # minor half-axis
 sensor sigma_ecc(camera, camera) -> Scalar            # eccentricity |maj3| / |min3|
 sensor sigma_phi(camera, camera) -> Scalar            # elevation of the major axis [rad]
 sensor sigma_len(camera, camera) -> Scalar            # length 2 |maj3| [m]
 
 # ---- effector transforms ----
-effector tau_p(contact+) : Position each -> Joint     # position Jacobians (eq. 3.12)
-effector tau_p(head) : ImagePosition -> Joint         # image Jacobian of the pan-tilt unit (eq. 7.1)
+effector tau_p(contact+) : Position each -> Joint     # position Jacobians
+effector tau_p(head) : ImagePosition -> Joint         # image Jacobian of the pan-tilt unit
 effector tau_r(contact+) : Orientation each -> Joint
-effector tau_f(contact+) : Force each -> Joint        # K_j^-1 J (eq. 3.19)
+effector tau_f(contact+) : Force each -> Joint        # K_j^-1 J
 effector tau_m(contact+) : Moment each -> Joint
-effector tau_k(joints+) : Posture -> Joint            # joint selection (eq. 3.26)
-effector tau_fr(contact+) : Force -> Surface each     # surface coordinates (eq. 4.12)
-effector tau_mr(contact+) : Moment -> Surface each    # surface coordinates (eq. 4.16)
-effector tau_frx(contact+) : Force -> Displacement each    # tangent plane (eq. 4.27-4.29)
+effector tau_k(joints+) : Posture -> Joint            # joint selection
+effector tau_fr(contact+) : Force -> Surface each     # surface coordinates
+effector tau_mr(contact+) : Moment -> Surface each    # surface coordinates
+effector tau_frx(contact+) : Force -> Displacement each    # tangent plane
 effector tau_mrx(contact+) : Moment -> Displacement each
-effector tau_frr(contact+) : Force -> Rotation        # rotations (eq. 4.38)
-effector tau_mrr(contact+) : Moment -> Rotation       # rotations (eq. 4.39)
-effector tau_gf(contact+) : Force each -> Joint       # object-frame grasp force (eq. 5.7)
+effector tau_frr(contact+) : Force -> Rotation        # rotations
+effector tau_mrr(contact+) : Moment -> Rotation       # rotations
+effector tau_gf(contact+) : Force each -> Joint       # object-frame grasp force
 
 # ---- gains used by the definitions ----
 const kappa_f = 1.0      # sliding contact force [N] (eq. 4.24)

@@ -33,6 +33,17 @@ class Effector(ABC):
     def jacobian(self, cycle, resources: tuple[BoundResource, ...]) -> np.ndarray:
         """rows (count * dim of the domain) x columns (output space)."""
 
+    def member_blocks(self, cycle, resources: tuple[BoundResource, ...]) -> list | None:
+        """Per resource, the block of each physical member (a virtual contact's members each
+        get their share of a force, :meth:`cbl.runtime.compose.Evaluator.member_shares`); None
+        if the effector has no per-member blocks."""
+        return None
+
+    def member_jacobians(self, cycle, resources: tuple[BoundResource, ...]) -> list | None:
+        """Per resource, the kinematic Jacobian of each physical member, for the ``direction``
+        null space; None to use :meth:`constraint_jacobian`."""
+        return None
+
     def constraint_jacobian(self, cycle, resources: tuple[BoundResource, ...]) -> np.ndarray:
         """How the controlled items move per output unit, for the ``direction`` null space
         (:mod:`cbl.runtime.compose`); the effector's own Jacobian unless it is scaled."""

@@ -14,12 +14,14 @@ import numpy as np
 
 from cbl.robot.resources import contact_frame
 from cbl.runtime.effectors.base import EachEffector, Effector
+from cbl.runtime.implements import implements
 
 
+@implements("tau_f", "3.19")
 class ForceJacobian(EachEffector):
     """tau_f(contact+): K_j^-1 J per contact (eq. 3.19)."""
 
-    name, kinds, equation = "tau_f", frozenset({"contact"}), "3.19"
+    kinds = frozenset({"contact"})
     inverse, null_space = "transpose", "direction"
 
     def leaf(self, cycle, name):
@@ -43,10 +45,11 @@ class ForceJacobian(EachEffector):
         return [[pj.leaf(cycle, name) for name, _ in r.leaves] for r in resources]
 
 
+@implements("tau_m")
 class MomentJacobian(EachEffector):
     """tau_m(contact+): K_j^-1 J_w per contact."""
 
-    name, kinds = "tau_m", frozenset({"contact"})
+    kinds = frozenset({"contact"})
     inverse, null_space = "transpose", "gradient"
 
     def leaf(self, cycle, name):
@@ -69,6 +72,7 @@ def rigid_motions(points: list[np.ndarray]) -> np.ndarray:
     return u[:, s > 1e-9 * max(float(s[0]), 1e-12)]
 
 
+@implements("tau_gf", "5.7")
 class GraspForceJacobian(Effector):
     """tau_gf(contact+): K_j^-1 (oJ_1, ..., oJ_k), the contact Jacobians in the frame of the held
     object (eq. 5.7): the contacts' motion relative to a frame that moves rigidly with them.
@@ -88,7 +92,7 @@ class GraspForceJacobian(Effector):
     cannot change; the wrist wound up at 0.05-0.08 rad/s until J5 met its limit and the roll
     slipped."""
 
-    name, kinds, equation = "tau_gf", frozenset({"contact"}), "5.7"
+    kinds = frozenset({"contact"})
     inverse, null_space = "transpose", "task"
 
     def projector(self, cycle, resources) -> np.ndarray:

@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from cbl.runtime.effectors.base import Effector
+from cbl.runtime.implements import implements
 from cbl.runtime.linalg import cross3, norm, skew, tangent_basis
 
 
@@ -44,19 +45,19 @@ class _Grasp(Effector):
         return np.hstack(self.blocks(cycle, resources))
 
 
+@implements("tau_fr", "4.12")
 class ForceResidualSurface(_Grasp):
     """tau_fr(contact+): Force -> Surface each (eq. 4.12)."""
 
-    name, equation = "tau_fr", "4.12"
 
     def blocks(self, cycle, resources):
         return [-tangent_basis(_normal(cycle, r)) for r in resources]
 
 
+@implements("tau_mr", "4.16")
 class MomentResidualSurface(_Grasp):
     """tau_mr(contact+): Moment -> Surface each (eq. 4.16)."""
 
-    name, equation = "tau_mr", "4.16"
 
     def blocks(self, cycle, resources):
         out = []
@@ -67,10 +68,10 @@ class MomentResidualSurface(_Grasp):
         return out
 
 
+@implements("tau_frx", "4.28")
 class ForceResidualCartesian(_Grasp):
     """tau_frx(contact+): Force -> Displacement each (eq. 4.28)."""
 
-    name, equation = "tau_frx", "4.28"
 
     def blocks(self, cycle, resources):
         out = []
@@ -80,10 +81,10 @@ class ForceResidualCartesian(_Grasp):
         return out
 
 
+@implements("tau_mrx", "4.29")
 class MomentResidualCartesian(_Grasp):
     """tau_mrx(contact+): Moment -> Displacement each (eq. 4.29)."""
 
-    name, equation = "tau_mrx", "4.29"
 
     def blocks(self, cycle, resources):
         out = []
@@ -94,19 +95,19 @@ class MomentResidualCartesian(_Grasp):
         return out
 
 
+@implements("tau_frr", "4.38")
 class ForceResidualRotation(_Grasp):
     """tau_frr(contact+): Force -> Rotation (eq. 4.38)."""
 
-    name, equation = "tau_frr", "4.38"
 
     def blocks(self, cycle, resources):
         return [-sum(skew(_normal(cycle, r)) for r in resources)]
 
 
+@implements("tau_mrr", "4.39")
 class MomentResidualRotation(_Grasp):
     """tau_mrr(contact+): Moment -> Rotation (eq. 4.39), moments about the contact centroid."""
 
-    name, equation = "tau_mrr", "4.39"
 
     def blocks(self, cycle, resources):
         from cbl.runtime.sensors.residual import touching_average

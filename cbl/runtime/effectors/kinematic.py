@@ -8,31 +8,35 @@ import numpy as np
 
 from cbl.robot.resources import CAMERAS, contact_frame
 from cbl.runtime.effectors.base import EachEffector, Effector
+from cbl.runtime.implements import implements
 from cbl.runtime.sensors.kinematic import HEAD_RESOURCES, check_head, dof_indices
 
 
+@implements("tau_p", "3.12")
 class PositionJacobian(EachEffector):
     """tau_p(contact+): 3 x 26 linear Jacobian of each fingertip centre (eq. 3.12)."""
 
-    name, kinds, equation = "tau_p", frozenset({"contact"}), "3.12"
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         return cycle.jacobian(contact_frame(name))[:3]
 
 
+@implements("tau_r")
 class OrientationJacobian(EachEffector):
     """tau_r(contact+): 3 x 26 angular Jacobian of each fingertip frame."""
 
-    name, kinds = "tau_r", frozenset({"contact"})
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         return cycle.jacobian(contact_frame(name))[3:]
 
 
+@implements("tau_k", "3.26")
 class JointSelection(Effector):
     """tau_k(joints+): rows select the groups' actuated DOFs (eq. 3.26)."""
 
-    name, kinds, equation = "tau_k", frozenset({"joints"}), "3.26"
+    kinds = frozenset({"joints"})
 
     def jacobian(self, cycle, resources):
         idx = dof_indices(cycle.robot, resources)
@@ -41,6 +45,7 @@ class JointSelection(Effector):
         return j
 
 
+@implements("tau_p", "7.1")
 class HeadImageJacobian(Effector):
     """tau_p(head): how the point a head resource looks at moves in its camera's image per
     radian of its joints [px/rad] (eq. 7.1): ``pan_tilt`` moves cam_l by pan and tilt,
@@ -48,7 +53,7 @@ class HeadImageJacobian(Effector):
     camera by w (camera axes) moves the gazed point to pixel offset f (w_y, -w_x) in the old
     image."""
 
-    name, kinds, equation = "tau_p", frozenset({"head"}), "7.1"
+    kinds = frozenset({"head"})
 
     def check(self, resources, context):
         check_head(resources)

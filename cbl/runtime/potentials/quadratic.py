@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cbl.runtime.implements import implements
 from cbl.runtime.linalg import matrix_to_rotvec, rotvec_to_matrix
 from cbl.runtime.potentials.base import Potential
 
@@ -18,38 +19,45 @@ class Quadratic(Potential):
         return gain * e
 
 
+@implements("phi_p", "3.11")
 class PositionPotential(Quadratic):
-    name, domains, equation = "phi_p", ("Position", "ImagePosition"), "3.11"
+    domains = ("Position", "ImagePosition")
 
 
+@implements("phi_f", "3.18")
 class ForcePotential(Quadratic):
-    name, domains, equation = "phi_f", ("Force",), "3.18"
+    domains = ("Force",)
 
 
+@implements("phi_m", "3.18")
 class MomentPotential(Quadratic):
-    name, domains, equation = "phi_m", ("Moment",), "3.18"
+    domains = ("Moment",)
 
 
+@implements("phi_k", "3.25")
 class PosturePotential(Quadratic):
     """Without a reference the posture potential servos to the middle of the joint ranges,
     the configuration farthest from the limits (eq. 3.24); the sensor supplies it."""
 
-    name, domains, equation = "phi_k", ("Posture",), "3.25"
+    domains = ("Posture",)
 
 
+@implements("phi_fr", "4.1")
 class ForceResidualPotential(Quadratic):
-    name, domains, equation = "phi_fr", ("Force",), "4.1"
+    domains = ("Force",)
 
 
+@implements("phi_mr", "4.2")
 class MomentResidualPotential(Quadratic):
-    name, domains, equation = "phi_mr", ("Moment",), "4.2"
+    domains = ("Moment",)
 
 
+@implements("phi_r", "3.11")
 class OrientationPotential(Quadratic):
     """Orientations are axis-angle vectors, one per resource; e is the rotation vector of
     R_ref R^T (world axes), so the error is the angle between them."""
 
-    name, domains, equation = "phi_r", ("Orientation",), "3.11"
+    domains = ("Orientation",)
 
     def difference(self, reference: np.ndarray, value: np.ndarray) -> np.ndarray:
         out = np.empty_like(value)
@@ -65,7 +73,3 @@ class OrientationPotential(Quadratic):
             r = rotvec_to_matrix(displacement[i:i + 3]) @ rotvec_to_matrix(value[i:i + 3])
             out[i:i + 3] = matrix_to_rotvec(r)
         return out
-
-
-POTENTIALS = (PositionPotential, OrientationPotential, ForcePotential, MomentPotential,
-              PosturePotential, ForceResidualPotential, MomentResidualPotential)

@@ -38,10 +38,19 @@ class Sensor(ABC):
         """The reference a potential uses when none is written, or None for zero."""
         return None
 
+    def has_value(self, cycle, resources: tuple[BoundResource, ...]) -> bool:
+        """Whether the sensor has a value now (a residual over a contact that touches nothing
+        has none); the objective's error is then NaN."""
+        return True
+
+    per_member: ClassVar[bool] = False  # values per physical resource: ``leaf(cycle, name)``
+
 
 class EachSensor(Sensor):
     """One item per resource; a virtual contact's item is the weighted average of its
     members' items (eq. 4.32)."""
+
+    per_member = True
 
     @abstractmethod
     def leaf(self, cycle, name: str) -> np.ndarray:

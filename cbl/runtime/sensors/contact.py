@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cbl.runtime.implements import implements
 from cbl.runtime.linalg import norm
 from cbl.runtime.sensors.base import EachSensor
 
@@ -30,28 +31,31 @@ class _SummedSensor(EachSensor):
         return sum(self.leaf(cycle, name) for name, _ in r.leaves)
 
 
+@implements("sigma_f", "3.17")
 class ContactForce(_SummedSensor):
     """sigma_f(contact+): force applied by each contact [N], world frame (eq. 3.17); a
     virtual contact's is its members' net force."""
 
-    name, kinds, equation = "sigma_f", frozenset({"contact"}), "3.17"
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         r = cycle.readings[name]
         return -(r.rotation @ r.force_n)
 
 
+@implements("sigma_m")
 class ContactMoment(_SummedSensor):
     """sigma_m(contact+): moment applied by each contact about its tip centre [N m], world;
     a virtual contact's is its members' sum."""
 
-    name, kinds = "sigma_m", frozenset({"contact"})
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         r = cycle.readings[name]
         return -(r.rotation @ r.moment_nm)
 
 
+@implements("sigma_n", "4.10")
 class ContactNormal(EachSensor):
     """sigma_n(contact+): unit contact normal, pointing into the touched surface (eq. 4.10).
     A virtual contact averages the normals of its members that touch (eq. 4.32; see
@@ -62,7 +66,7 @@ class ContactNormal(EachSensor):
     it back instead of letting it go (the load cell's own recent past, no object model); zero
     after that, or if it never touched."""
 
-    name, kinds, equation = "sigma_n", frozenset({"contact"}), "4.10"
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         return remembered_normal(cycle, name)

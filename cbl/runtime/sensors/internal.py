@@ -17,15 +17,17 @@ cbl's addition to the thesis's transforms (Appendix A has no such sensor).
 
 from __future__ import annotations
 
+from cbl.runtime.implements import implements
 from cbl.runtime.sensors.base import Sensor
 from cbl.runtime.sensors.contact import ContactForce
 
 
+@implements("sigma_fi", "5.4")
 class InternalForce(Sensor):
     """sigma_fi(contact+): each contact's force less an equal share of their net force [N],
     world frame; a virtual contact's force is its members' sum, as in sigma_f."""
 
-    name, kinds, equation = "sigma_fi", frozenset({"contact"}), "5.4"
+    kinds = frozenset({"contact"})
     _force = ContactForce()
 
     def read(self, cycle, resources):

@@ -6,33 +6,37 @@ from __future__ import annotations
 import numpy as np
 
 from cbl.robot.resources import ACTUATED_GROUPS, contact_frame
+from cbl.runtime.implements import implements
 from cbl.runtime.linalg import matrix_to_rotvec
 from cbl.runtime.sensors.base import EachSensor, Sensor
 
 
+@implements("sigma_p", "3.10")
 class ContactPosition(EachSensor):
     """sigma_p(contact+): fingertip sphere centres [m], world frame (eq. 3.10)."""
 
-    name, kinds, equation = "sigma_p", frozenset({"contact"}), "3.10"
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         return cycle.frame_position(contact_frame(name))
 
 
+@implements("sigma_r")
 class ContactOrientation(EachSensor):
     """sigma_r(contact+): fingertip frame orientations, axis-angle [rad], world frame."""
 
-    name, kinds = "sigma_r", frozenset({"contact"})
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         return matrix_to_rotvec(cycle.frame_rotation(contact_frame(name)))
 
 
+@implements("sigma_k", "3.26")
 class Posture(Sensor):
     """sigma_k(joints+): actuated joint coordinates of the groups [rad] (hands: spread and the
     three finger motors)."""
 
-    name, kinds, equation = "sigma_k", frozenset({"joints"}), "3.26"
+    kinds = frozenset({"joints"})
 
     def read(self, cycle, resources):
         idx = dof_indices(cycle.robot, resources)
@@ -71,11 +75,12 @@ def check_head(resources) -> None:
                                  + ", ".join(f"{k} ({c}: {' '.join(j)})" for k, (c, j) in HEAD_RESOURCES.items()))
 
 
+@implements("sigma_p", "7.1")
 class HeadGaze(Sensor):
     """sigma_p(head): the image position the head resource points at, the principal point of its
     camera [px] (section 7.1.1): ``pan_tilt`` and ``verge_l`` cam_l's, ``verge_r`` cam_r's."""
 
-    name, kinds, equation = "sigma_p", frozenset({"head"}), "7.1"
+    kinds = frozenset({"head"})
 
     def check(self, resources, context):
         check_head(resources)

@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from cbl.errors import RuntimeFailure
+from cbl.runtime.implements import implements
 from cbl.runtime.linalg import cross3
 from cbl.runtime.sensors.base import Sensor
 from cbl.runtime.sensors.contact import contact_normal, contact_point
@@ -109,11 +110,12 @@ class _Residual(Sensor):
         return all_touching(cycle, resources)
 
 
+@implements("sigma_fr", "4.11")
 class ForceResidual(_Residual):
     """sigma_fr(contact|gravity+): sum of the resources' unit normals (eq. 4.11). No value while
     a contact resource touches nothing (its objective then is not converged)."""
 
-    name, kinds, equation = "sigma_fr", frozenset({"contact", "gravity"}), "4.11"
+    kinds = frozenset({"contact", "gravity"})
 
     def check(self, resources, context):
         _needs_object(resources, context)
@@ -123,11 +125,12 @@ class ForceResidual(_Residual):
         return np.sum(normals, axis=0)
 
 
+@implements("sigma_mr", "4.15")
 class MomentResidual(_Residual):
     """sigma_mr(contact|gravity+): sum of (p_i - c) x n_i about the contact centroid c
     (eq. 4.15). No value while a contact resource touches nothing."""
 
-    name, kinds, equation = "sigma_mr", frozenset({"contact", "gravity"}), "4.15"
+    kinds = frozenset({"contact", "gravity"})
 
     def check(self, resources, context):
         _needs_object(resources, context)
@@ -138,11 +141,12 @@ class MomentResidual(_Residual):
         return np.sum([cross3(p - c, n) for p, n in zip(points, normals)], axis=0)
 
 
+@implements("sigma_c", "5.5")
 class GraspForceReference(Sensor):
     """sigma_c(contact+): kappa_gf (centroid - x_j) per contact [N] (eq. 5.4-5.5), the holding
     forces toward the contact centroid; kappa_gf [N/m] is ``Settings.kappa_gf``."""
 
-    name, kinds, equation = "sigma_c", frozenset({"contact"}), "5.5"
+    kinds = frozenset({"contact"})
     _position = ContactPosition()
 
     def read(self, cycle, resources):

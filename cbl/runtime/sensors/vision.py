@@ -31,6 +31,7 @@ from typing import ClassVar
 import numpy as np
 
 from cbl.errors import RuntimeFailure
+from cbl.runtime.implements import implements
 from cbl.runtime.sensors.base import Sensor
 from cbl.vision.errors import NoBlobError, VisionError
 
@@ -88,20 +89,64 @@ class VisionSensor(Sensor):
         return np.atleast_1d(np.asarray(value, float)).copy()
 
 
-def _sensor(name: str, method: str, cameras: int, equation: str, doc: str) -> type:
-    return type(f"Vision_{name}", (VisionSensor,),
-                {"name": name, "method": method, "cameras": cameras, "equation": equation,
-                 "__doc__": f"{name}: {doc} (eq. {equation})."})
+@implements("sigma_cent2")
+class BlobCentroid2(VisionSensor):
+    """sigma_cent2(camera): blob centroid in one image [px] (section 7.1.1)."""
+
+    method, cameras = "sigma_cent2", 1
 
 
-VISION_SENSORS = (
-    _sensor("sigma_cent2", "sigma_cent2", 1, "7.2", "blob centroid in one image [px]"),
-    _sensor("sigma_maj2", "sigma_maj2", 1, "7.3", "blob major half-axis in one image [px]"),
-    _sensor("sigma_min2", "sigma_min2", 1, "7.4", "blob minor half-axis in one image [px]"),
-    _sensor("sigma_cent3", "sigma_cent3", 2, "7.2", "triangulated centroid, base frame [m]"),
-    _sensor("sigma_maj3", "sigma_maj3", 2, "7.3", "major half-axis, base frame [m]"),
-    _sensor("sigma_min3", "sigma_min3", 2, "7.4", "minor half-axis, base frame [m]"),
-    _sensor("sigma_ecc", "sigma_ecc", 2, "7.5", "eccentricity |maj3| / |min3|"),
-    _sensor("sigma_phi", "sigma_phi", 2, "7.6", "elevation of the major axis [rad]"),
-    _sensor("sigma_len", "sigma_len", 2, "7.7", "length 2 |maj3| [m]"),
-)
+@implements("sigma_maj2")
+class BlobMajor2(VisionSensor):
+    """sigma_maj2(camera): blob major half-axis in one image [px] (section 7.1.1)."""
+
+    method, cameras = "sigma_maj2", 1
+
+
+@implements("sigma_min2")
+class BlobMinor2(VisionSensor):
+    """sigma_min2(camera): blob minor half-axis in one image [px] (section 7.1.1)."""
+
+    method, cameras = "sigma_min2", 1
+
+
+@implements("sigma_cent3", "7.2")
+class BlobCentroid3(VisionSensor):
+    """sigma_cent3(camera, camera): triangulated blob centroid, base frame [m]."""
+
+    method, cameras = "sigma_cent3", 2
+
+
+@implements("sigma_maj3", "7.3")
+class BlobMajor3(VisionSensor):
+    """sigma_maj3(camera, camera): major half-axis, base frame [m]."""
+
+    method, cameras = "sigma_maj3", 2
+
+
+@implements("sigma_min3", "7.4")
+class BlobMinor3(VisionSensor):
+    """sigma_min3(camera, camera): minor half-axis, base frame [m]."""
+
+    method, cameras = "sigma_min3", 2
+
+
+@implements("sigma_ecc", "7.5")
+class BlobEccentricity(VisionSensor):
+    """sigma_ecc(camera, camera): eccentricity |maj3| / |min3|."""
+
+    method, cameras = "sigma_ecc", 2
+
+
+@implements("sigma_phi", "7.6")
+class BlobElevation(VisionSensor):
+    """sigma_phi(camera, camera): elevation of the major axis [rad]."""
+
+    method, cameras = "sigma_phi", 2
+
+
+@implements("sigma_len", "7.7")
+class BlobLength(VisionSensor):
+    """sigma_len(camera, camera): length 2 |maj3| [m]."""
+
+    method, cameras = "sigma_len", 2
