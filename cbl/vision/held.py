@@ -91,15 +91,19 @@ class HeldStereoVision(StereoVision):
         world: the simulated world.
         period_s: simulated time between frames [s].
         margin_px: robot pixels this near a blob make the frame occluded [px].
+        window_margin_px: margin of the window around the last blobs that a frame renders
+            [px]; None renders the whole images every frame.
     """
 
-    def __init__(self, world, period_s: float = FRAME_PERIOD_S, margin_px: int = MARGIN_PX):
+    def __init__(self, world, period_s: float = FRAME_PERIOD_S, margin_px: int = MARGIN_PX,
+                 window_margin_px: int | None = REGION_MARGIN_PX):
         from cbl.sim.camera import StereoHead
 
         head = StereoHead(world)
         super().__init__(world, head, BackgroundCache(head, self_filter=True, max_images=8))
         self.period_s = period_s
         self.margin_px = margin_px
+        self.window_margin_px = window_margin_px
         self.taken_s: float | None = None
         self.frames = 0           # stereo frames taken
         self.occluded_frames = 0  # of which the last clean frame was kept instead
@@ -155,7 +159,7 @@ class HeldStereoVision(StereoVision):
         for cam in ("cam_l", "cam_r"):
             masks = [v[cam].mask for v in (self._views, self._clean)
                      if v and v[cam].mask is not None and not isinstance(v[cam].blob, NoBlob)]
-            region = blob_region(masks, REGION_MARGIN_PX)
+            region = blob_region(masks, self.window_margin_px) if self.window_margin_px is not None else None
             view = None
             if region is not None:
                 view = measure_view(cam, self.head.render(cam, region),
