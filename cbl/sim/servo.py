@@ -10,9 +10,8 @@ readings (shared/DEXTER.md).
 Arm damping: libbarrett's derivative gains were tuned on the real WAM, whose motors' reflected
 inertia and cable drives add damping the simulated links lack; with those gains alone the
 simulated arm rings (damping ratio kd / (2 sqrt(kp M_ii)) 0.08-0.28 at 5-11 Hz, J7 0.10, J4 0.08).
-Measured under the sliding grasp on the towel roll (experiments/grasp/README.md, "Session 6,
-lead's follow-up"): the slide's wrist commands rang the hand at 6-7 Hz (J7 tracking error 10 mrad
-rms), the r23 members' forces swung 0.02-1.3 N and the tips lost contact. Each arm joint's kd is
+Measured under the sliding grasp on the towel roll (experiments/grasp/README.md): the slide's
+wrist commands rang the hand at 6-7 Hz (J7 tracking error 10 mrad rms), the r23 members' forces swung 0.02-1.3 N and the tips lost contact. Each arm joint's kd is
 raised to at least ``2 arm_damping_ratio sqrt(kp M_ii(q))`` (M_ii: the joint's diagonal of the
 mass matrix at q), damping dq as a drive's friction does. 0.5, not 0.7: at 0.7 the lag behind a
 moving target (kd v / kp) let a posture motion in tau_p's null space move the fingertip 5.8 mm.
