@@ -46,7 +46,7 @@ import numpy as np
 
 from cbl.errors import RuntimeFailure
 from cbl.runtime import references as R
-from cbl.runtime.linalg import damped_pinv, project_out
+from cbl.runtime.linalg import damped_pinv, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 
 
@@ -122,12 +122,15 @@ class Evaluator:
     def _has_value(p: PlanPrimitive, cycle) -> bool:
         """Whether the primitive's sensor has a value now (a residual over a contact that
         touches nothing has none)."""
-        check = getattr(p.sensor.impl, "has_value", None)
-        return True if check is None else bool(check(cycle, p.sensor.resources))
+        key = ("has_value", p.sensor.text)
+        has = cycle.cache.get(key)
+        if has is None:
+            has = cycle.cache[key] = bool(p.sensor.impl.has_value(cycle, p.sensor.resources))
+        return has
 
     def _magnitude(self, p: PlanPrimitive, cycle, e: np.ndarray) -> float:
         """|e| for the objective's track, NaN when the sensor has no value."""
-        return float(np.linalg.norm(e)) if self._has_value(p, cycle) else float("nan")
+        return norm(e) if self._has_value(p, cycle) else float("nan")
 
     # -- outputs -------------------------------------------------------------------------------
     def primitive(self, p: PlanPrimitive, cycle, mask, records: dict):
@@ -151,7 +154,7 @@ class Evaluator:
             raise RuntimeFailure(f"controller {p.text} produced a non-finite gradient (objective "
                                  f"{p.ident})", p.span, code="non-finite",
                                  hint="a sensor returned NaN or a reference is degenerate")
-        n = float(np.linalg.norm(y))
+        n = norm(y)
         records[id(p)] = (p, Record(self._magnitude(p, cycle, e), n, n))
         if p.null_space == "direction":
             return y, self.direction_rows(p, cycle, mask, ref)
@@ -169,14 +172,16 @@ class Evaluator:
         members sharing by their weights, every member presses and the net is the reference.
         None when no resource is virtual or the transforms have no members."""
         eff, sen = p.effector, p.sensor
-        blocks = getattr(eff.impl, "member_blocks", None)
-        leaf = getattr(sen.impl, "leaf", None)
-        if blocks is None or leaf is None or p.inverse != "transpose" \
+        if not sen.impl.per_member or p.inverse != "transpose" \
                 or all(len(r.leaves) == 1 for r in eff.resources):
             return None
+        blocks = eff.impl.member_blocks(cycle, eff.resources)
+        if blocks is None:
+            return None
+        leaf = sen.impl.leaf
         items = np.asarray(ref, float).reshape(len(eff.resources), -1)
         y = np.zeros(cycle.robot.n)
-        for r, item, members in zip(eff.resources, items, blocks(cycle, eff.resources)):
+        for r, item, members in zip(eff.resources, items, blocks):
             for (name, w), jl in zip(r.leaves, members):
                 e = p.potential.difference(w * self.member_item(cycle, r, name, item),
                                            np.asarray(leaf(cycle, name), float))
@@ -216,10 +221,8 @@ class Evaluator:
         that lost contact drifts away from the surface (measured: F2 opened 4 cm while F1 kept
         r23's average on the towel roll)."""
         eff = p.effector
-        members = getattr(eff.impl, "member_jacobians", None)
-        if members is not None:
-            blocks = members(cycle, eff.resources)
-        else:
+        blocks = eff.impl.member_jacobians(cycle, eff.resources)
+        if blocks is None:
             kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
             blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
         items = np.asarray(ref, float).reshape(-1, 3)
@@ -254,7 +257,7 @@ class Evaluator:
             c = project_out(np.vstack(rows), y, thr) if rows else y
             if i > 0 and isinstance(term, PlanPrimitive):
                 p, rec = records[id(term)]
-                rec.gradient = float(np.linalg.norm(c))
+                rec.gradient = norm(c)
             total = total + c
             rows.append(blocked)
         return total, np.vstack(rows)

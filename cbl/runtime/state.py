@@ -10,9 +10,12 @@ from a cycle may be cached in ``cycle.cache`` under a key of the caller's choosi
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 
 from cbl.robot.coupling import actuated_dofs, actuated_from_full, coupling_matrix
+from cbl.robot.resources import CONTACTS
 from cbl.sim.loadcell import LoadCells
 
 
@@ -77,14 +80,15 @@ class Robot:
         return self._s
 
     def sense(self) -> "Cycle":
-        """Read the joints and load cells and run kinematics: the state of this cycle."""
+        """Read the joints and run kinematics: the state of this cycle. A load cell is read
+        when a transform first asks for it (most controllers use no force)."""
         q_movable, _ = self.world.joint_state()
         q = np.zeros(self.kin.nq)
         q[self._pin_of_movable] = q_movable
         model, data = self.kin.model, self.kin.data
         self.pin.computeJointJacobians(model, data, q)
         self.pin.updateFramePlacements(model, data)
-        return Cycle(self, q, self.cells.read_all(), self.world.time_s)
+        return Cycle(self, q, LazyReadings(self.cells), self.world.time_s)
 
     def targets(self) -> np.ndarray:
         """The servo's current actuated targets [rad]."""
@@ -98,6 +102,40 @@ class Robot:
     def step(self, seconds: float) -> None:
         """Simulate ``seconds`` (whole physics steps)."""
         self.world.step(max(1, int(round(seconds / self.world.timestep_s))))
+
+
+class LazyReadings(Mapping):
+    """Load-cell readings by contact name. The six cells' raw wrenches and tip poses are taken
+    from the simulator when the cycle is sensed (two batched calls, so a cycle kept for later
+    still describes its own instant); the readings themselves (tip weight removed, contact
+    located, :meth:`cbl.sim.loadcell.LoadCells.read_all`) are worked out on first access,
+    since most controllers use no force. With force noise every reading is made at once, in
+    contact order, so the noise generator's draws do not depend on which cells are used."""
+
+    def __init__(self, cells: LoadCells):
+        w, pb = cells.world, cells.world.pb
+        idx = [cells._joints[c] for c in CONTACTS]  # noqa: SLF001 - the cells' own joints
+        self._cells = cells
+        self._raw = dict(zip(CONTACTS, zip(
+            pb.getJointStates(w.robot_id, idx, physicsClientId=w.cid),
+            pb.getLinkStates(w.robot_id, idx, computeForwardKinematics=True, physicsClientId=w.cid))))
+        self._read: dict = {}
+        if cells.noise_n > 0:
+            for c in CONTACTS:
+                self[c]
+
+    def __getitem__(self, contact: str):
+        r = self._read.get(contact)
+        if r is None:
+            state, link = self._raw[contact]
+            r = self._read[contact] = self._cells._reading(contact, state[2], link[4], link[5])  # noqa: SLF001
+        return r
+
+    def __iter__(self):
+        return iter(CONTACTS)
+
+    def __len__(self) -> int:
+        return len(CONTACTS)
 
 
 class Cycle:

@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from cbl.runtime.implements import implements
+from cbl.runtime.linalg import norm
 from cbl.runtime.sensors.base import EachSensor
 
 
@@ -29,28 +31,31 @@ class _SummedSensor(EachSensor):
         return sum(self.leaf(cycle, name) for name, _ in r.leaves)
 
 
+@implements("sigma_f", "3.17")
 class ContactForce(_SummedSensor):
     """sigma_f(contact+): force applied by each contact [N], world frame (eq. 3.17); a
     virtual contact's is its members' net force."""
 
-    name, kinds, equation = "sigma_f", frozenset({"contact"}), "3.17"
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         r = cycle.readings[name]
         return -(r.rotation @ r.force_n)
 
 
+@implements("sigma_m")
 class ContactMoment(_SummedSensor):
     """sigma_m(contact+): moment applied by each contact about its tip centre [N m], world;
     a virtual contact's is its members' sum."""
 
-    name, kinds = "sigma_m", frozenset({"contact"})
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         r = cycle.readings[name]
         return -(r.rotation @ r.moment_nm)
 
 
+@implements("sigma_n", "4.10")
 class ContactNormal(EachSensor):
     """sigma_n(contact+): unit contact normal, pointing into the touched surface (eq. 4.10).
     A virtual contact averages the normals of its members that touch (eq. 4.32; see
@@ -61,7 +66,7 @@ class ContactNormal(EachSensor):
     it back instead of letting it go (the load cell's own recent past, no object model); zero
     after that, or if it never touched."""
 
-    name, kinds, equation = "sigma_n", frozenset({"contact"}), "4.10"
+    kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
         return remembered_normal(cycle, name)
@@ -70,11 +75,11 @@ class ContactNormal(EachSensor):
         from cbl.runtime.sensors.residual import touching_average
 
         n = touching_average(cycle, r)[1]
-        if float(np.linalg.norm(n)) > 1e-9 or len(r.leaves) == 1:
+        if norm(n) > 1e-9 or len(r.leaves) == 1:
             return n if len(r.leaves) > 1 else self.leaf(cycle, r.leaves[0][0])
         n = sum(w * self.leaf(cycle, name) for name, w in r.leaves)
-        norm = float(np.linalg.norm(n))
-        return n / norm if norm > 1e-9 else n
+        size = norm(n)
+        return n / size if size > 1e-9 else n
 
 
 def remembered_normal(cycle, name: str) -> np.ndarray:
@@ -82,7 +87,7 @@ def remembered_normal(cycle, name: str) -> np.ndarray:
     robot = cycle.robot
     memory = robot.__dict__.setdefault("_normal_memory", {})
     n = contact_normal(cycle, name)
-    if float(np.linalg.norm(n)) > 1e-9:
+    if norm(n) > 1e-9:
         memory[name] = (cycle.time_s, n)
         return n
     last = memory.get(name)

@@ -17,6 +17,8 @@ from __future__ import annotations
 import numpy as np
 
 from cbl.errors import RuntimeFailure
+from cbl.runtime.implements import implements
+from cbl.runtime.linalg import cross3
 from cbl.runtime.sensors.base import Sensor
 from cbl.runtime.sensors.contact import contact_normal, contact_point
 from cbl.runtime.sensors.kinematic import ContactPosition
@@ -48,7 +50,18 @@ def touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
     """A resource's contact point and normal: a virtual contact averages the members that touch
     (eq. 4.32), so a member off the surface does not halve the virtual finger's normal and
     leave a force residual no sliding can remove; with no member touching, the tip centres'
-    average and a zero normal."""
+    average and a zero normal. Computed once per cycle (force and moment terms share it)."""
+    cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
+    if cache is None:
+        return _touching_average(cycle, r)
+    key = ("touching", r.leaves)
+    found = cache.get(key)
+    if found is None:
+        found = cache[key] = _touching_average(cycle, r)
+    return found
+
+
+def _touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
     touching = [(n, w) for n, w in r.leaves if cycle.readings[n].estimate is not None]
     if not touching:
         return sum(w * contact_point(cycle, n) for n, w in r.leaves), np.zeros(3)
@@ -97,11 +110,12 @@ class _Residual(Sensor):
         return all_touching(cycle, resources)
 
 
+@implements("sigma_fr", "4.11")
 class ForceResidual(_Residual):
     """sigma_fr(contact|gravity+): sum of the resources' unit normals (eq. 4.11). No value while
     a contact resource touches nothing (its objective then is not converged)."""
 
-    name, kinds, equation = "sigma_fr", frozenset({"contact", "gravity"}), "4.11"
+    kinds = frozenset({"contact", "gravity"})
 
     def check(self, resources, context):
         _needs_object(resources, context)
@@ -111,11 +125,12 @@ class ForceResidual(_Residual):
         return np.sum(normals, axis=0)
 
 
+@implements("sigma_mr", "4.15")
 class MomentResidual(_Residual):
     """sigma_mr(contact|gravity+): sum of (p_i - c) x n_i about the contact centroid c
     (eq. 4.15). No value while a contact resource touches nothing."""
 
-    name, kinds, equation = "sigma_mr", frozenset({"contact", "gravity"}), "4.15"
+    kinds = frozenset({"contact", "gravity"})
 
     def check(self, resources, context):
         _needs_object(resources, context)
@@ -123,14 +138,15 @@ class MomentResidual(_Residual):
     def read(self, cycle, resources):
         points, normals = points_and_normals(cycle, resources)
         c = np.mean(points, axis=0)
-        return np.sum([np.cross(p - c, n) for p, n in zip(points, normals)], axis=0)
+        return np.sum([cross3(p - c, n) for p, n in zip(points, normals)], axis=0)
 
 
+@implements("sigma_c", "5.5")
 class GraspForceReference(Sensor):
     """sigma_c(contact+): kappa_gf (centroid - x_j) per contact [N] (eq. 5.4-5.5), the holding
     forces toward the contact centroid; kappa_gf [N/m] is ``Settings.kappa_gf``."""
 
-    name, kinds, equation = "sigma_c", frozenset({"contact"}), "5.5"
+    kinds = frozenset({"contact"})
     _position = ContactPosition()
 
     def read(self, cycle, resources):
