@@ -24,11 +24,19 @@ objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)
 objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))
 objective lifted = phi_p^sigma_p(r1, r23)([0.56, -0.15, 0.989], [0.446, -0.15, 0.989])
 
-run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.5666, -0.15, 0.99], [0.4334, -0.175, 0.99], [0.4334, -0.125, 0.99]) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand) until above timeout 4
-run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.5666, -0.15, 0.89], [0.4334, -0.175, 0.89], [0.4334, -0.125, 0.89]) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand) until around timeout 3
-run pi_gm|(r1, r2, r3)([0.5466, -0.15, 0.89], [0.4521, -0.168, 0.89], [0.4521, -0.132, 0.89]) until opposed timeout 4
+run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.5666, -0.15, 0.99], [0.4334, -0.175, 0.99],
+    [0.4334, -0.125, 0.99])
+    <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand)
+    until above timeout 4
+run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.5666, -0.15, 0.89], [0.4334, -0.175, 0.89],
+    [0.4334, -0.125, 0.89])
+    <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand)
+    until around timeout 3
+run pi_gm|(r1, r2, r3)([0.5466, -0.15, 0.89], [0.4521, -0.168, 0.89], [0.4521, -0.132, 0.89])
+    until opposed timeout 4
 run pi_sgx|(r1, r23) until grasped timeout 20
 run pi_gf|(r1, r23) until held timeout 5
 run pi_gf|(r1, r23) while held for 0.5
-run pi_trans|(r1, r23)([0.56, -0.15, 0.989], [0.446, -0.15, 0.989]) until lifted while held timeout 8
+run pi_trans|(r1, r23)([0.56, -0.15, 0.989], [0.446, -0.15, 0.989]) until lifted while held
+    timeout 8
 run pi_trans|(r1, r23)([0.56, -0.15, 0.989], [0.446, -0.15, 0.989]) while held for 2

@@ -37,15 +37,26 @@
 use dexter
 scene "scenes/towel_roll.json"
 
-def pi_above|G(kappa) = phi_p|tau_p(G)^sigma_p(G)(sigma_cent3(cam_l, cam_r) + kappa * sigma_maj3(cam_l, cam_r))
+def pi_above|G(kappa) =
+    phi_p|tau_p(G)^sigma_p(G)(sigma_cent3(cam_l, cam_r) + kappa * sigma_maj3(cam_l, cam_r))
 
 objective tracked = phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))
 objective opposed = phi_fr^sigma_fr(r1, r23)
 objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)
 
 run pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
-run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.537, -0.25, 1.08], [0.363, -0.275, 1.08], [0.363, -0.225, 1.08]) <| pi_open|right_hand until converged timeout 8
-run pi_rmaj2|(r1, r23)(pi / 2) <| pi_above|({r1, r23})(2.0) <| pi_open|right_hand until converged timeout 10
-run pi_rmaj2|(r1, r23)(pi / 2) <| pi_above|({r1, r23})(0.4) <| pi_open|right_hand until converged timeout 10
-run pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) + 0.4 * sigma_maj3(cam_l, cam_r) - sigma_p(r1)), sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) + 0.4 * sigma_maj3(cam_l, cam_r) - sigma_p(r2)), sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) + 0.4 * sigma_maj3(cam_l, cam_r) - sigma_p(r3))) <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm)) until opposed timeout 6
+run phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)([0.537, -0.25, 1.08], [0.363, -0.275, 1.08],
+    [0.363, -0.225, 1.08])
+    <| pi_open|right_hand
+    until converged timeout 8
+run pi_rmaj2|(r1, r23)(pi / 2) <| pi_above|({r1, r23})(2.0) <| pi_open|right_hand until converged
+    timeout 10
+run pi_rmaj2|(r1, r23)(pi / 2) <| pi_above|({r1, r23})(0.4) <| pi_open|right_hand until converged
+    timeout 10
+run pi_gm|(r1, r2, r3)(sigma_p(r1)
+    + 0.3 * (sigma_cent3(cam_l, cam_r) + 0.4 * sigma_maj3(cam_l, cam_r) - sigma_p(r1)),
+    sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) + 0.4 * sigma_maj3(cam_l, cam_r) - sigma_p(r2)),
+    sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) + 0.4 * sigma_maj3(cam_l, cam_r) - sigma_p(r3)))
+    <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+    until opposed timeout 6
 run pi_sgx|(r1, r23) until grasped timeout 20

@@ -25,9 +25,17 @@ objective opposed = phi_fr^sigma_fr(r1, r23)
 objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)
 
 # beside the roll, 10 cm back along the approach; then in, the open fingers passing its sides
-run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)([0.4496, -0.2585, 0.9036], [0.4308, -0.2605, 0.8573], [0.5883, -0.2439, 0.8195]) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand) until away timeout 8
-run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)([0.4391, -0.159, 0.9036], [0.4203, -0.161, 0.8573], [0.5778, -0.1444, 0.8195]) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand) until beside timeout 8
+run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)([0.4496, -0.2585, 0.9036],
+    [0.4308, -0.2605, 0.8573], [0.5883, -0.2439, 0.8195])
+    <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand)
+    until away timeout 8
+run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)([0.4391, -0.159, 0.9036], [0.4203, -0.161, 0.8573],
+    [0.5778, -0.1444, 0.8195])
+    <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(open_hand)
+    until beside timeout 8
 # each fingertip toward the axis until it touches (eq. 5.13; the targets lie inside the roll)
-run pi_gm|(r1, r2, r3)([0.5549, -0.1461, 0.8195], [0.4455, -0.1575, 0.8573], [0.4456, -0.1581, 0.9036]) until opposed timeout 4
+run pi_gm|(r1, r2, r3)([0.5549, -0.1461, 0.8195], [0.4455, -0.1575, 0.8573],
+    [0.4456, -0.1581, 0.9036])
+    until opposed timeout 4
 # the sliding grasp (eq. 4.31)
 run pi_sgx|(r1, r23) until grasped timeout 20

@@ -7,4 +7,5 @@ scene "scenes/towel_roll.json"
 objective tracked_l = phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))
 objective tracked_r = phi_p^sigma_p(verge_r)(sigma_cent2(cam_r))
 
-run pi_t|verge_r(sigma_cent2(cam_r)) <| pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked_l & tracked_r timeout 5
+run pi_t|verge_r(sigma_cent2(cam_r)) <| pi_t|pan_tilt(sigma_cent2(cam_l))
+    until tracked_l & tracked_r timeout 5

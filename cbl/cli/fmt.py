@@ -1,31 +1,44 @@
-"""``cbl fmt FILE...``: rewrite .cbl files in canonical form (``--check`` only reports).
+"""``cbl fmt FILE...``: rewrite .cbl files in canonical form.
 
-``--unicode`` writes the Greek spelling, ``--latex`` prints the thesis's notation of each
-controller (``--expr`` or every definition and run step of the files) without writing.
+Lines are wrapped at 100 columns (``cbl.compiler.layout.WIDTH``) and every comment stays next to
+the token it follows. ``--check`` only reports files that would change, ``--diff`` prints the
+change as a unified diff; both write nothing and exit 1 when a file would change (as black and
+ruff do). ``--unicode`` writes the Greek spelling, ``--latex`` prints the thesis's notation of
+each definition, objective, class and run step (or of ``--expr``) without writing.
+
+A file that cannot be read or parsed is reported with its location and skipped; the other files
+are still formatted, and the exit status is 1. A symbolic link is written through: the file it
+points to is replaced (atomically), the link stays.
 """
 
 from __future__ import annotations
 
 import argparse
+import difflib
+import os
+import sys
+from pathlib import Path
 
-from cbl.cli.common import print_diagnostics, read_text, write_atomic
+from cbl.cli.common import print_diagnostics, write_atomic
+from cbl.compiler import ast
+from cbl.compiler.diagnostics import error
+from cbl.compiler.format import ASCII, LATEX, UNICODE, fmt, fmt_latex_statement, fmt_module
+from cbl.compiler.parse import ParseFailed, parse, parse_expr
 from cbl.errors import UsageError
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("files", nargs="*", metavar="FILE")
     p.add_argument("--expr", metavar="CONTROLLER", help="print the canonical form of one controller")
-    p.add_argument("--check", action="store_true", help="report files that would change; write nothing")
+    mode = p.add_mutually_exclusive_group()
+    mode.add_argument("--check", action="store_true", help="report files that would change; write nothing")
+    mode.add_argument("--diff", action="store_true", help="print a unified diff of the changes; write nothing")
     style = p.add_mutually_exclusive_group()
     style.add_argument("--unicode", action="store_true", help="use the Greek spelling (φ_p, ◁, ±)")
     style.add_argument("--latex", action="store_true", help="print LaTeX in the thesis's notation")
 
 
 def run(args) -> int:
-    from cbl.compiler import ast
-    from cbl.compiler.format import ASCII, LATEX, UNICODE, fmt, fmt_module
-    from cbl.compiler.parse import ParseFailed, parse, parse_expr
-
     style = LATEX if args.latex else UNICODE if args.unicode else ASCII
     if args.expr is None and not args.files:
         raise UsageError("give one or more FILEs or --expr CONTROLLER")
@@ -37,26 +50,61 @@ def run(args) -> int:
             print_diagnostics(exc.diagnostics, {"<expr>": args.expr})
             status = 1
     for path in args.files:
-        text = read_text(path)
-        try:
-            module = parse(text, path)
-        except ParseFailed as exc:
-            print_diagnostics(exc.diagnostics, {path: text})
-            status = 1
-            continue
-        if style == LATEX:
-            for st in module.statements:
-                if isinstance(st, (ast.DefDecl, ast.RunStep)):
-                    body = st.body if isinstance(st, ast.DefDecl) else st.controller
-                    print(fmt(body, LATEX))
-            continue
-        new = fmt_module(module, style)
-        if new == text:
-            continue
-        if args.check:
-            print(f"would reformat {path}")
-            status = 1
-        else:
-            write_atomic(path, new)
-            print(f"reformatted {path}")
+        status = max(status, _format_file(path, style, args))
     return status
+
+
+def _format_file(path: str, style: str, args) -> int:
+    """Format one file; 1 if it is unreadable, broken, or (with --check/--diff) would change."""
+    text = _read(path)
+    if text is None:
+        return 1
+    try:
+        module = parse(text, path)
+    except ParseFailed as exc:
+        print_diagnostics(exc.diagnostics, {path: text})
+        return 1
+    if style == LATEX:
+        for st in module.statements:
+            line = fmt_latex_statement(st)
+            if line is not None:
+                print(line)
+        return 0
+    new = fmt_module(module, style)
+    if new == text:
+        return 0
+    if args.check:
+        print(f"would reformat {path}")
+        return 1
+    if args.diff:
+        sys.stdout.writelines(difflib.unified_diff(text.splitlines(keepends=True), new.splitlines(keepends=True),
+                                                   f"{path}", f"{path} (formatted)"))
+        return 1
+    write_atomic(os.path.realpath(path), new)  # through a symbolic link, never over it
+    print(f"reformatted {path}")
+    return 0
+
+
+def _read(path: str) -> str | None:
+    """The file's text, or None after printing a located error (missing, unreadable, not UTF-8)."""
+    try:
+        data = Path(path).read_bytes()
+    except FileNotFoundError:
+        print(f"{path}: error: no such file", file=sys.stdout)
+        return None
+    except IsADirectoryError:
+        print(f"{path}: error: is a directory", file=sys.stdout)
+        return None
+    except OSError as exc:
+        print(f"{path}: error: {exc.strerror}", file=sys.stdout)
+        return None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        span = ast.Span(path, line, col, line, col + 1)
+        d = error("stray-char", f"the file is not UTF-8 (byte 0x{data[exc.start]:02x})", span,
+                  "save the file as UTF-8")
+        print_diagnostics([d], {path: data.decode("utf-8", errors="replace")})
+        return None

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 
-from cbl.compiler import ast
+from cbl.compiler import ast, layout
 from cbl.compiler.expand import Expansion
 
 ASCII, UNICODE, LATEX = "ascii", "unicode", "latex"
@@ -18,7 +18,8 @@ _PREC = {ast.Conj: 0, ast.SubjectTo: 1, ast.PlusMinus: 2}
 _BIN_PREC = {"+": 3, "-": 3, "*": 4, "/": 4}
 
 _UNICODE_PREFIX = (("phi_", "φ_"), ("sigma_", "σ_"), ("tau_", "τ_"), ("pi_", "π_"))
-_UNICODE_WORDS = (("theta", "θ"), ("kappa", "κ"), ("Xi", "Ξ"))
+_UNICODE_WORDS = {"theta": "θ", "kappa": "κ", "Xi": "Ξ"}
+_SUBSCRIPT_WORDS = (("theta", "θ"), ("kappa", "κ"))
 _LATEX_PREFIX = {"phi": r"\phi", "sigma": r"\sigma", "tau": r"\tau", "pi": r"\pi",
                  "kappa": r"\kappa", "theta": r"\theta", "gamma": r"\gamma"}
 
@@ -42,8 +43,15 @@ def fmt(node, style: str = ASCII) -> str:
 
 
 def fmt_module(module: ast.Module, style: str = ASCII) -> str:
-    """The whole file in canonical form, one statement a line, keeping comments and single
-    blank lines between statements, and trailing comments where they were."""
+    """The whole file in canonical form: statements wrapped at ``layout.WIDTH`` columns, every
+    comment kept next to the token it follows (``cbl.compiler.layout``), single blank lines
+    between statements kept.
+
+    >>> from cbl.compiler.parse import parse
+    >>> print(fmt_module(parse("const k =   # gain\\n  2.0  # [1]\\n")), end="")
+    const k =  # gain
+        2.0  # [1]
+    """
     p = _Printer(style)
     src = module.source
     lines: list[str] = []
@@ -51,13 +59,18 @@ def fmt_module(module: ast.Module, style: str = ASCII) -> str:
     for st in module.statements:
         lines += _gap_lines(src[pos:st.span.start], at_start=pos == 0, at_end=False)
         text = p.stmt(st)
-        pos = st.span.end
-        rest = src[pos:].split("\n", 1)[0]
-        m = re.match(r"([ \t]*)(#.*)$", rest)
-        if m:
-            text += (m.group(1) if len(m.group(1)) >= 2 else "  ") + m.group(2).rstrip()
-            pos += len(rest)
-        lines.append(text)
+        end = st.span.end
+        rest = src[end:].split("\n", 1)[0]
+        if re.match(r"[ \t]*#", rest):
+            end += len(rest)  # the comment trailing the statement's last line is its own
+        is_class = isinstance(st, ast.ClassDecl)
+        atomic_src = (st.pattern_span.start, st.pattern_span.end) if is_class else None
+        atomic_out = (len(text) - len(st.pattern), len(text)) if is_class else None
+        src_toks, comments = layout.lex(src, st.span.start, end, atomic_src)
+        out_toks, _ = layout.lex(text, 0, len(text), atomic_out)
+        attached = layout.attach(src, src_toks, comments, out_toks)
+        lines += layout.layout(text, out_toks, attached, wrap=not is_class)
+        pos = end
     lines += _gap_lines(src[pos:], at_start=pos == 0, at_end=True)
     out = "\n".join(lines).strip("\n")
     return out + "\n" if out else ""
@@ -102,13 +115,7 @@ class _Printer:
     # names -----------------------------------------------------------------------------------
     def name(self, name: str) -> str:
         if self.style == UNICODE:
-            for a, u in _UNICODE_PREFIX:
-                if name.startswith(a):
-                    name = u + name[len(a):]
-                    break
-            for a, u in _UNICODE_WORDS:
-                name = name.replace(a, u)
-            return name
+            return _unicode_name(name)
         if self.style == LATEX:
             return _latex_name(name)
         return name
@@ -281,14 +288,64 @@ def _latex_escape(s: str) -> str:
     return s.replace("_", r"\_")
 
 
+def _unicode_name(name: str) -> str:
+    """The Greek spelling of a name, by whole tokens only: the category prefix (``pi_`` -> ``π_``),
+    a subscript's final ``theta``/``kappa`` (``pi_gtheta`` -> ``π_gθ``, as the thesis writes
+    it), and ``_``-separated parts that are exactly ``theta``, ``kappa`` or ``Xi``
+    (``kappa_f`` -> ``κ_f``); ``epitheta`` stays as it is.
+
+    >>> _unicode_name("pi_rgtheta"), _unicode_name("kappa_f"), _unicode_name("epitheta")
+    ('π_rgθ', 'κ_f', 'epitheta')
+    """
+    for a, u in _UNICODE_PREFIX:
+        if name.startswith(a) and len(name) > len(a):
+            return u + _subscript(name[len(a):], _SUBSCRIPT_WORDS)
+    return "_".join(_UNICODE_WORDS.get(part, part) for part in name.split("_"))
+
+
+def _subscript(sub: str, words) -> str:
+    for a, u in words:
+        if sub.endswith(a):
+            return sub[:-len(a)] + u
+    return sub
+
+
 def _latex_name(name: str) -> str:
     head, _, sub = name.partition("_")
     if head in _LATEX_PREFIX and sub:
-        sub = sub.replace("theta", r"\theta").replace("kappa", r"\kappa")
+        sub = _subscript(sub, ((("theta", r"\theta"), ("kappa", r"\kappa"))))
         return "%s_{%s}" % (_LATEX_PREFIX[head], sub) if len(sub) > 1 else f"{_LATEX_PREFIX[head]}_{sub}"
     if name in _LATEX_PREFIX:
         return _LATEX_PREFIX[name]
     return r"\mathit{%s}" % _latex_escape(name) if len(name) > 1 else name
+
+
+_TT_ESCAPES = {"\\": r"\textbackslash{}", "_": r"\_", "^": r"\^{}", "{": r"\{", "}": r"\}", "&": r"\&",
+               "#": r"\#", "$": r"\$", "%": r"\%", "~": r"\textasciitilde{}", "<": r"\textless{}",
+               ">": r"\textgreater{}", "|": r"\textbar{}"}
+
+
+def fmt_latex_statement(st) -> str | None:
+    r"""One statement in LaTeX for ``cbl fmt --latex``: a definition with its name and parameters
+    (``\pi_{gf}|_{G} = ...``), an objective or constant as ``name = ...``, a class as its name
+    and pattern text (a pattern is a regular expression over tokens, not a controller), a run
+    step as its controller; None for declarations without a notation (``use``, ``scene``...)."""
+    p = _Printer(LATEX)
+    if isinstance(st, ast.DefDecl):
+        head = p.name(st.name) + p.scripts(st.bar and p.resource(st.bar), st.hat and p.resource(st.hat))
+        if st.params:
+            head += "(" + ", ".join(p.name(x) for x in st.params) + ")"
+        return f"{head} = {p.expr(st.body, 0)}"
+    if isinstance(st, ast.ObjectiveDecl):
+        return f"{p.name(st.name)} = {p.expr(st.objective, 0)}"
+    if isinstance(st, ast.ConstDecl):
+        return f"{p.name(st.name)} = {p.expr(st.value, 0)}"
+    if isinstance(st, ast.ClassDecl):
+        return r"\mathrm{class}\ %s = \texttt{%s}" % (p.name(st.name), "".join(_TT_ESCAPES.get(ch, ch)
+                                                                              for ch in st.pattern))
+    if isinstance(st, ast.RunStep):
+        return p.expr(st.controller, 0)
+    return None
 
 
 # ---- tokens of the canonical, fully expanded form (the alphabet Xi of eq. 3.33) --------------

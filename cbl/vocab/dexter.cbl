@@ -21,13 +21,16 @@ set H = {left_arm, right_arm, left_hand, right_hand}
 
 # ---- reach controllers (section 7.1.2) ----
 # Reach to position (eq. 7.8): the nearer of the two points at fraction kappa along the major axis.
-def pi_pmaj|G(kappa) = phi_p|tau_p(G)^sigma_p(G)(sigma_cent3(cam_l, cam_r) +- kappa * sigma_maj3(cam_l, cam_r))
+def pi_pmaj|G(kappa) =
+    phi_p|tau_p(G)^sigma_p(G)(sigma_cent3(cam_l, cam_r) +- kappa * sigma_maj3(cam_l, cam_r))
 # Reach to orientation, two contacts (eq. 7.9-7.11): the contacts on a line through their centroid
 # whose direction lies on the cone at angle theta around the major axis.
-def pi_rmaj2|G(theta) = phi_p|tau_p(G)^sigma_p(G)(line(sigma_p({G}), cone(unit(sigma_maj3(cam_l, cam_r)), theta)))
+def pi_rmaj2|G(theta) =
+    phi_p|tau_p(G)^sigma_p(G)(line(sigma_p({G}), cone(unit(sigma_maj3(cam_l, cam_r)), theta)))
 # Reach to orientation, three contacts (eq. 7.12-7.13): the contacts on a plane whose normal lies
 # on that cone.
-def pi_rmaj3|G(theta) = phi_p|tau_p(G)^sigma_p(G)(plane(sigma_p({G}), cone(unit(sigma_maj3(cam_l, cam_r)), theta)))
+def pi_rmaj3|G(theta) =
+    phi_p|tau_p(G)^sigma_p(G)(plane(sigma_p({G}), cone(unit(sigma_maj3(cam_l, cam_r)), theta)))
 # The open Barrett hand H (spread 0, each finger motor at 0.7 rad: fingertips about 8.7 cm from
 # the hand's axis), the preshape a reach carries as its superior so the hand does not close.
 def pi_open|H = phi_k|tau_k(H)^sigma_k(H)([0.0, 0.7, 0.7, 0.7])

@@ -88,7 +88,10 @@ def pi_g|T^S = phi_mr|tau_mr(T)^sigma_mr(S) <| phi_fr|tau_fr(T)^sigma_fr(S)
 def pi_s|T(x) = phi_p|tau_p(T)^sigma_p(T)(x) <| phi_f|tau_f(T)^sigma_f(T)(kappa_f * sigma_n(T))
 # Sliding with posture optimisation (eq. 4.26); Q names the joint groups to condition. The
 # posture potential's zero reference is the configuration farthest from the joint limits (eq. 3.24).
-def pi_sq|T^Q(x) = phi_p|tau_p(T)^sigma_p(T)(x) <| phi_k|tau_k(Q)^sigma_k(Q) <| phi_f|tau_f(T)^sigma_f(T)(kappa_f * sigma_n(T))
+def pi_sq|T^Q(x) =
+    phi_p|tau_p(T)^sigma_p(T)(x)
+    <| phi_k|tau_k(Q)^sigma_k(Q)
+    <| phi_f|tau_f(T)^sigma_f(T)(kappa_f * sigma_n(T))
 # Grasp controller in Cartesian space (eq. 4.30).
 def pi_gx|T^S = phi_mr|tau_mrx(T)^sigma_mr(S) <| phi_fr|tau_frx(T)^sigma_fr(S)
 # Sliding grasp controller (eq. 4.31).
@@ -102,7 +105,8 @@ def pi_gf|M = phi_f|tau_gf(M)^sigma_f(M)(sigma_c(M))
 # Transport (eq. 5.9): move the contacts while the grasp force controller holds.
 def pi_trans|M(x) = phi_p|tau_p(M)^sigma_p(M)(x) <| pi_gf|M
 # Guarded move (eq. 5.13): stop on contact, kappa_gm times the unit force direction.
-def pi_gm|M(x) = phi_p|tau_p(M)^sigma_p(M)(x) <| phi_f|tau_f(M)^sigma_f(M)(kappa_gm * unit(sigma_f(M)))
+def pi_gm|M(x) =
+    phi_p|tau_p(M)^sigma_p(M)(x) <| phi_f|tau_f(M)^sigma_f(M)(kappa_gm * unit(sigma_f(M)))
 # Slide to position (eq. 5.14). The thesis writes tau_fr, whose output is in surface coordinates;
 # the sliding controller's position potential needs a Cartesian displacement, so this uses
 # tau_frx (eq. 4.27), which is what makes the nested reference type-check (eq. 3.29).
