@@ -521,7 +521,8 @@ def check_executable(typed, node, ctx: Ctx) -> bool:
 
 
 def check_classes(module, ctx: Ctx, result: CheckResult):
-    from cbl.compiler.patterns import check_class_overlaps, compile_class
+    from cbl.compiler.overlap import check_class_overlaps
+    from cbl.compiler.patterns import compile_class
 
     compiled = {}
     for st in module.statements:
@@ -530,7 +531,7 @@ def check_classes(module, ctx: Ctx, result: CheckResult):
             if pattern is not None:
                 compiled[st.name] = pattern
     result.classes = compiled
-    if len(compiled) > 1 and ctx.diags_ok():
+    if compiled and ctx.diags_ok():
         check_class_overlaps(compiled, ctx)
 
 

@@ -38,6 +38,7 @@ CODES: dict[str, str] = {
     "step": "a run step whose clauses do not fit together (until with for)",
     "pattern": "a malformed class pattern",
     "class-overlap": "two classes of one file share a controller (eq. 6.15 wants them disjoint)",
+    "class-empty": "a class that no well-typed controller of the vocabulary matches",
     "vocabulary": "an inconsistent vocabulary declaration",
     "unused-param": "a definition parameter that the body never uses",
     "internal": "a bug in cbl",

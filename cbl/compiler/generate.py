@@ -9,6 +9,8 @@ from __future__ import annotations
 import itertools
 import random
 
+from cbl.compiler import refs
+from cbl.compiler.check import Ctx
 from cbl.compiler.expand import expand
 from cbl.compiler.names import Scope
 from cbl.compiler.parse import ParseFailed, parse_expr
@@ -37,23 +39,21 @@ def _constant(count: int, dim: int, rng: random.Random) -> str:
                                                                           for _ in range(count))
 
 
-class _Checker:
-    """Type-checks candidate texts against a scope without keeping diagnostics."""
+class TypeOracle:
+    """Type-checks controller texts against a scope without keeping diagnostics: the checker
+    of ``cbl check`` itself, so what it accepts is what ``cbl check`` accepts."""
 
     def __init__(self, scope: Scope):
-        from cbl.compiler.check import Ctx
-
         self.scope = scope
         self.ctx = Ctx(scope, [], {"<generated>"})
+        self.last_codes: set[str] = set()
         for name, decl in scope.consts.items():
-            from cbl.compiler import refs
-
             t = refs.infer(decl.value, self.ctx)
             if t is not None and t.value is not None:
                 self.ctx.constants[name] = (t.value, t.type)
 
-    def typed(self, text: str):
-        """(expanded, typed) for a well-typed text, else None; ``last_codes`` says why not."""
+    def checked(self, text: str):
+        """(expanded, typed) for a well-typed controller text, else None; ``last_codes`` says why not."""
         self.last_codes = set()
         try:
             e = parse_expr(text, "<generated>")
@@ -67,6 +67,18 @@ class _Checker:
             self.last_codes = {d.code for d in self.ctx.diags}
             return None
         return x, t
+
+    def typed(self, text: str):
+        """The typed controller of a well-typed text, else None."""
+        r = self.checked(text)
+        return None if r is None else r[1]
+
+    def typed_node(self, node):
+        """The typed controller of a controller tree (unexpanded calls allowed), else None."""
+        self.ctx.diags = []
+        x = expand(node, self.scope, self.ctx.diags)
+        t = self.ctx.controller(x) if x is not None else None
+        return None if t is None or self.ctx.diags else t
 
 
 def _reference_pool(scope: Scope, lists: dict[str, list[str]], rng) -> list[str]:
@@ -95,7 +107,7 @@ def candidate_controllers(scope: Scope, budget: int = 1500, seed: int = 0):
     other references, which keeps the search to a few thousand type checks.
     """
     rng = random.Random(seed)
-    checker = _Checker(scope)
+    checker = TypeOracle(scope)
     lists = resource_lists(scope)
     contact_lists = lists.get("contact", [])
     grav = [r.name for r in scope.resources.values() if r.kind in scope.sensor_only_kinds()]
@@ -107,7 +119,7 @@ def candidate_controllers(scope: Scope, budget: int = 1500, seed: int = 0):
         if text in seen or len(made) >= budget:
             return None
         seen.add(text)
-        r = checker.typed(text)
+        r = checker.checked(text)
         if r is not None:
             made.append((text, r[0], r[1]))
         return r

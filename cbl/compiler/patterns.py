@@ -452,7 +452,12 @@ class Pattern:
         self._ids: dict[frozenset, int] = {}
         self._sets: list[frozenset] = []
         self._delta: dict[tuple[int, str], int] = {}
+        self.nfa_start = start
         self.start = self._id(self._closure(frozenset([start])))
+
+    def nfa_closure(self, state: int) -> frozenset:
+        """The NFA states reachable from ``state`` by empty moves (for automata products)."""
+        return self._closure(frozenset([state]))
 
     def _closure(self, states: frozenset) -> frozenset:
         hit = self._closure_cache.get(states)
@@ -526,38 +531,10 @@ def compile_class(st: ast.ClassDecl, ctx) -> Pattern | None:
         return None
 
 
-def check_class_overlaps(classes: dict[str, Pattern], ctx, budget: int = 1500) -> None:
-    """Warn about two classes of one file that share a controller (eq. 6.15), with a witness.
-
-    Witnesses are searched among well-typed controllers generated from the vocabulary in scope
-    (``cbl.compiler.generate``); a reported overlap is always real, while an overlap needing a
-    controller the generator does not build is not found.
-    """
-    from cbl.compiler.generate import candidate_controllers
-
-    names = list(classes)
-    found: dict[tuple[str, str], tuple[int, str]] = {}
-    for text, expanded in candidate_controllers(ctx.scope, budget):
-        toks = tokens(expanded)
-        members = [n for n in names if classes[n].match_tokens(toks)]
-        for i, a in enumerate(members):
-            for b in members[i + 1:]:
-                key = (len(toks), text)  # the shortest expansion is the easiest witness to read
-                if (a, b) not in found or key < found[(a, b)]:
-                    found[(a, b)] = key
-    for (a, b), (_, witness) in sorted(found.items()):
-        da, db = ctx.scope.classes[a], ctx.scope.classes[b]
-        ctx.report("class-overlap", f"classes {a} and {b} overlap: both contain {witness}", db.span,
-                   "make the patterns disjoint, e.g. use '_' (exactly one reference) instead of 'Xi*' "
-                   "inside a reference's parentheses", severity="warning")
-        ctx.diags[-1] = dataclasses.replace(ctx.diags[-1], labels=(Label(da.span, f"class {a} is defined here"),))
-
-
 def class_of(expanded, classes: dict[str, Pattern]) -> list[str]:
     """The names of the classes an expanded controller belongs to."""
     toks = tokens(expanded)
     return [n for n, p in classes.items() if p.match_tokens(toks)]
 
 
-__all__ = ["Pattern", "PatternError", "compile_pattern", "compile_class", "check_class_overlaps",
-           "class_of", "expanded_text"]
+__all__ = ["Pattern", "PatternError", "compile_pattern", "compile_class", "class_of", "expanded_text"]
