@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from cbl.compiler.api import check_source, classes_of, expanded_tokens
@@ -22,13 +24,15 @@ def test_xi_star_in_reference_swallows_subject_to():
 
 
 def test_overlap_is_reported_with_a_witness_that_is_in_both():
-    """Two overlapping classes give a class-overlap warning whose witness matches both."""
+    """Two overlapping classes give a class-overlap warning whose witness matches both (here every
+    transport is a reach: the help says which contains which)."""
     r = _classes("class reach = Xi* phi_p|tau_p(A*)^sigma_p(A*)(Xi*)\n"
                  "class transport = phi_p|tau_p(A*)^sigma_p(A*)(_) <| pi_gf|A*\n")
     assert r.ok
     [w] = [d for d in r.diagnostics if d.code == "class-overlap"]
     assert w.severity == "warning" and w.span.line == 3
-    witness = w.message.split("both contain ", 1)[1]
+    assert w.message.startswith("class transport lies inside class reach")
+    witness = re.search(r"e\.g\. (.+), is also in reach$", w.message).group(1)
     assert sorted(classes_of(witness, r.classes)) == ["reach", "transport"]
 
 
