@@ -14,6 +14,7 @@ from cbl.compiler.format import ASCII, fmt, tokens
 from cbl.compiler.names import did_you_mean
 from cbl.compiler.parse import ParseFailed, parse, parse_expr
 from cbl.compiler.vocabulary import available, load_scope
+from cbl.errors import CompileError
 
 DEFAULT_USES = ("dexter",)
 
@@ -67,13 +68,15 @@ class ExprResult:
         return not any(d.is_error for d in self.diagnostics)
 
 
-def check_expr(text: str, uses: tuple[str, ...] = DEFAULT_USES, path: str = "<expr>") -> ExprResult:
-    """Check one controller or objective with the prelude and ``uses`` in scope."""
+def check_expr(text: str, uses: tuple[str, ...] = DEFAULT_USES, path: str = "<expr>",
+               scope=None) -> ExprResult:
+    """Check one controller or objective with the prelude and ``uses`` in scope (or in
+    ``scope``, e.g. a checked file's, with its own definitions)."""
     try:
         expr = parse_expr(text, path)
     except ParseFailed as exc:
         return ExprResult(text, None, None, None, sorted(exc.diagnostics, key=sort_key))
-    scope = load_scope(tuple(uses))
+    scope = scope if scope is not None else load_scope(tuple(uses))
     diags: list[Diagnostic] = []
     ctx = Ctx(scope, diags, {path})
     for name, decl in scope.consts.items():
@@ -100,7 +103,22 @@ def expanded_tokens(text: str, uses: tuple[str, ...] = DEFAULT_USES) -> list[str
     return tokens(r.expanded)
 
 
-def classes_of(controller: str, classes: dict) -> list[str]:
-    """Names of the compiled classes (``CheckResult.classes``) a controller belongs to."""
-    toks = expanded_tokens(controller)
+def classes_of(controller: str, classes) -> list[str]:
+    """Names of the classes a well-typed controller belongs to.
+
+    ``classes`` is a ``CheckResult`` (the controller is checked in that file's scope, so the
+    file's own definitions are visible) or its ``classes`` dict (checked with ``use dexter``).
+
+    Raises:
+        CompileError: the controller does not type-check; an ill-typed controller is in no
+            class (patterns classify well-typed controllers, eq. 6.15).
+    """
+    if isinstance(classes, CheckResult):
+        r = check_expr(controller, scope=classes.scope)
+        classes = classes.classes
+    else:
+        r = check_expr(controller)
+    if not r.ok or r.typed is None:
+        raise CompileError([d for d in r.diagnostics if d.is_error] or r.diagnostics)
+    toks = tokens(r.expanded)
     return [n for n, p in classes.items() if p.match_tokens(toks)]

@@ -29,13 +29,17 @@ from cbl.compiler import ast
 from cbl.compiler.diagnostics import Label
 from cbl.compiler.expand import expand
 from cbl.compiler.format import expanded_text, tokens
+from cbl.compiler.names import BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, did_you_mean
 from cbl.compiler.parse import normalize_name
+from cbl.errors import CblError
 
 MAX_DEPTH = 8
 OPEN, CLOSE = set("([{"), set(")]}")
 
 
-class PatternError(Exception):
+class PatternError(CblError):
+    """A malformed class pattern: ``message`` at character ``offset`` of the pattern text."""
+
     def __init__(self, message: str, offset: int, hint: str | None = None):
         self.message, self.offset, self.hint = message, offset, hint
         super().__init__(message)
@@ -298,10 +302,79 @@ class _Parser:
         if t.text in self.ctx.scope.sets and attached_star:
             self.take()
             return self.b.resource_list(frozenset(self._set_members(t.text)))
+        if t.text.startswith("phi_") and self._next_is("|", attached=True) and self._shorthand_follows():
+            return self.shorthand(t)
         if t.text.startswith("pi_"):
             return self.call(t)
+        if _is_name(t.text):
+            self.resolve(t, attached_star)
         lit = _Lit(t.text)
+        if attached_star and self._multiplies():
+            return self.b.atom(lit)  # `kappa_f*sigma_n(A*)`: the `*` multiplies, as `kappa_f * sigma_n` does
         return self.quantified(self.b.atom(lit), lambda: self.b.atom(lit))
+
+    def _multiplies(self) -> bool:
+        """Is the attached ``*`` after the current token a multiplication? It is when it
+        touches an operand on its right (a name, a number, a vector), as in
+        ``kappa_f*sigma_n(A*)``; a quantifier is followed by a space, a bracket or the end."""
+        q = self.peek()
+        after = self.toks[self.i + 1] if self.i + 1 < len(self.toks) else None
+        return q.text == "*" and after is not None and not after.spaced and \
+            (_is_name(after.text) or after.text[0].isdigit() or after.text == "[")
+
+    def resolve(self, t: _PTok, attached_star: bool) -> None:
+        """A name in a pattern is one the scope declares; otherwise the pattern would silently
+        match nothing (or something else), so it is an error with a did-you-mean."""
+        scope = self.ctx.scope
+        if t.text in _pattern_names(scope):
+            return
+        if attached_star:
+            if t.text.lower() == "xi":
+                raise PatternError(f"unknown set '{t.text}' in pattern", t.offset,
+                                   "did you mean 'Xi'? (Xi* is any token sequence)")
+            raise PatternError(f"unknown set '{t.text}' in pattern", t.offset,
+                               _near(t.text, scope.sets) or
+                               f"'{t.text}*' is a list of members of a declared set; sets in scope: "
+                               f"{', '.join(sorted(scope.sets))}")
+        if self.in_resources:
+            alike = sorted(r for r in scope.resources if r[0] == t.text[0]) or sorted(scope.resources)
+            raise PatternError(f"unknown resource '{t.text}' in pattern", t.offset,
+                               _near(t.text, scope.resources) or f"declared resources: {', '.join(alike)}")
+        raise PatternError(f"unknown name '{t.text}' in pattern", t.offset, _near(t.text, _pattern_names(scope)))
+
+    in_resources = False
+
+    def _shorthand_follows(self) -> bool:
+        """``phi_p|C*^C*`` (the thesis's eq. 7.14-7.18): a resource list, not an effector
+        transform, after the bar."""
+        after = self.toks[self.i + 1] if self.i + 1 < len(self.toks) else None
+        return after is not None and not after.text.startswith("tau_")
+
+    def shorthand(self, t: _PTok) -> Fragment:
+        """The thesis writes a primitive by its potential and resource lists:
+        ``phi_p|C*^C*`` is ``phi_p|tau_p(C*)^sigma_p(C*)`` with any (or no) reference, the
+        transforms being the potential's own (eq. 7.14)."""
+        suffix = t.text[len("phi_"):]
+        tau, sigma = f"tau_{suffix}", f"sigma_{suffix}"
+        if tau not in self.ctx.scope.effectors or sigma not in self.ctx.scope.sensors:
+            raise PatternError(f"{t.text}|... without transforms needs {tau} and {sigma}, and the scope "
+                               "does not declare both", t.offset,
+                               f"write the transforms: {t.text}|tau_...(A*)^sigma_...(A*)(_)")
+        self.take()  # the bar
+        sub = self.group_tokens()
+        sup = sub
+        if self._next_is("^", attached=True):
+            self.take()
+            sup = self.group_tokens()
+
+        def tok(text):
+            return _PTok(text, t.offset, False)
+
+        toks = [tok(t.text), tok("|"), tok(tau), tok("(")] + sub + [tok(")"), tok("^"), tok(sigma), tok("(")] \
+            + sup + [tok(")")]
+        head = _Parser(self.text, toks, self.ctx, self.b, self.depth + 1).parse()
+        reference = self.b.seq([self.b.atom(_Lit("(")), self.b.balanced(), self.b.atom(_Lit(")"))])
+        return self.b.seq([head, self.b.optional(reference)])
 
     def _set_members(self, name: str) -> set[str]:
         return set(self.ctx.scope.sets[name])
@@ -310,8 +383,6 @@ class _Parser:
     def call(self, t: _PTok) -> Fragment:
         d = self.ctx.scope.defs.get(t.text)
         if d is None:
-            from cbl.compiler.names import did_you_mean
-
             raise PatternError(f"unknown defined controller '{t.text}' in pattern", t.offset,
                                did_you_mean(t.text, self.ctx.scope.defs))
         if self.depth > 16:
@@ -384,10 +455,30 @@ class _Parser:
                     parts.append(self.b.balanced())
                 else:
                     parser = _Parser(self.text, sub, self.ctx, self.b, self.depth + 1)
+                    parser.in_resources = tok.startswith("__res_")
                     parts.append(parser.parse())
             else:
                 parts.append(self.b.atom(_Lit(tok)))
         return self.b.seq(parts)
+
+
+def _is_name(text: str) -> bool:
+    return text[0].isalpha() or text[0] == "_"
+
+
+def _pattern_names(scope) -> set[str]:
+    """Every name a canonical expanded controller can hold, plus the pattern's own ``Xi``."""
+    return set(scope.resources) | set(scope.sets) | set(scope.potentials) | set(scope.sensors) \
+        | set(scope.effectors) | set(scope.defs) | set(scope.consts) | set(BUILTIN_CONSTANTS) \
+        | set(BUILTIN_FUNCTIONS) | {"Xi", "_"}
+
+
+def _near(name: str, candidates) -> str | None:
+    """Did-you-mean, case-insensitive matches first (``xi`` -> ``Xi``)."""
+    same = [c for c in candidates if c.lower() == name.lower() and c != name]
+    if same:
+        return f"did you mean '{same[0]}'?"
+    return did_you_mean(name, candidates)
 
 
 def _split_args(toks: list[_PTok]) -> list[list[_PTok]]:

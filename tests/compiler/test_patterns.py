@@ -7,6 +7,8 @@ import re
 import pytest
 
 from cbl.compiler.api import check_source, classes_of, expanded_tokens
+from cbl.compiler.patterns import PatternError
+from cbl.errors import CblError, CompileError
 
 
 def _classes(src: str):
@@ -84,3 +86,55 @@ def test_bad_patterns_are_located(pattern, fragment):
     r = check_source(f"use dexter\nclass c = {pattern}\nrun pi_gf|(r1, r23)\n", "p.cbl")
     bad = [d for d in r.diagnostics if d.code in ("pattern", "syntax")]
     assert bad and bad[0].span.line == 2 and (fragment in bad[0].message or bad[0].code == "syntax")
+
+
+@pytest.mark.parametrize("pattern, message, column, hint", [
+    ("pi_gf|a*", "unknown set 'a' in pattern", 17, "did you mean 'A'?"),
+    ("pi_gf|(r1, r99)", "unknown resource 'r99' in pattern", 22, "declared resources: r1, r2, r23"),
+    ("xi*", "unknown set 'xi' in pattern", 11, "did you mean 'Xi'?"),
+    ("Q*", "unknown set 'Q' in pattern", 11, "sets in scope: A, C, H"),
+    ("Xi* phi_q|tau_p(A*)^sigma_p(A*)(_)", "unknown name 'phi_q' in pattern", 15, "'phi_p'"),
+])
+def test_pattern_names_are_resolved_with_a_located_did_you_mean(pattern, message, column, hint):
+    """A misspelt set, resource, Xi or potential in a pattern is a located error with help from
+    the names in scope, not a class that silently matches nothing."""
+    r = _classes(f"class c = {pattern}\n")
+    [d] = r.diagnostics
+    assert d.code == "pattern" and d.is_error and d.message == f"class c: {message}"
+    assert (d.span.line, d.span.column) == (2, column) and hint in d.hint
+
+
+def test_the_thesis_notation_of_eq_7_14_means_what_the_thesis_means():
+    """`phi_p|C*^C*` (eq. 7.14) is the position controller with phi_p's own transforms over
+    camera resources, with or without a reference, as cbl's `phi_p|tau_p(C*)^sigma_p(C*)`."""
+    r = _classes("class track = phi_p|C*^C*\nclass hold = pi_gf|A*^A*\n")
+    assert r.ok and not r.diagnostics
+    assert classes_of("pi_t|pan_tilt(sigma_cent2(cam_l))", r) == ["track"]
+    assert classes_of("phi_p|tau_p(pan_tilt)^sigma_p(pan_tilt)", r) == ["track"]
+    assert classes_of("phi_p|tau_p(r1)^sigma_p(r1)([0.5, 0.0, 0.1])", r) == []
+    assert classes_of("pi_gf|(r1, r23)", r) == ["hold"]
+
+
+def test_an_unspaced_product_in_a_pattern_multiplies():
+    """`kappa_f*sigma_n(A*)` means `kappa_f * sigma_n(A*)` (the sliding controller's force
+    reference), not kappa_f repeated."""
+    r = _classes("class slide = Xi* phi_f|tau_f(A*)^sigma_f(A*)(kappa_f*sigma_n(A*)) Xi*\n")
+    assert r.ok and not r.diagnostics
+    assert classes_of("pi_s|(r1)([0.5, 0.1, 0.1])", r) == ["slide"]
+
+
+def test_classes_of_sees_the_files_definitions_and_refuses_ill_typed_controllers():
+    """Given a CheckResult, classes_of checks in that file's scope; an ill-typed controller is
+    a CompileError with the checker's diagnostic, not a class."""
+    r = _classes("def pi_mine|G = pi_gf|G\nclass hold = pi_gf|A*\n")
+    assert classes_of("pi_mine|(r1, r23)", r) == ["hold"]
+    with pytest.raises(CompileError) as exc:
+        classes_of("phi_f|tau_f(r1)^sigma_p(r1)", r)
+    assert exc.value.diagnostics[0].code == "sensor-mismatch"
+    with pytest.raises(CompileError):
+        classes_of("pi_gf|(r1, r99)", r.classes)
+
+
+def test_pattern_error_is_a_cbl_error():
+    """PatternError is one of cbl's typed errors, under CblError."""
+    assert issubclass(PatternError, CblError)
