@@ -29,11 +29,10 @@ U is the set of subject-to lists, of any length, of terms that are either
 - the bracketed expansion of a definition whose body is a subject-to list (what ``(pi_gm|M(x))
   <| ...`` expands to), over the same resource lists and constants;
 
-whose terms have one output space (section 3.3, the checker's rule 4). Every controller of the
-shipped programs is of this form up to its constants. Outside U (longer resource lists,
-inline virtual contacts, references that are sums of sensors...) an overlap that only such a
-controller shows is not found; when layer 1 shows shared token strings but U holds no
-witness, the decision says so (``proven=False``).
+whose terms have one output space (section 3.3, the checker's rule 4). Outside U (longer
+resource lists, inline virtual contacts as arguments, references built otherwise, e.g. sums of
+sensors) an overlap that only such a controller shows is not found; when layer 1 shows shared
+token strings but U holds no witness, the decision says so (``proven=False``).
 
 Decisions, universes and typed candidates are cached per scope, so repeated checks of one file
 cost one search each. A search that walks more than ``BUDGET`` terms stops and says so
