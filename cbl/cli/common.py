@@ -24,14 +24,16 @@ def read_text(path: str) -> str:
 
 
 def write_atomic(path: str | Path, data: str | bytes) -> None:
-    """Write through a temporary file in the same folder and rename it into place, so a
-    crash or a bad input never leaves a half-written file."""
+    """Write through a temporary file in the same folder, fsync it and rename it into place, so
+    a crash or a bad input never leaves a half-written file."""
     path = Path(path)
     mode = "wb" if isinstance(data, bytes) else "w"
     fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, mode, **({} if mode == "wb" else {"encoding": "utf-8"})) as f:
             f.write(data)
+            f.flush()
+            os.fsync(f.fileno())  # the data is on disk before the rename makes it the file
         # mkstemp makes the file private (0600); give it the mode a plain open() would, or keep
         # the mode of the file it replaces.
         os.chmod(tmp, path.stat().st_mode & 0o7777 if path.exists() else 0o666 & ~_umask())

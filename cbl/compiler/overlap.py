@@ -267,6 +267,10 @@ def _important(p: Pattern, x: int) -> frozenset:
 
 def _moves(p: Pattern, x: int, alphabet: tuple[str, ...]) -> dict[str, frozenset]:
     """NFA state ``x``'s successors (closed under empty moves) by token, memoised per token."""
+    done = p.__dict__.setdefault("_moves_by_alphabet", {})
+    hit = done.get((x, alphabet))
+    if hit is not None:
+        return hit
     cache = p.__dict__.setdefault("_moves_cache", {})
     row = cache.setdefault(x, {})
     out = {}
@@ -277,6 +281,7 @@ def _moves(p: Pattern, x: int, alphabet: tuple[str, ...]) -> dict[str, frozenset
                                        for n in _important(p, t))
         if nxt:
             out[tok] = nxt
+    done[(x, alphabet)] = out
     return out
 
 
@@ -295,9 +300,11 @@ class Universe:
 
     _cache: dict[tuple, "Universe"] = {}
     _typed_cache: dict[str, dict[object, object]] = {}
+    _calls_cache: dict[tuple, list] = {}
 
     def __init__(self, scope: Scope, patterns: tuple[Pattern, ...], fingerprint: str):
         self.scope = scope
+        self.fingerprint = fingerprint
         self.oracle = TypeOracle(scope)
         self.typed = Universe._typed_cache.setdefault(fingerprint, {})
         self.decisions: dict[tuple, object] = {}
@@ -325,6 +332,7 @@ class Universe:
         if u is None:
             if len(cls._cache) > 64:
                 cls._cache.clear()
+                cls._calls_cache.clear()
             u = cls._cache[key] = cls(scope, patterns, fp)
         return u
 
@@ -584,6 +592,11 @@ class Universe:
         """Every definition called over U's resource lists and constants, with its expanded
         tokens (by substitution, without the checker)."""
         if "calls" not in self._terms:
+            key = (self.fingerprint, repr(self.lists), tuple(self.numbers))
+            shared = Universe._calls_cache.get(key)
+            if shared is not None:
+                self._terms["calls"] = shared
+                return shared
             out = []
             g = self.reps.get(_sensor_only_kind(self.scope), [])
             for name, (d, body) in self.bodies.items():
@@ -594,7 +607,7 @@ class Universe:
                             toks = self._call_tokens(d, body, bar, hat, refs)
                             if toks is not None:
                                 out.append((name, d, bar, hat, refs, toks))
-            self._terms["calls"] = out
+            self._terms["calls"] = Universe._calls_cache[key] = out
         return self._terms["calls"]
 
     def _call_tokens(self, d, body, bar, hat, refs):
