@@ -363,16 +363,6 @@ def tokens(expanded) -> list[str]:
     return _TOKEN_RE.findall(expanded_text(expanded))
 
 
-def text_tokens(text: str) -> tuple[str, ...]:
-    """The tokens of canonical text (``expanded_text`` output, or a reference written as it)."""
-    return tuple(_TOKEN_RE.findall(text))
-
-
-def resource_tokens(items) -> tuple[str, ...]:
-    """The tokens of a resource list as a transform prints it: ``r1 , { r2 , r3 }``."""
-    return tuple(_TOKEN_RE.findall(_Printer(ASCII).resources(items)))
-
-
 def expanded_text(node) -> str:
     """Canonical ASCII text with every defined controller replaced by its body."""
     return _ExpandedPrinter(ASCII).expr(node, 0)

@@ -50,12 +50,12 @@ from cbl.compiler import ast
 from cbl.compiler.check import match_params
 from cbl.compiler.diagnostics import Label
 from cbl.compiler.expand import Expansion, expand
-from cbl.compiler.format import expanded_text, fmt, resource_tokens, text_tokens, tokens
+from cbl.compiler.format import fmt, tokens
 from cbl.compiler.generate import TypeOracle
 from cbl.compiler.names import Scope
-from cbl.compiler.parse import ParseFailed, parse_expr
+from cbl.compiler.parse import parse_expr
+from cbl.compiler.patterns import CLOSE, OPEN, Pattern, _In, _Lit, _rename_params
 from cbl.compiler.typed import TypedPrimitive
-from cbl.compiler.patterns import CLOSE, OPEN, Pattern, _Any, _Bracket, _In, _Lit, _rename_params
 
 _MISSING = object()
 FRESH = "\x00"  # stands for every token neither pattern names
@@ -801,12 +801,14 @@ def _instantiate(tmpl, rl, rls, number: float):
         if isinstance(node, ast.Name) and node.name.startswith("__ref_"):
             return ast.Number(number)
         if isinstance(node, Expansion):
-            return walk(node.body)
+            return walk(node.body)  # a nested call stands for its body, as it prints
         if dataclasses.is_dataclass(node) and not isinstance(node, ast.Span):
-            changes = {f.name: walk(getattr(node, f.name)) for f in dataclasses.fields(node)
-                       if f.compare and isinstance(getattr(node, f.name), (tuple, ast.Name)) or
-                       dataclasses.is_dataclass(getattr(node, f.name)) and not isinstance(getattr(node, f.name), ast.Span)}
-            return dataclasses.replace(node, **changes)
+            children = {}
+            for f in dataclasses.fields(node):
+                value = getattr(node, f.name)
+                if isinstance(value, tuple) or dataclasses.is_dataclass(value) and not isinstance(value, ast.Span):
+                    children[f.name] = walk(value)
+            return dataclasses.replace(node, **children)
         return node
 
     return walk(refs)
@@ -864,4 +866,5 @@ def _overlap_text(d: Decision) -> tuple[str, str]:
             "class, e.g. use '_' (exactly one reference) instead of 'Xi*' inside a reference's parentheses")
 
 
-__all__ = ["check_class_overlaps", "Decision", "Universe", "Witness", "decide", "members", "overlap", "expanded_text", "ParseFailed"]
+__all__ = ["BUDGET", "UNKNOWN", "Decision", "Universe", "Witness", "check_class_overlaps", "decide", "members",
+           "overlap"]

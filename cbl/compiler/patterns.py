@@ -12,7 +12,11 @@ Controller syntax uses ``(``, ``|`` and ``*`` too, so the two are told apart by 
 alternation bar and a grouping parenthesis follow whitespace (or open the pattern), while the
 bar of ``phi_p|tau_p`` and the bracket of ``tau_p(`` touch the token before them; a quantifier
 touches what it repeats, while a multiplication sign has spaces around it, as ``cbl fmt``
-writes it.
+writes it (or touches operands on both sides: ``kappa_f*sigma_n(A*)``).
+The thesis's shorthand ``phi_p|C*^C*`` (eq. 7.14-7.18) stands for ``phi_p|tau_p(C*)^sigma_p(C*)``
+with the potential's own transforms and any (or no) reference. Every name in a pattern must be
+declared in scope; an unknown set, resource or name is a ``PatternError`` with a did-you-mean.
+Whether two classes overlap is decided in ``cbl.compiler.overlap``.
 
 Patterns compile once to an NFA (Thompson's construction) that is determinised lazily: each
 (state set, token) pair is computed once and cached, so membership costs one dictionary
@@ -26,7 +30,6 @@ import re
 from dataclasses import dataclass
 
 from cbl.compiler import ast
-from cbl.compiler.diagnostics import Label
 from cbl.compiler.expand import expand
 from cbl.compiler.format import expanded_text, tokens
 from cbl.compiler.names import BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, did_you_mean
