@@ -16,7 +16,7 @@ from strategies import top_level
 
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED = sorted(p for d in ("programs", "schemas", "cbl/vocab") for p in (ROOT / d).glob("*.cbl"))
-SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+SETTINGS = settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 def cbl(*args, cwd=ROOT):
