@@ -12,7 +12,11 @@ Controller syntax uses ``(``, ``|`` and ``*`` too, so the two are told apart by 
 alternation bar and a grouping parenthesis follow whitespace (or open the pattern), while the
 bar of ``phi_p|tau_p`` and the bracket of ``tau_p(`` touch the token before them; a quantifier
 touches what it repeats, while a multiplication sign has spaces around it, as ``cbl fmt``
-writes it.
+writes it (or touches operands on both sides: ``kappa_f*sigma_n(A*)``).
+The thesis's shorthand ``phi_p|C*^C*`` (eq. 7.14-7.18) stands for ``phi_p|tau_p(C*)^sigma_p(C*)``
+with the potential's own transforms and any (or no) reference. Every name in a pattern must be
+declared in scope; an unknown set, resource or name is a ``PatternError`` with a did-you-mean.
+Whether two classes overlap is decided in ``cbl.compiler.overlap``.
 
 Patterns compile once to an NFA (Thompson's construction) that is determinised lazily: each
 (state set, token) pair is computed once and cached, so membership costs one dictionary
@@ -26,16 +30,19 @@ import re
 from dataclasses import dataclass
 
 from cbl.compiler import ast
-from cbl.compiler.diagnostics import Label
 from cbl.compiler.expand import expand
 from cbl.compiler.format import expanded_text, tokens
+from cbl.compiler.names import BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, did_you_mean
 from cbl.compiler.parse import normalize_name
+from cbl.errors import CblError
 
 MAX_DEPTH = 8
 OPEN, CLOSE = set("([{"), set(")]}")
 
 
-class PatternError(Exception):
+class PatternError(CblError):
+    """A malformed class pattern: ``message`` at character ``offset`` of the pattern text."""
+
     def __init__(self, message: str, offset: int, hint: str | None = None):
         self.message, self.offset, self.hint = message, offset, hint
         super().__init__(message)
@@ -298,10 +305,79 @@ class _Parser:
         if t.text in self.ctx.scope.sets and attached_star:
             self.take()
             return self.b.resource_list(frozenset(self._set_members(t.text)))
+        if t.text.startswith("phi_") and self._next_is("|", attached=True) and self._shorthand_follows():
+            return self.shorthand(t)
         if t.text.startswith("pi_"):
             return self.call(t)
+        if _is_name(t.text):
+            self.resolve(t, attached_star)
         lit = _Lit(t.text)
+        if attached_star and self._multiplies():
+            return self.b.atom(lit)  # `kappa_f*sigma_n(A*)`: the `*` multiplies, as `kappa_f * sigma_n` does
         return self.quantified(self.b.atom(lit), lambda: self.b.atom(lit))
+
+    def _multiplies(self) -> bool:
+        """Is the attached ``*`` after the current token a multiplication? It is when it
+        touches an operand on its right (a name, a number, a vector), as in
+        ``kappa_f*sigma_n(A*)``; a quantifier is followed by a space, a bracket or the end."""
+        q = self.peek()
+        after = self.toks[self.i + 1] if self.i + 1 < len(self.toks) else None
+        return q.text == "*" and after is not None and not after.spaced and \
+            (_is_name(after.text) or after.text[0].isdigit() or after.text == "[")
+
+    def resolve(self, t: _PTok, attached_star: bool) -> None:
+        """A name in a pattern is one the scope declares; otherwise the pattern would silently
+        match nothing (or something else), so it is an error with a did-you-mean."""
+        scope = self.ctx.scope
+        if t.text in _pattern_names(scope):
+            return
+        if attached_star:
+            if t.text.lower() == "xi":
+                raise PatternError(f"unknown set '{t.text}' in pattern", t.offset,
+                                   "did you mean 'Xi'? (Xi* is any token sequence)")
+            raise PatternError(f"unknown set '{t.text}' in pattern", t.offset,
+                               _near(t.text, scope.sets) or
+                               f"'{t.text}*' is a list of members of a declared set; sets in scope: "
+                               f"{', '.join(sorted(scope.sets))}")
+        if self.in_resources:
+            alike = sorted(r for r in scope.resources if r[0] == t.text[0]) or sorted(scope.resources)
+            raise PatternError(f"unknown resource '{t.text}' in pattern", t.offset,
+                               _near(t.text, scope.resources) or f"declared resources: {', '.join(alike)}")
+        raise PatternError(f"unknown name '{t.text}' in pattern", t.offset, _near(t.text, _pattern_names(scope)))
+
+    in_resources = False
+
+    def _shorthand_follows(self) -> bool:
+        """``phi_p|C*^C*`` (the thesis's eq. 7.14-7.18): a resource list, not an effector
+        transform, after the bar."""
+        after = self.toks[self.i + 1] if self.i + 1 < len(self.toks) else None
+        return after is not None and not after.text.startswith("tau_")
+
+    def shorthand(self, t: _PTok) -> Fragment:
+        """The thesis writes a primitive by its potential and resource lists:
+        ``phi_p|C*^C*`` is ``phi_p|tau_p(C*)^sigma_p(C*)`` with any (or no) reference, the
+        transforms being the potential's own (eq. 7.14)."""
+        suffix = t.text[len("phi_"):]
+        tau, sigma = f"tau_{suffix}", f"sigma_{suffix}"
+        if tau not in self.ctx.scope.effectors or sigma not in self.ctx.scope.sensors:
+            raise PatternError(f"{t.text}|... without transforms needs {tau} and {sigma}, and the scope "
+                               "does not declare both", t.offset,
+                               f"write the transforms: {t.text}|tau_...(A*)^sigma_...(A*)(_)")
+        self.take()  # the bar
+        sub = self.group_tokens()
+        sup = sub
+        if self._next_is("^", attached=True):
+            self.take()
+            sup = self.group_tokens()
+
+        def tok(text):
+            return _PTok(text, t.offset, False)
+
+        toks = [tok(t.text), tok("|"), tok(tau), tok("(")] + sub + [tok(")"), tok("^"), tok(sigma), tok("(")] \
+            + sup + [tok(")")]
+        head = _Parser(self.text, toks, self.ctx, self.b, self.depth + 1).parse()
+        reference = self.b.seq([self.b.atom(_Lit("(")), self.b.balanced(), self.b.atom(_Lit(")"))])
+        return self.b.seq([head, self.b.optional(reference)])
 
     def _set_members(self, name: str) -> set[str]:
         return set(self.ctx.scope.sets[name])
@@ -310,8 +386,6 @@ class _Parser:
     def call(self, t: _PTok) -> Fragment:
         d = self.ctx.scope.defs.get(t.text)
         if d is None:
-            from cbl.compiler.names import did_you_mean
-
             raise PatternError(f"unknown defined controller '{t.text}' in pattern", t.offset,
                                did_you_mean(t.text, self.ctx.scope.defs))
         if self.depth > 16:
@@ -384,10 +458,30 @@ class _Parser:
                     parts.append(self.b.balanced())
                 else:
                     parser = _Parser(self.text, sub, self.ctx, self.b, self.depth + 1)
+                    parser.in_resources = tok.startswith("__res_")
                     parts.append(parser.parse())
             else:
                 parts.append(self.b.atom(_Lit(tok)))
         return self.b.seq(parts)
+
+
+def _is_name(text: str) -> bool:
+    return text[0].isalpha() or text[0] == "_"
+
+
+def _pattern_names(scope) -> set[str]:
+    """Every name a canonical expanded controller can hold, plus the pattern's own ``Xi``."""
+    return set(scope.resources) | set(scope.sets) | set(scope.potentials) | set(scope.sensors) \
+        | set(scope.effectors) | set(scope.defs) | set(scope.consts) | set(BUILTIN_CONSTANTS) \
+        | set(BUILTIN_FUNCTIONS) | {"Xi", "_"}
+
+
+def _near(name: str, candidates) -> str | None:
+    """Did-you-mean, case-insensitive matches first (``xi`` -> ``Xi``)."""
+    same = [c for c in candidates if c.lower() == name.lower() and c != name]
+    if same:
+        return f"did you mean '{same[0]}'?"
+    return did_you_mean(name, candidates)
 
 
 def _split_args(toks: list[_PTok]) -> list[list[_PTok]]:
@@ -452,7 +546,12 @@ class Pattern:
         self._ids: dict[frozenset, int] = {}
         self._sets: list[frozenset] = []
         self._delta: dict[tuple[int, str], int] = {}
+        self.nfa_start = start
         self.start = self._id(self._closure(frozenset([start])))
+
+    def nfa_closure(self, state: int) -> frozenset:
+        """The NFA states reachable from ``state`` by empty moves (for automata products)."""
+        return self._closure(frozenset([state]))
 
     def _closure(self, states: frozenset) -> frozenset:
         hit = self._closure_cache.get(states)
@@ -526,38 +625,10 @@ def compile_class(st: ast.ClassDecl, ctx) -> Pattern | None:
         return None
 
 
-def check_class_overlaps(classes: dict[str, Pattern], ctx, budget: int = 1500) -> None:
-    """Warn about two classes of one file that share a controller (eq. 6.15), with a witness.
-
-    Witnesses are searched among well-typed controllers generated from the vocabulary in scope
-    (``cbl.compiler.generate``); a reported overlap is always real, while an overlap needing a
-    controller the generator does not build is not found.
-    """
-    from cbl.compiler.generate import candidate_controllers
-
-    names = list(classes)
-    found: dict[tuple[str, str], tuple[int, str]] = {}
-    for text, expanded in candidate_controllers(ctx.scope, budget):
-        toks = tokens(expanded)
-        members = [n for n in names if classes[n].match_tokens(toks)]
-        for i, a in enumerate(members):
-            for b in members[i + 1:]:
-                key = (len(toks), text)  # the shortest expansion is the easiest witness to read
-                if (a, b) not in found or key < found[(a, b)]:
-                    found[(a, b)] = key
-    for (a, b), (_, witness) in sorted(found.items()):
-        da, db = ctx.scope.classes[a], ctx.scope.classes[b]
-        ctx.report("class-overlap", f"classes {a} and {b} overlap: both contain {witness}", db.span,
-                   "make the patterns disjoint, e.g. use '_' (exactly one reference) instead of 'Xi*' "
-                   "inside a reference's parentheses", severity="warning")
-        ctx.diags[-1] = dataclasses.replace(ctx.diags[-1], labels=(Label(da.span, f"class {a} is defined here"),))
-
-
 def class_of(expanded, classes: dict[str, Pattern]) -> list[str]:
     """The names of the classes an expanded controller belongs to."""
     toks = tokens(expanded)
     return [n for n, p in classes.items() if p.match_tokens(toks)]
 
 
-__all__ = ["Pattern", "PatternError", "compile_pattern", "compile_class", "check_class_overlaps",
-           "class_of", "expanded_text"]
+__all__ = ["Pattern", "PatternError", "compile_pattern", "compile_class", "class_of", "expanded_text"]

@@ -25,7 +25,11 @@ objective grasped = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)
 # the open hand's posture (the reach's superior); "reached" is its low error at the start pose
 objective open = phi_k^sigma_k(right_hand)(hand)
 
-run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(away_r3, away_r2, away_r1) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(hand) timeout 3
-run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(start_r3, start_r2, start_r1) <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(hand) timeout 3
+run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(away_r3, away_r2, away_r1)
+    <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(hand)
+    timeout 3
+run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(start_r3, start_r2, start_r1)
+    <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(hand)
+    timeout 3
 run pi_gm|(r1, r2, r3)(gm_r1, gm_r2, gm_r3) timeout 2.5
 run pi_sgx|(r1, r23) until grasped timeout 20
