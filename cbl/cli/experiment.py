@@ -9,6 +9,9 @@ import math
 import sys
 from pathlib import Path
 
+from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
+from cbl.experiments.progress import progress_for
+
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     sub = p.add_subparsers(dest="experiment", required=True)
@@ -25,6 +28,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--traces", action="store_true",
                    help="store every trial's per-cycle residual traces in grasp.json (MBs for 30 trials)")
     g.add_argument("--out", metavar="DIR", help="output folder (default runs/grasp_OBJECT_N)")
+    add_sweep_arguments(g)
     from cbl.cli.experiment_hold import add_parser
 
     add_parser(sub)
@@ -44,15 +48,12 @@ def run(args) -> int:
     if not 0 < args.max_tilt_deg <= 90:
         raise UsageError(f"--max-tilt-deg must be in (0, 90], got {args.max_tilt_deg:g}")
 
+    backend = sweep_backend(args)
     out = Path(args.out) if args.out else Path("runs") / f"grasp_{args.object}_{args.contacts}"
     out.mkdir(parents=True, exist_ok=True)
-
-    def say(line: str) -> None:
-        print(line, file=sys.stderr, flush=True)
-
     result = run_experiment(args.object, args.contacts, args.trials, args.seed,
-                            math.radians(args.max_tilt_deg), progress=say,
-                            approach=args.approach)
+                            math.radians(args.max_tilt_deg), progress=progress_for(sys.stderr),
+                            approach=args.approach, backend=backend, out=out, resume=args.resume)
     traces = {"force_residual_trace", "moment_residual_trace", "force_error_trace_n"}
     exclude = None if args.traces else {"outcomes": {"__all__": traces}}
     write_atomic(out / "grasp.json", result.model_dump_json(indent=2, exclude=exclude) + "\n")

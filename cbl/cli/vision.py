@@ -1,5 +1,6 @@
 """``cbl vision measure [--objects ...] [--out DIR]``: the vision layer against truth;
-``cbl vision trials [-n N] [--seed S] [--program FILE] [--out DIR]``: localize-reach-grasp runs.
+``cbl vision trials [-n N] [--seed S] [--program FILE] [--out DIR] [--workers N] [--ray ADDRESS]
+[--resume]``: localize-reach-grasp runs, through the trial runner.
 
 ``trials`` runs ``programs/localize_reach_grasp.cbl`` (or FILE) with the towel roll at N seeded
 table positions, prints one line per run (steps, reached, grasped, how far the roll moved, the
@@ -18,12 +19,15 @@ length-eccentricity plane, like the thesis's Fig. 7.15) to DIR. Progress goes to
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import os
 import sys
 import tempfile
 from pathlib import Path
+
+from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -41,7 +45,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     t.add_argument("--program", default=None, metavar="FILE",
                    help="program (default programs/localize_reach_grasp.cbl)")
     t.add_argument("--out", default="runs/vision", metavar="DIR",
-                   help="directory for vision_trials.json (default runs/vision)")
+                   help="directory for vision_trials.json and the trial records (default runs/vision)")
+    add_sweep_arguments(t)
 
 
 def _atomic_write(path: Path, write) -> None:
@@ -173,20 +178,15 @@ def run(args) -> int:
     return 0
 
 
-def _errors_text(errors: dict | None) -> str:
-    """The last step's objective errors for a progress line: '; opposed 0.012, grasped[2] 0.0006'."""
-    if not errors:
-        return ""
-    return "; " + ", ".join(f"{k} {'no value' if v is None else f'{v:.3g}'}" for k, v in errors.items()
-                            if not k.startswith(("phi_", "pi_")))
-
-
 def run_trials(args) -> int:
     """``cbl vision trials``: localize-reach-grasp at seeded towel-roll positions."""
     from dataclasses import asdict
 
     from cbl.errors import UsageError
-    from cbl.vision.trials import lrg_trial, trial_positions
+    from cbl.experiments.progress import progress_for
+    from cbl.experiments.runner import run_sweep
+    from cbl.experiments.work import WorkItem
+    from cbl.vision.trials import LrgTrials, trial_positions
 
     if args.n < 1:
         raise UsageError("-n must be at least 1")
@@ -196,17 +196,12 @@ def run_trials(args) -> int:
         text = path.read_text(encoding="utf-8")
     except OSError as exc:
         raise UsageError(f"{path}: cannot read program: {exc.strerror}") from None
-    outcomes = []
-    for i, xy in enumerate(trial_positions(args.n, args.seed)):
-        o = lrg_trial(text, str(path), xy, seed=args.seed + i)
-        outcomes.append(o)
-        steps = " ".join(f"{s}({t:.1f}s)" for s, t in o.steps)
-        angle = "n/a" if o.opposition_deg is None else f"{o.opposition_deg:.1f} deg"
-        print(f"[{i + 1}/{args.n}] roll at ({o.x_m:.3f}, {o.y_m:.3f}): {steps}; "
-              f"reached {'yes' if o.reached else 'no'}, grasped {'yes' if o.grasped else 'no'}"
-              f" (roll moved {o.roll_moved_m * 100:.1f} cm, opposition {angle}"
-              f"{_errors_text(o.final_errors)})"
-              + (f" -- {o.reason}" if o.reason else "") + f" [{o.wall_s:.0f} s wall]", flush=True)
+    backend = sweep_backend(args)
+    items = [WorkItem(f"{i:04d}", args.seed + i, xy) for i, xy in enumerate(trial_positions(args.n, args.seed))]
+    outcomes = run_sweep(LrgTrials(text, str(path)), items, backend=backend, out=Path(args.out),
+                         parameters={"program": str(path), "program_sha256": hashlib.sha256(text.encode()).hexdigest(),
+                                     "n": args.n, "seed": args.seed},
+                         resume=args.resume, progress=progress_for(sys.stdout))
     reached = sum(o.reached for o in outcomes)
     grasped = sum(o.grasped for o in outcomes)
     print(f"reached {reached}/{len(outcomes)}, grasped {grasped}/{len(outcomes)}")

@@ -12,13 +12,19 @@ from __future__ import annotations
 import io
 import math
 import warnings
+from dataclasses import dataclass
 from pathlib import Path
+from typing import ClassVar, NamedTuple
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from cbl.experiments.backend import Backend
 from cbl.experiments.grasp_trial import CONTROLLERS, TrialOutcome, run_trial
-from cbl.experiments.start_pose import StartPose
+from cbl.experiments.progress import Progress
+from cbl.experiments.runner import run_sweep
+from cbl.experiments.start_pose import StartPose, grasp_params
+from cbl.experiments.work import Trials, WorkItem
 
 SCHEMA_VERSION = 1
 # Object name -> (scene file, object id in it). Experiments 1-2: towel roll; 3: squirt bottle; 4:
@@ -75,18 +81,28 @@ class GraspExperiment(BaseModel):
     outcomes: list[TrialOutcome]
 
 
+class GraspStart(NamedTuple):
+    """The drawn part of a trial's start pose (the rest is the experiment's)."""
+
+    tilt_rad: float
+    azimuth_rad: float
+    offset_m: tuple[float, float]
+
+
+def sample_starts(n: int, seed: int, max_tilt_rad: float) -> list[GraspStart]:
+    """Tilt uniform in +-max_tilt, azimuth uniform in +-20 deg, centroid offset up to 1 cm from
+    the axis, drawn in trial order from one generator: trial k's start does not depend on n."""
+    rng = np.random.default_rng(seed)
+    return [GraspStart(float(rng.uniform(-max_tilt_rad, max_tilt_rad)),
+                       float(rng.uniform(-math.radians(20), math.radians(20))),
+                       tuple(float(v) for v in rng.uniform(-0.01, 0.01, 2))) for _ in range(n)]
+
+
 def sample_poses(n: int, seed: int, max_tilt_rad: float, height_m: float,
                  approach: str = "above", spread_rad: float = 0.0) -> list[StartPose]:
-    """Start poses: tilt uniform in +-max_tilt, azimuth uniform in +-20 deg, centroid offset
-    up to 1 cm from the axis."""
-    rng = np.random.default_rng(seed)
-    out = []
-    for _ in range(n):
-        out.append(StartPose(float(rng.uniform(-max_tilt_rad, max_tilt_rad)),
-                             float(rng.uniform(-math.radians(20), math.radians(20))),
-                             tuple(float(v) for v in rng.uniform(-0.01, 0.01, 2)), height_m,
-                             approach=approach, spread_rad=spread_rad))
-    return out
+    """The start poses of :func:`sample_starts` with the fingertip centroid at ``height_m``."""
+    return [StartPose(s.tilt_rad, s.azimuth_rad, s.offset_m, height_m, approach=approach, spread_rad=spread_rad)
+            for s in sample_starts(n, seed, max_tilt_rad)]
 
 
 def good_orientation(contacts: int) -> float:
@@ -99,55 +115,91 @@ def _fmt(x: float | None, digits: int) -> str:
     return "none" if x is None else f"{x:.{digits}f}"
 
 
+@dataclass(frozen=True)
+class GraspTrials(Trials):
+    """The trials of one experiment: each process builds one world (:meth:`setup`) and resets
+    it before every trial. A reset restores the physics and the noise generator exactly, so
+    every trial starts from the same state, whichever trials the process ran before."""
+
+    kind: ClassVar[str] = "grasp"
+    result_type: ClassVar[type] = TrialOutcome
+    object_name: str
+    contacts: int
+    seed: int
+    approach: str
+    root: Path
+
+    def setup(self):
+        from cbl.runtime.settings import Override, Settings
+        from cbl.runtime.state import Robot
+        from cbl.sim.scene_world import SceneWorld
+        from cbl.world.scene import load_scene
+
+        scene_path, object_id = SCENES[self.object_name]
+        scene = load_scene(self.root / scene_path)
+        # The guarded move's position term (the reach steps have their own key) approaches slowly:
+        # a 0.25 kg roll tips over under about 0.9 N at grasp height. The sliding grasp's progress
+        # is not monotonic (a contact's force dips while the hand turns): it is judged over
+        # STALL_WINDOW_S (the thesis's trials took about 20 s to converge). Session 6: with 8 s
+        # instead of 4 s, 3 of the first 8 trials that had stalled at 4 s converged (a trial that
+        # converges within 4 s runs identically either way).
+        # The load-cell contact threshold is 0.15 N here (the default 0.25 N guards against a tip
+        # moving fast through air, up to 0.15 N): sliding members of r23 press about 0.5 N each and
+        # dipped under 0.25 N for a few cycles, dropping out of the virtual contact (measured,
+        # session 6: 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
+        # Two virtual fingers: the moment residual's gain is doubled (MOMENT_RESIDUAL_GAIN says why).
+        overrides = {"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)}
+        if self.contacts == 2:
+            overrides[f"phi_mr|tau_mrx{CONTROLLERS[2]}^sigma_mr{CONTROLLERS[2]}"] = Override(gain=MOMENT_RESIDUAL_GAIN)
+        settings = Settings(overrides=overrides, stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
+        sw = SceneWorld(scene, grasp_params(), seed=self.seed)
+        try:
+            robot = Robot(sw, settings)
+            height = START_HEIGHT_M if self.approach == "above" else float(sw.world.object_pose(object_id)[0][2])
+        except BaseException:
+            sw.close()
+            raise
+        return sw, robot, scene, object_id, height
+
+    def teardown(self, state):
+        state[0].close()
+
+    def run(self, item: WorkItem[GraspStart], state) -> TrialOutcome:
+        sw, robot, scene, object_id, height = state
+        start = item.params
+        spread = THREE_FINGER_SPREAD_RAD if self.contacts == 3 else 0.0
+        pose = StartPose(start.tilt_rad, start.azimuth_rad, start.offset_m, height, approach=self.approach,
+                         spread_rad=spread)
+        return run_trial(sw, robot, scene, int(item.id), pose, self.contacts, object_id,
+                         radius_m=half_width_m(self.object_name))
+
+    def describe(self, item, o: TrialOutcome) -> str:
+        return (f"trial {o.index}: tilt {o.tilt_rad:+.2f} rad, {o.status}, "
+                f"orientation {o.orientation_before_rad:.2f} -> {o.orientation_after_rad:.2f} rad, "
+                f"force residual {_fmt(o.force_residual, 3)}, moment residual {_fmt(o.moment_residual_nm, 4)} N m, "
+                f"{o.contacts_touching} touching, object moved {o.object_moved_m * 100:.1f} cm, "
+                f"{o.wall_s:.1f} s wall")
+
+
 def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_tilt_rad: float,
-                   progress=None, root: Path = Path("."), approach: str | None = None) -> GraspExperiment:
-    """Run the trials (one world, reset before each). ``approach`` "side" starts the fingertip
-    centroid at the object's mid-height with the palm facing its axis (session 6); "above" is
-    the palm-down start of sessions 1-5 at ``START_HEIGHT_M``. None: "side" for two virtual
-    fingers, "above" with F1 and F2 spread for three (Experiment 2: the thesis's good
-    three-finger grasp has the hand directly above the roll)."""
+                   progress: Progress | None = None, root: Path = Path("."), approach: str | None = None, *,
+                   backend: Backend | None = None, out: Path | None = None,
+                   resume: bool = False) -> GraspExperiment:
+    """Run the trials through the trial runner (:func:`cbl.experiments.runner.run_sweep`) on
+    ``backend`` (default: in this process), each trial recorded in ``out/trials/`` as it
+    finishes when ``out`` is given; ``resume`` keeps the trials already recorded there.
+    ``approach`` "side" starts the fingertip centroid at the object's mid-height with the palm
+    facing its axis (session 6); "above" is the palm-down start of sessions 1-5 at
+    ``START_HEIGHT_M``. None: "side" for two virtual fingers, "above" with F1 and F2 spread for
+    three (Experiment 2: the thesis's good three-finger grasp has the hand directly above the
+    roll). Trial k's start and world seed depend only on ``seed`` and k."""
     approach = approach or ("side" if contacts == 2 else "above")
-    spread = THREE_FINGER_SPREAD_RAD if contacts == 3 else 0.0
-    from cbl.runtime.settings import Override, Settings
-    from cbl.runtime.state import Robot
-    from cbl.sim.scene_world import SceneWorld
-    from cbl.world.scene import load_scene
-
-    scene_path, object_id = SCENES[object_name]
-    scene = load_scene(root / scene_path)
-    # The guarded move's position term (the reach steps have their own key) approaches slowly:
-    # a 0.25 kg roll tips over under about 0.9 N at grasp height. The sliding grasp's progress
-    # is not monotonic (a contact's force dips while the hand turns): it is judged over
-    # STALL_WINDOW_S (the thesis's trials took about 20 s to converge). Session 6: with 8 s
-    # instead of 4 s, 3 of the first 8 trials that had stalled at 4 s converged (a trial that
-    # converges within 4 s runs identically either way).
-    # The load-cell contact threshold is 0.15 N here (the default 0.25 N guards against a tip
-    # moving fast through air, up to 0.15 N): sliding members of r23 press about 0.5 N each and
-    # dipped under 0.25 N for a few cycles, dropping out of the virtual contact (measured,
-    # session 6: 4 of the first 7 side-start trials of seed 0 converged at 0.15 N, 2 at 0.25 N).
-    # Two virtual fingers: the moment residual's gain is doubled (MOMENT_RESIDUAL_GAIN says why).
-    overrides = {"phi_p|tau_p(r1, r2, r3)^sigma_p(r1, r2, r3)": Override(gain=1.5)}
-    if contacts == 2:
-        overrides[f"phi_mr|tau_mrx{CONTROLLERS[2]}^sigma_mr{CONTROLLERS[2]}"] = Override(gain=MOMENT_RESIDUAL_GAIN)
-    settings = Settings(overrides=overrides, stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
-    from cbl.experiments.start_pose import grasp_params
-
-    sw = SceneWorld(scene, grasp_params(), seed=seed)
-    outcomes = []
-    try:
-        robot = Robot(sw, settings)
-        height = START_HEIGHT_M if approach == "above" else float(sw.world.object_pose(object_id)[0][2])
-        for i, pose in enumerate(sample_poses(trials, seed, max_tilt_rad, height, approach, spread)):
-            o = run_trial(sw, robot, scene, i, pose, contacts, object_id, radius_m=half_width_m(object_name))
-            outcomes.append(o)
-            if progress:
-                progress(f"trial {i + 1}/{trials}: tilt {pose.tilt_rad:+.2f} rad, {o.status}, "
-                         f"orientation {o.orientation_before_rad:.2f} -> {o.orientation_after_rad:.2f} rad, "
-                         f"force residual {_fmt(o.force_residual, 3)}, moment residual {_fmt(o.moment_residual_nm, 4)} N m, "
-                         f"{o.contacts_touching} touching, object moved {o.object_moved_m * 100:.1f} cm, "
-                         f"{o.wall_s:.1f} s wall")
-    finally:
-        sw.close()
+    work = GraspTrials(object_name, contacts, seed, approach, Path(root).resolve())
+    items = [WorkItem(f"{i:04d}", seed, start) for i, start in enumerate(sample_starts(trials, seed, max_tilt_rad))]
+    parameters = {"object": object_name, "contacts": contacts, "trials": trials, "seed": seed,
+                  "max_tilt_rad": max_tilt_rad, "approach": approach}
+    outcomes = run_sweep(work, items, backend=backend, out=out, parameters=parameters, resume=resume,
+                         progress=progress)
     band = 0.35
     aim = good_orientation(contacts)
     good = sum(1 for o in outcomes if o.converged and abs(o.orientation_after_rad - aim) < band)

@@ -12,10 +12,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import ClassVar
 
 import numpy as np
 
 from cbl.errors import CompileError, RuntimeFailure
+from cbl.experiments.work import Trials, WorkItem
 from cbl.runtime.settings import Settings
 
 
@@ -227,3 +229,33 @@ def lrg_trial(text: str, path: str, xy, seed: int, reach_steps: int = 4, params=
              if trial.result and trial.result.steps else None)
     return LrgOutcome(seed, float(xy[0]), float(xy[1]), steps, reached, grasped, angle, moved,
                       upright, reason, trial.wall_s, final)
+
+
+@dataclass(frozen=True)
+class LrgTrials(Trials):
+    """``cbl vision trials`` for the trial runner: item params are the roll's (x, y) [m], the
+    item seed the trial's; each trial builds and closes its own world."""
+
+    kind: ClassVar[str] = "lrg"
+    result_type: ClassVar[type] = LrgOutcome
+    text: str
+    path: str
+
+    def run(self, item: WorkItem[tuple[float, float]], state) -> LrgOutcome:
+        return lrg_trial(self.text, self.path, item.params, seed=item.seed)
+
+    def describe(self, item, o: LrgOutcome) -> str:
+        steps = " ".join(f"{s}({t:.1f}s)" for s, t in o.steps)
+        angle = "n/a" if o.opposition_deg is None else f"{o.opposition_deg:.1f} deg"
+        return (f"trial {item.id}, roll at ({o.x_m:.3f}, {o.y_m:.3f}): {steps}; "
+                f"reached {'yes' if o.reached else 'no'}, grasped {'yes' if o.grasped else 'no'}"
+                f" (roll moved {o.roll_moved_m * 100:.1f} cm, opposition {angle}{_errors_text(o.final_errors)})"
+                + (f" -- {o.reason}" if o.reason else "") + f" [{o.wall_s:.0f} s wall]")
+
+
+def _errors_text(errors: dict | None) -> str:
+    """The last step's objective errors for a progress line: '; opposed 0.012, grasped[2] 0.0006'."""
+    if not errors:
+        return ""
+    return "; " + ", ".join(f"{k} {'no value' if v is None else f'{v:.3g}'}" for k, v in errors.items()
+                            if not k.startswith(("phi_", "pi_")))

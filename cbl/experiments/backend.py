@@ -1,0 +1,86 @@
+"""Where a sweep's items run: in this process, or in a local pool of worker processes.
+
+Both yield ``(item, result)`` as items finish, in whatever order they finish; the sweep puts the
+results back in the items' order. The Ray backend (:mod:`cbl.experiments.ray_backend`) is the
+third, for clusters.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from abc import ABC, abstractmethod
+from collections.abc import Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+from cbl.experiments.work import Trials, WorkItem, release_state, run_here
+
+
+def default_workers() -> int:
+    """The cores this process may use (its CPU affinity where the platform tells it)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - macOS, Windows
+        return os.cpu_count() or 1
+
+
+class Backend(ABC):
+    """Runs items and yields each as it finishes."""
+
+    @abstractmethod
+    def map(self, trials: Trials, items: Sequence[WorkItem]) -> Iterator[tuple[WorkItem, object]]:
+        """Run every item of ``items``; yield ``(item, result)`` in the order they finish.
+
+        Raises:
+            TrialFailed: an item raised (items still running are abandoned).
+        """
+
+    def describe(self) -> str:
+        """How it runs, for the start of a sweep's output."""
+        return type(self).__name__
+
+
+class InProcess(Backend):
+    """One item after another in this process (``--workers 1``)."""
+
+    def map(self, trials, items):
+        try:
+            for item in items:
+                yield item, run_here(trials, item)
+        finally:
+            release_state()
+
+    def describe(self) -> str:
+        return "in this process"
+
+
+class ProcessPool(Backend):
+    """A pool of ``workers`` local processes. They are started with ``spawn``, never forked,
+    so that no PyBullet client, Pinocchio model or thread of this process is copied into them;
+    each builds its own state (:meth:`Trials.setup`) on its first item and keeps it."""
+
+    def __init__(self, workers: int):
+        if workers < 1:
+            raise ValueError(f"workers must be at least 1, got {workers}")
+        self.workers = workers
+
+    def map(self, trials, items):
+        if not items:
+            return
+        pool = ProcessPoolExecutor(max_workers=min(self.workers, len(items)),
+                                   mp_context=multiprocessing.get_context("spawn"))
+        futures = {pool.submit(run_here, trials, item): (k, item) for k, item in enumerate(items)}
+        try:
+            pending = set(futures)
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                # the finished ones in item order, so that ties do not depend on set order
+                for f in sorted(done, key=lambda f: futures[f][0]):
+                    yield futures[f][1], f.result()
+        finally:
+            # After a failure or an interrupt, drop what has not started; what is running is
+            # abandoned (its result would not be recorded).
+            pool.shutdown(wait=False, cancel_futures=True)
+
+    def describe(self) -> str:
+        return f"{self.workers} local worker processes"
