@@ -15,6 +15,7 @@ import logging
 
 import ray
 
+from cbl.errors import UsageError
 from cbl.experiments.backend import Backend
 from cbl.experiments.work import TrialFailed, run_here
 
@@ -38,8 +39,11 @@ class RayCluster(Backend):
             return
         started = not ray.is_initialized()
         if started:
-            ray.init(address=None if self.address == "local" else self.address,
-                     include_dashboard=False, logging_level=logging.WARNING)
+            try:
+                ray.init(address=None if self.address == "local" else self.address,
+                         include_dashboard=False, logging_level=logging.WARNING)
+            except ConnectionError as exc:
+                raise UsageError(f"--ray {self.address}: {exc}") from None
         pending = {}
         try:
             shared = ray.put(trials)
