@@ -117,26 +117,24 @@ def _fmt(x: float | None, digits: int) -> str:
 
 @dataclass(frozen=True)
 class GraspTrials(Trials):
-    """The trials of one experiment: each process builds one world (:meth:`setup`) and resets
-    it before every trial. A reset restores the physics and the noise generator exactly, so
-    every trial starts from the same state, whichever trials the process ran before."""
+    """The trials of one experiment, each on a world built for it, so that a trial's outcome
+    depends only on its start and the seed, not on which trials its process ran before. A
+    reset world is not enough: PyBullet's restoreState does not bring back all of the solver's
+    state (measured, seed 0: trial 8 run after trial 7 on the reset world of trial 7 and trial 8
+    on a new world differ from the 15th digit of the start orientation on, and end with force
+    residuals 0.0033 and 0.028). A world costs 0.4-0.8 s to build, a trial 10-60 s."""
 
     kind: ClassVar[str] = "grasp"
     result_type: ClassVar[type] = TrialOutcome
     object_name: str
     contacts: int
-    seed: int
     approach: str
     root: Path
 
     def setup(self):
         from cbl.runtime.settings import Override, Settings
-        from cbl.runtime.state import Robot
-        from cbl.sim.scene_world import SceneWorld
         from cbl.world.scene import load_scene
 
-        scene_path, object_id = SCENES[self.object_name]
-        scene = load_scene(self.root / scene_path)
         # The guarded move's position term (the reach steps have their own key) approaches slowly:
         # a 0.25 kg roll tips over under about 0.9 N at grasp height. The sliding grasp's progress
         # is not monotonic (a contact's force dips while the hand turns): it is judged over
@@ -152,26 +150,26 @@ class GraspTrials(Trials):
         if self.contacts == 2:
             overrides[f"phi_mr|tau_mrx{CONTROLLERS[2]}^sigma_mr{CONTROLLERS[2]}"] = Override(gain=MOMENT_RESIDUAL_GAIN)
         settings = Settings(overrides=overrides, stall_window_s=STALL_WINDOW_S, contact_threshold_n=CONTACT_THRESHOLD_N)
-        sw = SceneWorld(scene, grasp_params(), seed=self.seed)
+        return load_scene(self.root / SCENES[self.object_name][0]), settings
+
+    def run(self, item: WorkItem[GraspStart], state) -> TrialOutcome:
+        from cbl.runtime.state import Robot
+        from cbl.sim.scene_world import SceneWorld
+
+        scene, settings = state
+        object_id = SCENES[self.object_name][1]
+        sw = SceneWorld(scene, grasp_params(), seed=item.seed)
         try:
             robot = Robot(sw, settings)
             height = START_HEIGHT_M if self.approach == "above" else float(sw.world.object_pose(object_id)[0][2])
-        except BaseException:
+            start = item.params
+            spread = THREE_FINGER_SPREAD_RAD if self.contacts == 3 else 0.0
+            pose = StartPose(start.tilt_rad, start.azimuth_rad, start.offset_m, height, approach=self.approach,
+                             spread_rad=spread)
+            return run_trial(sw, robot, scene, int(item.id), pose, self.contacts, object_id,
+                             radius_m=half_width_m(self.object_name))
+        finally:
             sw.close()
-            raise
-        return sw, robot, scene, object_id, height
-
-    def teardown(self, state):
-        state[0].close()
-
-    def run(self, item: WorkItem[GraspStart], state) -> TrialOutcome:
-        sw, robot, scene, object_id, height = state
-        start = item.params
-        spread = THREE_FINGER_SPREAD_RAD if self.contacts == 3 else 0.0
-        pose = StartPose(start.tilt_rad, start.azimuth_rad, start.offset_m, height, approach=self.approach,
-                         spread_rad=spread)
-        return run_trial(sw, robot, scene, int(item.id), pose, self.contacts, object_id,
-                         radius_m=half_width_m(self.object_name))
 
     def describe(self, item, o: TrialOutcome) -> str:
         return (f"trial {o.index}: tilt {o.tilt_rad:+.2f} rad, {o.status}, "
@@ -192,9 +190,9 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     facing its axis (session 6); "above" is the palm-down start of sessions 1-5 at
     ``START_HEIGHT_M``. None: "side" for two virtual fingers, "above" with F1 and F2 spread for
     three (Experiment 2: the thesis's good three-finger grasp has the hand directly above the
-    roll). Trial k's start and world seed depend only on ``seed`` and k."""
+    roll). Trial k's start and world (noise seed ``seed``) depend only on ``seed`` and k."""
     approach = approach or ("side" if contacts == 2 else "above")
-    work = GraspTrials(object_name, contacts, seed, approach, Path(root).resolve())
+    work = GraspTrials(object_name, contacts, approach, Path(root).resolve())
     items = [WorkItem(f"{i:04d}", seed, start) for i, start in enumerate(sample_starts(trials, seed, max_tilt_rad))]
     parameters = {"object": object_name, "contacts": contacts, "trials": trials, "seed": seed,
                   "max_tilt_rad": max_tilt_rad, "approach": approach}

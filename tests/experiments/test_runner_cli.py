@@ -1,5 +1,6 @@
-"""The trial runner's options end to end through ``cbl`` (no trial runs: each case is refused
-before the first trial): bad --workers, --workers with --ray, and a resume of another sweep."""
+"""The trial runner's options end to end through ``cbl``: bad --workers, --workers with --ray and
+a resume of another sweep, each refused before any trial runs; and (sim) two vision trials on
+two workers, then resumed."""
 
 from __future__ import annotations
 
@@ -7,6 +8,8 @@ import json
 import subprocess
 import sys
 from pathlib import Path
+
+import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -44,3 +47,24 @@ def test_resume_of_a_sweep_with_other_options_is_refused(tmp_path):
     assert "cannot resume" in r.stderr and "seed 1 there, 0 here" in r.stderr
     assert json.loads((trials / "sweep.json").read_text()) == manifest
     assert (trials / "0000.json").read_text() == "{}"
+
+
+def _without_wall(doc: dict) -> str:
+    trials = [{k: v for k, v in t.items() if k != "wall_s"} for t in doc["trials"]]
+    return json.dumps({**doc, "trials": trials}, sort_keys=True)  # as text: NaN equals NaN
+
+
+@pytest.mark.sim
+def test_vision_trials_on_two_workers_then_resumed(tmp_path):
+    """``cbl vision trials -n 2 --workers 2`` records both trials; the same command with
+    --resume runs none and writes the same vision_trials.json apart from wall times."""
+    first = cbl("vision", "trials", "-n", "2", "--workers", "2", "--out", tmp_path)
+    assert first.returncode == 0, first.stderr
+    assert first.stdout.count("] trial 000") == 2 and "grasped" in first.stdout
+    done = json.loads((tmp_path / "vision_trials.json").read_text())
+    assert sorted(p.name for p in (tmp_path / "trials").glob("0*.json")) == ["0000.json", "0001.json"]
+    again = cbl("vision", "trials", "-n", "2", "--workers", "2", "--out", tmp_path, "--resume")
+    assert again.returncode == 0, again.stderr
+    assert "2 of 2 items finished" in again.stdout and "] trial 000" not in again.stdout
+    assert _without_wall(json.loads((tmp_path / "vision_trials.json").read_text())) == _without_wall(done)
+    assert [t["seed"] for t in done["trials"]] == [0, 1]

@@ -16,13 +16,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.mark.sim
 def test_two_grasp_trials_same_outcomes_for_one_and_two_workers(tmp_path):
-    """Trials 0 and 1 of Experiment 1 (seed 0) end the same, cycle for cycle, in one process
-    and on two spawned workers (each trial then on its own freshly built world)."""
+    """Trials 0 and 1 of Experiment 1 (seed 0) end the same, cycle for cycle, one after the
+    other in one process and at once on two spawned workers."""
     runs = {}
     for name, backend in (("one", InProcess()), ("two", ProcessPool(2))):
         runs[name] = run_experiment("towel_roll", 2, 2, 0, math.radians(60), root=ROOT, backend=backend,
                                     out=tmp_path / name)
-    work = GraspTrials("towel_roll", 2, 0, "side", ROOT)
+    work = GraspTrials("towel_roll", 2, "side", ROOT)
     one, two = ([without_timing(work, o) for o in runs[k].outcomes] for k in ("one", "two"))
     assert one == two
     assert [o["tilt_rad"] for o in one] == [p.tilt_rad for p in sample_poses(2, 0, math.radians(60), 0.0)]
