@@ -12,8 +12,9 @@ import os
 from abc import ABC, abstractmethod
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 
-from cbl.experiments.work import Trials, WorkItem, release_state, run_here
+from cbl.experiments.work import TrialFailed, Trials, WorkItem, release_state, run_here
 
 
 def default_workers() -> int:
@@ -76,7 +77,12 @@ class ProcessPool(Backend):
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
                 # the finished ones in item order, so that ties do not depend on set order
                 for f in sorted(done, key=lambda f: futures[f][0]):
-                    yield futures[f][1], f.result()
+                    try:
+                        result = f.result()
+                    except BrokenProcessPool:
+                        raise TrialFailed(futures[f][1].id, "WorkerDied", "a worker process ended abruptly "
+                                          "(killed, out of memory or crashed) while it ran", "a worker process") from None
+                    yield futures[f][1], result
         finally:
             # After a failure or an interrupt, drop what has not started; what is running is
             # abandoned (its result would not be recorded).

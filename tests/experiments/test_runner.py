@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import json
+import multiprocessing
 import os
 import signal
 import subprocess
@@ -198,3 +199,25 @@ def test_bad_item_ids_are_rejected():
         run_sweep(Draws(), [WorkItem("a", 1, Draw(1)), WorkItem("a", 2, Draw(1))])
     with pytest.raises(ValueError, match="names a file"):
         run_sweep(Draws(), [WorkItem("../x", 1, Draw(1))])
+
+
+def test_worker_that_dies_is_a_typed_failure(tmp_path):
+    """A worker process killed while it runs an item ends the sweep with TrialFailed naming an
+    item, not a raw pool error; the items finished before are on disk."""
+    work = items(2) + [WorkItem("0002", 1, Draw(1, sleep_s=30.0))]
+    with pytest.raises(TrialFailed, match="WorkerDied"):
+        run_sweep(Draws(), work, backend=ProcessPool(2), out=tmp_path, parameters={}, progress=_KillSlowWorker())
+    assert {p.name for p in (tmp_path / "trials").glob("0*.json")} == {"0000.json", "0001.json"}
+
+
+class _KillSlowWorker(LineProgress):
+    """Once both quick items are in, kill the worker processes (the slow item is still running)."""
+
+    def __init__(self):
+        super().__init__(io.StringIO())
+
+    def advance(self, line):
+        super().advance(line)
+        if self.done == 2:
+            for child in multiprocessing.active_children():
+                os.kill(child.pid, signal.SIGKILL)
