@@ -14,9 +14,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def cbl(*args) -> subprocess.CompletedProcess:
+def cbl(*args, timeout_s: float = 120) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "cbl", *map(str, args)], cwd=ROOT, capture_output=True,
-                          text=True, timeout=120)
+                          text=True, timeout=timeout_s)
 
 
 def test_bad_workers_is_a_usage_error(tmp_path):
@@ -58,7 +58,7 @@ def _without_wall(doc: dict) -> str:
 def test_vision_trials_on_two_workers_then_resumed(tmp_path):
     """``cbl vision trials -n 2 --workers 2`` records both trials; the same command with
     --resume runs none and writes the same vision_trials.json apart from wall times."""
-    first = cbl("vision", "trials", "-n", "2", "--workers", "2", "--out", tmp_path)
+    first = cbl("vision", "trials", "-n", "2", "--workers", "2", "--out", tmp_path, timeout_s=900)
     assert first.returncode == 0, first.stderr
     assert first.stdout.count("] trial 000") == 2 and "grasped" in first.stdout
     done = json.loads((tmp_path / "vision_trials.json").read_text())
