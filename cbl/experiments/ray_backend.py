@@ -3,7 +3,7 @@
 Each item is one task of one CPU; Ray places them on its cluster's workers, and this module
 keeps no scheduler of its own: it submits every item and collects results as they finish
 (``ray.wait``). A Ray worker process runs many tasks one after another, so the per-process state
-of :func:`cbl.experiments.work.run_here` (a simulated world) is built once per worker, as in
+of :func:`cbl.experiments.work.run_here` (a loaded scene) is built once per worker, as in
 the local pool. The nodes need cbl installed in the same version as the driver.
 
 Only this module imports ``ray``; everything else works without it.

@@ -4,8 +4,10 @@ A :class:`WorkItem` carries everything its result depends on (an id, a seed, its
 any process can run it and get the same result: the results of a sweep do not depend on which
 backend ran it, with how many workers, or in what order. A :class:`Trials` is a frozen,
 hashable configuration (picklable, so a backend can send it to another process); what it
-reuses between items in one process, such as a simulated world, it builds in :meth:`Trials.setup`,
-and :func:`run_here` keeps that per process.
+reuses between items in one process, such as a loaded scene, it builds in :meth:`Trials.setup`,
+and :func:`run_here` keeps that per process. Reuse only what cannot carry one item's history
+into the next: a PyBullet world reset between trials does (see
+:class:`cbl.experiments.grasp.GraspTrials`).
 
 Learning experiments are sweeps too: one item is one experiment, whose trials run in order
 inside :meth:`Trials.run` because each learns from the last.
@@ -94,7 +96,7 @@ class TrialFailed(CblError):
 
 
 # The state this process built for the configuration it last ran (one at a time: a Ray worker
-# that moves on to another sweep releases the previous one's world).
+# that moves on to another sweep releases the previous one's state).
 _state: tuple[Trials, Any] | None = None
 
 
