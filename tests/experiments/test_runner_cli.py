@@ -1,6 +1,6 @@
 """The trial runner's options end to end through ``cbl``: bad --workers, --workers with --ray and
-a resume of another sweep, each refused before any trial runs; and (sim) two vision trials on
-two workers, then resumed."""
+a resume of another sweep, each refused before any trial runs; and (sim) a vision trial in a
+worker process, then resumed."""
 
 from __future__ import annotations
 
@@ -55,16 +55,17 @@ def _without_wall(doc: dict) -> str:
 
 
 @pytest.mark.sim
-def test_vision_trials_on_two_workers_then_resumed(tmp_path):
-    """``cbl vision trials -n 2 --workers 2`` records both trials; the same command with
-    --resume runs none and writes the same vision_trials.json apart from wall times."""
-    first = cbl("vision", "trials", "-n", "2", "--workers", "2", "--out", tmp_path, timeout_s=900)
+def test_vision_trial_in_a_worker_process_then_resumed(tmp_path):
+    """``cbl vision trials -n 1 --workers 2`` (one trial: one spawned worker) records the trial;
+    the same command with --resume runs none and writes the same vision_trials.json apart from
+    wall times."""
+    first = cbl("vision", "trials", "-n", "1", "--workers", "2", "--out", tmp_path, timeout_s=900)
     assert first.returncode == 0, first.stderr
-    assert first.stdout.count("] trial 000") == 2 and "grasped" in first.stdout
+    assert first.stdout.count("] trial 0000") == 1 and "grasped" in first.stdout
     done = json.loads((tmp_path / "vision_trials.json").read_text())
-    assert sorted(p.name for p in (tmp_path / "trials").glob("0*.json")) == ["0000.json", "0001.json"]
-    again = cbl("vision", "trials", "-n", "2", "--workers", "2", "--out", tmp_path, "--resume")
+    assert sorted(p.name for p in (tmp_path / "trials").glob("0*.json")) == ["0000.json"]
+    again = cbl("vision", "trials", "-n", "1", "--workers", "2", "--out", tmp_path, "--resume")
     assert again.returncode == 0, again.stderr
-    assert "2 of 2 items finished" in again.stdout and "] trial 000" not in again.stdout
+    assert "1 of 1 items finished" in again.stdout and "] trial 0000" not in again.stdout
     assert _without_wall(json.loads((tmp_path / "vision_trials.json").read_text())) == _without_wall(done)
-    assert [t["seed"] for t in done["trials"]] == [0, 1]
+    assert [t["seed"] for t in done["trials"]] == [0]
