@@ -148,11 +148,14 @@ def test_damaged_record_is_reported_and_run_again(tmp_path):
 
 def test_failed_item_is_typed_and_earlier_records_stay(tmp_path):
     """An item that raises in a worker process comes back as TrialFailed naming it, with the
-    error's type and message; the items finished before are on disk."""
+    error's type and message; every item reported finished before it is on disk."""
     work = items(3) + [WorkItem("0003", 1, Draw(1, sleep_s=0.5, fail=True))]
+    out = io.StringIO()
     with pytest.raises(TrialFailed, match=r"0003 failed: ValueError: item 0003 was told to fail"):
-        run_sweep(Draws(), work, backend=ProcessPool(2), out=tmp_path, parameters={})
-    assert {p.name for p in (tmp_path / "trials").glob("0*.json")} == {"0000.json", "0001.json", "0002.json"}
+        run_sweep(Draws(), work, backend=ProcessPool(2), out=tmp_path, parameters={}, progress=LineProgress(out))
+    reported = {line.split("] item ")[1].split(":")[0] for line in out.getvalue().splitlines() if "] item " in line}
+    assert reported  # which of 0000-0002 beat the failure depends on the workers' start-up
+    assert {p.stem for p in (tmp_path / "trials").glob("0*.json")} == reported
 
 
 def test_progress_lines_when_not_a_terminal():
