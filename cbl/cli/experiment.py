@@ -60,6 +60,7 @@ def run(args) -> int:
     write_atomic(out / "residuals.png", plot_residuals(result))
     print(f"{result.object}, {result.contacts} contacts: {result.converged}/{result.trials} converged, "
           f"{result.good} good (within {result.good_band_rad:.2f} rad of "
-          f"{'pi/2' if result.good_orientation_rad > 0.1 else '0'}); mean {result.mean_wall_s:.1f} s "
+          f"{'pi/2' if result.good_orientation_rad > 0.1 else '0'}), {result.faults} physics faults; "
+          f"mean {result.mean_wall_s:.1f} s "
           f"wall per trial; results in {out}")
     return 0

@@ -91,6 +91,14 @@ def run(args) -> int:
     finally:
         world.close()
     if result is not None:
+        for r in result.steps:
+            if r.status == "physics-fault":  # located at the step's .cbl line, like a runtime fault
+                span = program.steps[r.index - 1].step.source.span
+                say(failure_diagnostic_text(RuntimeFailure(
+                    r.message or "physics fault", span, code="physics-fault",
+                    hint="the simulation left its valid regime while this step ran; this is not an "
+                    "outcome of the controller (bounds: README, Simulated Dexter)"), sources))
+                code = 1
         data = result.model_dump_json(indent=2)
         write_atomic(out_dir / "result.json", data + "\n")
         if code == 0:

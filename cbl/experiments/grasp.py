@@ -68,11 +68,15 @@ class GraspExperiment(BaseModel):
     max_tilt_rad: float
     converged: int
     good: int
+    # trials whose simulation blew up (status physics-fault): counted apart, never as outcomes
+    faults: int = 0
     good_band_rad: float
     # pi/2 for two virtual fingers (Fig. 4.4), 0 for three (Fig. 4.8: the hand above the roll)
     good_orientation_rad: float = math.pi / 2
     mean_wall_s: float
     outcomes: list[TrialOutcome]
+    # per trial, the physics watchdog's largest speed [m/s] and penetration [m] (cbl.sim.watchdog)
+    watchdog_peaks: list[dict[str, float]] = []
 
 
 def sample_poses(n: int, seed: int, max_tilt_rad: float, height_m: float,
@@ -134,18 +138,21 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
 
     sw = SceneWorld(scene, grasp_params(), seed=seed)
     outcomes = []
+    peaks = []
     try:
         robot = Robot(sw, settings)
         height = START_HEIGHT_M if approach == "above" else float(sw.world.object_pose(object_id)[0][2])
         for i, pose in enumerate(sample_poses(trials, seed, max_tilt_rad, height, approach, spread)):
             o = run_trial(sw, robot, scene, i, pose, contacts, object_id, radius_m=half_width_m(object_name))
             outcomes.append(o)
+            peaks.append(sw.world.watchdog.peak_values())
             if progress:
                 progress(f"trial {i + 1}/{trials}: tilt {pose.tilt_rad:+.2f} rad, {o.status}, "
                          f"orientation {o.orientation_before_rad:.2f} -> {o.orientation_after_rad:.2f} rad, "
                          f"force residual {_fmt(o.force_residual, 3)}, moment residual {_fmt(o.moment_residual_nm, 4)} N m, "
                          f"{o.contacts_touching} touching, object moved {o.object_moved_m * 100:.1f} cm, "
-                         f"{o.wall_s:.1f} s wall")
+                         f"peak speed {peaks[-1]['speed_m_s']:.2f} m/s, penetration "
+                         f"{peaks[-1]['penetration_m'] * 1000:.2f} mm, {o.wall_s:.1f} s wall")
     finally:
         sw.close()
     band = 0.35
@@ -153,6 +160,7 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     good = sum(1 for o in outcomes if o.converged and abs(o.orientation_after_rad - aim) < band)
     return GraspExperiment(object=object_name, contacts=contacts, approach=approach, trials=trials, seed=seed,
                            max_tilt_rad=max_tilt_rad, converged=sum(o.converged for o in outcomes), good=good,
+                           faults=sum(o.status == "physics-fault" for o in outcomes), watchdog_peaks=peaks,
                            good_band_rad=band, good_orientation_rad=aim, mean_wall_s=float(np.mean([o.wall_s for o in outcomes])),
                            outcomes=outcomes)
 

@@ -144,6 +144,8 @@ class HoldResult(BaseModel):
     kappa_gf_n_per_m: float
     threshold_n: float
     steps: list[StepRecord]
+    # a step ended physics-fault (the simulation blew up): the figures below are not an outcome
+    faults: int = 0
     grasped: bool
     grasp_contacts_m: list[list[float]]  # r1, r23 tip centres in the object frame after the grasp [m]
     lift_m: float  # object height gain at the end of the hold [m]
@@ -405,7 +407,8 @@ def summarise(object_name, offset_m, seed, kappa, threshold, steps, grasped, tra
     held = bool(hold) and not dropped and lift_steps[-1:] == ["completed"]
     return HoldResult(
         object=object_name, offset_m=offset_m, seed=seed, kappa_gf_n_per_m=kappa, threshold_n=threshold,
-        steps=steps, grasped=grasped, grasp_contacts_m=local, lift_m=lift, dropped=dropped,
+        steps=steps, faults=int(any(s.status == "physics-fault" for s in steps)), grasped=grasped,
+        grasp_contacts_m=local, lift_m=lift, dropped=dropped,
         lifted=bool(up) and not dropped and lift >= 0.95 * LIFT_M,
         hold_error_max_transport_n=top(transport), hold_error_max_hold_n=top(hold),
         hold_error_median_hold_n=float(np.median([s.hold_error_n for s in hold])) if hold else math.inf,
@@ -475,7 +478,7 @@ def describe(res: HoldResult) -> str:
             f"lift {res.lift_m * 100:.2f} cm{' DROPPED' if res.dropped else ''}; hold error (internal) "
             f"max {res.hold_error_max_transport_n:.3f} N in transport, max {res.hold_error_max_hold_n:.3f} / "
             f"median {res.hold_error_median_hold_n:.3f} N in hold vs {res.threshold_n:g} N{first} -> "
-            f"{'HELD' if res.held else 'hold objective dropped out'}; raw |e| median "
+            f"{'HELD' if res.held else 'hold objective dropped out'}; {res.faults} physics faults; raw |e| median "
             f"{res.raw_error_median_hold_n:.2f} N, squeeze max {res.squeeze_error_max_hold_n:.3f} N; "
             f"gradient still {res.still_hold_fraction:.0%} of the hold; "
             f"object tilt in grasp {math.degrees(res.object_tilt_max_rad):.1f} deg; hold forces "

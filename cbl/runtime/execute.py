@@ -10,6 +10,9 @@ Each control cycle (``Settings.control_period_s``):
    whatever remains is clipped, so a command never leaves the limits;
 4. update every objective's track (state bits cover objectives no longer running, eq. 3.39);
 5. stop when the step's end condition holds, when it stalls or times out, else command and step.
+
+A :class:`cbl.errors.PhysicsFault` from the simulator (the watchdog of :mod:`cbl.sim.watchdog`)
+ends the step with status ``physics-fault``: a blow-up is not a control outcome.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cbl.errors import RuntimeFailure
+from cbl.errors import PhysicsFault, RuntimeFailure
 
 from cbl.runtime import references as R
 from cbl.runtime.compose import Evaluator
@@ -71,6 +74,7 @@ class StepOutcome:
     simulated_s: float
     wall_s: float
     message: str | None = None
+    fault: PhysicsFault | None = None  # set when status is physics-fault
 
 
 class Executor:
@@ -165,6 +169,9 @@ class Executor:
         ramp_s = 0.0 if controller == self._last_controller else s.ramp_s
         self._last_controller = controller
         history: deque = deque()
+        latched = robot.world.watchdog.fault
+        if latched is not None:  # a blow-up in an earlier step: nothing here can run
+            return StepOutcome("physics-fault", False, 0, 0.0, 0.0, _fault_text(latched), latched)
         while True:
             c0 = time.perf_counter()
             cycle = robot.sense()
@@ -221,7 +228,15 @@ class Executor:
                 return StepOutcome(outcome[0], outcome[1], cycles, robot.time_s - t0,
                                    time.perf_counter() - wall0, outcome[2])
             robot.command(dq)
-            robot.step(s.control_period_s)
+            try:
+                robot.step(s.control_period_s)
+            except PhysicsFault as exc:
+                return StepOutcome("physics-fault", False, cycles, robot.time_s - t0,
+                                   time.perf_counter() - wall0, _fault_text(exc), exc)
+
+
+def _fault_text(exc: PhysicsFault) -> str:
+    return f"{exc} at {exc.sim_time_s:.3f} s simulated"
 
 
 def _value(x: float) -> str:

@@ -9,7 +9,7 @@ from pydantic import BaseModel, ConfigDict
 SCHEMA_VERSION = 1
 
 Status = Literal["converged", "objective-holds", "completed", "converged-without-objective", "stalled",
-                 "timeout", "dropped", "fault", "interrupted"]
+                 "timeout", "dropped", "fault", "physics-fault", "interrupted"]
 
 
 class _Model(BaseModel):
@@ -37,7 +37,8 @@ class StepResult(_Model):
         controller: canonical text of the controller as written (``cbl fmt`` form).
         until: the objective name or text, or "converged".
         status: how the step ended; ``converged``, ``objective-holds`` and ``completed`` (a ``for``
-            step that ran its time) succeed; ``dropped``: a ``while`` objective stopped holding.
+            step that ran its time) succeed; ``dropped``: a ``while`` objective stopped holding;
+            ``physics-fault``: the simulator's watchdog saw a blow-up (not a control outcome).
         holding: the ``while`` objective's name or text, if any.
         duration_s: a ``for`` step's time [s] (then ``timeout_s`` is the same).
         converged: the step's end condition was met.

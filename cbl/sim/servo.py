@@ -188,7 +188,9 @@ class JointServo:
         for d, (prox, _) in self._fingers.items():
             track = self._tracks[d]
             limit = self.breakaway_torque
-            saturated = tau[prox] >= limit and abs(dq[prox]) < 0.05
+            # Blocked while closing, not pushed back onto its open stop: a link held at the stop
+            # by something pressing it open is not what breaks the clutch away.
+            saturated = tau[prox] >= limit and abs(dq[prox]) < 0.05 and q[prox] > self.lower[prox] + 0.05
             tau[prox] = min(tau[prox], limit)
             if track.clutch.broken:
                 if self.reference[d] < track.clutch.proximal_hold_rad - 1e-3:

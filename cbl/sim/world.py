@@ -18,6 +18,7 @@ from cbl.errors import SimulationError
 from cbl.robot import names
 from cbl.robot.params import RobotParams, default_params
 from cbl.robot.urdf import write_urdf
+from cbl.sim.watchdog import DEFAULT_BOUNDS, Watchdog, WatchdogBounds
 
 
 @dataclass(frozen=True)
@@ -39,11 +40,12 @@ class World:
         solver_iterations: constraint solver iterations per step.
         seed: seed of :attr:`rng`, the generator for any sensor noise.
         gravity_m_s2: magnitude of gravity along -z.
+        bounds: the physics watchdog's bounds (:mod:`cbl.sim.watchdog`); every step is checked.
     """
 
     def __init__(self, params: RobotParams | None = None, *, timestep_s: float = 1e-3,
                  solver_iterations: int = 150, seed: int = 0, gravity_m_s2: float = 9.81,
-                 gui: bool = False):
+                 gui: bool = False, bounds: WatchdogBounds = DEFAULT_BOUNDS):
         import pybullet
 
         self.pb = pybullet
@@ -64,10 +66,12 @@ class World:
         self._stateful: list = []
         self.objects: dict[str, ObjectHandle] = {}
         self.time_s = 0.0
+        self.watchdog = Watchdog(self, bounds)
         self._configure()
         self._build_static()
         self._load_robot()
         self._build_floor()
+        self.watchdog.watch_robot()
 
     # -- setup ---------------------------------------------------------------------------------
     def _configure(self) -> None:
@@ -199,13 +203,21 @@ class World:
             self._stateful.append(stateful)
 
     def step(self, n: int = 1) -> None:
-        """Advance ``n`` physics steps, running the pre-step hooks (servo) before each."""
+        """Advance ``n`` physics steps, running the pre-step hooks (servo) before each and the
+        watchdog after each.
+
+        Raises:
+            PhysicsFault: the watchdog saw a blow-up, now or at an earlier step (it latches
+                until :meth:`restore`).
+        """
         pb, cid = self.pb, self.cid
+        self.watchdog.raise_latched()
         for _ in range(n):
             for hook in self._pre_step:
                 hook()
             pb.stepSimulation(physicsClientId=cid)
             self.time_s += self.timestep_s
+            self.watchdog.check(self.time_s)
 
     def settle(self, duration_s: float) -> None:
         """Simulate ``duration_s`` seconds."""
@@ -225,6 +237,7 @@ class World:
         for s, state in zip(self._stateful, snap.controller_states):
             s.set_state(state)
         self.rng.bit_generator.state = snap.rng_state
+        self.watchdog.reset()
 
     def close(self) -> None:
         """Disconnect the PyBullet client."""
