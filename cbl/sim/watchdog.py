@@ -1,18 +1,20 @@
 """The physics watchdog: after every physics step, is the simulation still in its valid regime?
 
-Three checks, each a :class:`cbl.errors.PhysicsFault` when it fails:
+Four checks, each a :class:`cbl.errors.PhysicsFault` when it fails:
 
-* ``speed``: the linear speed of an object (its centre of mass) or of a fingertip link over
-  :attr:`WatchdogBounds.speed_m_s`. Fingertips stand for the robot's links: they end every
-  finger chain, so a joint of the arm or hand that is thrown shows there first, and reading six
-  link states costs a fifth of reading all 46;
+* ``speed``: the linear speed of an object's centre of mass over
+  :attr:`WatchdogBounds.speed_m_s`;
+* ``joint-speed``: a robot joint turning faster than :attr:`WatchdogBounds.joint_speed_rad_s`.
+  The robot's links are watched through their joints: a link is thrown only by a joint that is
+  (measured in a launch: the wrist roll J7 at 18 rad/s, F2's proximal joint at 15 rad/s, the
+  fingertip at 7.3 m/s), and the joint states are read once per step anyway (the servo uses the
+  same read), where the six fingertip link states would add 24 us to a 600 us step;
 * ``penetration``: a contact point deeper than :attr:`WatchdogBounds.penetration_m` (PyBullet's
   signed contact distance, negative inside);
-* ``non-finite``: a NaN or infinity in an object's pose or velocity or a fingertip's state
-  (any non-finite joint of an arm or hand reaches its fingertips).
+* ``non-finite``: a NaN or infinity in an object's pose or velocity or a joint's state.
 
 The bounds are :data:`DEFAULT_BOUNDS`, fixed from data (at least three times the largest value
-seen over the normal trials of the grasp experiments; README, "Simulated Dexter") and never
+seen over normal trials of the grasp experiments; README, "The simulated Dexter") and never
 tuned per run. A fault latches: every later step raises it again until the world is restored
 from a snapshot, so a step after a blow-up cannot run on a broken state and report a control
 outcome. :attr:`Watchdog.peaks` keeps the largest figures since the last reset, which is how the
@@ -24,8 +26,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from cbl.errors import PhysicsFault
-from cbl.robot import names
 
 
 @dataclass(frozen=True)
@@ -33,15 +36,24 @@ class WatchdogBounds:
     """What the watchdog accepts.
 
     Attributes:
-        speed_m_s: largest linear speed of an object or a fingertip [m/s].
+        speed_m_s: largest linear speed of an object [m/s].
+        joint_speed_rad_s: largest speed of a robot joint [rad/s].
         penetration_m: deepest contact penetration [m] (a positive depth).
     """
 
     speed_m_s: float
+    joint_speed_rad_s: float
     penetration_m: float
 
 
-DEFAULT_BOUNDS = WatchdogBounds(speed_m_s=10.0, penetration_m=0.02)
+DEFAULT_BOUNDS = WatchdogBounds(speed_m_s=10.0, joint_speed_rad_s=50.0, penetration_m=0.02)
+
+
+QUANTITIES = ("speed", "joint-speed", "penetration")
+
+
+def _distance(point) -> float:
+    return point[8]
 
 
 @dataclass
@@ -64,20 +76,12 @@ class Watchdog:
         self.world = world
         self.bounds = bounds
         self.fault: PhysicsFault | None = None
-        self.peaks = {"speed": Peak(), "penetration": Peak()}
-        self._tips: list[int] = []
-        self._tip_names: list[str] = []
-
-    def watch_robot(self) -> None:
-        """Start watching the fingertips of the loaded robot."""
-        w = self.world
-        self._tip_names = [names.tip_link(s, f) for s in names.SIDES for f in names.FINGERS]
-        self._tips = [w.link_index[n] for n in self._tip_names]
+        self.peaks = {q: Peak() for q in QUANTITIES}
 
     def reset(self) -> None:
         """Clear a latched fault and the peaks (the world was restored)."""
         self.fault = None
-        self.peaks = {"speed": Peak(), "penetration": Peak()}
+        self.peaks = {q: Peak() for q in QUANTITIES}
 
     def raise_latched(self) -> None:
         """Raise the fault seen earlier, if any."""
@@ -86,46 +90,42 @@ class Watchdog:
 
     def check(self, time_s: float) -> None:
         """Check the state after a step; raises (and latches) :class:`PhysicsFault`."""
-        w = self.world
+        w, b = self.world, self.bounds
         pb, cid = w.pb, w.cid
-        top = 0.0
-        top_body = ""
         for inst, handle in w.objects.items():
             pos, orn = pb.getBasePositionAndOrientation(handle.body_id, physicsClientId=cid)
             v, om = pb.getBaseVelocity(handle.body_id, physicsClientId=cid)
             if not math.isfinite(sum(pos) + sum(orn) + sum(v) + sum(om)):
                 self._fault(inst, "non-finite", math.nan, math.nan, time_s)
             speed = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-            if speed > top:
-                top, top_body = speed, inst
-        if self._tips:
-            states = pb.getLinkStates(w.robot_id, self._tips, computeLinkVelocity=1,
-                                      physicsClientId=cid)
-            for name, st in zip(self._tip_names, states):
-                v = st[6]
-                if not math.isfinite(sum(st[0]) + sum(v) + sum(st[7])):
-                    self._fault(name, "non-finite", math.nan, math.nan, time_s)
-                speed = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-                if speed > top:
-                    top, top_body = speed, name
-        self._record("speed", top, top_body)
-        if top > self.bounds.speed_m_s:
-            self._fault(top_body, "speed", top, self.bounds.speed_m_s, time_s)
+            self._record("speed", speed, inst)
+            if speed > b.speed_m_s:
+                self._fault(inst, "speed", speed, b.speed_m_s, time_s)
+        q, dq = w.joint_state()
+        k = int(np.argmax(np.abs(dq)))
+        fastest = abs(float(dq[k]))
+        if not (math.isfinite(fastest) and np.isfinite(q).all()):
+            bad = int(np.flatnonzero(~(np.isfinite(q) & np.isfinite(dq)))[0])
+            self._fault(w.movable_joints[bad], "non-finite", math.nan, math.nan, time_s)
+        self._record("joint-speed", fastest, w.movable_joints[k])
+        if fastest > b.joint_speed_rad_s:
+            self._fault(w.movable_joints[k], "joint-speed", fastest, b.joint_speed_rad_s, time_s)
         points = pb.getContactPoints(physicsClientId=cid)
         if points:
-            deepest = min(points, key=lambda p: p[8])
+            deepest = min(points, key=_distance)
             depth = -deepest[8]
             if not math.isfinite(depth):
                 self._fault(self._pair(deepest), "non-finite", math.nan, math.nan, time_s)
             if depth > self.peaks["penetration"].value:
                 self._record("penetration", depth, self._pair(deepest))
-            if depth > self.bounds.penetration_m:
-                self._fault(self._pair(deepest), "penetration", depth, self.bounds.penetration_m,
-                            time_s)
+            if depth > b.penetration_m:
+                self._fault(self._pair(deepest), "penetration", depth, b.penetration_m, time_s)
 
     def peak_values(self) -> dict[str, float]:
-        """Largest speed [m/s] and penetration [m] since the last reset."""
+        """Largest object speed [m/s], joint speed [rad/s] and penetration [m] since the last
+        reset."""
         return {"speed_m_s": self.peaks["speed"].value,
+                "joint_speed_rad_s": self.peaks["joint-speed"].value,
                 "penetration_m": self.peaks["penetration"].value}
 
     # -- helpers -------------------------------------------------------------------------------

@@ -66,12 +66,12 @@ class World:
         self._stateful: list = []
         self.objects: dict[str, ObjectHandle] = {}
         self.time_s = 0.0
+        self._joints: tuple[np.ndarray, np.ndarray] | None = None  # see joint_state
         self.watchdog = Watchdog(self, bounds)
         self._configure()
         self._build_static()
         self._load_robot()
         self._build_floor()
-        self.watchdog.watch_robot()
 
     # -- setup ---------------------------------------------------------------------------------
     def _configure(self) -> None:
@@ -170,12 +170,18 @@ class World:
                 raise SimulationError(f"no joint named {name!r}")
             self.pb.resetJointState(self.robot_id, self.joint_index[name], float(value), 0.0,
                                     physicsClientId=self.cid)
+        self._joints = None
 
     def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
-        """Positions [rad] and velocities [rad/s] of :attr:`movable_joints`."""
-        states = self.pb.getJointStates(self.robot_id, self.movable_indices,
-                                        physicsClientId=self.cid)
-        return (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
+        """Positions [rad] and velocities [rad/s] of :attr:`movable_joints` (copies).
+
+        Read once per physics step and kept until the state changes: the watchdog's read after
+        a step serves the servo before the next one."""
+        if self._joints is None:
+            states = self.pb.getJointStates(self.robot_id, self.movable_indices,
+                                            physicsClientId=self.cid)
+            self._joints = (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
+        return self._joints[0].copy(), self._joints[1].copy()
 
     def joint_positions(self) -> dict[str, float]:
         """Positions [rad] of the movable joints by name."""
@@ -216,6 +222,7 @@ class World:
             for hook in self._pre_step:
                 hook()
             pb.stepSimulation(physicsClientId=cid)
+            self._joints = None
             self.time_s += self.timestep_s
             self.watchdog.check(self.time_s)
 
@@ -233,6 +240,7 @@ class World:
     def restore(self, snap: "Snapshot") -> None:
         """Put the world back exactly as it was at ``snap``."""
         self.pb.restoreState(stateId=snap.state_id, physicsClientId=self.cid)
+        self._joints = None
         self.time_s = snap.time_s
         for s, state in zip(self._stateful, snap.controller_states):
             s.set_state(state)
