@@ -146,24 +146,31 @@ def get_object(name: str) -> ObjectSpec:
     return lib[name]
 
 
+def collision_shape(pb, cid: int, spec: ObjectSpec) -> int:
+    """The PyBullet collision shape of ``spec`` in client ``cid``."""
+    if spec.shape == "box":
+        return pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[d / 2 for d in spec.dims],
+                                       physicsClientId=cid)
+    if spec.shape == "cylinder":
+        r, h = spec.dims
+        return pb.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=h, physicsClientId=cid)
+    return pb.createCollisionShape(pb.GEOM_SPHERE, radius=spec.dims[0], physicsClientId=cid)
+
+
 def create_body(world, spec: ObjectSpec, position_m, orientation_xyzw, *,
                 mass_kg: float | None = None, friction: float | None = None) -> int:
     """Create ``spec`` as a PyBullet body in ``world`` (a :class:`cbl.sim.world.World`)."""
     pb, cid = world.pb, world.cid
+    col = collision_shape(pb, cid, spec)
     if spec.shape == "box":
-        half = [d / 2 for d in spec.dims]
-        col = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=cid)
-        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=spec.rgba,
-                                   physicsClientId=cid)
+        vis = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[d / 2 for d in spec.dims],
+                                   rgbaColor=spec.rgba, physicsClientId=cid)
     elif spec.shape == "cylinder":
         r, h = spec.dims
-        col = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=h, physicsClientId=cid)
         vis = pb.createVisualShape(pb.GEOM_CYLINDER, radius=r, length=h, rgbaColor=spec.rgba,
                                    physicsClientId=cid)
     else:
-        r = spec.dims[0]
-        col = pb.createCollisionShape(pb.GEOM_SPHERE, radius=r, physicsClientId=cid)
-        vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=r, rgbaColor=spec.rgba,
+        vis = pb.createVisualShape(pb.GEOM_SPHERE, radius=spec.dims[0], rgbaColor=spec.rgba,
                                    physicsClientId=cid)
     body = pb.createMultiBody(spec.mass_kg if mass_kg is None else mass_kg, col, vis,
                               basePosition=list(position_m),

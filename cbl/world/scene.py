@@ -20,8 +20,9 @@ object's centre in the world (x forward, y left, z up, floor at z = 0). ``robot.
 
 :func:`load_scene` refuses, naming the file and the field, before anything is simulated: bad
 JSON, malformed or non-finite numbers, unknown fields, unknown objects or joints, non-positive
-masses, negative friction, joints outside their limits, objects inside the table or the floor,
-and objects out of reach of both arms.
+masses and masses over :data:`MAX_MASS_KG`, negative friction, joints outside their limits,
+objects inside or under the table or in the floor, objects that interpenetrate, and objects out of
+reach of both arms.
 """
 
 from __future__ import annotations
@@ -38,8 +39,15 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from cbl.errors import SceneError
 from cbl.robot.params import RobotParams, default_params
+from cbl.world.objects import collision_shape
 
 SCHEMA_VERSION = 1
+# Heaviest object a scene may hold [kg]: five times the WAM's 4 kg payload. A 1e30 kg object
+# passed once and fell through the floor: the contact solver cannot push back a body that heavy.
+MAX_MASS_KG = 20.0
+# Deepest overlap of two objects a scene may start with [m]: the solver resolves a deeper one in
+# a few steps by pushing the bodies apart fast (two overlapping objects threw one 2.4 m).
+OVERLAP_TOLERANCE_M = 1e-3
 
 
 class _Model(BaseModel):
@@ -190,6 +198,10 @@ def check_scene(scene: Scene, params: RobotParams | None = None) -> list[SceneIs
             continue
         if obj.mass_kg is not None and obj.mass_kg <= 0:
             issues.append(SceneIssue(f"{at}.mass_kg", f"mass must be positive (got {obj.mass_kg})"))
+        elif obj.mass_kg is not None and obj.mass_kg > MAX_MASS_KG:
+            issues.append(SceneIssue(f"{at}.mass_kg", f"{obj.instance} is too heavy: {obj.mass_kg:g} kg, "
+                                     f"at most {MAX_MASS_KG:g} kg (the simulated contacts cannot "
+                                     f"carry more)"))
         if obj.friction is not None and obj.friction < 0:
             issues.append(SceneIssue(f"{at}.friction",
                                      f"friction must not be negative (got {obj.friction})"))
@@ -211,12 +223,19 @@ def check_scene(scene: Scene, params: RobotParams | None = None) -> list[SceneIs
         elif low < -tol:
             issues.append(SceneIssue(f"{at}.position_m",
                                      f"{obj.instance} is below the floor (bottom at z={low:.3f} m)"))
+        elif over_table and high <= lay.table_top_z_m - sz + tol:
+            issues.append(SceneIssue(
+                f"{at}.position_m",
+                f"{obj.instance} is under the table top: its top is at z={high:.3f} m, the top's "
+                f"underside at z={lay.table_top_z_m - sz:.3f} m, out of the arms' reach (put its "
+                f"centre at z >= {lay.table_top_z_m + half:.3f} to stand it on the table)"))
         dist = min(float(np.linalg.norm(pos - s)) for s in shoulders)
         if dist - radius > lay.reach_m:
             issues.append(SceneIssue(
                 f"{at}.position_m",
                 f"{obj.instance} is out of reach of both arms: {dist:.2f} m from the nearest "
                 f"shoulder, reach is {lay.reach_m:.2f} m"))
+    issues += _overlaps(scene, lib)
     joints = set(all_joints())
     dofs = set(actuated_dofs())
     limits = _limits(p)
@@ -231,6 +250,41 @@ def check_scene(scene: Scene, params: RobotParams | None = None) -> list[SceneIs
             issues.append(SceneIssue(at, f"{value} rad is outside the joint limits "
                                          f"[{lo}, {hi}]"))
     return issues
+
+
+def _overlaps(scene: Scene, lib) -> list[SceneIssue]:
+    """Pairs of objects that interpenetrate by more than :data:`OVERLAP_TOLERANCE_M`.
+
+    Pairs whose bounding spheres are apart are skipped; the others are measured exactly by
+    PyBullet's closest points (GJK / EPA on the primitive shapes) in a client of their own."""
+    placed = [(i, o, lib[o.name]) for i, o in enumerate(scene.objects) if o.name in lib
+              and (o.quat_xyzw is None or np.linalg.norm(o.quat_xyzw) >= 1e-9)]
+    near = [(a, b) for k, a in enumerate(placed) for b in placed[k + 1:]
+            if np.linalg.norm(np.subtract(a[1].position_m, b[1].position_m))
+            < a[2].bounding_radius_m() + b[2].bounding_radius_m()]
+    if not near:
+        return []
+    import pybullet as pb
+
+    cid = pb.connect(pb.DIRECT)
+    try:
+        bodies = {}
+        for i, obj, spec in {item[0]: item for pair in near for item in pair}.values():
+            bodies[i] = pb.createMultiBody(0, collision_shape(pb, cid, spec),
+                                           basePosition=list(obj.position_m),
+                                           baseOrientation=list(obj.orientation_xyzw()),
+                                           physicsClientId=cid)
+        issues = []
+        for (i, a, _), (j, b, _) in near:
+            points = pb.getClosestPoints(bodies[i], bodies[j], 0.0, physicsClientId=cid)
+            depth = -min((p[8] for p in points), default=0.0)
+            if depth > OVERLAP_TOLERANCE_M:
+                issues.append(SceneIssue(f"objects[{j}].position_m",
+                                         f"{b.instance} interpenetrates {a.instance} (objects[{i}]) "
+                                         f"by {depth * 1000:.1f} mm; move them apart"))
+        return issues
+    finally:
+        pb.disconnect(physicsClientId=cid)
 
 
 def _limits(p: RobotParams) -> dict[str, tuple[float, float]]:
