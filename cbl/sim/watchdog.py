@@ -11,7 +11,8 @@ Four checks, each a :class:`cbl.errors.PhysicsFault` when it fails:
   same read), where the six fingertip link states would add 24 us to a 600 us step;
 * ``penetration``: a contact point deeper than :attr:`WatchdogBounds.penetration_m` (PyBullet's
   signed contact distance, negative inside);
-* ``non-finite``: a NaN or infinity in an object's pose or velocity or a joint's state.
+* ``non-finite``: a NaN or infinity in an object's velocity (a NaN pose comes from one) or a
+  joint's position or velocity.
 
 The bounds are :data:`DEFAULT_BOUNDS`, fixed from data (at least three times the largest value
 seen over normal trials of the grasp experiments; README, "The simulated Dexter") and never
@@ -93,23 +94,24 @@ class Watchdog:
         w, b = self.world, self.bounds
         pb, cid = w.pb, w.cid
         for inst, handle in w.objects.items():
-            pos, orn = pb.getBasePositionAndOrientation(handle.body_id, physicsClientId=cid)
             v, om = pb.getBaseVelocity(handle.body_id, physicsClientId=cid)
-            if not math.isfinite(sum(pos) + sum(orn) + sum(v) + sum(om)):
-                self._fault(inst, "non-finite", math.nan, math.nan, time_s)
             speed = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
-            self._record("speed", speed, inst)
+            if not math.isfinite(speed + om[0] + om[1] + om[2]):
+                self._fault(inst, "non-finite", math.nan, math.nan, time_s)
+            if speed > self.peaks["speed"].value:
+                self._record("speed", speed, inst)
             if speed > b.speed_m_s:
                 self._fault(inst, "speed", speed, b.speed_m_s, time_s)
-        q, dq = w.joint_state()
-        k = int(np.argmax(np.abs(dq)))
-        fastest = abs(float(dq[k]))
-        if not (math.isfinite(fastest) and np.isfinite(q).all()):
+        q, dq = w.joint_arrays()
+        fastest = float(np.max(np.abs(dq)))
+        if not math.isfinite(fastest + float(q.sum())):
             bad = int(np.flatnonzero(~(np.isfinite(q) & np.isfinite(dq)))[0])
             self._fault(w.movable_joints[bad], "non-finite", math.nan, math.nan, time_s)
-        self._record("joint-speed", fastest, w.movable_joints[k])
+        if fastest > self.peaks["joint-speed"].value:
+            self._record("joint-speed", fastest, w.movable_joints[int(np.argmax(np.abs(dq)))])
         if fastest > b.joint_speed_rad_s:
-            self._fault(w.movable_joints[k], "joint-speed", fastest, b.joint_speed_rad_s, time_s)
+            self._fault(self.peaks["joint-speed"].body, "joint-speed", fastest, b.joint_speed_rad_s,
+                        time_s)
         points = pb.getContactPoints(physicsClientId=cid)
         if points:
             deepest = min(points, key=_distance)

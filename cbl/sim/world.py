@@ -177,11 +177,18 @@ class World:
 
         Read once per physics step and kept until the state changes: the watchdog's read after
         a step serves the servo before the next one."""
+        q, dq = self.joint_arrays()
+        return q.copy(), dq.copy()
+
+    def joint_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """The read-only arrays behind :meth:`joint_state` (no copies; for per-step checks)."""
         if self._joints is None:
             states = self.pb.getJointStates(self.robot_id, self.movable_indices,
                                             physicsClientId=self.cid)
-            self._joints = (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
-        return self._joints[0].copy(), self._joints[1].copy()
+            q, dq = np.array([s[0] for s in states]), np.array([s[1] for s in states])
+            q.flags.writeable = dq.flags.writeable = False
+            self._joints = (q, dq)
+        return self._joints
 
     def joint_positions(self) -> dict[str, float]:
         """Positions [rad] of the movable joints by name."""
@@ -209,22 +216,27 @@ class World:
             self._stateful.append(stateful)
 
     def step(self, n: int = 1) -> None:
-        """Advance ``n`` physics steps, running the pre-step hooks (servo) before each and the
-        watchdog after each.
+        """Advance ``n`` physics steps, running the pre-step hooks (servo) before each; the
+        watchdog checks the state each step produced.
+
+        The watchdog checks a step's result just before the next step (and after the last), so
+        its joint read is the one the servo uses.
 
         Raises:
             PhysicsFault: the watchdog saw a blow-up, now or at an earlier step (it latches
                 until :meth:`restore`).
         """
-        pb, cid = self.pb, self.cid
+        pb, cid, check = self.pb, self.cid, self.watchdog.check
         self.watchdog.raise_latched()
-        for _ in range(n):
+        for i in range(n):
+            if i:
+                check(self.time_s)
             for hook in self._pre_step:
                 hook()
             pb.stepSimulation(physicsClientId=cid)
             self._joints = None
             self.time_s += self.timestep_s
-            self.watchdog.check(self.time_s)
+        check(self.time_s)
 
     def settle(self, duration_s: float) -> None:
         """Simulate ``duration_s`` seconds."""
