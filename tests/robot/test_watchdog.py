@@ -7,6 +7,7 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from cbl.errors import PhysicsFault
@@ -170,3 +171,27 @@ def test_cbl_run_reports_a_physics_fault_at_the_step_line(tmp_path, monkeypatch,
     assert f"{prog}:4:" in text and "error[physics-fault]" in text and "roll speed" in text
     result = json.loads((out / "result.json").read_text())
     assert [s["status"] for s in result["steps"]] == ["physics-fault"] and not result["ok"]
+
+
+def test_a_roll_knocked_onto_its_side_stops_rolling():
+    """A towel roll lying on the floor, set rolling at 0.3 m/s, comes to rest within 3 s and
+    0.5 m (rolling friction; without it the roll still rolled at 0.26 m/s after 3 s)."""
+    from cbl.sim.scene_world import SceneWorld
+
+    sw = SceneWorld(load_scene(ROOT / "scenes" / "empty.json"))  # the servo holds the robot
+    try:
+        world = sw.world
+        world.add_object("roll", "towel_roll", (2.0, 0.0, 0.05), (0.7071068, 0.0, 0.0, 0.7071068))
+        world.settle(0.2)
+        body = world.objects["roll"].body_id
+        start, _ = world.object_pose("roll")
+        # axis along y after the roll about x: rolling along x turns it about +y
+        world.pb.resetBaseVelocity(body, linearVelocity=[0.3, 0.0, 0.0],
+                                   angularVelocity=[0.0, 0.3 / 0.05, 0.0], physicsClientId=world.cid)
+        world.settle(3.0)
+        end, _ = world.object_pose("roll")
+        v, _ = world.pb.getBaseVelocity(body, physicsClientId=world.cid)
+        assert float(np.linalg.norm(v)) < 0.01
+        assert 0.02 < float(np.linalg.norm(end[:2] - start[:2])) < 0.5
+    finally:
+        sw.close()
