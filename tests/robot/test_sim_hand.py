@@ -148,3 +148,34 @@ def test_loadcell_reads_zero_without_contact(world):
     world.settle(0.2)
     for reading in LoadCells(world).read_all().values():
         assert np.linalg.norm(reading.force_n) < 0.01 and reading.estimate is None
+
+
+def test_finger_held_on_its_open_stop_does_not_break_away(world):
+    """A finger whose proximal link is held at its open stop while the motor closes does not
+    break away (the clutch slips only when the link is blocked while closing): a roll pressed
+    onto an open finger once froze its proximal joint at 0 this way."""
+    pb = world.pb
+    link = world.link_index["right_f2_proximal"]
+    palm = world.link_index["right_palm"]
+    world.set_joint_positions({"right_f2_prox": 0.0, "right_f2_dist": 0.0})
+    world.servo.hold_current()
+    # pin the proximal link to the palm where it is: the finger cannot move off its stop
+    pin = pb.createConstraint(world.robot_id, palm, world.robot_id, link, pb.JOINT_FIXED, [0, 0, 0],
+                              *_relative_frame(world, palm, link), physicsClientId=world.cid)
+    pb.changeConstraint(pin, maxForce=1e4, physicsClientId=world.cid)
+    world.servo.command({"right_f2": 0.6})
+    world.settle(1.0)
+    assert world.joint_positions()["right_f2_prox"] < 0.05
+    assert not world.servo.clutches()["right_f2"].broken
+    pb.removeConstraint(pin, physicsClientId=world.cid)
+
+
+def _relative_frame(world, parent: int, child: int):
+    """Child link frame in the parent link's frame: (parent position, child position,
+    parent orientation, child orientation) arguments of a fixed constraint."""
+    pb = world.pb
+    ps = pb.getLinkState(world.robot_id, parent, physicsClientId=world.cid)
+    cs = pb.getLinkState(world.robot_id, child, physicsClientId=world.cid)
+    inv_p, inv_o = pb.invertTransform(ps[0], ps[1])
+    rel_p, rel_o = pb.multiplyTransforms(inv_p, inv_o, cs[0], cs[1])
+    return rel_p, [0, 0, 0], rel_o, [0, 0, 0, 1]
