@@ -20,6 +20,9 @@ from cbl.robot.params import RobotParams, default_params
 from cbl.robot.urdf import write_urdf
 from cbl.sim.watchdog import DEFAULT_BOUNDS, Watchdog, WatchdogBounds
 
+# PyBullet's ceiling on joint speeds [rad/s] (see _load_robot)
+JOINT_SPEED_CEILING_RAD_S = 1000.0
+
 
 @dataclass(frozen=True)
 class ObjectHandle:
@@ -126,6 +129,12 @@ class World:
             self.link_index[info[12].decode()] = i
         self.movable_joints: tuple[str, ...] = names.all_joints()
         self.movable_indices = [self.joint_index[n] for n in self.movable_joints]
+        # PyBullet clamps every joint at 100 rad/s by default, which hides a diverging joint
+        # from the watchdog (its joint-speed bound is 130 rad/s); no normal trial came near
+        # either (fastest 42 rad/s), so only a blow-up sees the higher ceiling.
+        for i in self.movable_indices:
+            pb.changeDynamics(self.robot_id, i, maxJointVelocity=JOINT_SPEED_CEILING_RAD_S,
+                              physicsClientId=cid)
         # Free the joints from PyBullet's default velocity motors: the servo applies torques.
         pb.setJointMotorControlArray(self.robot_id, self.movable_indices, pb.VELOCITY_CONTROL,
                                      forces=[0.0] * len(self.movable_indices),

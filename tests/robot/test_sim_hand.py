@@ -22,10 +22,6 @@ def test_servo_holds_ready_pose(world):
 def test_servo_tracks_commands_and_clips_to_limits(world):
     """Arm and finger targets are reached and a target beyond a limit stops at the limit."""
     s = world.servo
-    # The wrist starts 0.2 rad inside its limit: a 1.6 rad step of its target swings the left
-    # hand's light distal joints at 66 rad/s, which the physics watchdog stops as a fault.
-    world.set_joint_positions({"left_j6": 1.4})
-    s.hold_current()
     s.command({"right_j4": s.target["right_j4"] - 0.3, "right_f2": 1.0, "left_j6": 5.0})
     world.settle(1.5)
     q = world.joint_positions()
