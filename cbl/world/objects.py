@@ -31,8 +31,6 @@ from importlib import resources
 import numpy as np
 
 SHAPES = ("box", "cylinder", "sphere")
-# PyBullet's rolling friction coefficient [m] of every library object (see create_body)
-ROLLING_FRICTION_M = 0.002
 
 
 @dataclass(frozen=True)
@@ -175,10 +173,8 @@ def create_body(world, spec: ObjectSpec, position_m, orientation_xyzw, *,
     body = pb.createMultiBody(spec.mass_kg if mass_kg is None else mass_kg, col, vis,
                               basePosition=list(position_m),
                               baseOrientation=list(orientation_xyzw), physicsClientId=cid)
-    # Rolling friction for every shape, not only balls: without it a cylinder knocked onto its
-    # side rolls on for as long as it is simulated (measured: a towel roll knocked off the table
-    # rolled 8.3 m across the floor in 23 s). 2 mm is a soft cardboard tube on wood.
     pb.changeDynamics(body, -1, lateralFriction=spec.friction if friction is None else friction,
-                      spinningFriction=0.001, rollingFriction=ROLLING_FRICTION_M,
+                      spinningFriction=0.001,
+                      rollingFriction=0.002 if spec.shape == "sphere" else 0.0,
                       physicsClientId=cid)
     return body
