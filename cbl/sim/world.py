@@ -22,13 +22,14 @@ from cbl.sim.watchdog import DEFAULT_BOUNDS, Watchdog, WatchdogBounds
 
 # PyBullet's ceiling on joint speeds [rad/s] (see _load_robot)
 JOINT_SPEED_CEILING_RAD_S = 1000.0
-# Rolling friction of the table and the floor: without it a cylinder knocked onto its side rolls
-# on for as long as it is simulated (measured: a towel roll knocked off the table rolled 8.3 m
-# across the floor in 23 s). PyBullet combines it with the other body's lateral friction
-# (rolling_a friction_b + friction_a rolling_b): 0.003 x the roll's 0.6 is a 1.8 mm rolling
-# resistance, a cardboard tube on wood. On the surfaces, not the objects, so that fingertip
-# contacts keep no rolling friction.
-SURFACE_ROLLING_FRICTION = 0.003
+# Rolling friction of the floor: without it a cylinder knocked off the table rolls on for as long
+# as it is simulated (measured: a towel roll rolled 8.3 m across the floor in 23 s). PyBullet
+# combines it with the other body's lateral friction (rolling_a friction_b + friction_a
+# rolling_b): 0.003 x the roll's 0.6 is a 1.8 mm rolling resistance, a cardboard tube on a hard
+# floor. Not on the table: there PyBullet applies it at the corners of a standing object's face
+# too, resisting its rocking under a grasp (it moved the hold test's squeeze error 0.100 ->
+# 0.103 N); not on the objects, so that fingertip contacts keep none.
+FLOOR_ROLLING_FRICTION = 0.003
 
 
 @dataclass(frozen=True)
@@ -113,7 +114,7 @@ class World:
             linkJointTypes=[pb.JOINT_FIXED] * 4, linkJointAxis=[[0, 0, 1]] * 4,
             physicsClientId=cid)
         pb.changeDynamics(self.table_id, -1, lateralFriction=lay.table_friction,
-                          rollingFriction=SURFACE_ROLLING_FRICTION, physicsClientId=cid)
+                          physicsClientId=cid)
 
     def _build_floor(self) -> None:
         # Created after the table and the robot: TinyRenderer draws bodies in creation order and
@@ -122,7 +123,7 @@ class World:
         pb, cid = self.pb, self.cid
         plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=cid)
         self.floor_id = pb.createMultiBody(0, plane, -1, physicsClientId=cid)
-        pb.changeDynamics(self.floor_id, -1, rollingFriction=SURFACE_ROLLING_FRICTION,
+        pb.changeDynamics(self.floor_id, -1, rollingFriction=FLOOR_ROLLING_FRICTION,
                           physicsClientId=cid)
 
     def _load_robot(self) -> None:
