@@ -139,6 +139,14 @@ def _simulate(args, program, pre, settings, out_dir: Path, signalled, say, sourc
     if signalled:
         code = 128 + signalled[0]
         say(f"interrupted ({signal.Signals(signalled[0]).name}): results so far written")
+    for r in result.steps:
+        if r.status == "physics-fault":  # located at the step's .cbl line, like a runtime fault
+            span = program.steps[r.index - 1].step.source.span
+            say(failure_diagnostic_text(RuntimeFailure(
+                r.message or "physics fault", span, code="physics-fault",
+                hint="the simulation left its valid regime while this step ran; this is not an "
+                "outcome of the controller (bounds: README, The simulated Dexter)"), sources))
+            code = code or 1
     if code == 0:
         code = 0 if result.ok else 1
     say(f"{'ok' if result.ok else 'FAILED'}: state bits {result.state_bits or '(none)'} over "

@@ -77,11 +77,15 @@ class GraspExperiment(BaseModel):
     max_tilt_rad: float
     converged: int
     good: int
+    # trials whose simulation blew up (status physics-fault): counted apart, never as outcomes
+    faults: int = 0
     good_band_rad: float
     # pi/2 for two virtual fingers (Fig. 4.4), 0 for three (Fig. 4.8: the hand above the roll)
     good_orientation_rad: float = math.pi / 2
     mean_wall_s: float
     outcomes: list[TrialOutcome]
+    # per trial, the physics watchdog's largest speed [m/s] and penetration [m] (cbl.sim.watchdog)
+    watchdog_peaks: list[dict[str, float]] = []
 
 
 class GraspStart(NamedTuple):
@@ -163,8 +167,9 @@ class GraspTrials(Trials):
             spread = THREE_FINGER_SPREAD_RAD if self.contacts == 3 else 0.0
             pose = StartPose(start.tilt_rad, start.azimuth_rad, start.offset_m, height, approach=self.approach,
                              spread_rad=spread)
-            return run_trial(sw, robot, scene, int(item.id), pose, self.contacts, object_id,
-                             radius_m=half_width_m(self.object_name))
+            o = run_trial(sw, robot, scene, int(item.id), pose, self.contacts, object_id,
+                          radius_m=half_width_m(self.object_name))
+            return o.model_copy(update={"watchdog_peaks": sw.world.watchdog.peak_values()})
         finally:
             sw.close()
 
@@ -173,7 +178,8 @@ class GraspTrials(Trials):
                 f"orientation {o.orientation_before_rad:.2f} -> {o.orientation_after_rad:.2f} rad, "
                 f"force residual {_fmt(o.force_residual, 3)}, moment residual {_fmt(o.moment_residual_nm, 4)} N m, "
                 f"{o.contacts_touching} touching, object moved {o.object_moved_m * 100:.1f} cm, "
-                f"{o.wall_s:.1f} s wall")
+                f"peak speed {o.watchdog_peaks.get('speed_m_s', 0.0):.2f} m/s, penetration "
+                f"{o.watchdog_peaks.get('penetration_m', 0.0) * 1000:.2f} mm, {o.wall_s:.1f} s wall")
 
 
 def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_tilt_rad: float,
@@ -199,6 +205,7 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
     good = sum(1 for o in outcomes if o.converged and abs(o.orientation_after_rad - aim) < band)
     return GraspExperiment(object=object_name, contacts=contacts, approach=approach, trials=trials, seed=seed,
                            max_tilt_rad=max_tilt_rad, converged=sum(o.converged for o in outcomes), good=good,
+                           faults=sum(o.status == "physics-fault" for o in outcomes), watchdog_peaks=[o.watchdog_peaks for o in outcomes],
                            good_band_rad=band, good_orientation_rad=aim, mean_wall_s=float(np.mean([o.wall_s for o in outcomes])),
                            outcomes=outcomes)
 

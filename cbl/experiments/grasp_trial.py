@@ -63,6 +63,8 @@ class TrialOutcome(BaseModel):
     force_residual_trace: list[float] = []
     moment_residual_trace: list[float] = []
     force_error_trace_n: list[float] = []
+    # the physics watchdog's largest values over the trial (cbl.sim.watchdog: speed_m_s, penetration_m, ...)
+    watchdog_peaks: dict[str, float] = {}
 
 
 def _value(x: float) -> float | None:

@@ -11,6 +11,9 @@ Each control cycle (``Settings.control_period_s``):
 4. update every objective's track (state bits cover objectives no longer running, eq. 3.39);
 5. stop when one of the step's end conditions (:mod:`cbl.runtime.endings`, one per clause,
    checked in order) ends it, else command and step.
+
+A :class:`cbl.errors.PhysicsFault` from the simulator (the watchdog of :mod:`cbl.sim.watchdog`)
+ends the step with status ``physics-fault``: a blow-up is not a control outcome.
 """
 
 from __future__ import annotations
@@ -67,6 +70,7 @@ class StepOutcome:
     simulated_s: float
     wall_s: float
     message: str | None = None
+    fault: PhysicsFault | None = None  # set when status is physics-fault
 
 
 class Executor:
@@ -182,6 +186,9 @@ class Executor:
                                time.perf_counter() - wall0, ending.message)
 
         self._last_controller = controller
+        latched = robot.world.watchdog.fault
+        if latched is not None:  # a blow-up in an earlier step: nothing here can run
+            return StepOutcome(Status.PHYSICS_FAULT, False, 0, 0.0, 0.0, _fault_text(latched), latched)
         while True:
             c0 = time.perf_counter()
             cycle = robot.sense()
@@ -200,6 +207,11 @@ class Executor:
             try:
                 robot.step(s.control_period_s)
             except PhysicsFault as exc:
-                return outcome(Ending(Status.PHYSICS_FAULT, str(exc)))
+                return StepOutcome(Status.PHYSICS_FAULT, False, cycles, robot.time_s - t0,
+                                   time.perf_counter() - wall0, _fault_text(exc), exc)
             if on_cycle is not None:
                 on_cycle()
+
+
+def _fault_text(exc: PhysicsFault) -> str:
+    return f"{exc} at {exc.sim_time_s:.3f} s simulated"

@@ -45,7 +45,8 @@ class StepResult(_Model):
         controller: canonical text of the controller as written (``cbl fmt`` form).
         until: the objective name or text, or "converged".
         status: how the step ended; ``converged``, ``objective-holds`` and ``completed`` (a ``for``
-            step that ran its time) succeed; ``dropped``: a ``while`` objective stopped holding.
+            step that ran its time) succeed; ``dropped``: a ``while`` objective stopped holding;
+            ``physics-fault``: the simulator's watchdog saw a blow-up (not a control outcome).
         holding: the ``while`` objective's name or text, if any.
         duration_s: a ``for`` step's time [s] (then ``timeout_s`` is the same).
         converged: the step's end condition was met.

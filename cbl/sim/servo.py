@@ -217,13 +217,16 @@ class JointServo:
         pushing = tau[prox].tolist()
         speed = dq[prox].tolist()
         q_prox = q[prox].tolist()
+        # Blocked while closing, not pushed back onto its open stop: a link held at the stop by
+        # something pressing it open is not what breaks the clutch away.
+        off_stop = (q[prox] > self.lower[prox] + 0.05).tolist()
         m_ref = self._ref[self._finger_cols].tolist()
         tau[prox] = np.minimum(tau[prox], limit)
         for k, track in enumerate(tracks):
             if track.clutch.broken:
                 if m_ref[k] < track.clutch.proximal_hold_rad - 1e-3:
                     track.clutch, track.stuck_s = FingerClutch(), 0.0
-            elif pushing[k] >= limit and abs(speed[k]) < 0.05:
+            elif pushing[k] >= limit and abs(speed[k]) < 0.05 and off_stop[k]:
                 track.stuck_s += dt
                 if track.stuck_s >= self.breakaway_time_s:
                     track.clutch = FingerClutch(True, q_prox[k])

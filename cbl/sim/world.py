@@ -19,6 +19,18 @@ from cbl.robot import names
 from cbl.robot.params import RobotParams, default_params
 from cbl.robot.urdf import write_urdf
 from cbl.world.objects import create_body, get_object
+from cbl.sim.watchdog import DEFAULT_BOUNDS, Watchdog, WatchdogBounds
+
+# PyBullet's ceiling on joint speeds [rad/s] (see _load_robot)
+JOINT_SPEED_CEILING_RAD_S = 1000.0
+# Rolling friction of the floor: without it a cylinder knocked off the table rolls on for as long
+# as it is simulated (measured: a towel roll rolled 8.3 m across the floor in 23 s). PyBullet
+# combines it with the other body's lateral friction (rolling_a friction_b + friction_a
+# rolling_b): 0.003 x the roll's 0.6 is a 1.8 mm rolling resistance, a cardboard tube on a hard
+# floor. Not on the table: there PyBullet applies it at the corners of a standing object's face
+# too, resisting its rocking under a grasp (it moved the hold test's squeeze error 0.100 ->
+# 0.103 N); not on the objects, so that fingertip contacts keep none.
+FLOOR_ROLLING_FRICTION = 0.003
 
 
 @dataclass(frozen=True)
@@ -40,11 +52,12 @@ class World:
         solver_iterations: constraint solver iterations per step.
         seed: seed of :attr:`rng`, the generator for any sensor noise.
         gravity_m_s2: magnitude of gravity along -z.
+        bounds: the physics watchdog's bounds (:mod:`cbl.sim.watchdog`); every step is checked.
     """
 
     def __init__(self, params: RobotParams | None = None, *, timestep_s: float = 1e-3,
                  solver_iterations: int = 150, seed: int = 0, gravity_m_s2: float = 9.81,
-                 gui: bool = False):
+                 gui: bool = False, bounds: WatchdogBounds = DEFAULT_BOUNDS):
         import pybullet
 
         self.pb = pybullet
@@ -65,6 +78,8 @@ class World:
         self._stateful: list = []
         self.objects: dict[str, ObjectHandle] = {}
         self.time_s = 0.0
+        self._joints: tuple[np.ndarray, np.ndarray] | None = None  # see joint_state
+        self.watchdog = Watchdog(self, bounds)
         self._configure()
         self._build_static()
         self._load_robot()
@@ -109,6 +124,8 @@ class World:
         pb, cid = self.pb, self.cid
         plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=cid)
         self.floor_id = pb.createMultiBody(0, plane, -1, physicsClientId=cid)
+        pb.changeDynamics(self.floor_id, -1, rollingFriction=FLOOR_ROLLING_FRICTION,
+                          physicsClientId=cid)
 
     def _load_robot(self) -> None:
         pb, cid = self.pb, self.cid
@@ -123,6 +140,12 @@ class World:
             self.link_index[info[12].decode()] = i
         self.movable_joints: tuple[str, ...] = names.all_joints()
         self.movable_indices = [self.joint_index[n] for n in self.movable_joints]
+        # PyBullet clamps every joint at 100 rad/s by default, which hides a diverging joint
+        # from the watchdog (its joint-speed bound is 130 rad/s); no normal trial came near
+        # either (fastest 42 rad/s), so only a blow-up sees the higher ceiling.
+        for i in self.movable_indices:
+            pb.changeDynamics(self.robot_id, i, maxJointVelocity=JOINT_SPEED_CEILING_RAD_S,
+                              physicsClientId=cid)
         # Free the joints from PyBullet's default velocity motors: the servo applies torques.
         pb.setJointMotorControlArray(self.robot_id, self.movable_indices, pb.VELOCITY_CONTROL,
                                      forces=[0.0] * len(self.movable_indices),
@@ -165,12 +188,25 @@ class World:
                 raise SimulationError(f"no joint named {name!r}")
             self.pb.resetJointState(self.robot_id, self.joint_index[name], float(value), 0.0,
                                     physicsClientId=self.cid)
+        self._joints = None
 
     def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
-        """Positions [rad] and velocities [rad/s] of :attr:`movable_joints`."""
-        states = self.pb.getJointStates(self.robot_id, self.movable_indices,
-                                        physicsClientId=self.cid)
-        return (np.array([s[0] for s in states]), np.array([s[1] for s in states]))
+        """Positions [rad] and velocities [rad/s] of :attr:`movable_joints` (copies).
+
+        Read once per physics step and kept until the state changes: the watchdog's read after
+        a step serves the servo before the next one."""
+        q, dq = self.joint_arrays()
+        return q.copy(), dq.copy()
+
+    def joint_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """The read-only arrays behind :meth:`joint_state` (no copies; for per-step checks)."""
+        if self._joints is None:
+            states = self.pb.getJointStates(self.robot_id, self.movable_indices,
+                                            physicsClientId=self.cid)
+            q, dq = np.array([s[0] for s in states]), np.array([s[1] for s in states])
+            q.flags.writeable = dq.flags.writeable = False
+            self._joints = (q, dq)
+        return self._joints
 
     def joint_positions(self) -> dict[str, float]:
         """Positions [rad] of the movable joints by name."""
@@ -198,13 +234,27 @@ class World:
             self._stateful.append(stateful)
 
     def step(self, n: int = 1) -> None:
-        """Advance ``n`` physics steps, running the pre-step hooks (servo) before each."""
-        pb, cid = self.pb, self.cid
-        for _ in range(n):
+        """Advance ``n`` physics steps, running the pre-step hooks (servo) before each; the
+        watchdog checks the state each step produced.
+
+        The watchdog checks a step's result just before the next step (and after the last), so
+        its joint read is the one the servo uses.
+
+        Raises:
+            PhysicsFault: the watchdog saw a blow-up, now or at an earlier step (it latches
+                until :meth:`restore`).
+        """
+        pb, cid, check = self.pb, self.cid, self.watchdog.check
+        self.watchdog.raise_latched()
+        for i in range(n):
+            if i:
+                check(self.time_s)
             for hook in self._pre_step:
                 hook()
             pb.stepSimulation(physicsClientId=cid)
+            self._joints = None
             self.time_s += self.timestep_s
+        check(self.time_s)
 
     def settle(self, duration_s: float) -> None:
         """Simulate ``duration_s`` seconds."""
@@ -220,10 +270,12 @@ class World:
     def restore(self, snap: "Snapshot") -> None:
         """Put the world back exactly as it was at ``snap``."""
         self.pb.restoreState(stateId=snap.state_id, physicsClientId=self.cid)
+        self._joints = None
         self.time_s = snap.time_s
         for s, state in zip(self._stateful, snap.controller_states):
             s.set_state(state)
         self.rng.bit_generator.state = snap.rng_state
+        self.watchdog.reset()
 
     def close(self) -> None:
         """Disconnect the PyBullet client."""
