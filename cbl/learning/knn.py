@@ -1,0 +1,156 @@
+"""P(success | s, c, a) by k nearest neighbours (section 7.2.3, section 2.4.3).
+
+The estimate for a query (state s, context c, action a) is the mean outcome of the k experienced
+actions nearest to it by Euclidean distance over scaled features, with inverse-distance weighting
+as an option (the distance-weighted average of section 5.5.4). Features and their scaling:
+
+- the abstract state's bits, each difference counting ``state_weight`` (default 1);
+- the parameters of the actions that led to the state (:class:`UnderlyingState` ``path``),
+  scaled as the action parameters below;
+- each context number divided by its feature's ``scale`` (the schema states it per feature);
+- each action parameter divided by its scale: by default the width of its range, so every
+  parameter spans distance 1; ``parameter_scale`` overrides it by ``key.parameter`` name.
+
+Only experiences of the same template (instantiation key) reached through the same templates (the
+keys of the path) are neighbours: templates have different parameters, so no Euclidean distance
+joins them. Where the query or an experience has no
+context (the first action runs before the context is read) the context adds no distance.
+
+With fewer than k experiences of the template the mean is over those there are; with none the
+estimate is ``prior`` (default 1.0: untried actions look good, as the thesis's trial-1 estimates
+do in Fig. 8.3, so greedy selection tries them).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from typing import Literal, NamedTuple
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from cbl.learning.instantiation import Action
+from cbl.learning.schema import AbstractSchema
+from cbl.learning.state import UnderlyingState
+
+
+class KnnConfig(BaseModel):
+    """How P(success) is estimated from experience.
+
+    Attributes:
+        k: neighbours averaged.
+        weighting: ``uniform`` (the mean of section 7.2.3) or ``inverse-distance``
+            (weights 1/max(d, min_distance)).
+        prior: the estimate for a template never tried.
+        state_weight: distance per differing state bit.
+        parameter_scale: per ``key.parameter``, the difference that counts as distance 1
+            (default: the parameter's range width).
+        min_distance: the floor of d in inverse-distance weights.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    k: int = Field(3, ge=1)
+    weighting: Literal["uniform", "inverse-distance"] = "uniform"
+    prior: float = Field(1.0, ge=0.0, le=1.0)
+    state_weight: float = Field(1.0, gt=0.0)
+    parameter_scale: dict[str, float] = {}
+    min_distance: float = Field(1e-6, gt=0.0)
+
+
+class Experience(NamedTuple):
+    """One experienced action: where it ran, what ran, and its outcome (section 7.2.3)."""
+
+    state: UnderlyingState
+    context: tuple[float, ...] | None
+    action: Action
+    outcome: float
+
+
+class KnnEstimator:
+    """P(success | s, c, a) over a growing list of experiences; add with :meth:`add`.
+
+    Example:
+        >>> from cbl.learning.instantiation import Instantiation, ParameterRange
+        >>> s = AbstractSchema(name="S", classes=("reach",), policy={"0": "reach"}, absorbing=("1",),
+        ...     instantiations={"reach": (Instantiation(key="r", parameters=(
+        ...         ParameterRange(name="theta", low=0.0, high=2.0),)),)})
+        >>> est = KnnEstimator(s, KnnConfig(k=2))
+        >>> for theta, y in [(0.0, 0.0), (1.0, 1.0), (2.0, 1.0)]:
+        ...     est.add(Experience(UnderlyingState(0), None, Action("reach", "r", (theta,)), y))
+        >>> est.p_success(UnderlyingState(0), None, Action("reach", "r", (0.2,)))   # neighbours 0.0 and 1.0
+        0.5
+    """
+
+    def __init__(self, schema: AbstractSchema, config: KnnConfig, experiences: Iterable[Experience] = ()):
+        self.schema = schema
+        self.config = config
+        self._context_scale = np.concatenate(
+            [np.full(f.size, f.scale) for f in schema.context]) if schema.context else np.zeros(0)
+        self._param_scale: dict[str, np.ndarray] = {}
+        for ts in schema.instantiations.values():
+            for t in ts:
+                self._param_scale[t.key] = np.array(
+                    [config.parameter_scale.get(f"{t.key}.{p.name}", p.width or 1.0) for p in t.parameters])
+        self._rows: dict[tuple, list[np.ndarray]] = {}
+        self._outcomes: dict[tuple, list[float]] = {}
+        self._cache: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+        self.count = 0
+        for e in experiences:
+            self.add(e)
+
+    @staticmethod
+    def group(state: UnderlyingState, action: Action) -> tuple:
+        """Which experiences can be neighbours: the action's key and the keys of its path."""
+        return (action.key, *(a.key for a in state.path))
+
+    def features(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> np.ndarray:
+        """The scaled feature vector of (s, c, a); context numbers are NaN where c is unknown."""
+        bits = np.array([(state.abstract >> i) & 1 for i in range(self.schema.width)], float) * self.config.state_weight
+        n = self.schema.context_size
+        if context is None:
+            ctx = np.full(n, np.nan)
+        else:
+            if len(context) != n:
+                raise ValueError(f"context has {len(context)} numbers; the schema's has {n}")
+            ctx = np.asarray(context, float) / self._context_scale
+        params = [np.asarray(a.values, float) / self._param_scale[a.key] for a in (*state.path, action)]
+        return np.concatenate([bits, ctx, *params])
+
+    def add(self, e: Experience) -> None:
+        """Add one experience to the data the estimates average."""
+        g = self.group(e.state, e.action)
+        self._rows.setdefault(g, []).append(self.features(e.state, e.context, e.action))
+        self._outcomes.setdefault(g, []).append(float(e.outcome))
+        self._cache.pop(g, None)
+        self.count += 1
+
+    def _data(self, group: tuple) -> tuple[np.ndarray, np.ndarray] | None:
+        if group not in self._rows:
+            return None
+        if group not in self._cache:
+            self._cache[group] = (np.vstack(self._rows[group]), np.array(self._outcomes[group]))
+        return self._cache[group]
+
+    def distances(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> np.ndarray:
+        """Euclidean distance from the query to every experience of its group."""
+        data = self._data(self.group(state, action))
+        if data is None:
+            return np.zeros(0)
+        diff = data[0] - self.features(state, context, action)
+        return np.sqrt(np.nansum(diff * diff, axis=1))
+
+    def p_success(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> float:
+        """P(success | s, c, a): the (weighted) mean outcome of the k nearest experiences."""
+        data = self._data(self.group(state, action))
+        if data is None:
+            return self.config.prior
+        d = self.distances(state, context, action)
+        k = min(self.config.k, len(d))
+        # A stable sort: ties in distance go to the earlier experience, so estimates are reproducible.
+        near = np.argsort(d, kind="stable")[:k]
+        y = data[1][near]
+        if self.config.weighting == "uniform":
+            return float(y.mean())
+        w = 1.0 / np.maximum(d[near], self.config.min_distance)
+        return float((w * y).sum() / w.sum())
