@@ -138,14 +138,17 @@ class SchemaLearner:
         path = out_dir / EXPERIENCE_FILE
         loaded = read_experience(path)
         drop_damaged_tail(path, loaded)
-        learner.records = list(loaded.records)
-        if learner.records:
-            snap = learner.records[-1].learner
-            learner.rng.bit_generator.state = snap.rng_state
-            learner.samples = snap.sample_sets()
-        learner.estimator = KnnEstimator(learner.schema, learner.config.knn,
-                                         experiences(learner.schema, learner.records))
+        learner.restore(loaded.records)
         return learner
+
+    def restore(self, records: list[TrialRecord]) -> None:
+        """Take the state the run had after ``records``: its experience, D and generator."""
+        self.records = list(records)
+        if self.records:
+            snap = self.records[-1].learner
+            self.rng.bit_generator.state = snap.rng_state
+            self.samples = snap.sample_sets()
+        self.estimator = KnnEstimator(self.schema, self.config.knn, experiences(self.schema, self.records))
 
     def pstar(self, context: tuple[float, ...] | None, estimator: KnnEstimator | None = None) -> PStar:
         """Eq. 6.14 with B(s) the sample D of pi'(f(s)) and T_s(s, a) = (T'(f(s), g(a)), path + a)."""

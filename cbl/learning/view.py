@@ -1,0 +1,160 @@
+"""What was learned: estimated success over two parameters of one template, in one context.
+
+From a run folder (``learner.json`` and ``experience.jsonl``), read without changing either:
+the estimate at each point of a grid over two of a template's parameters, drawn as a contour plot
+(as the thesis's Fig. 7.7b and 7.9) with the experienced actions of that template as dots, and as a
+text table. The estimate is either ``pstar``, P*(a | s, c) of eq. 6.14 (the estimated probability
+that the whole trial succeeds after taking a, which is what Fig. 7.7 and 7.9 show for the reach),
+or ``p_success``, P(success | s, c, a) of the action alone. The state s is the one the greedy
+policy reaches the template's class in.
+"""
+
+from __future__ import annotations
+
+import io
+import warnings
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Literal, NamedTuple
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from cbl.learning.errors import ExperienceError  # noqa: E402
+from cbl.learning.experience import EXPERIENCE_FILE, TrialRecord, read_experience  # noqa: E402
+from cbl.learning.files import write_atomic  # noqa: E402
+from cbl.learning.instantiation import Action  # noqa: E402
+from cbl.learning.learner import RUN_FILE, RunHeader, SchemaLearner  # noqa: E402
+from cbl.learning.state import UnderlyingState  # noqa: E402
+
+
+class SuccessGrid(NamedTuple):
+    """Estimates over a grid: ``values[i, j]`` at ``y = ys[i]``, ``x = xs[j]``.
+
+    Attributes:
+        key: the template.
+        x, y: the two parameters.
+        xs, ys: grid values, in the parameters' units.
+        values: the estimates.
+        context: the context c they are conditioned on.
+        quantity: ``pstar`` or ``p_success``.
+        trials: trials of experience behind them (physics-fault trials not counted).
+        points: (x, y, value) of each experienced action of the template: for ``pstar`` the
+            product of the outcomes of it and the actions after it in its trial (what the trial
+            achieved from there), for ``p_success`` its own outcome.
+    """
+
+    key: str
+    x: str
+    y: str
+    xs: np.ndarray
+    ys: np.ndarray
+    values: np.ndarray
+    context: tuple[float, ...] | None
+    quantity: str
+    trials: int
+    points: list[tuple[float, float, float]]
+
+
+def load_learner(out_dir: Path) -> SchemaLearner:
+    """The learner of a run folder as it was after its last complete trial (nothing is written;
+    a damaged last line is warned about and left out)."""
+    out_dir = Path(out_dir)
+    if not (out_dir / RUN_FILE).exists():
+        raise ExperienceError("no learner.json: not a learning run", str(out_dir))
+    header = RunHeader.model_validate_json((out_dir / RUN_FILE).read_text(encoding="utf-8"))
+    learner = SchemaLearner(header.action_schema, header.config)
+    learner.restore(read_experience(out_dir / EXPERIENCE_FILE).records)
+    return learner
+
+
+def success_grid(learner: SchemaLearner, key: str, x: str, y: str, context: Sequence[float] | None,
+                 fixed: Mapping[str, float] | None = None, n: int = 21,
+                 quantity: Literal["pstar", "p_success"] = "pstar") -> SuccessGrid:
+    """The estimate over an n x n grid of parameters ``x`` and ``y`` of template ``key``; its
+    other parameters at ``fixed`` (default: their ranges' middles)."""
+    schema = learner.schema
+    cls = next((c for c, ts in schema.instantiations.items() if any(t.key == key for t in ts)), None)
+    if cls is None:
+        raise ValueError(f"no instantiation {key} in schema {schema.name}")
+    template = schema.template(cls, key)
+    names = [p.name for p in template.parameters]
+    for name in (x, y):
+        if name not in names:
+            raise ValueError(f"{key} has no parameter {name}; it has {', '.join(names) or 'none'}")
+    ctx = None if context is None else tuple(float(v) for v in context)
+    pstar = learner.pstar(ctx)
+    state = _state_of(learner, cls, ctx)
+    ranges = {p.name: p for p in template.parameters}
+    xs = np.linspace(ranges[x].low, ranges[x].high, n)
+    ys = np.linspace(ranges[y].low, ranges[y].high, n)
+    base = {p.name: (p.low + p.high) / 2 for p in template.parameters} | dict(fixed or {})
+    values = np.zeros((n, n))
+    for i, yv in enumerate(ys):
+        for j, xv in enumerate(xs):
+            point = base | {x: float(xv), y: float(yv)}
+            a = Action(cls, key, tuple(point[name] for name in names))
+            values[i, j] = pstar.value(state, a) if quantity == "pstar" else learner.estimator.p_success(state, ctx, a)
+    points = []
+    for rec in learner.records:
+        if rec.physics_fault is not None:
+            continue
+        outcomes = [r.outcome for r in rec.actions]
+        for i, r in enumerate(rec.actions):
+            if r.key == key:
+                seen = float(np.prod(outcomes[i:])) if quantity == "pstar" else r.outcome
+                points.append((r.parameters[x], r.parameters[y], seen))
+    trials = sum(rec.physics_fault is None for rec in learner.records)
+    return SuccessGrid(key, x, y, xs, ys, values, ctx, quantity, trials, points)
+
+
+def _state_of(learner: SchemaLearner, cls: str, context) -> UnderlyingState:
+    """The state the greedy policy reaches ``cls``'s state in: the path of greedy choices."""
+    schema = learner.schema
+    target = schema.class_state(cls)
+    state = UnderlyingState(schema.start_state)
+    pstar = learner.pstar(context)
+    while state.abstract != target:
+        action, _ = pstar.best(state)
+        state = UnderlyingState(schema.transition(state.abstract, action.cls), state.path + (action,))
+    return state
+
+
+def format_success_table(grid: SuccessGrid, every: int = 1) -> str:
+    """The grid as text: one row per y value (largest first), one column per x value."""
+    label = "P*(a | s, c)" if grid.quantity == "pstar" else "P(success | s, c, a)"
+    xs, rows = grid.xs[::every], list(range(len(grid.ys)))[::every][::-1]
+    corner = f"{grid.y} / {grid.x}"
+    lines = [f"{label} of {grid.key}, context {_ctx(grid.context)}, {grid.trials} trials",
+             f"{corner:>14s} " + " ".join(f"{v:6.3f}" for v in xs)]
+    for i in rows:
+        lines.append(f"{grid.ys[i]:14.3f} " + " ".join(f"{v:6.3f}" for v in grid.values[i, ::every]))
+    return "\n".join(lines)
+
+
+def plot_success_contour(grid: SuccessGrid, path: Path) -> None:
+    """A filled contour plot of the grid with the experienced actions as dots (coloured by
+    outcome), written atomically as PNG."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    levels = np.linspace(0.0, 1.0, 11)
+    cs = ax.contourf(grid.xs, grid.ys, grid.values, levels=levels, cmap="viridis", vmin=0, vmax=1)
+    fig.colorbar(cs, ax=ax, label="estimated P*" if grid.quantity == "pstar" else "estimated P(success)")
+    if grid.points:
+        px, py, po = zip(*grid.points)
+        ax.scatter(px, py, c=po, cmap="viridis", vmin=0, vmax=1, edgecolors="white", s=22, linewidths=0.8)
+    ax.set_xlabel(grid.x)
+    ax.set_ylabel(grid.y)
+    ax.set_title(f"{grid.key}: context {_ctx(grid.context)}, {grid.trials} trials")
+    buf = io.BytesIO()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    write_atomic(Path(path), buf.getvalue())
+
+
+def _ctx(context) -> str:
+    return "none" if context is None else "(" + ", ".join(f"{v:.3g}" for v in context) + ")"
