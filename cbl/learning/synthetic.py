@@ -57,7 +57,7 @@ def synthetic_schema(position_only: bool = False) -> AbstractSchema:
     return AbstractSchema(
         name="S_lrg_synthetic", classes=("track", "reach", "grasp"),
         policy={"000": "track", "001": "reach", "011": "grasp"}, absorbing=("111",),
-        context=(ContextFeature(name="tilt", sensor="sigma_tilt(cam_l, cam_r)", scale=1.0),),
+        context=(ContextFeature(name="tilt", sensor="sigma_tilt(cam_l, cam_r)", scale=4.0),),
         instantiations={"track": (Instantiation(key="pi_track"),),
                         "reach": (Instantiation(key="pi_reach_rt", parameters=(theta, kappa)),
                                   *((Instantiation(key="pi_reach_p", parameters=(kappa,)),) if position_only else ())),

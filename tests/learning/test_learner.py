@@ -1,0 +1,126 @@
+"""Table 6.2 on the synthetic process: it finds the known maximum, trials end as the table says,
+the same seed gives the same run, and each exploration strategy chooses as it is defined."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cbl.learning.exploration import Choice, Curiosity, Greedy, make_explorer
+from cbl.learning.instantiation import Action
+from cbl.learning.learner import LearnerConfig, SchemaLearner
+from cbl.learning.outcome import graded_outcome
+from cbl.learning.pstar import PStar
+from cbl.learning.samples import SampleConfig, initial_samples, redraw
+from cbl.learning.state import UnderlyingState
+from cbl.learning.synthetic import (E0, E_FLOOR, KAPPA_STAR, SyntheticProcess, expected_outcome, synthetic_schema,
+                                    theta_star)
+
+SCHEMA = synthetic_schema()
+OPTIMUM = 0.95 * graded_outcome(E_FLOOR, E0)   # a converged reach at (theta*(c), kappa*), then the grasp
+AFTER_TRACK = UnderlyingState(0b001, (Action("track", "pi_track"),))
+
+
+def chosen_reach_value(record) -> float:
+    """The noiseless value of the reach a trial chose, in that trial's context."""
+    a = record.actions[1]
+    return expected_outcome(Action("reach", a.key, tuple(a.parameters.values())), record.context[0])
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_greedy_learner_finds_the_known_maximum_within_60_trials(seed):
+    """Trials 41-60 choose reaches worth at least 0.7 of the optimum (random: about 0.2), and the learned
+    greedy reach for c = 0 is worth at least 0.8 of it, within 0.25 rad and 0.2 of (theta*, kappa*)."""
+    learner = SchemaLearner(SCHEMA, LearnerConfig(seed=seed))
+    records = learner.run(SyntheticProcess(seed), 60)
+    late = np.mean([chosen_reach_value(r) for r in records[40:]])
+    assert late >= 0.7 * OPTIMUM
+    action, estimate = learner.greedy_action(AFTER_TRACK, (0.0,))
+    assert expected_outcome(action, 0.0) >= 0.8 * OPTIMUM
+    theta, kappa = action.values
+    assert abs(theta - theta_star(0.0)) <= 0.25 and abs(kappa - KAPPA_STAR) <= 0.2
+    random = SchemaLearner(SCHEMA, LearnerConfig(seed=seed, explore="random")).run(SyntheticProcess(seed), 60)
+    assert np.mean([chosen_reach_value(r) for r in random[40:]]) < 0.5 * late
+
+
+def test_same_seed_same_run_and_another_seed_another():
+    """Two runs with one seed make identical records (wall time aside); another seed differs."""
+    def run(seed):
+        recs = SchemaLearner(SCHEMA, LearnerConfig(seed=seed, explore="curiosity")).run(SyntheticProcess(seed), 15)
+        return [r.model_dump(exclude={"wall_s"}) for r in recs]
+    assert run(4) == run(4)
+    assert run(4) != run(5)
+
+
+def test_a_trial_ends_at_the_first_failed_action():
+    """With reaches that never converge every trial is track then the failed reach, outcome 0, not absorbing."""
+    records = SchemaLearner(SCHEMA, LearnerConfig(seed=0)).run(SyntheticProcess(0, p_reach=0.0), 4)
+    for r in records:
+        assert [a.cls for a in r.actions] == ["track", "reach"]
+        assert r.actions[1].outcome == 0.0 and r.actions[1].state_after == "001" and r.actions[1].expected == "011"
+        assert r.states == ["000", "001", "001"] and not r.reached_absorbing
+
+
+def test_a_successful_trial_runs_the_policy_to_the_absorbing_state_with_a_graded_grasp():
+    """A trial that succeeds visits 000, 001, 011, 111 and its grasp outcome is 1/(1 + e/e0) of the reported error."""
+    records = SchemaLearner(SCHEMA, LearnerConfig(seed=0)).run(SyntheticProcess(0, p_reach=1.0), 3)
+    for r in records:
+        assert r.states == ["000", "001", "011", "111"] and r.reached_absorbing
+        assert r.actions[2].outcome == pytest.approx(graded_outcome(r.actions[2].error, E0))
+        assert r.context is not None and r.actions[0].context is None and r.actions[1].context == r.context
+
+
+def test_the_sample_set_is_redrawn_toward_the_maximum():
+    """After 40 trials most of D lies near the optimum; the first, uniform D does not."""
+    def near(samples):
+        return np.mean([abs(a.values[0] - theta_star(0.0)) < 0.3 and abs(a.values[1] - KAPPA_STAR) < 0.25
+                        for a in samples])
+    learner = SchemaLearner(SCHEMA, LearnerConfig(seed=1))
+    first = near(learner.samples["reach"])
+    learner.run(SyntheticProcess(1), 40)
+    assert near(learner.samples["reach"]) >= 0.5 > first + 0.2
+
+
+def test_redraw_keeps_the_best_and_stays_in_range():
+    """Re-drawing keeps the top half by P* unchanged and every new action inside its ranges."""
+    rng = np.random.default_rng(0)
+    cfg = SampleConfig(size=10, keep=0.5)
+    d = initial_samples(SCHEMA, cfg, rng)["reach"]
+    values = [a.values[0] for a in d]          # rank by theta
+    new = redraw(SCHEMA, "reach", d, values, cfg, rng)
+    best = sorted(d, key=lambda a: -a.values[0])[:5]
+    assert list(new[:5]) == best and len(new) == 10
+    assert all(0 <= a.values[0] <= np.pi / 2 and 0 <= a.values[1] <= 1 for a in new)
+    assert initial_samples(SCHEMA, cfg, rng)["grasp"] == (Action("grasp", "pi_grasp"),)
+
+
+def _fixed_pstar(values: dict) -> PStar:
+    return PStar(lambda s, a: values[a], lambda s: tuple(values), lambda s, a: 1, lambda s: s == 1)
+
+
+def test_greedy_takes_the_largest_p_star_and_curiosity_the_largest_rise():
+    """Eq. 6.11 picks the best estimate; eq. 8.1 picks the largest P* - P*_k, not the best estimate."""
+    a, b, c = (Action("reach", "pi_reach_rt", (v, 0.5)) for v in (0.1, 0.2, 0.3))
+    now = _fixed_pstar({a: 0.9, b: 0.6, c: 0.2})
+    past = _fixed_pstar({a: 0.85, b: 0.1, c: 0.2})
+    choice = Choice("reach", 0, (a, b, c), SCHEMA.instantiations["reach"], now, past)
+    rng = np.random.default_rng(0)
+    assert Greedy().choose(choice, rng) == a
+    assert Curiosity(k=2).choose(choice, rng) == b
+    assert make_explorer("curiosity", 5).lookback_trials == 5 and make_explorer("greedy").lookback_trials == 0
+    with pytest.raises(ValueError, match="no exploration strategy 'boltzmann'"):
+        make_explorer("boltzmann")
+
+
+def test_greedy_ties_are_uniform_and_random_draws_over_all_instantiations():
+    """With every estimate equal greedy spreads its picks over D; random draws outside D across the ranges."""
+    d = tuple(Action("reach", "pi_reach_rt", (0.1 * i, 0.5)) for i in range(4))
+    flat = _fixed_pstar({a: 0.5 for a in d})
+    rng = np.random.default_rng(0)
+    picks = [Greedy().choose(Choice("reach", 0, d, SCHEMA.instantiations["reach"], flat), rng) for _ in range(400)]
+    counts = np.array([picks.count(a) for a in d])
+    assert counts.min() > 70
+    draws = [make_explorer("random").choose(Choice("reach", 0, d, SCHEMA.instantiations["reach"], flat), rng)
+             for _ in range(200)]
+    thetas = np.array([x.values[0] for x in draws])
+    assert not set(draws) & set(d) and thetas.min() < 0.1 and thetas.max() > 1.45
