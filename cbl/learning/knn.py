@@ -95,6 +95,7 @@ class KnnEstimator:
         self._rows: dict[tuple, list[np.ndarray]] = {}
         self._outcomes: dict[tuple, list[float]] = {}
         self._cache: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+        self._heads: dict[tuple, np.ndarray] = {}  # the state and context part of a feature vector
         self.count = 0
         for e in experiences:
             self.add(e)
@@ -106,16 +107,20 @@ class KnnEstimator:
 
     def features(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> np.ndarray:
         """The scaled feature vector of (s, c, a); context numbers are NaN where c is unknown."""
-        bits = np.array([(state.abstract >> i) & 1 for i in range(self.schema.width)], float) * self.config.state_weight
-        n = self.schema.context_size
-        if context is None:
-            ctx = np.full(n, np.nan)
-        else:
-            if len(context) != n:
-                raise ValueError(f"context has {len(context)} numbers; the schema's has {n}")
-            ctx = np.asarray(context, float) / self._context_scale
-        params = [np.asarray(a.values, float) / self._param_scale[a.key] for a in (*state.path, action)]
-        return np.concatenate([bits, ctx, *params])
+        key = (state, None if context is None else tuple(context))
+        head = self._heads.get(key)
+        if head is None:
+            bits = np.array([(state.abstract >> i) & 1 for i in range(self.schema.width)], float)
+            n = self.schema.context_size
+            if context is None:
+                ctx = np.full(n, np.nan)
+            else:
+                if len(context) != n:
+                    raise ValueError(f"context has {len(context)} numbers; the schema's has {n}")
+                ctx = np.asarray(context, float) / self._context_scale
+            path = [np.asarray(a.values, float) / self._param_scale[a.key] for a in state.path]
+            head = self._heads[key] = np.concatenate([bits * self.config.state_weight, ctx, *path])
+        return np.concatenate([head, np.asarray(action.values, float) / self._param_scale[action.key]])
 
     def add(self, e: Experience) -> None:
         """Add one experience to the data the estimates average."""
@@ -138,7 +143,8 @@ class KnnEstimator:
         if data is None:
             return np.zeros(0)
         diff = data[0] - self.features(state, context, action)
-        return np.sqrt(np.nansum(diff * diff, axis=1))
+        diff[np.isnan(diff)] = 0.0
+        return np.sqrt(np.einsum("ij,ij->i", diff, diff))
 
     def p_success(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> float:
         """P(success | s, c, a): the (weighted) mean outcome of the k nearest experiences."""

@@ -23,6 +23,7 @@ numbers, because the snapshot in each record is taken after the trial).
 With ``out_dir`` every trial is appended to ``out_dir/experience.jsonl`` as it ends, and
 ``out_dir/learner.json`` holds the schema and configuration the run was started with;
 :meth:`SchemaLearner.resume` continues such a run with the same results as a run never stopped.
+:meth:`SchemaLearner.run_greedy` runs what was learned (greedy choices, no updates, nothing written).
 """
 
 from __future__ import annotations
@@ -37,7 +38,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from cbl.learning.errors import ExperienceError
 from cbl.learning.experience import (EXPERIENCE_FILE, ActionRecord, FaultRecord, LearnerSnapshot, TrialRecord,
                                      append_trial, drop_damaged_tail, experiences, read_experience)
-from cbl.learning.exploration import Choice, make_explorer
+from cbl.learning.exploration import Choice, Greedy, make_explorer
 from cbl.learning.files import write_atomic
 from cbl.learning.instantiation import Action
 from cbl.learning.knn import Experience, KnnConfig, KnnEstimator
@@ -180,13 +181,30 @@ class SchemaLearner:
 
     def run_trial(self, process: Process) -> TrialRecord:
         """One trial of Table 6.2; appended to the experience file when there is one."""
+        record = self._trial(process, len(self.records), learn=True)
+        self.records.append(record)
+        if self.out_dir is not None:
+            append_trial(self.out_dir / EXPERIENCE_FILE, record)
+        return record
+
+    def run_greedy(self, process: Process, trial: int) -> TrialRecord:
+        """Run what was learned once, learning nothing: the greedy choice from D at every state.
+
+        The estimator, D, the generator, the records and the file are left as they were (ties
+        are broken by a generator of this call's own, seeded from seed, experiment and ``trial``).
+        """
+        return self._trial(process, trial, learn=False)
+
+    def _trial(self, process: Process, trial: int, learn: bool) -> TrialRecord:
         t0 = time.perf_counter()
-        schema, trial = self.schema, len(self.records)
+        schema = self.schema
         samples_before = dict(self.samples)
+        explorer = self.explorer if learn else Greedy()
+        rng = self.rng if learn else np.random.default_rng([self.config.seed, self.config.experiment, trial, 1])
         start = process.start(self.config.experiment, trial)
         state = UnderlyingState(start.state)
         context = None if start.context is None else tuple(float(x) for x in start.context)
-        past = self._past_estimator()
+        past = self._past_estimator() if explorer.lookback_trials else None
         states, actions, fault = [schema.bits(state.abstract)], [], None
         pstar = self.pstar(context)
         while not schema.is_absorbing(state.abstract):
@@ -195,8 +213,8 @@ class SchemaLearner:
                 break
             choice = Choice(cls, state, self.samples[cls], schema.instantiations[cls], pstar,
                             self.pstar(context, past) if past is not None else None)
-            action = self.explorer.choose(choice, self.rng)
-            result = process.execute(action)
+            action = explorer.choose(choice, rng)                                             # steps 3-4
+            result = process.execute(action)                                                 # steps 5-6
             expected = schema.transition(state.abstract, cls)
             adhered = result.fault is None and result.state == expected
             outcome = 0.0 if result.fault else action_outcome(adhered, result.error, schema.graded.get(cls))
@@ -209,25 +227,23 @@ class SchemaLearner:
             if result.fault is not None:
                 fault = FaultRecord.of(result.fault)
                 break
-            self.estimator.add(Experience(state, context, action, outcome))                  # step 7
+            if learn:
+                self.estimator.add(Experience(state, context, action, outcome))              # step 7
             if context is None and result.context is not None:
                 context = tuple(float(x) for x in result.context)
             pstar = self.pstar(context)
-            self.samples[cls] = redraw(schema, cls, self.samples[cls],                        # step 8
-                                       [pstar.value(state, a) for a in self.samples[cls]], self.config.samples, self.rng)
+            if learn:                                                                         # step 8
+                self.samples[cls] = redraw(schema, cls, self.samples[cls], [pstar.value(state, a) for a in self.samples[cls]],
+                                           self.config.samples, self.rng)
             state = UnderlyingState(result.state, state.path + (action,))
             if not adhered:                                                                   # step 9
                 break
-        if fault is not None:
+        if fault is not None and learn:
             self.samples = samples_before
             self.estimator = KnnEstimator(schema, self.config.knn, experiences(schema, self.records))
-        record = TrialRecord(experiment=self.config.experiment, trial=trial, states=states,
-                             context=None if context is None else list(context), actions=actions,
-                             reached_absorbing=schema.is_absorbing(state.abstract) and fault is None,
-                             physics_fault=fault, wall_s=time.perf_counter() - t0,
-                             learner=LearnerSnapshot(rng_state=self.rng.bit_generator.state,
-                                                     samples=LearnerSnapshot.encode(self.samples)))
-        self.records.append(record)
-        if self.out_dir is not None:
-            append_trial(self.out_dir / EXPERIENCE_FILE, record)
-        return record
+        return TrialRecord(experiment=self.config.experiment, trial=trial, states=states,
+                           context=None if context is None else list(context), actions=actions,
+                           reached_absorbing=schema.is_absorbing(state.abstract) and fault is None,
+                           physics_fault=fault, wall_s=time.perf_counter() - t0,
+                           learner=LearnerSnapshot(rng_state=self.rng.bit_generator.state,
+                                                   samples=LearnerSnapshot.encode(self.samples)))

@@ -124,3 +124,16 @@ def test_greedy_ties_are_uniform_and_random_draws_over_all_instantiations():
              for _ in range(200)]
     thetas = np.array([x.values[0] for x in draws])
     assert not set(draws) & set(d) and thetas.min() < 0.1 and thetas.max() > 1.45
+
+
+def test_running_what_was_learned_changes_nothing(tmp_path):
+    """run_greedy executes the learned choice (a good grasp) and leaves file, records, D, estimator and generator alone."""
+    learner = SchemaLearner(SCHEMA, LearnerConfig(seed=2), tmp_path / "run")
+    learner.run(SyntheticProcess(2), 40)
+    path = tmp_path / "run" / "experience.jsonl"
+    before = (path.read_bytes(), len(learner.records), dict(learner.samples), learner.estimator.count,
+              learner.rng.bit_generator.state)
+    values = [chosen_reach_value(learner.run_greedy(SyntheticProcess(2, p_reach=1.0), 100 + i)) for i in range(8)]
+    assert np.mean(values) >= 0.8 * OPTIMUM
+    assert (path.read_bytes(), len(learner.records), dict(learner.samples), learner.estimator.count,
+            learner.rng.bit_generator.state) == before

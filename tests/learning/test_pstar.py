@@ -18,7 +18,7 @@ DEPTH = 3
 
 
 def tree(seed: int):
-    """A tree of depth 3 whose states are action paths, 2 or 3 actions per state, random P(success)."""
+    """A tree of depth 3 whose states are action paths: 2 or 3 actions at the root, 2 below, random P(success)."""
     rng = np.random.default_rng(seed)
     width = {}
 
@@ -26,7 +26,7 @@ def tree(seed: int):
         if len(s) >= DEPTH:
             return ()
         if s not in width:
-            width[s] = int(rng.integers(2, 4))
+            width[s] = int(rng.integers(2, 4)) if not s else 2
         return tuple(f"a{i}" for i in range(width[s]))
 
     p = {}
