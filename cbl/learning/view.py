@@ -12,23 +12,19 @@ policy reaches the template's class in.
 from __future__ import annotations
 
 import io
-import warnings
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Literal, NamedTuple
 
-import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from cbl.learning.errors import ExperienceError  # noqa: E402
-from cbl.learning.experience import EXPERIENCE_FILE, TrialRecord, read_experience  # noqa: E402
-from cbl.learning.files import write_atomic  # noqa: E402
-from cbl.learning.instantiation import Action  # noqa: E402
-from cbl.learning.learner import RUN_FILE, RunHeader, SchemaLearner  # noqa: E402
-from cbl.learning.state import UnderlyingState  # noqa: E402
+from cbl.learning.errors import ExperienceError
+from cbl.learning.experience import EXPERIENCE_FILE, read_experience
+from cbl.learning.files import write_atomic
+from cbl.learning.instantiation import Action
+from cbl.learning.learner import RUN_FILE, RunHeader, SchemaLearner
+from cbl.learning.state import UnderlyingState
 
 
 class SuccessGrid(NamedTuple):
@@ -138,7 +134,9 @@ def format_success_table(grid: SuccessGrid, every: int = 1) -> str:
 def plot_success_contour(grid: SuccessGrid, path: Path) -> None:
     """A filled contour plot of the grid with the experienced actions as dots (coloured by
     outcome), written atomically as PNG."""
-    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    # A bare Figure renders with the Agg canvas and leaves pyplot's global state alone.
+    fig = Figure(figsize=(6.4, 4.8))
+    ax = fig.subplots()
     levels = np.linspace(0.0, 1.0, 11)
     cs = ax.contourf(grid.xs, grid.ys, grid.values, levels=levels, cmap="viridis", vmin=0, vmax=1)
     fig.colorbar(cs, ax=ax, label="estimated P*" if grid.quantity == "pstar" else "estimated P(success)")
@@ -149,10 +147,7 @@ def plot_success_contour(grid: SuccessGrid, path: Path) -> None:
     ax.set_ylabel(grid.y)
     ax.set_title(f"{grid.key}: context {_ctx(grid.context)}, {grid.trials} trials")
     buf = io.BytesIO()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
     write_atomic(Path(path), buf.getvalue())
 
 

@@ -79,3 +79,12 @@ def test_schema_learner_beats_random_and_flat_sarsa_in_trials_to_threshold():
     assert all(x is not None for x in t["schema"]) and med["schema"] <= 40
     assert med["schema"] < med["random"] and med["schema"] < med["flat"]
     assert sum(x is None for x in t["random"]) >= 3 and sum(x is None for x in t["flat"]) >= 3
+
+
+def test_flat_actions_are_the_schema_learners_first_sample():
+    """The flat learner's actions are exactly the schema learner's first D of every class, for the same seed."""
+    schema = synthetic_schema()
+    flat = FlatSarsaLearner(schema, FlatConfig(seed=6))
+    d = SchemaLearner(schema, LearnerConfig(seed=6)).samples
+    assert flat.actions == tuple(a for cls in schema.classes for a in d[cls])
+    assert len(flat.actions) == 1 + 24 + 1

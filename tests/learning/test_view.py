@@ -3,6 +3,9 @@ read without changing the folder."""
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -57,3 +60,15 @@ def test_unknown_template_or_parameter_is_a_readable_error(run_dir):
     with pytest.raises(ValueError, match="no instantiation pi_nope"):
         success_grid(learner, "pi_nope", "kappa", "theta", (0.0,))
     assert (run_dir / EXPERIENCE_FILE).exists()
+
+
+def test_the_readme_example_runs(tmp_path, monkeypatch):
+    """The Python example in cbl/learning/README.md runs as written and leaves its files."""
+    readme = Path(__file__).resolve().parents[2] / "cbl" / "learning" / "README.md"
+    code = re.findall(r"```python\n(.*?)```", readme.read_text(encoding="utf-8"), re.S)
+    assert len(code) == 1
+    monkeypatch.chdir(tmp_path)
+    exec(compile(code[0], str(readme), "exec"), {})
+    run = tmp_path / "runs" / "synthetic"
+    assert len((run / EXPERIENCE_FILE).read_text().splitlines()) == 80
+    assert (run / "contour.png").read_bytes()[:4] == b"\x89PNG"
