@@ -127,13 +127,18 @@ def test_greedy_ties_are_uniform_and_random_draws_over_all_instantiations():
 
 
 def test_running_what_was_learned_changes_nothing(tmp_path):
-    """run_greedy executes the learned choice (a good grasp) and leaves file, records, D, estimator and generator alone."""
+    """run_greedy executes the greedy choice for each trial's context and leaves file, records, D, estimator and generator alone."""
     learner = SchemaLearner(SCHEMA, LearnerConfig(seed=2), tmp_path / "run")
     learner.run(SyntheticProcess(2), 40)
     path = tmp_path / "run" / "experience.jsonl"
     before = (path.read_bytes(), len(learner.records), dict(learner.samples), learner.estimator.count,
               learner.rng.bit_generator.state)
-    values = [chosen_reach_value(learner.run_greedy(SyntheticProcess(2, p_reach=1.0), 100 + i)) for i in range(8)]
-    assert np.mean(values) >= 0.8 * OPTIMUM
+    runs = [learner.run_greedy(SyntheticProcess(2, p_reach=1.0), 100 + i) for i in range(8)]
+    for r in runs:      # the chosen reach has the largest P* over D in its context (k-NN estimates can tie)
+        _, best = learner.greedy_action(AFTER_TRACK, tuple(r.context))
+        chosen = Action("reach", r.actions[1].key, tuple(r.actions[1].parameters.values()))
+        assert learner.pstar(tuple(r.context)).value(AFTER_TRACK, chosen) == pytest.approx(best, abs=1e-12)
+        assert chosen in learner.samples["reach"] and r.reached_absorbing
+    assert np.mean([chosen_reach_value(r) for r in runs]) >= 0.6 * OPTIMUM
     assert (path.read_bytes(), len(learner.records), dict(learner.samples), learner.estimator.count,
             learner.rng.bit_generator.state) == before
