@@ -35,6 +35,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
+from cbl.errors import PhysicsFault
 from cbl.learning.errors import ExperienceError
 from cbl.learning.experience import (EXPERIENCE_FILE, ActionRecord, FaultRecord, LearnerSnapshot, TrialRecord,
                                      append_trial, drop_damaged_tail, experiences, read_experience)
@@ -43,7 +44,7 @@ from cbl.learning.files import write_atomic
 from cbl.learning.instantiation import Action
 from cbl.learning.knn import Experience, KnnConfig, KnnEstimator
 from cbl.learning.outcome import action_outcome
-from cbl.learning.process import Process
+from cbl.learning.process import ActionResult, Process
 from cbl.learning.pstar import PStar
 from cbl.learning.samples import SampleConfig, initial_samples, redraw
 from cbl.learning.schema import AbstractSchema
@@ -214,7 +215,10 @@ class SchemaLearner:
             choice = Choice(cls, state, self.samples[cls], schema.instantiations[cls], pstar,
                             self.pstar(context, past) if past is not None else None)
             action = explorer.choose(choice, rng)                                             # steps 3-4
-            result = process.execute(action)                                                 # steps 5-6
+            try:
+                result = process.execute(action)                                             # steps 5-6
+            except PhysicsFault as exc:   # a process may raise the fault rather than report it
+                result = ActionResult(state.abstract, fault=exc)
             expected = schema.transition(state.abstract, cls)
             adhered = result.fault is None and result.state == expected
             outcome = 0.0 if result.fault else action_outcome(adhered, result.error, schema.graded.get(cls))

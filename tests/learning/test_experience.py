@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from cbl.errors import PhysicsFault
 from cbl.learning.errors import ExperienceError
 from cbl.learning.experience import (DAMAGED_FILE, EXPERIENCE_FILE, DamagedExperience, experiences,
                                      read_experience)
@@ -113,3 +114,25 @@ def test_resume_refuses_a_different_configuration_and_a_fresh_run_refuses_old_ex
     (run / "learner.json").unlink()
     with pytest.raises(ExperienceError, match="holds experience but no learner.json"):
         SchemaLearner(synthetic_schema(), LearnerConfig(seed=3), run)
+
+
+class RaisingFaults(SyntheticProcess):
+    """The synthetic process, raising PhysicsFault from every third trial's grasp instead of reporting it."""
+
+    def start(self, experiment, trial):
+        self.trial = trial
+        return super().start(experiment, trial)
+
+    def execute(self, action):
+        if action.cls == "grasp" and self.trial % 3 == 2:
+            raise PhysicsFault("towel_roll", "penetration", 0.03, 0.01, 2.5)
+        return super().execute(action)
+
+
+def test_a_raised_physics_fault_ends_the_trial_flagged(tmp_path):
+    """A process that raises PhysicsFault gets the same treatment as one that reports it."""
+    learner = SchemaLearner(synthetic_schema(), LearnerConfig(seed=1), tmp_path / "run")
+    records = learner.run(RaisingFaults(seed=1, p_reach=1.0), 6)
+    assert [r.physics_fault is not None for r in records] == [False, False, True, False, False, True]
+    assert records[2].physics_fault.body == "towel_roll" and records[2].physics_fault.sim_time_s == 2.5
+    assert learner.estimator.count == 4 * 3
