@@ -11,8 +11,8 @@ One trial, as Table 6.2 numbers its steps:
 9.   a failed action (s_{t+1} is not T'(f(s_t), g(a)), eq. 6.9) ends the trial;
 10.  so does an absorbing state.
 
-P* is memoised for as long as the model is unchanged: from the start of a trial to its first
-update, and afresh after each (in a chain schema the remaining decisions of a trial never read
+P* is memoised for as long as the model and D are unchanged: from the start of a trial to its
+first update, and afresh after each update and re-draw (in a chain schema the remaining decisions of a trial never read
 the estimates an update changes, so this is the per-trial memo of section 6.6).
 
 A trial whose process reports a physics fault ends there; it is written to the file with
@@ -154,7 +154,7 @@ class SchemaLearner:
 
     def pstar(self, context: tuple[float, ...] | None, estimator: KnnEstimator | None = None) -> PStar:
         """Eq. 6.14 with B(s) the sample D of pi'(f(s)) and T_s(s, a) = (T'(f(s), g(a)), path + a)."""
-        est = estimator or self.estimator
+        est = estimator if estimator is not None else self.estimator
         schema = self.schema
 
         def choices(state: UnderlyingState):
@@ -239,6 +239,7 @@ class SchemaLearner:
             if learn:                                                                         # step 8
                 self.samples[cls] = redraw(schema, cls, self.samples[cls], [pstar.value(state, a) for a in self.samples[cls]],
                                            self.config.samples, self.rng)
+                pstar = self.pstar(context)   # B(s) of this class changed: a fresh memo
             state = UnderlyingState(result.state, state.path + (action,))
             if not adhered:                                                                   # step 9
                 break
