@@ -3,7 +3,7 @@
 From a run folder (``learner.json`` and ``experience.jsonl``), read without changing either:
 the estimate at each point of a grid over two of a template's parameters, drawn as a contour plot
 (as the thesis's Fig. 7.7b and 7.9) with the experienced actions of that template as dots, and as a
-text table. The estimate is either ``pstar``, P*(a | s, c) of eq. 6.14 (the estimated probability
+text table; or along one parameter as a curve (Fig. 7.7a). The estimate is either ``pstar``, P*(a | s, c) of eq. 6.14 (the estimated probability
 that the whole trial succeeds after taking a, which is what Fig. 7.7 and 7.9 show for the reach),
 or ``p_success``, P(success | s, c, a) of the action alone. The state s is the one the greedy
 policy reaches the template's class in.
@@ -72,39 +72,80 @@ def success_grid(learner: SchemaLearner, key: str, x: str, y: str, context: Sequ
                  quantity: Literal["pstar", "p_success"] = "pstar") -> SuccessGrid:
     """The estimate over an n x n grid of parameters ``x`` and ``y`` of template ``key``; its
     other parameters at ``fixed`` (default: their ranges' middles)."""
-    schema = learner.schema
-    cls = next((c for c, ts in schema.instantiations.items() if any(t.key == key for t in ts)), None)
-    if cls is None:
-        raise ValueError(f"no instantiation {key} in schema {schema.name}")
-    template = schema.template(cls, key)
-    names = [p.name for p in template.parameters]
-    for name in (x, y):
-        if name not in names:
-            raise ValueError(f"{key} has no parameter {name}; it has {', '.join(names) or 'none'}")
-    ctx = None if context is None else tuple(float(v) for v in context)
-    pstar = learner.pstar(ctx)
-    state = _state_of(learner, cls, ctx)
-    ranges = {p.name: p for p in template.parameters}
-    xs = np.linspace(ranges[x].low, ranges[x].high, n)
-    ys = np.linspace(ranges[y].low, ranges[y].high, n)
-    base = {p.name: (p.low + p.high) / 2 for p in template.parameters} | dict(fixed or {})
-    values = np.zeros((n, n))
-    for i, yv in enumerate(ys):
-        for j, xv in enumerate(xs):
-            point = base | {x: float(xv), y: float(yv)}
-            a = Action(cls, key, tuple(point[name] for name in names))
-            values[i, j] = pstar.value(state, a) if quantity == "pstar" else learner.estimator.p_success(state, ctx, a)
-    points = []
-    for rec in learner.records:
-        if rec.physics_fault is not None:
-            continue
-        outcomes = [r.outcome for r in rec.actions]
-        for i, r in enumerate(rec.actions):
-            if r.key == key:
-                seen = float(np.prod(outcomes[i:])) if quantity == "pstar" else r.outcome
-                points.append((r.parameters[x], r.parameters[y], seen))
-    trials = sum(rec.physics_fault is None for rec in learner.records)
-    return SuccessGrid(key, x, y, xs, ys, values, ctx, quantity, trials, points)
+    q = _Query(learner, key, (x, y), context, fixed, quantity)
+    xs, ys = q.axis(x, n), q.axis(y, n)
+    values = np.array([[q.estimate({x: float(xv), y: float(yv)}) for xv in xs] for yv in ys])
+    points = [(p[x], p[y], v) for p, v in q.points()]
+    return SuccessGrid(key, x, y, xs, ys, values, q.context, quantity, q.trials, points)
+
+
+class SuccessCurve(NamedTuple):
+    """Estimates along one parameter (as the thesis's Fig. 7.7a): ``values[j]`` at ``xs[j]``;
+    the other fields as :class:`SuccessGrid`'s, ``points`` as (x, value)."""
+
+    key: str
+    x: str
+    xs: np.ndarray
+    values: np.ndarray
+    context: tuple[float, ...] | None
+    quantity: str
+    trials: int
+    points: list[tuple[float, float]]
+
+
+def success_curve(learner: SchemaLearner, key: str, x: str, context: Sequence[float] | None,
+                  fixed: Mapping[str, float] | None = None, n: int = 41,
+                  quantity: Literal["pstar", "p_success"] = "pstar") -> SuccessCurve:
+    """The estimate at n values of parameter ``x`` of template ``key`` (others at ``fixed``)."""
+    q = _Query(learner, key, (x,), context, fixed, quantity)
+    xs = q.axis(x, n)
+    values = np.array([q.estimate({x: float(v)}) for v in xs])
+    return SuccessCurve(key, x, xs, values, q.context, quantity, q.trials, [(p[x], v) for p, v in q.points()])
+
+
+class _Query:
+    """What a grid or a curve evaluates: one template at the greedy policy's state for its class."""
+
+    def __init__(self, learner, key, axes, context, fixed, quantity):
+        schema = learner.schema
+        cls = next((c for c, ts in schema.instantiations.items() if any(t.key == key for t in ts)), None)
+        if cls is None:
+            raise ValueError(f"no instantiation {key} in schema {schema.name}")
+        self.template = schema.template(cls, key)
+        self.names = [p.name for p in self.template.parameters]
+        for name in axes:
+            if name not in self.names:
+                raise ValueError(f"{key} has no parameter {name}; it has {', '.join(self.names) or 'none'}")
+        self.learner, self.cls, self.key, self.quantity = learner, cls, key, quantity
+        self.context = None if context is None else tuple(float(v) for v in context)
+        self.pstar = learner.pstar(self.context)
+        self.state = _state_of(learner, cls, self.context)
+        self.base = {p.name: (p.low + p.high) / 2 for p in self.template.parameters} | dict(fixed or {})
+        self.trials = sum(rec.physics_fault is None for rec in learner.records)
+
+    def axis(self, name: str, n: int) -> np.ndarray:
+        p = next(p for p in self.template.parameters if p.name == name)
+        return np.linspace(p.low, p.high, n)
+
+    def estimate(self, values: Mapping[str, float]) -> float:
+        point = self.base | dict(values)
+        a = Action(self.cls, self.key, tuple(point[name] for name in self.names))
+        if self.quantity == "pstar":
+            return self.pstar.value(self.state, a)
+        return self.learner.estimator.p_success(self.state, self.context, a)
+
+    def points(self) -> list[tuple[dict[str, float], float]]:
+        """Each experienced action of the template: its parameters and, for ``pstar``, the product
+        of its outcome and those after it in its trial (what the trial achieved from there)."""
+        out = []
+        for rec in self.learner.records:
+            if rec.physics_fault is not None:
+                continue
+            outcomes = [r.outcome for r in rec.actions]
+            for i, r in enumerate(rec.actions):
+                if r.key == self.key:
+                    out.append((r.parameters, float(np.prod(outcomes[i:])) if self.quantity == "pstar" else r.outcome))
+        return out
 
 
 def _state_of(learner: SchemaLearner, cls: str, context) -> UnderlyingState:
@@ -153,3 +194,29 @@ def plot_success_contour(grid: SuccessGrid, path: Path) -> None:
 
 def _ctx(context) -> str:
     return "none" if context is None else "(" + ", ".join(f"{v:.3g}" for v in context) + ")"
+
+
+def format_success_curve(curve: SuccessCurve, every: int = 1) -> str:
+    """The curve as text: one line per parameter value."""
+    label = "P*(a | s, c)" if curve.quantity == "pstar" else "P(success | s, c, a)"
+    lines = [f"{label} of {curve.key}, context {_ctx(curve.context)}, {curve.trials} trials",
+             f"{curve.x:>10s} estimate"]
+    lines += [f"{x:10.3f} {v:8.3f}" for x, v in zip(curve.xs[::every], curve.values[::every])]
+    return "\n".join(lines)
+
+
+def plot_success_curve(curve: SuccessCurve, path: Path) -> None:
+    """The estimate against the parameter, experienced actions as dots, written atomically as PNG."""
+    fig = Figure(figsize=(6.4, 4.0))
+    ax = fig.subplots()
+    ax.plot(curve.xs, curve.values, color="C0")
+    if curve.points:
+        px, pv = zip(*curve.points)
+        ax.scatter(px, pv, color="k", s=14, zorder=3)
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_xlabel(curve.x)
+    ax.set_ylabel("estimated P*" if curve.quantity == "pstar" else "estimated P(success)")
+    ax.set_title(f"{curve.key}: context {_ctx(curve.context)}, {curve.trials} trials")
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    write_atomic(Path(path), buf.getvalue())

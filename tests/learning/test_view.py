@@ -12,7 +12,8 @@ import pytest
 from cbl.learning.experience import EXPERIENCE_FILE
 from cbl.learning.learner import LearnerConfig, SchemaLearner
 from cbl.learning.synthetic import KAPPA_STAR, SyntheticProcess, synthetic_schema, theta_star
-from cbl.learning.view import format_success_table, load_learner, plot_success_contour, success_grid
+from cbl.learning.view import (format_success_curve, format_success_table, load_learner, plot_success_contour,
+                               plot_success_curve, success_curve, success_grid)
 
 
 @pytest.fixture(scope="module")
@@ -72,3 +73,16 @@ def test_the_readme_example_runs(tmp_path, monkeypatch):
     run = tmp_path / "runs" / "synthetic"
     assert len((run / EXPERIENCE_FILE).read_text().splitlines()) == 80
     assert (run / "contour.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_curve_along_one_parameter_of_the_position_only_reach(tmp_path):
+    """For a one-parameter template the curve gives one estimate per value, as text and as PNG."""
+    out = tmp_path / "run"
+    SchemaLearner(synthetic_schema(position_only=True), LearnerConfig(seed=0), out).run(SyntheticProcess(0), 30)
+    curve = success_curve(load_learner(out), "pi_reach_p", "kappa", (0.0,), n=11)
+    assert curve.xs[0] == 0.0 and curve.xs[-1] == 1.0 and curve.values.shape == (11,)
+    assert ((0 <= curve.values) & (curve.values <= 1)).all() and curve.points
+    lines = format_success_curve(curve).splitlines()
+    assert len(lines) == 2 + 11 and float(lines[-1].split()[1]) == pytest.approx(curve.values[-1], abs=5e-4)
+    plot_success_curve(curve, tmp_path / "curve.png")
+    assert (tmp_path / "curve.png").read_bytes()[:4] == b"\x89PNG"
