@@ -36,7 +36,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from cbl.errors import PhysicsFault
-from cbl.learning.errors import ExperienceError
+from cbl.learning.errors import ExperienceError, LearningError
 from cbl.learning.experience import (EXPERIENCE_FILE, ActionRecord, FaultRecord, LearnerSnapshot, TrialRecord,
                                      append_trial, drop_damaged_tail, experiences, read_experience)
 from cbl.learning.exploration import Choice, Greedy, make_explorer
@@ -219,6 +219,9 @@ class SchemaLearner:
                 result = process.execute(action)                                             # steps 5-6
             except PhysicsFault as exc:   # a process may raise the fault rather than report it
                 result = ActionResult(state.abstract, fault=exc)
+            if result.state < 0 or result.state >> schema.width:
+                raise LearningError(f"the process reported state {result.state} after {action.key}, which is not a "
+                                    f"state of the {schema.width} classes of {schema.name}")
             expected = schema.transition(state.abstract, cls)
             adhered = result.fault is None and result.state == expected
             outcome = 0.0 if result.fault else action_outcome(adhered, result.error, schema.graded.get(cls))

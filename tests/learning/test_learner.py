@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from cbl.learning.errors import LearningError
 from cbl.learning.exploration import Choice, Curiosity, Greedy, make_explorer
 from cbl.learning.instantiation import Action
 from cbl.learning.learner import LearnerConfig, SchemaLearner
@@ -142,3 +143,12 @@ def test_running_what_was_learned_changes_nothing(tmp_path):
     assert np.mean([chosen_reach_value(r) for r in runs]) >= 0.6 * OPTIMUM
     assert (path.read_bytes(), len(learner.records), dict(learner.samples), learner.estimator.count,
             learner.rng.bit_generator.state) == before
+
+
+def test_a_state_outside_the_schema_is_a_readable_error():
+    """A process reporting bits the schema does not have stops the run with a LearningError naming the action."""
+    class Wide(SyntheticProcess):
+        def execute(self, action):
+            return super().execute(action)._replace(state=0b1001)
+    with pytest.raises(LearningError, match="reported state 9 after pi_track, which is not a state of the 3 classes"):
+        SchemaLearner(SCHEMA, LearnerConfig(seed=0)).run(Wide(0), 1)
