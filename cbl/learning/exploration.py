@@ -24,6 +24,7 @@ import numpy as np
 
 from cbl.learning.instantiation import Action, Instantiation, draw_uniform
 from cbl.learning.pstar import PStar
+from cbl.learning.state import UnderlyingState
 
 EXPLORERS: dict[str, type["Explorer"]] = {}
 # Two estimates closer than this are a tie.
@@ -44,7 +45,7 @@ class Choice(NamedTuple):
 
     Attributes:
         cls: the abstract action pi'(f(s)).
-        state: the abstract state s.
+        state: the state s (:class:`cbl.learning.state.UnderlyingState`).
         samples: D for the class.
         templates: g^{-1}(a'), all the class's instantiations.
         pstar: P* of the current model.
@@ -52,7 +53,7 @@ class Choice(NamedTuple):
     """
 
     cls: str
-    state: int
+    state: UnderlyingState
     samples: Sequence[Action]
     templates: Sequence[Instantiation]
     pstar: PStar
