@@ -25,6 +25,8 @@ SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
     ("robot", "cbl.cli.robot", "describe the simulated Dexter"),
     ("scene", "cbl.cli.scene", "validate and render scene files"),
     ("vision", "cbl.cli.vision", "measure objects with the stereo head"),
+    ("graph", "cbl.cli.graph", "draw a controller, a program's steps or a run's state transitions (DOT, PNG, SVG)"),
+    ("lsp", "cbl.cli.lsp", "the language server for editors (LSP over stdio)"),
 )
 
 EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2

@@ -1,0 +1,170 @@
+"""The language server driven over stdio by a real LSP client (pytest-lsp): diagnostics as
+``cbl check`` gives them, hover, definition, references, completion, formatting, symbols."""
+
+from __future__ import annotations
+
+import asyncio
+import sys
+from pathlib import Path
+
+import pytest
+import pytest_lsp
+from lsprotocol import types
+from pytest_lsp import ClientServerConfig, LanguageClient
+
+ROOT = Path(__file__).resolve().parents[2]
+PROGRAM = ROOT / "programs" / "sliding_grasp.cbl"
+SCHEMA = ROOT / "schemas" / "localize_reach_grasp.cbl"
+
+
+@pytest_lsp.fixture(config=ClientServerConfig(server_command=[sys.executable, "-m", "cbl", "lsp"]))
+async def client(lsp_client: LanguageClient):
+    await lsp_client.initialize_session(types.InitializeParams(
+        capabilities=pytest_lsp.client_capabilities("visual-studio-code"), root_uri=ROOT.as_uri()))
+    yield
+    await lsp_client.shutdown_session()
+
+
+def _open(client: LanguageClient, path: Path, text: str | None = None, version: int = 1) -> str:
+    uri = path.as_uri()
+    client.text_document_did_open(types.DidOpenTextDocumentParams(text_document=types.TextDocumentItem(
+        uri=uri, language_id="cbl", version=version, text=path.read_text() if text is None else text)))
+    return uri
+
+
+async def _diagnostics(client: LanguageClient, uri: str, timeout: float = 20.0):
+    """Wait for the next diagnostics of ``uri``."""
+    client.diagnostics.pop(uri, None)
+    end = asyncio.get_event_loop().time() + timeout
+    while uri not in client.diagnostics:
+        if asyncio.get_event_loop().time() > end:
+            raise AssertionError(f"no diagnostics for {uri} within {timeout} s")
+        await asyncio.sleep(0.05)
+    return client.diagnostics[uri]
+
+
+def _pos(text: str, needle: str, offset: int = 0) -> types.Position:
+    i = text.index(needle) + offset
+    line = text.count("\n", 0, i)
+    return types.Position(line=line, character=i - (text.rfind("\n", 0, i) + 1))
+
+
+BROKEN = "use dexter\nrun phi_p|tau_p(r1)^sigma_f(r1)([0.5, 0.2, 0.1])\n"
+
+
+@pytest.mark.asyncio
+async def test_error_is_published_at_its_range_and_clears_when_fixed(client: LanguageClient, tmp_path):
+    """A sensor mismatch is reported with cbl check's code and range, and a fix clears it."""
+    path = tmp_path / "broken.cbl"
+    path.write_text(BROKEN)
+    uri = path.as_uri()
+    client.diagnostics.pop(uri, None)
+    _open(client, path)
+    diags = await _diagnostics(client, uri)
+    assert [d.code for d in diags] == ["sensor-mismatch"]
+    d = diags[0]
+    assert d.severity == types.DiagnosticSeverity.Error
+    sensor = _pos(BROKEN, "sigma_f")
+    assert d.range.start.line == 1 and d.range.start.character <= sensor.character < d.range.end.character
+    fixed = BROKEN.replace("sigma_f", "sigma_p")
+    client.diagnostics.pop(uri, None)
+    client.text_document_did_change(types.DidChangeTextDocumentParams(
+        text_document=types.VersionedTextDocumentIdentifier(uri=uri, version=2),
+        content_changes=[types.TextDocumentContentChangeWholeDocument(text=fixed)]))
+    assert list(await _diagnostics(client, uri)) == []
+
+
+@pytest.mark.asyncio
+async def test_hover_definition_and_completion_on_a_shipped_program(client: LanguageClient):
+    """On the sliding-grasp program: hover shows a sensor's type and a definition's expansion,
+    definition jumps into the vocabulary, completion offers potentials and objectives."""
+    text = PROGRAM.read_text()
+    uri = _open(client, PROGRAM)
+    assert list(await _diagnostics(client, uri)) == []
+
+    h = await client.text_document_hover_async(types.HoverParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "sigma_p(r1)", 3)))
+    assert "Position[1]" in h.contents.value and "eq. 3.10" in h.contents.value
+
+    h = await client.text_document_hover_async(types.HoverParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "run pi_sgx", 6)))
+    assert "expands to" in h.contents.value and "phi_fr" in h.contents.value
+
+    loc = await client.text_document_definition_async(types.DefinitionParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "run pi_sgx", 6)))
+    assert loc.uri.endswith("cbl/vocab/prelude.cbl")
+    prelude = (ROOT / "cbl" / "vocab" / "prelude.cbl").read_text().split("\n")
+    assert prelude[loc.range.start.line].startswith("def pi_sgx")
+
+    edited = text + "run phi_"
+    client.text_document_did_change(types.DidChangeTextDocumentParams(
+        text_document=types.VersionedTextDocumentIdentifier(uri=uri, version=2),
+        content_changes=[types.TextDocumentContentChangeWholeDocument(text=edited)]))
+    end = types.Position(line=edited.count("\n"), character=len("run phi_"))
+    items = await client.text_document_completion_async(types.CompletionParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=end))
+    labels = {i.label for i in items.items}
+    assert {"phi_p", "phi_f", "phi_fr", "phi_mr"} <= labels and all(lbl.startswith("phi_") for lbl in labels)
+
+    edited = text + "run pi_sgx|(r1, r23) until "
+    client.text_document_did_change(types.DidChangeTextDocumentParams(
+        text_document=types.VersionedTextDocumentIdentifier(uri=uri, version=3),
+        content_changes=[types.TextDocumentContentChangeWholeDocument(text=edited)]))
+    end = types.Position(line=edited.count("\n"), character=len("run pi_sgx|(r1, r23) until "))
+    items = await client.text_document_completion_async(types.CompletionParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=end))
+    labels = {i.label for i in items.items}
+    assert {"grasped", "opposed", "converged"} <= labels and "phi_p" not in labels
+
+
+@pytest.mark.asyncio
+async def test_references_symbols_and_formatting(client: LanguageClient):
+    """References find every use of an objective; the outline lists the declarations; formatting
+    a canonical file changes nothing."""
+    text = PROGRAM.read_text()
+    uri = _open(client, PROGRAM)
+    await _diagnostics(client, uri)
+    refs = await client.text_document_references_async(types.ReferenceParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "objective grasped", 11),
+        context=types.ReferenceContext(include_declaration=True)))
+    assert len(refs) == text.count("grasped") - sum(line.count("grasped") for line in text.split("\n")
+                                                    if line.lstrip().startswith("#"))
+    symbols = await client.text_document_document_symbol_async(types.DocumentSymbolParams(
+        text_document=types.TextDocumentIdentifier(uri=uri)))
+    names = [s.name for s in symbols]
+    assert "grasped" in names and "open_hand" in names and any(n.startswith("run pi_sgx") for n in names)
+    edits = await client.text_document_formatting_async(types.DocumentFormattingParams(
+        text_document=types.TextDocumentIdentifier(uri=uri),
+        options=types.FormattingOptions(tab_size=4, insert_spaces=True)))
+    assert not edits
+
+
+@pytest.mark.asyncio
+async def test_class_hover_says_whether_a_step_is_in_it(client: LanguageClient):
+    """On the schema file a class name hovers with its pattern."""
+    text = SCHEMA.read_text()
+    uri = _open(client, SCHEMA)
+    await _diagnostics(client, uri)
+    i = text.index("class ") + len("class ")
+    name = text[i:text.index(" ", i)]
+    h = await client.text_document_hover_async(types.HoverParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "class " + name, 7)))
+    assert f"class **{name}**" in h.contents.value
+
+
+@pytest.mark.asyncio
+async def test_garbage_never_takes_the_server_down(client: LanguageClient, tmp_path):
+    """Bytes that are not cbl give diagnostics, hover at odd places answers, and the server still
+    checks a good file afterwards."""
+    path = tmp_path / "garbage.cbl"
+    garbage = "run ((((( <| <| ^^^ \x00 ◁◁ phi_|tau_( \n" * 20
+    uri = _open(client, path, garbage)
+    diags = await _diagnostics(client, uri)
+    assert diags and all(d.severity == types.DiagnosticSeverity.Error for d in diags)
+    for line, ch in ((0, 0), (3, 5), (19, 30), (200, 200)):
+        await client.text_document_hover_async(types.HoverParams(
+            text_document=types.TextDocumentIdentifier(uri=uri), position=types.Position(line=line, character=ch)))
+        await client.text_document_completion_async(types.CompletionParams(
+            text_document=types.TextDocumentIdentifier(uri=uri), position=types.Position(line=line, character=ch)))
+    good = _open(client, PROGRAM)
+    assert list(await _diagnostics(client, good)) == []
