@@ -1,0 +1,78 @@
+"""``cbl graph``: pictures of a controller's composition, a program's steps, or the
+controller-state transitions of recorded runs (the thesis's Fig. 5.4).
+
+DOT text always (stdout, or ``--out F.dot``); ``--out F.png`` or ``F.svg`` also draws it (with
+matplotlib, or Graphviz's ``dot`` where installed) and writes the DOT beside it as ``F.dot``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from cbl.cli.common import print_diagnostics, read_text, write_atomic
+from cbl.compiler.api import check_expr, check_source
+from cbl.errors import UsageError
+from cbl.graph.controller import controller_graph, program_graph
+from cbl.graph.dot import to_dot
+from cbl.graph.draw import draw
+from cbl.graph.transitions import transition_graph
+from cbl.runtime.result import RunResult
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    what = p.add_mutually_exclusive_group(required=True)
+    what.add_argument("program", nargs="?", metavar="PROGRAM", help="a .cbl program: each run step's controller tree")
+    what.add_argument("--expr", metavar="CONTROLLER", help="one controller's composition tree")
+    what.add_argument("--run", nargs="+", metavar="RESULT", help="result.json files (or their folders) of cbl run: "
+                      "the observed controller-state transitions, with counts")
+    p.add_argument("--out", metavar="FILE", help=".dot, .png or .svg (default: DOT on stdout)")
+    p.add_argument("--layout", choices=("auto", "matplotlib", "dot"), default="auto",
+                   help="who lays out a PNG/SVG: Graphviz's dot when installed (auto), or matplotlib")
+
+
+def run(args) -> int:
+    if args.expr is not None:
+        r = check_expr(args.expr)
+        if not r.ok:
+            print_diagnostics(r.diagnostics, {"<expr>": args.expr})
+            return 1
+        graph = controller_graph(r.typed, name=args.expr)
+    elif args.run:
+        graph = transition_graph([_load_result(p) for p in args.run], name="controller-state transitions")
+    else:
+        text = read_text(args.program)
+        result = check_source(text, args.program)
+        if not result.ok:
+            print_diagnostics(result.diagnostics, {args.program: text})
+            return 1
+        if not result.steps:
+            raise UsageError(f"{args.program}: the program has no run steps to draw")
+        graph = program_graph(result, Path(args.program).name)
+    dot = to_dot(graph)
+    if args.out is None:
+        print(dot, end="")
+        return 0
+    out = Path(args.out)
+    if out.exists() and out.is_dir():
+        raise UsageError(f"{out}: is a directory; name a .dot, .png or .svg file")
+    if out.suffix.lower() == ".dot":
+        write_atomic(out, dot)
+    else:
+        draw(graph, out, args.layout)
+        write_atomic(out.with_suffix(".dot"), dot)
+    print(f"wrote {out}")
+    return 0
+
+
+def _load_result(path: str) -> RunResult:
+    p = Path(path)
+    if p.is_dir():
+        p = p / "result.json"
+    try:
+        return RunResult.model_validate_json(read_text(str(p)))
+    except ValidationError as exc:
+        fields = ", ".join(".".join(map(str, e["loc"])) for e in exc.errors()[:5])
+        raise UsageError(f"{p}: not a cbl run result (fields: {fields})") from None
