@@ -18,7 +18,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("cbl.robot", "cbl.world", "cbl.sim"),
     ("cbl.vision",),
     ("cbl.runtime",),
-    ("cbl.experiments", "cbl.learning"),
+    ("cbl.experiments", "cbl.learning", "cbl.graph", "cbl.editor"),
     ("cbl.cli", "cbl.__main__"),
 )
 
