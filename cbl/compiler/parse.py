@@ -6,12 +6,11 @@ from __future__ import annotations
 
 import functools
 import re
-from importlib import resources
 
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedInput, VisitError
 
-from cbl.compiler import ast
+from cbl.compiler import ast, tables
 from cbl.compiler.diagnostics import Diagnostic, error
 
 # Unicode spellings of the thesis's notation and their ASCII tokens.
@@ -33,10 +32,9 @@ def normalize_name(name: str) -> str:
 
 @functools.lru_cache(maxsize=1)
 def parser() -> Lark:
-    """The Lark LALR parser; its tables are cached on disk by Lark (``cache=True``)."""
-    grammar = resources.files("cbl").joinpath("grammar.lark").read_text(encoding="utf-8")
-    return Lark(grammar, parser="lalr", lexer="contextual", propagate_positions=True,
-                maybe_placeholders=True, cache=True)
+    """The Lark LALR parser, from the tables shipped in the package (``tables.py``: JSON, never a
+    pickle from a shared directory)."""
+    return tables.load_parser()
 
 
 class ParseFailed(Exception):
