@@ -19,7 +19,26 @@ DEFAULT_USES = ("dexter",)
 
 
 def check_source(text: str, path: str = "<input>") -> CheckResult:
-    """Parse and check one file's text. Never raises on bad input: see ``diagnostics``."""
+    """Parse and check one file's text. Never raises on bad input: see ``diagnostics``.
+
+    A failure inside the front end itself becomes an ``internal`` diagnostic (a bug in cbl,
+    which the fuzzer counts) instead of an exception.
+    """
+    try:
+        return _check_source(text, path)
+    except Exception as exc:  # noqa: BLE001 - the documented contract is "never raises"
+        return CheckResult(None, None, [_internal(exc, path)])
+
+
+def _internal(exc: Exception, path: str) -> Diagnostic:
+    if isinstance(exc, RecursionError):
+        return error("too-deep", "the program nests too deeply for the checker", ast.Span(path, 1, 1, 1, 2),
+                     "name the inner parts of deep expressions with 'const' and 'def'")
+    return error("internal", f"the checker failed: {type(exc).__name__}: {exc} (a bug in cbl)",
+                 ast.Span(path, 1, 1, 1, 2), "please report it with the input that caused it")
+
+
+def _check_source(text: str, path: str) -> CheckResult:
     try:
         module = parse(text, path)
     except ParseFailed as exc:
@@ -68,7 +87,15 @@ class ExprResult:
 
 
 def check_expr(text: str, uses: tuple[str, ...] = DEFAULT_USES, path: str = "<expr>") -> ExprResult:
-    """Check one controller or objective with the prelude and ``uses`` in scope."""
+    """Check one controller or objective with the prelude and ``uses`` in scope. Never raises
+    on bad input."""
+    try:
+        return _check_expr(text, uses, path)
+    except Exception as exc:  # noqa: BLE001
+        return ExprResult(text, None, None, None, [_internal(exc, path)])
+
+
+def _check_expr(text: str, uses: tuple[str, ...], path: str) -> ExprResult:
     try:
         expr = parse_expr(text, path)
     except ParseFailed as exc:

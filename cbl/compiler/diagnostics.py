@@ -40,6 +40,7 @@ CODES: dict[str, str] = {
     "class-overlap": "two classes of one file share a controller (eq. 6.15 wants them disjoint)",
     "vocabulary": "an inconsistent vocabulary declaration",
     "unused-param": "a definition parameter that the body never uses",
+    "too-deep": "an expression nested deeper than the front end's limit (cbl.compiler.depth.LIMIT)",
     "internal": "a bug in cbl",
 }
 

@@ -11,8 +11,10 @@ import dataclasses
 from dataclasses import dataclass
 
 from cbl.compiler import ast
+from cbl.compiler.depth import LIMIT
 from cbl.compiler.diagnostics import Diagnostic, Label, error
 from cbl.compiler.names import Scope, did_you_mean
+from cbl.errors import CblError
 
 
 @dataclass(frozen=True)
@@ -28,59 +30,94 @@ class Expansion:
         return self.call.span
 
 
-class ExpansionFailed(Exception):
-    pass
+class ExpansionFailed(CblError):
+    """A call could not be expanded; the reason is already in the diagnostics."""
 
 
 def expand(expr, scope: Scope, diags: list[Diagnostic], _stack: tuple[str, ...] = ()):
     """Replace every defined-controller call in ``expr`` by an ``Expansion``.
 
-    Returns None when a call cannot be expanded; the reason is appended to ``diags``.
+    Returns None when a call cannot be expanded; the reason is appended to ``diags``. Nesting
+    is bounded: a definition used inside another's reference adds its body's depth, so the
+    expanded tree is measured (without recursion) against ``depth.LIMIT``.
     """
     try:
-        return _expand(expr, scope, diags, _stack)
+        result = _expand(expr, scope, diags, _stack, 0)
+    except _TooDeep:
+        diags.append(_too_deep(expr))
+        return None
     except ExpansionFailed:
         return None
+    if tree_depth(result) > LIMIT:
+        diags.append(_too_deep(expr))
+        return None
+    return result
 
 
-def _expand(node, scope, diags, stack):
+class _TooDeep(ExpansionFailed):
+    """The expansion went deeper than ``LIMIT``; reported at the expression the user wrote."""
+
+
+def _too_deep(node) -> Diagnostic:
+    return error("too-deep", f"with its definitions expanded, this expression is nested too deeply "
+                 f"(limit {LIMIT} levels)", node.span,
+                 "definitions used inside one another's references add up their nesting: flatten some")
+
+
+def tree_depth(node) -> int:
+    """How many AST nodes deep ``node`` nests (spans and tuples do not count), iteratively."""
+    deepest, stack = 0, [(node, 1)]
+    while stack:
+        x, level = stack.pop()
+        if isinstance(x, tuple):
+            stack.extend((y, level) for y in x)
+        elif dataclasses.is_dataclass(x) and not isinstance(x, ast.Span):
+            deepest = max(deepest, level)
+            stack.extend((getattr(x, f.name), level + 1) for f in dataclasses.fields(x))
+    return deepest
+
+
+def _expand(node, scope, diags, stack, level):
     """Expand calls inside ``node``; nodes without calls are returned as they are."""
+    if level > LIMIT:
+        raise _TooDeep
     t = type(node)
+    down = level + 1
     if t is ast.Call:
-        return _expand_call(node, scope, diags, stack)
+        return _expand_call(node, scope, diags, stack, level)
     if t is ast.Primitive:
-        refs = _expand_all(node.references, scope, diags, stack)
+        refs = _expand_all(node.references, scope, diags, stack, down)
         return node if refs is node.references else dataclasses.replace(node, references=refs)
     if t is ast.SubjectTo or t is ast.Conj:
-        terms = _expand_all(node.terms, scope, diags, stack)
+        terms = _expand_all(node.terms, scope, diags, stack, down)
         return node if terms is node.terms else dataclasses.replace(node, terms=terms)
     if t is ast.BinOp:
-        left, right = _expand(node.left, scope, diags, stack), _expand(node.right, scope, diags, stack)
+        left, right = _expand(node.left, scope, diags, stack, down), _expand(node.right, scope, diags, stack, down)
         return node if (left is node.left and right is node.right) else dataclasses.replace(node, left=left, right=right)
     if t is ast.PlusMinus:
-        c, o = _expand(node.center, scope, diags, stack), _expand(node.offset, scope, diags, stack)
+        c, o = _expand(node.center, scope, diags, stack, down), _expand(node.offset, scope, diags, stack, down)
         return node if (c is node.center and o is node.offset) else dataclasses.replace(node, center=c, offset=o)
     if t is ast.Neg:
-        x = _expand(node.operand, scope, diags, stack)
+        x = _expand(node.operand, scope, diags, stack, down)
         return node if x is node.operand else dataclasses.replace(node, operand=x)
     if t is ast.Vector:
-        items = _expand_all(node.items, scope, diags, stack)
+        items = _expand_all(node.items, scope, diags, stack, down)
         return node if items is node.items else dataclasses.replace(node, items=items)
     if t is ast.RefSet:
-        items = _expand_all(node.members, scope, diags, stack)
+        items = _expand_all(node.members, scope, diags, stack, down)
         return node if items is node.members else dataclasses.replace(node, members=items)
     if t is ast.Func:
-        items = _expand_all(node.args, scope, diags, stack)
+        items = _expand_all(node.args, scope, diags, stack, down)
         return node if items is node.args else dataclasses.replace(node, args=items)
     return node  # Number, Name, Transform, Expansion: nothing to expand
 
 
-def _expand_all(items: tuple, scope, diags, stack) -> tuple:
-    out = tuple(_expand(x, scope, diags, stack) for x in items)
+def _expand_all(items: tuple, scope, diags, stack, level) -> tuple:
+    out = tuple(_expand(x, scope, diags, stack, level) for x in items)
     return items if all(a is b for a, b in zip(out, items)) else out
 
 
-def _expand_call(call: ast.Call, scope: Scope, diags, stack):
+def _expand_call(call: ast.Call, scope: Scope, diags, stack, level):
     if not call.references and _plain_resources(call, scope):
         # A call without references, over declared resources named plainly, expands to the same
         # body wherever it appears (any error in it is reported at the definition or relocated
@@ -90,10 +127,10 @@ def _expand_call(call: ast.Call, scope: Scope, diags, stack):
         hit = memo.get(key)
         if hit is not None:
             return Expansion(call, hit.definition, hit.body)
-        result = _expand_call_uncached(call, scope, diags, stack)
+        result = _expand_call_uncached(call, scope, diags, stack, level)
         memo[key] = result
         return result
-    return _expand_call_uncached(call, scope, diags, stack)
+    return _expand_call_uncached(call, scope, diags, stack, level)
 
 
 def _plain_resources(call: ast.Call, scope: Scope) -> bool:
@@ -103,7 +140,7 @@ def _plain_resources(call: ast.Call, scope: Scope) -> bool:
     return True
 
 
-def _expand_call_uncached(call: ast.Call, scope: Scope, diags, stack):
+def _expand_call_uncached(call: ast.Call, scope: Scope, diags, stack, level):
     d = scope.defs.get(call.name)
     if d is None:
         diags.append(error("unknown-name", f"unknown defined controller '{call.name}'", call.span,
@@ -116,9 +153,9 @@ def _expand_call_uncached(call: ast.Call, scope: Scope, diags, stack):
     resources = _bind_resources(call, d, diags)
     refs = _bind_references(call, d, diags)
     # Arguments belong to the caller: expand them in the caller's context first.
-    refs = {k: _expand(v, scope, diags, stack) for k, v in refs.items()}
+    refs = {k: _expand(v, scope, diags, stack, level + 1) for k, v in refs.items()}
     body = _substitute(d.body, resources, refs)
-    body = _expand(body, scope, diags, stack + (call.name,))
+    body = _expand(body, scope, diags, stack + (call.name,), level + 1)
     return Expansion(call, d, body)
 
 

@@ -11,7 +11,9 @@ from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedInput, VisitError
 
 from cbl.compiler import ast, tables
+from cbl.compiler.depth import nesting_errors
 from cbl.compiler.diagnostics import Diagnostic, error
+from cbl.errors import CompileError
 
 # Unicode spellings of the thesis's notation and their ASCII tokens.
 _GREEK = {"φ": "phi", "ϕ": "phi", "σ": "sigma", "τ": "tau", "π": "pi", "θ": "theta",
@@ -37,9 +39,8 @@ def parser() -> Lark:
     return tables.load_parser()
 
 
-class ParseFailed(Exception):
-    def __init__(self, diagnostics: list[Diagnostic]):
-        self.diagnostics = diagnostics
+class ParseFailed(CompileError):
+    """The text does not parse; ``diagnostics`` holds every syntax error found."""
 
 
 def parse(text: str, path: str = "<input>") -> ast.Module:
@@ -60,6 +61,9 @@ def parse(text: str, path: str = "<input>") -> ast.Module:
         tree = parser().parse(text)
     except UnexpectedInput:
         raise ParseFailed(_collect_errors(text, path)) from None
+    deep = nesting_errors(tree, path)
+    if deep:
+        raise ParseFailed(deep)
     return ast.Module(path, _build(tree, path), text)
 
 
