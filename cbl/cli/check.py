@@ -1,49 +1,75 @@
 """``cbl check FILE... | --expr CONTROLLER``: type-check controllers and report diagnostics.
 
-Exit status: 0 no errors (warnings allowed), 1 errors found, 2 bad usage or internal error.
+FILE may be ``-`` (standard input) or a directory (every ``*.cbl`` below it, recursively).
+Every file is checked even when another cannot be read. Exit status: 0 no errors (warnings
+allowed, unless ``--warnings-as-errors``), 1 errors found, 2 bad usage, an unreadable file, or
+an internal error. ``--format json`` reports usage and I/O errors as diagnostics too (codes
+``usage`` and ``io``), and carries ``--dump`` output under ``"dumps"``.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
+from pathlib import Path
 
-from cbl.cli.common import print_diagnostics, read_text
-from cbl.errors import UsageError
+from cbl.cli.common import print_diagnostics
+from cbl.compiler import ast
+from cbl.compiler.diagnostics import CODES, error
 
 DUMPS = ("ast", "expanded", "tokens", "types", "plan")
+STDIN = "-"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("files", nargs="*", metavar="FILE", help=".cbl files to check")
+    p.add_argument("files", nargs="*", metavar="FILE",
+                   help=".cbl files, directories (checked recursively) or - for standard input")
     p.add_argument("--expr", action="append", default=[], metavar="CONTROLLER",
                    help="check one controller expression (dexter vocabulary and prelude in scope)")
     p.add_argument("--format", choices=("text", "json"), default="text", help="output format")
     p.add_argument("--dump", choices=DUMPS, help="print a stage's output for --expr or each run step")
+    p.add_argument("--explain", metavar="CODE", help="say what a diagnostic code means, and exit")
+    p.add_argument("--warnings-as-errors", action="store_true",
+                   help="count warnings as errors for the exit status")
 
 
 def run(args) -> int:
-    from cbl.compiler.api import check_expr, check_source
+    from cbl.compiler.api import check_expr, check_source, decode_source
     from cbl.compiler.diagnostics import sort_key
-
-    if not args.files and not args.expr:
-        raise UsageError("give one or more FILEs or --expr CONTROLLER")
     from cbl.compiler.vocabulary import available, vocab_path, vocab_source
 
+    if args.explain:
+        return _explain(args.explain, args.format)
+    if not args.files and not args.expr:
+        return _usage("give one or more FILEs or --expr CONTROLLER", args.format)
     # Notes may point into the vocabulary files ("in the definition of pi_s"): show those lines too.
     sources: dict[str, str] = {vocab_path(n): vocab_source(n) for n in ["prelude", *available()]}
     diagnostics = []
-    dumps: list[str] = []
-    oks: list[tuple[str, list]] = []
-    for path in args.files:
-        text = read_text(path)
+    dumps: list[dict] = []
+    oks: list[tuple[str, list, str]] = []
+    unreadable = False
+    for arg in _expand_paths(args.files):
+        path = "<stdin>" if arg == STDIN else arg
+        data, problem = _read(arg)
+        if problem is not None:
+            unreadable = True
+            diagnostics.append(problem)
+            oks.append((path, [problem], ""))
+            continue
+        text, bad = decode_source(data, path)
+        if bad is not None:
+            diagnostics.append(bad)
+            oks.append((path, [bad], ""))
+            continue
         sources[path] = text
         result = check_source(text, path)
         diagnostics += result.diagnostics
         oks.append((path, result.diagnostics, ""))
         if args.dump and result.ok:
-            for step in result.steps:
-                dumps.append(_dump(args.dump, step.source.controller, step.expanded, step.controller))
+            for i, step in enumerate(result.steps):
+                dumps.append({"file": path, "step": i + 1, "kind": args.dump,
+                              "output": _dump(args.dump, step.source.controller, step.expanded, step.controller)})
     for i, expr in enumerate(args.expr):
         name = "<expr>" if len(args.expr) == 1 else f"<expr{i + 1}>"
         sources[name] = expr
@@ -51,21 +77,77 @@ def run(args) -> int:
         diagnostics += r.diagnostics
         oks.append((name, r.diagnostics, _output_note(r)))
         if args.dump and r.ok:
-            dumps.append(_dump(args.dump, r.expr, r.expanded, r.typed))
+            dumps.append({"file": name, "step": None, "kind": args.dump,
+                          "output": _dump(args.dump, r.expr, r.expanded, r.typed)})
+    failed = any(d.is_error or (args.warnings_as_errors and d.severity == "warning") for d in diagnostics)
     if args.format == "json":
-        from cbl.compiler.diagnostics import to_json
-
-        print(to_json(sorted(diagnostics, key=sort_key)))
+        doc = {"ok": not failed, "diagnostics": [d.to_json() for d in sorted(diagnostics, key=sort_key)]}
+        if args.dump:
+            doc["dumps"] = [{**d, "output": json.loads(d["output"]) if d["kind"] == "types" else d["output"]}
+                            for d in dumps]
+        print(json.dumps(doc, indent=2))
     else:
         for name, diags, note in oks:
             errors = [d for d in diags if d.is_error]
-            print_diagnostics(diags, sources)
+            io = [d for d in diags if d.code == "io"]  # the file is not there: say so on stderr
+            print_diagnostics(io, sources, stream=sys.stderr)
+            print_diagnostics([d for d in diags if d.code != "io"], sources)
             if not errors:
                 n = len(diags)
                 print(f"{name}: OK" + (f" ({n} warning{'s' if n > 1 else ''})" if n else "") + note)
-        for text in dumps:
-            print(text)
-    return 1 if any(d.is_error for d in diagnostics) else 0
+        for d in dumps:
+            print(d["output"])
+    if unreadable:
+        return 2
+    return 1 if failed else 0
+
+
+def _expand_paths(paths: list[str]) -> list[str]:
+    """Directories become every ``*.cbl`` file below them, in sorted order."""
+    out = []
+    for p in paths:
+        if p != STDIN and Path(p).is_dir():
+            out += sorted(str(f) for f in Path(p).rglob("*.cbl") if f.is_file())
+        else:
+            out.append(p)
+    return out
+
+
+def _read(path: str) -> tuple[bytes | None, object]:
+    """A file's bytes, or an ``io`` diagnostic saying why it cannot be read."""
+    try:
+        if path == STDIN:
+            return sys.stdin.buffer.read(), None
+        return Path(path).read_bytes(), None
+    except FileNotFoundError:
+        why = "no such file"
+    except IsADirectoryError:
+        why = "is a directory"
+    except OSError as exc:
+        why = exc.strerror or str(exc)
+    return None, error("io", f"cannot read {path}: {why}", ast.Span.none(path))
+
+
+def _usage(message: str, fmt: str) -> int:
+    if fmt == "json":
+        d = error("usage", message, ast.Span.none("<command line>"), "see cbl check --help")
+        print(json.dumps({"ok": False, "diagnostics": [d.to_json()]}, indent=2))
+    else:
+        print(f"cbl check: error: {message}", file=sys.stderr)
+    return 2
+
+
+def _explain(code: str, fmt: str) -> int:
+    from cbl.compiler.names import did_you_mean
+
+    if code not in CODES:
+        hint = did_you_mean(code, CODES) or f"the codes are: {', '.join(sorted(CODES))}"
+        return _usage(f"unknown diagnostic code '{code}'; {hint}", fmt)
+    if fmt == "json":
+        print(json.dumps({"code": code, "summary": CODES[code]}, indent=2))
+    else:
+        print(f"{code}: {CODES[code]}")
+    return 0
 
 
 def _output_note(r) -> str:

@@ -12,7 +12,7 @@ from cbl.compiler.diagnostics import Diagnostic, error, sort_key
 from cbl.compiler.expand import expand
 from cbl.compiler.format import ASCII, fmt, tokens
 from cbl.compiler.names import did_you_mean
-from cbl.compiler.parse import ParseFailed, parse, parse_expr
+from cbl.compiler.parse import ParseFailed, parse_expr, parse_recovering
 from cbl.compiler.vocabulary import available, load_scope
 
 DEFAULT_USES = ("dexter",)
@@ -39,10 +39,19 @@ def _internal(exc: Exception, path: str) -> Diagnostic:
 
 
 def _check_source(text: str, path: str) -> CheckResult:
-    try:
-        module = parse(text, path)
-    except ParseFailed as exc:
-        return CheckResult(None, None, sorted(exc.diagnostics, key=sort_key))
+    text = text.removeprefix("\ufeff")
+    module, syntax, broken = parse_recovering(text, path)
+    result = _check_module(module, path)
+    if not syntax:
+        return result
+    # The statements that parsed are checked too; names their broken neighbours declare are
+    # not reported again as unknown.
+    quoted = tuple(f"'{n}'" for n in broken)
+    kept = [d for d in result.diagnostics if not (d.code == "unknown-name" and any(q in d.message for q in quoted))]
+    return CheckResult(None, result.scope, sorted(syntax + kept, key=sort_key))
+
+
+def _check_module(module: ast.Module, path: str) -> CheckResult:
     diags: list[Diagnostic] = []
     uses = []
     vocabularies = available()
@@ -56,18 +65,25 @@ def _check_source(text: str, path: str) -> CheckResult:
     return check_module(module, load_scope(tuple(uses)), {path}, diags)
 
 
-def check_file(path: str | Path) -> CheckResult:
-    """Check a file on disk. Raises OSError if it cannot be read; UnicodeDecodeError is reported."""
-    p = Path(path)
-    data = p.read_bytes()
+def decode_source(data: bytes, path: str) -> tuple[str | None, Diagnostic | None]:
+    """A file's bytes as text: UTF-8, a leading byte-order mark dropped, line ends kept as
+    written (CRLF stays CRLF: the lexer treats '\\r' as space, so columns are unchanged). A file
+    that is not UTF-8 gives an ``encoding`` diagnostic at the first bad byte instead."""
     try:
-        text = data.decode("utf-8")
+        return data.decode("utf-8-sig"), None
     except UnicodeDecodeError as exc:
         line = data[:exc.start].count(b"\n") + 1
         col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
         span = ast.Span(str(path), line, col, line, col + 1)
-        return CheckResult(None, None, [error("stray-char", f"the file is not UTF-8 (byte 0x{data[exc.start]:02x})",
-                                              span, "save the file as UTF-8")])
+        return None, error("encoding", f"the file is not UTF-8 text (byte 0x{data[exc.start]:02x})", span,
+                           "save the file as UTF-8")
+
+
+def check_file(path: str | Path) -> CheckResult:
+    """Check a file on disk. Raises OSError if it cannot be read; a non-UTF-8 file is reported."""
+    text, bad = decode_source(Path(path).read_bytes(), str(path))
+    if bad is not None:
+        return CheckResult(None, None, [bad])
     return check_source(text, str(path))
 
 

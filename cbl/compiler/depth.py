@@ -19,15 +19,16 @@ LIMIT = 100
 _CHAINS = ("sum", "product")
 
 
-def nesting_errors(tree: Tree, path: str) -> list[Diagnostic]:
-    """One "nested too deeply" error per top-level statement deeper than ``LIMIT``."""
-    out = []
-    for statement in tree.children:
-        if isinstance(statement, Tree):
-            too_deep = _first_too_deep(statement)
-            if too_deep is not None:
-                out.append(_diagnostic(statement, too_deep, path))
-    return out
+def split_too_deep(statements: list, path: str) -> tuple[list, list[Diagnostic]]:
+    """The statements within ``LIMIT``, and one "nested too deeply" error per other one."""
+    kept, errors = [], []
+    for statement in statements:
+        too_deep = _first_too_deep(statement) if isinstance(statement, Tree) else None
+        if too_deep is None:
+            kept.append(statement)
+        else:
+            errors.append(_diagnostic(statement, too_deep, path))
+    return kept, errors
 
 
 def _first_too_deep(root: Tree) -> Tree | Token | None:

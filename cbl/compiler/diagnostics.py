@@ -40,6 +40,9 @@ CODES: dict[str, str] = {
     "class-overlap": "two classes of one file share a controller (eq. 6.15 wants them disjoint)",
     "vocabulary": "an inconsistent vocabulary declaration",
     "unused-param": "a definition parameter that the body never uses",
+    "encoding": "a file that is not UTF-8 text",
+    "io": "a file that cannot be read (missing, a directory, no permission)",
+    "usage": "a command line that cbl cannot act on",
     "too-deep": "an expression nested deeper than the front end's limit (cbl.compiler.depth.LIMIT)",
     "internal": "a bug in cbl",
 }
@@ -98,7 +101,8 @@ def sort_key(d: Diagnostic):
 def render(diag: Diagnostic, sources: dict[str, str]) -> str:
     """Render like a compiler: location, message, the source line, a caret, help and notes."""
     s = diag.span
-    out = [f"{s.file}:{s.line}:{s.column}: {diag.severity}[{diag.code}]: {diag.message}"]
+    where = f"{s.file}:{s.line}:{s.column}" if s.line > 0 else s.file
+    out = [f"{where}: {diag.severity}[{diag.code}]: {diag.message}"]
     out += _excerpt(s, sources)
     for label in diag.labels:
         ls = label.span
@@ -111,19 +115,59 @@ def render(diag: Diagnostic, sources: dict[str, str]) -> str:
     return "\n".join(out)
 
 
+# An echoed line longer than this is cut to a window around the span, marked with "...".
+ECHO_WIDTH = 120
+_CONTEXT = 40
+
+
 def _excerpt(s: Span, sources: dict[str, str]) -> list[str]:
     text = sources.get(s.file)
     if text is None or s.line <= 0:
         return []
-    lines = text.splitlines()
-    if s.line > len(lines):
+    line = source_line(text, s.line)
+    if line is None:
         return []
-    line = lines[s.line - 1]
-    gutter = f"{s.line:>4} | "
-    width = (s.end_column - s.column) if s.end_line == s.line else len(line) - s.column + 1
+    start = s.column - 1
+    width = (s.end_column - s.column) if s.end_line == s.line else len(line) - start
     width = max(1, width)
-    caret = " " * (len(gutter) - 2) + "| " + _pad(line, s.column - 1) + "^" * width
+    if len(line) > ECHO_WIDTH:  # a long line: echo a window around the span, never the whole line
+        shown = min(width, ECHO_WIDTH - 2 * _CONTEXT)
+        lo = max(0, start - _CONTEXT)
+        hi = min(len(line), start + shown + _CONTEXT)
+        prefix, suffix = ("..." if lo > 0 else ""), ("..." if hi < len(line) else "")
+        line, start, width = prefix + line[lo:hi] + suffix, start - lo + len(prefix), shown
+    gutter = f"{s.line:>4} | "
+    caret = " " * (len(gutter) - 2) + "| " + _pad(line, start) + "^" * width
     return [gutter + line, caret]
+
+
+def source_line(text: str, n: int) -> str | None:
+    """Line ``n`` (1-based) as the lexer counts lines (at '\\n'), without its '\\r'."""
+    starts = _line_starts(text)
+    if n > len(starts):
+        return None
+    a = starts[n - 1]
+    b = text.find("\n", a)
+    return text[a:b if b >= 0 else len(text)].rstrip("\r")
+
+
+_STARTS: dict[int, tuple[str, list[int]]] = {}
+
+
+def _line_starts(text: str) -> list[int]:
+    # Rendering many diagnostics of one big file must not split it once per diagnostic.
+    hit = _STARTS.get(id(text))
+    if hit is not None and hit[0] is text:
+        return hit[1]
+    starts = [0]
+    i = text.find("\n")
+    while i >= 0:
+        starts.append(i + 1)
+        i = text.find("\n", i + 1)
+    if len(_STARTS) > 8:
+        _STARTS.clear()
+    _STARTS[id(text)] = (text, starts)
+    return starts
 
 
 def _pad(line: str, n: int) -> str:

@@ -7,12 +7,13 @@ from __future__ import annotations
 import functools
 import re
 
-from lark import Lark, Token, Transformer
+from lark import Lark, Token, Transformer, Tree
 from lark.exceptions import UnexpectedInput, VisitError
 
 from cbl.compiler import ast, tables
-from cbl.compiler.depth import nesting_errors
+from cbl.compiler.depth import split_too_deep
 from cbl.compiler.diagnostics import Diagnostic, error
+from cbl.compiler.recover import DECLARED, STATEMENT_KEYWORDS, recover
 from cbl.errors import CompileError
 
 # Unicode spellings of the thesis's notation and their ASCII tokens.
@@ -20,8 +21,6 @@ _GREEK = {"φ": "phi", "ϕ": "phi", "σ": "sigma", "τ": "tau", "π": "pi", "θ"
           "κ": "kappa", "Ξ": "Xi", "γ": "gamma"}
 _GREEK_RE = re.compile("|".join(_GREEK))
 
-STATEMENT_KEYWORDS = ("use", "const", "contact", "def", "class", "objective", "run", "scene",
-                      "kind", "space", "resource", "set", "potential", "sensor", "effector")
 
 
 def normalize_name(name: str) -> str:
@@ -53,18 +52,37 @@ def parse(text: str, path: str = "<input>") -> ast.Module:
     >>> m.statements[0].name, m.statements[0].value.value
     ('k_f', 2.0)
     """
+    module, diags, _ = parse_recovering(text, path)
+    if diags:
+        raise ParseFailed(diags)
+    return module
+
+
+def parse_recovering(text: str, path: str = "<input>") -> tuple[ast.Module, list[Diagnostic], set[str]]:
+    """Parse what can be parsed: the module of every statement that parses, one diagnostic per
+    statement that does not, and the names those broken statements declare (so that their uses
+    are not reported again as unknown)."""
     empty = _empty_patterns(text, path)
-    if empty:
-        raise ParseFailed(empty + _collect_errors(_blank_lines(text, [d.span.line for d in empty]), path,
-                                                  allow_none=True))
+    source = _blank_lines(text, [d.span.line for d in empty]) if empty else text
+    broken: set[str] = {m.group(1) for m in _EMPTY_CLASS.finditer(text)}
     try:
-        tree = parser().parse(text)
+        statements, diags = parser().parse(source).children, []
     except UnexpectedInput:
-        raise ParseFailed(_collect_errors(text, path)) from None
-    deep = nesting_errors(tree, path)
-    if deep:
-        raise ParseFailed(deep)
-    return ast.Module(path, _build(tree, path), text)
+        statements, diags, more = recover(source, path, parser(), _syntax_diagnostic)
+        broken |= more
+        if not diags and not empty:  # the pieces parse apart but not together: report the whole file
+            diags = _collect_errors(source, path)
+    statements, deep = split_too_deep(statements, path)
+    for d in deep:
+        broken |= _declared_names(source, d.span)
+    module = ast.Module(path, _build(Tree("start", statements), path), text)
+    return module, empty + diags + deep, broken
+
+
+def _declared_names(text: str, span: ast.Span) -> set[str]:
+    line_start = text.rfind("\n", 0, span.start) + 1
+    m = DECLARED.match(text, line_start)
+    return {m.group(1)} if m else set()
 
 
 _EMPTY_CLASS = re.compile(r"^([ \t]*class[ \t]+\S+[ \t]*=)[ \t]*(#.*)?$", re.M)
@@ -385,4 +403,4 @@ def _shift_span(s: ast.Span, delta: int) -> ast.Span:
                     max(0, s.end + delta))
 
 
-from cbl.compiler.syntax_errors import _collect_errors, _point  # noqa: E402  (uses parser())
+from cbl.compiler.syntax_errors import _collect_errors, _point, _syntax_diagnostic  # noqa: E402  (uses parser())

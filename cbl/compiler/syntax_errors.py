@@ -56,44 +56,13 @@ def _expected_words(expected) -> list[str]:
     return words[:8]
 
 
-def _keywords():
-    from cbl.compiler.parse import STATEMENT_KEYWORDS
-
-    return STATEMENT_KEYWORDS
-
-
-def _statement_chunks(text: str) -> list[tuple[int, str]]:
-    """Split text at lines that begin with a statement keyword: (offset, chunk)."""
-    starts = [0]
-    offset = 0
-    kw = re.compile(r"[ \t]*(%s)\b" % "|".join(_keywords()))
-    for line in text.splitlines(keepends=True):
-        if offset and kw.match(line):
-            starts.append(offset)
-        offset += len(line)
-    starts.append(len(text))
-    return [(a, text[a:b]) for a, b in zip(starts, starts[1:]) if text[a:b].strip()]
-
-
-def _collect_errors(text: str, path: str, allow_none: bool = False) -> list[Diagnostic]:
-    diags: list[Diagnostic] = []
-    for offset, chunk in _statement_chunks(text):
-        padded = _blank_prefix(text, offset) + chunk
-        try:
-            _parser().parse(padded)
-        except UnexpectedInput as exc:
-            diags.append(_syntax_diagnostic(exc, padded, path))
-    if not diags and not allow_none:  # the chunks parse separately but not together: report the whole file
-        try:
-            _parser().parse(text)
-        except UnexpectedInput as exc:
-            diags.append(_syntax_diagnostic(exc, text, path))
-    return diags
-
-
-def _blank_prefix(text: str, offset: int) -> str:
-    """Whitespace that keeps line and column numbers of text[offset:] unchanged."""
-    return re.sub(r"[^\n]", " ", text[:offset])
+def _collect_errors(text: str, path: str) -> list[Diagnostic]:
+    """The diagnostic of parsing ``text`` whole (when its pieces parse apart but not together)."""
+    try:
+        _parser().parse(text)
+    except UnexpectedInput as exc:
+        return [_syntax_diagnostic(exc, text, path)]
+    return []
 
 
 def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:

@@ -71,12 +71,16 @@ def test_usage_errors_exit_2(tmp_path):
     assert cbl("frobnicate").returncode == 2
 
 
-def test_non_utf8_file_is_a_usage_error(tmp_path):
-    """Bytes that are not UTF-8 are reported, not a traceback."""
+def test_non_utf8_file_is_a_located_error_and_the_others_are_checked(tmp_path):
+    """Bytes that are not UTF-8 are an encoding error at the bad byte; the next file is still checked."""
     p = tmp_path / "bad.cbl"
     p.write_bytes(b"use dexter\nconst k = \xff\n")
-    r = cbl("check", str(p))
-    assert r.returncode == 2 and "not UTF-8" in r.stderr
+    ok = tmp_path / "ok.cbl"
+    ok.write_text("use dexter\nrun pi_gf|(left, right)\n", encoding="utf-8")
+    r = cbl("check", str(p), str(ok))
+    assert r.returncode == 1, r.stderr
+    assert f"{p}:2:11: error[encoding]: the file is not UTF-8 text (byte 0xff)" in r.stdout
+    assert f"{ok}: OK" in r.stdout
 
 
 def test_fmt_rewrites_and_check_reports(tmp_path):

@@ -1,0 +1,117 @@
+"""Error recovery and input handling: one syntax error hides nothing else (issue 13)."""
+
+from __future__ import annotations
+
+import json
+
+from cbl.compiler.api import check_source, decode_source
+
+from tests.compiler.test_cli import cbl
+
+FOUR = """use dexter
+const a = 1 +
+run phi_p|tau_p(r1)^sigma_p(r9)([0.5, 0.1, 0.2])
+run phi_p|tau_p(r1)^sigma_p(r1)(a)
+run pi_gf|(left right)
+run phi_p|tau_p(r1)^sigma_p(r1)([0.5, 0.1])
+"""
+
+
+def test_syntax_errors_do_not_hide_type_errors():
+    """Two syntax errors and two type errors in one file give four diagnostics, one per line."""
+    r = check_source(FOUR, "four.cbl")
+    assert [(d.span.line, d.code) for d in r.diagnostics] == [
+        (2, "syntax"), (3, "unknown-name"), (5, "syntax"), (6, "reference-mismatch")]
+    assert not r.ok and r.module is None
+
+
+def test_a_name_declared_by_a_broken_statement_is_not_reported_unknown():
+    """`a` is declared by the broken line 2, so its use on line 4 adds no unknown-name error."""
+    r = check_source(FOUR, "four.cbl")
+    assert not any("'a'" in d.message for d in r.diagnostics)
+
+
+def test_four_syntax_errors_are_four_diagnostics_at_their_lines():
+    """Four broken statements give four located syntax diagnostics."""
+    text = "use dexter\nconst a = 1 +\nconst b = [1, 2\nrun pi_gf|(left, right) <| <| pi_gf|(left, right)\nrun pi_gf|(left right)\n"
+    r = check_source(text, "x.cbl")
+    assert [d.span.line for d in r.diagnostics] == [2, 3, 4, 5]
+
+
+def test_bom_is_accepted_and_crlf_keeps_columns():
+    """A UTF-8 BOM is dropped; CRLF line ends keep their lines and columns."""
+    text, bad = decode_source(b"\xef\xbb\xbfuse dexter\r\nrun phi_p|tau_p(r1)^sigma_f(r1)\r\n", "x.cbl")
+    assert bad is None and text.startswith("use dexter\r\n")
+    [d] = check_source(text, "x.cbl").diagnostics
+    assert (d.span.line, d.span.column, d.code) == (2, 21, "sensor-mismatch")
+    assert check_source("\ufeffuse dexter\nrun pi_gf|(left, right)\n").ok
+
+
+def test_cli_crlf_excerpt_has_no_carriage_return(tmp_path):
+    """The echoed source line of a CRLF file carries no '\\r'."""
+    p = tmp_path / "crlf.cbl"
+    p.write_bytes(b"use dexter\r\nrun phi_p|tau_p(r1)^sigma_f(r1)\r\n")
+    r = cbl("check", str(p))
+    assert r.returncode == 1
+    assert "\r" not in r.stdout
+    assert "   2 | run phi_p|tau_p(r1)^sigma_f(r1)\n" in r.stdout
+
+
+def test_a_long_line_is_echoed_elided_around_the_span(tmp_path):
+    """A 2,900-character line is echoed as a short window with '...' and a short caret."""
+    p = tmp_path / "long.cbl"
+    p.write_text("use dexter\nconst k = [" + ", ".join(["1"] * 966) + ", $]\n", encoding="utf-8")
+    assert len(p.read_text().splitlines()[1]) > 2900
+    r = cbl("check", str(p))
+    assert r.returncode == 1
+    lines = r.stdout.splitlines()
+    assert max(len(x) for x in lines) < 200
+    echo = next(x for x in lines if x.startswith("   2 | "))
+    assert echo.startswith("   2 | ...") and echo.endswith("$]")
+    assert lines.count(echo) == 1
+
+
+def test_unreadable_file_does_not_stop_the_others(tmp_path):
+    """A missing file is an io error on stderr (exit 2); the files after it are still checked."""
+    ok = tmp_path / "ok.cbl"
+    ok.write_text("use dexter\nrun pi_gf|(left, right)\n", encoding="utf-8")
+    r = cbl("check", str(tmp_path / "missing.cbl"), str(ok))
+    assert r.returncode == 2
+    assert "error[io]" in r.stderr and f"{ok}: OK" in r.stdout
+
+
+def test_stdin_directories_and_warnings_as_errors(tmp_path):
+    """`-` reads stdin; a directory is checked recursively; --warnings-as-errors turns exit 0 into 1."""
+    import subprocess
+    import sys
+
+    sub = tmp_path / "a" / "b"
+    sub.mkdir(parents=True)
+    (sub / "w.cbl").write_text("use dexter\ndef pi_x|T = pi_gf|(left, right)\nrun pi_gf|(left, right)\n",
+                               encoding="utf-8")
+    (tmp_path / "a" / "ok.cbl").write_text("use dexter\nrun pi_gf|(left, right)\n", encoding="utf-8")
+    r = cbl("check", str(tmp_path / "a"))
+    assert r.returncode == 0
+    assert r.stdout.splitlines()[-2:] == [f"{sub / 'w.cbl'}: OK (1 warning)", f"{tmp_path / 'a' / 'ok.cbl'}: OK"]
+    assert cbl("check", "--warnings-as-errors", str(tmp_path / "a")).returncode == 1
+    p = subprocess.run([sys.executable, "-m", "cbl", "check", "-"], input="use dexter\nrun pi_gf|(left right)\n",
+                       capture_output=True, text=True)
+    assert p.returncode == 1 and "<stdin>:2:17: error[syntax]" in p.stdout
+
+
+def test_json_for_usage_errors_and_dumps():
+    """--format json reports a usage error as a diagnostic and carries --dump output."""
+    r = cbl("check", "--format", "json")
+    assert r.returncode == 2
+    assert json.loads(r.stdout)["diagnostics"][0]["code"] == "usage"
+    r = cbl("check", "--format", "json", "--dump", "types", "--expr", "pi_gf|(left, right)")
+    doc = json.loads(r.stdout)
+    assert doc["ok"] and doc["dumps"][0]["output"]["node"] == "TypedCall"
+
+
+def test_explain_prints_the_registered_meaning():
+    """--explain CODE prints the code's summary; an unknown code gets a did-you-mean and exit 2."""
+    r = cbl("check", "--explain", "too-deep")
+    assert r.returncode == 0 and r.stdout.startswith("too-deep: an expression nested deeper")
+    r = cbl("check", "--explain", "sensor-mismatc")
+    assert r.returncode == 2 and "did you mean 'sensor-mismatch'" in r.stderr
