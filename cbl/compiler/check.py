@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
+from cbl.compiler.definitions import check_definition_bodies
 from cbl.compiler.diagnostics import Diagnostic, Label, error, sort_key, warning
 from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, walk
 from cbl.compiler.format import fmt
@@ -70,6 +71,7 @@ class Ctx:
         self.stack: list[Expansion] = []
         self.user_files = user_files
         self._relocated: set = set()
+        self.wildcards: set[str] = set()  # reference names that stand for any value (definitions.py)
 
     fmt = staticmethod(fmt)
 
@@ -77,10 +79,12 @@ class Ctx:
         return not any(d.is_error for d in self.diags)
 
     def report(self, code: str, message: str, span: ast.Span, hint: str | None = None, severity="error"):
-        """Report at ``span``; inside a vocabulary definition, at the user's call instead."""
+        """Report at ``span``; inside a definition, at the call the user wrote instead, with a
+        note at the definition (a definition is a macro: its errors belong to the call that
+        bound its parameters, and two calls are two errors)."""
         labels: tuple[Label, ...] = ()
-        if span.file not in self.user_files and self.stack:
-            outer = next((x for x in reversed(self.stack) if x.call.span.file in self.user_files), self.stack[0])
+        if self.stack:
+            outer = next((x for x in self.stack if x.call.span.file in self.user_files), self.stack[0])
             chain = " -> ".join(x.call.name for x in self.stack[self.stack.index(outer):])
             message = f"{message} (in the expansion of {chain})"
             labels = (Label(span, f"in the definition of {self.stack[-1].call.name}"),)
@@ -534,7 +538,7 @@ def check_classes(module, ctx: Ctx, result: CheckResult):
         check_class_overlaps(compiled, ctx)
 
 
-PASSES = (check_constants, check_definitions, check_objectives, check_steps, check_classes)
+PASSES = (check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes)
 
 
 def check_module(module: ast.Module, vocab: Scope, user_files: set[str] | None = None,

@@ -100,6 +100,8 @@ def _refset(e: ast.RefSet, ctx):
 
 
 def _name(e: ast.Name, ctx):
+    if e.name in ctx.wildcards:  # a reference parameter while a definition is checked alone
+        return TypedRef("name", ValueType(GENERIC, None, None), span=e.span)
     if e.name in ctx.constants:
         value, vtype = ctx.constants[e.name]
         return TypedRef("name", vtype, value=value, span=e.span)
