@@ -511,6 +511,12 @@ def _step_clauses_fit(st: ast.RunStep, ctx: Ctx) -> bool:
 
 def check_executable(typed, node, ctx: Ctx) -> bool:
     out = typed.output
+    if out is None and isinstance(node, ast.Conj):
+        ctx.report("not-executable", f"{fmt(node)} joins objectives with '&': a conjunction is a condition, "
+                   "not something to run", node.span,
+                   "run one controller and put the objective after 'until' or 'while' "
+                   "(run A until grasped); to run two controllers at once, use '<|' (subordinate <| superior)")
+        return False
     if out is None:
         ctx.report("not-executable", f"{fmt(node)} is an objective (no effector): there is nothing to run",
                    node.span, "add an effector transform after '|', or use it after 'until'")

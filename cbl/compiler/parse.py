@@ -4,6 +4,7 @@ syntax errors turned into located diagnostics (never raw Lark exceptions).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
 
@@ -12,7 +13,7 @@ from lark.exceptions import UnexpectedInput, VisitError
 
 from cbl.compiler import ast, tables
 from cbl.compiler.depth import split_too_deep
-from cbl.compiler.diagnostics import Diagnostic, error
+from cbl.compiler.diagnostics import Diagnostic, Label, error
 from cbl.compiler.recover import DECLARED, STATEMENT_KEYWORDS, recover
 from cbl.errors import CompileError
 
@@ -112,16 +113,22 @@ def parse_expr(text: str, path: str = "<expr>") -> ast.Expr:
     >>> type(parse_expr("phi_p|tau_p(r1)^sigma_p(r1)")).__name__
     'Primitive'
     """
+    first = re.match(r"\s*([A-Za-z_]\w*)", text)
+    if first and first.group(1) in STATEMENT_KEYWORDS and first.group(1) != "contact":
+        word = first.group(1)
+        raise ParseFailed([error("syntax", f"--expr takes a controller expression, not a '{word}' statement",
+                                 ast.Span(path, 1, first.start(1) + 1, 1, first.end(1) + 1, first.start(1),
+                                          first.end(1)),
+                                 f"drop '{word}': --expr '{text[first.end(1):].strip()}'")])
     try:
         module = parse("run " + text, path) if text.strip() else None
     except ParseFailed as exc:
-        import dataclasses
-
-        raise ParseFailed([dataclasses.replace(d, span=_shift_span(d.span, -4)) for d in exc.diagnostics]) from None
+        raise ParseFailed([_shift_diagnostic(d, -4) for d in exc.diagnostics]) from None
     if module is None or len(module.statements) != 1 or not isinstance(module.statements[0], ast.RunStep) \
             or module.statements[0].until is not None or module.statements[0].timeout_s is not None \
             or module.statements[0].holding is not None or module.statements[0].duration_s is not None:
-        raise ParseFailed([error("syntax", "expected exactly one controller expression",
+        raise ParseFailed([error("syntax", "--expr takes one controller expression; until, while, timeout "
+                                 "and for belong to a run step in a file",
                                  ast.Span(path, 1, 1, 1, max(2, len(text) + 1)))])
     return _shift(module.statements[0].controller, -4)
 
@@ -379,8 +386,6 @@ def _join(a: ast.Span, b: ast.Span) -> ast.Span:
 
 def _shift(node, delta: int):
     """Shift spans of a node parsed on a prefixed line (``run ``) back by ``delta`` columns."""
-    import dataclasses
-
     if isinstance(node, tuple):
         return tuple(_shift(x, delta) for x in node)
     if not dataclasses.is_dataclass(node) or isinstance(node, ast.Span):
@@ -393,6 +398,11 @@ def _shift(node, delta: int):
         elif isinstance(v, tuple) or dataclasses.is_dataclass(v):
             changes[f.name] = _shift(v, delta)
     return dataclasses.replace(node, **changes)
+
+
+def _shift_diagnostic(d: Diagnostic, delta: int) -> Diagnostic:
+    labels = tuple(Label(_shift_span(x.span, delta), x.message) for x in d.labels)
+    return dataclasses.replace(d, span=_shift_span(d.span, delta), labels=labels)
 
 
 def _shift_span(s: ast.Span, delta: int) -> ast.Span:
