@@ -17,7 +17,37 @@ from cbl.compiler.types import DIRECTION, GENERIC, ValueType, scalar
 
 
 def infer(expr, ctx) -> TypedRef | None:
-    """The type of a reference expression, or None after reporting why it has none."""
+    """The type of a reference expression, or None after reporting why it has none.
+
+    Points follow the affine rules: a value in a point space must have weight 1 where it is
+    used (``_partial`` lets ``p + q`` exist inside ``0.5 * (p + q)``).
+    """
+    t = _partial(expr, ctx)
+    if t is None or t.weight == 1 or _tangent(t.type.kind, ctx.scope) is None:
+        return t
+    what = "a sum of points" if t.weight is not None and t.weight > 1 else "a scaled point"
+    tangent = _tangent(t.type.kind, ctx.scope)
+    ctx.report("type", f"{ctx.fmt(expr)} is not a {t.type.kind}: it is {what} (the weights of its "
+               f"{t.type.kind}s add up to {_weight_text(t.weight)}, not 1)", expr.span,
+               f"a {t.type.kind} minus a {t.type.kind} is a {tangent}, a {t.type.kind} plus a {tangent} is a "
+               f"{t.type.kind}; an average of points is fine, e.g. 0.5 * (p + q) or p + 0.5 * (q - p)")
+    return None
+
+
+def _weight_text(w) -> str:
+    return "a non-constant amount" if w is None else f"{w:g}"
+
+
+def _tangent(kind: str, scope) -> str | None:
+    """The tangent space of a point space (Position -> Displacement), or None."""
+    for s in scope.spaces.values():
+        if s.tangent_of == kind:
+            return s.name
+    return None
+
+
+def _partial(expr, ctx) -> TypedRef | None:
+    """``infer`` without the affine check on the result (the operands of + - * / and -x)."""
     fn = _RULES.get(type(expr))
     if fn is None:
         if isinstance(expr, (ast.Primitive, ast.SubjectTo, Expansion)):
@@ -119,17 +149,46 @@ def _name(e: ast.Name, ctx):
 
 
 def _neg(e: ast.Neg, ctx):
-    t = infer(e.operand, ctx)
+    t = _partial(e.operand, ctx)
     if t is None:
         return None
     value = tuple(-v for v in t.value) if t.value is not None else None
-    return TypedRef("neg", t.type, (t,), value=value, span=e.span)
+    return TypedRef("neg", t.type, (t,), value=value, span=e.span, weight=_scale(t.weight, -1.0))
+
+
+def _scale(w, k):
+    return None if w is None or k is None else w * k
+
+
+def _point_weight(t: TypedRef, scope) -> float | None:
+    """The point weight an operand contributes: its own in a point space, 0 otherwise."""
+    return t.weight if _tangent(t.type.kind, scope) is not None else 0.0
+
+
+def _affine(e: ast.BinOp, a: TypedRef, b: TypedRef, ctx):
+    """``a + b`` / ``a - b`` when one side is in a point space: (type, weight), or None."""
+    scope = ctx.scope
+    point = a.type.kind if _tangent(a.type.kind, scope) else b.type.kind
+    tangent = _tangent(point, scope)
+    for t in (a, b):
+        if t.type.kind not in (point, tangent, GENERIC) or t.type.is_set or t.type.dim != a.type.dim:
+            return None
+        if t.type.count is not None and a.type.count is not None and t.type.count != a.type.count:
+            return None
+    wa, wb = _point_weight(a, scope), _point_weight(b, scope)
+    if a.type.kind == GENERIC and e.op == "-" and b.type.kind == point:
+        wa = 1.0  # [x, y, z] - p: the constant is a point, the result the displacement from p to it
+    w = None if wa is None or wb is None else (wa + wb if e.op == "+" else wa - wb)
+    base = a.type if a.type.kind == point else b.type
+    kind = tangent if w == 0 else point
+    return ValueType(kind, base.count, base.dim, base.resources, False), (1.0 if w == 0 else w)
 
 
 def _binop(e: ast.BinOp, ctx):
-    a, b = infer(e.left, ctx), infer(e.right, ctx)
+    a, b = _partial(e.left, ctx), _partial(e.right, ctx)
     if a is None or b is None:
         return None
+    weight = 1.0
     if e.op in "*/":
         if e.op == "*" and a.type.is_scalar and not b.type.is_scalar:
             result = _scaled(b.type)
@@ -142,6 +201,21 @@ def _binop(e: ast.BinOp, ctx):
         if e.op == "/" and b.value is not None and any(v == 0 for v in b.value):
             ctx.report("non-finite", "division by zero", e.right.span)
             return None
+        # Scaling a point scales its weight (0.5 * (p + q) is a point again); by a
+        # non-constant factor the weight is unknown.
+        scalar_side, other = (a, b) if (e.op == "*" and a.type.is_scalar and not b.type.is_scalar) else (b, a)
+        k = scalar_side.value[0] if scalar_side.value is not None and len(scalar_side.value) == 1 else None
+        if k is not None and e.op == "/":
+            k = 1.0 / k
+        weight = _scale(_point_weight(other, ctx.scope), k) if _tangent(other.type.kind, ctx.scope) else 1.0
+    elif _tangent(a.type.kind, ctx.scope) or _tangent(b.type.kind, ctx.scope):
+        affine = _affine(e, a, b, ctx)
+        if affine is None:
+            ctx.report("type", f"cannot {'add' if e.op == '+' else 'subtract'} {b.type.describe()} "
+                       f"{'to' if e.op == '+' else 'from'} {a.type.describe()}", e.span,
+                       "both sides need the same kind and shape, or a position and a displacement")
+            return None
+        result, weight = affine
     else:
         result = add_types(a.type, b.type, ctx.scope)
         if result is None:
@@ -153,7 +227,7 @@ def _binop(e: ast.BinOp, ctx):
     if value is not None and not all(math.isfinite(v) for v in value):
         ctx.report("non-finite", f"{ctx.fmt(e)} is not finite", e.span)
         return None
-    return TypedRef(e.op, result, (a, b), value=value, span=e.span)
+    return TypedRef(e.op, result, (a, b), value=value, span=e.span, weight=weight)
 
 
 def _scaled(t: ValueType) -> ValueType:

@@ -42,6 +42,10 @@ class TypedRef:
     transform: TypedTransform | None = None
     controller: "TypedController | None" = None
     span: Span = field(default_factory=Span.none, compare=False)
+    # For a value in a point space (one with a tangent space: Position, ImagePosition,
+    # Orientation), the sum of the weights of the points combined into it: 1 for a point,
+    # 2 for p + q, None when a weight is not a constant. Only a weight of 1 is a point.
+    weight: float | None = field(default=1.0, compare=False)
 
 
 @dataclass(frozen=True)
