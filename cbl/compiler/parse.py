@@ -4,23 +4,24 @@ syntax errors turned into located diagnostics (never raw Lark exceptions).
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
-from importlib import resources
 
-from lark import Lark, Token, Transformer
+from lark import Lark, Token, Transformer, Tree
 from lark.exceptions import UnexpectedInput, VisitError
 
-from cbl.compiler import ast
-from cbl.compiler.diagnostics import Diagnostic, error
+from cbl.compiler import ast, tables
+from cbl.compiler.depth import split_too_deep
+from cbl.compiler.diagnostics import Diagnostic, Label, error
+from cbl.compiler.recover import DECLARED, STATEMENT_KEYWORDS, recover
+from cbl.errors import CompileError
 
 # Unicode spellings of the thesis's notation and their ASCII tokens.
 _GREEK = {"φ": "phi", "ϕ": "phi", "σ": "sigma", "τ": "tau", "π": "pi", "θ": "theta",
           "κ": "kappa", "Ξ": "Xi", "γ": "gamma"}
 _GREEK_RE = re.compile("|".join(_GREEK))
 
-STATEMENT_KEYWORDS = ("use", "const", "contact", "def", "class", "objective", "run", "scene",
-                      "kind", "space", "resource", "set", "potential", "sensor", "effector")
 
 
 def normalize_name(name: str) -> str:
@@ -33,15 +34,13 @@ def normalize_name(name: str) -> str:
 
 @functools.lru_cache(maxsize=1)
 def parser() -> Lark:
-    """The Lark LALR parser; its tables are cached on disk by Lark (``cache=True``)."""
-    grammar = resources.files("cbl").joinpath("grammar.lark").read_text(encoding="utf-8")
-    return Lark(grammar, parser="lalr", lexer="contextual", propagate_positions=True,
-                maybe_placeholders=True, cache=True)
+    """The Lark LALR parser, from the tables shipped in the package (``tables.py``: JSON, never a
+    pickle from a shared directory)."""
+    return tables.load_parser()
 
 
-class ParseFailed(Exception):
-    def __init__(self, diagnostics: list[Diagnostic]):
-        self.diagnostics = diagnostics
+class ParseFailed(CompileError):
+    """The text does not parse; ``diagnostics`` holds every syntax error found."""
 
 
 def parse(text: str, path: str = "<input>") -> ast.Module:
@@ -54,15 +53,37 @@ def parse(text: str, path: str = "<input>") -> ast.Module:
     >>> m.statements[0].name, m.statements[0].value.value
     ('k_f', 2.0)
     """
+    module, diags, _ = parse_recovering(text, path)
+    if diags:
+        raise ParseFailed(diags)
+    return module
+
+
+def parse_recovering(text: str, path: str = "<input>") -> tuple[ast.Module, list[Diagnostic], set[str]]:
+    """Parse what can be parsed: the module of every statement that parses, one diagnostic per
+    statement that does not, and the names those broken statements declare (so that their uses
+    are not reported again as unknown)."""
     empty = _empty_patterns(text, path)
-    if empty:
-        raise ParseFailed(empty + _collect_errors(_blank_lines(text, [d.span.line for d in empty]), path,
-                                                  allow_none=True))
+    source = _blank_lines(text, [d.span.line for d in empty]) if empty else text
+    broken: set[str] = {m.group(1) for m in _EMPTY_CLASS.finditer(text)}
     try:
-        tree = parser().parse(text)
+        statements, diags = parser().parse(source).children, []
     except UnexpectedInput:
-        raise ParseFailed(_collect_errors(text, path)) from None
-    return ast.Module(path, _build(tree, path), text)
+        statements, diags, more = recover(source, path, parser(), _syntax_diagnostic)
+        broken |= more
+        if not diags and not empty:  # the pieces parse apart but not together: report the whole file
+            diags = _collect_errors(source, path)
+    statements, deep = split_too_deep(statements, path)
+    for d in deep:
+        broken |= _declared_names(source, d.span)
+    module = ast.Module(path, _build(Tree("start", statements), path), text)
+    return module, empty + diags + deep, broken
+
+
+def _declared_names(text: str, span: ast.Span) -> set[str]:
+    line_start = text.rfind("\n", 0, span.start) + 1
+    m = DECLARED.match(text, line_start)
+    return {m.group(1)} if m else set()
 
 
 _EMPTY_CLASS = re.compile(r"^([ \t]*class[ \t]+\S+[ \t]*=)[ \t]*(#.*)?$", re.M)
@@ -92,16 +113,22 @@ def parse_expr(text: str, path: str = "<expr>") -> ast.Expr:
     >>> type(parse_expr("phi_p|tau_p(r1)^sigma_p(r1)")).__name__
     'Primitive'
     """
+    first = re.match(r"\s*([A-Za-z_]\w*)", text)
+    if first and first.group(1) in STATEMENT_KEYWORDS and first.group(1) != "contact":
+        word = first.group(1)
+        raise ParseFailed([error("syntax", f"--expr takes a controller expression, not a '{word}' statement",
+                                 ast.Span(path, 1, first.start(1) + 1, 1, first.end(1) + 1, first.start(1),
+                                          first.end(1)),
+                                 f"drop '{word}': --expr '{text[first.end(1):].strip()}'")])
     try:
         module = parse("run " + text, path) if text.strip() else None
     except ParseFailed as exc:
-        import dataclasses
-
-        raise ParseFailed([dataclasses.replace(d, span=_shift_span(d.span, -4)) for d in exc.diagnostics]) from None
+        raise ParseFailed([_shift_diagnostic(d, -4) for d in exc.diagnostics]) from None
     if module is None or len(module.statements) != 1 or not isinstance(module.statements[0], ast.RunStep) \
             or module.statements[0].until is not None or module.statements[0].timeout_s is not None \
             or module.statements[0].holding is not None or module.statements[0].duration_s is not None:
-        raise ParseFailed([error("syntax", "expected exactly one controller expression",
+        raise ParseFailed([error("syntax", "--expr takes one controller expression; until, while, timeout "
+                                 "and for belong to a run step in a file",
                                  ast.Span(path, 1, 1, 1, max(2, len(text) + 1)))])
     return _shift(module.statements[0].controller, -4)
 
@@ -359,8 +386,6 @@ def _join(a: ast.Span, b: ast.Span) -> ast.Span:
 
 def _shift(node, delta: int):
     """Shift spans of a node parsed on a prefixed line (``run ``) back by ``delta`` columns."""
-    import dataclasses
-
     if isinstance(node, tuple):
         return tuple(_shift(x, delta) for x in node)
     if not dataclasses.is_dataclass(node) or isinstance(node, ast.Span):
@@ -375,6 +400,11 @@ def _shift(node, delta: int):
     return dataclasses.replace(node, **changes)
 
 
+def _shift_diagnostic(d: Diagnostic, delta: int) -> Diagnostic:
+    labels = tuple(Label(_shift_span(x.span, delta), x.message) for x in d.labels)
+    return dataclasses.replace(d, span=_shift_span(d.span, delta), labels=labels)
+
+
 def _shift_span(s: ast.Span, delta: int) -> ast.Span:
     if s.line == 0:
         return s
@@ -383,4 +413,4 @@ def _shift_span(s: ast.Span, delta: int) -> ast.Span:
                     max(0, s.end + delta))
 
 
-from cbl.compiler.syntax_errors import _collect_errors, _point  # noqa: E402  (uses parser())
+from cbl.compiler.syntax_errors import _collect_errors, _point, _syntax_diagnostic  # noqa: E402  (uses parser())
