@@ -348,9 +348,140 @@ class EffectorDecl:
     span: Span = _span()
 
 
+# ---- action schemas (eq. 6.1, 6.15-6.23, 7.19-7.26) -------------------------------------------
+
+
+@dataclass(frozen=True)
+class SchemaName:
+    """A class named inside a schema (``reach``), with where it was written."""
+
+    name: str
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class BitState:
+    """An abstract state written as eq. 6.21 prints it (``011``: the last class first)."""
+
+    bits: str
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class SchemaClasses:
+    """``classes track, reach, grasp``: the classes R of the schema in bit order (eq. 6.21, 7.21)."""
+
+    names: tuple[SchemaName, ...]
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class PolicyRule:
+    """``001 -> reach``: one entry pi'(s') = R of the abstract policy (eq. 6.2, 7.22)."""
+
+    state: BitState
+    cls: SchemaName
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class SchemaPolicy:
+    """``policy 000 -> track, 001 -> reach``: the abstract policy pi'."""
+
+    rules: tuple[PolicyRule, ...]
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class SchemaAbsorbing:
+    """``absorbing 111``: the states that end a trial (Table 6.2, step 10)."""
+
+    states: tuple[BitState, ...]
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class SchemaStart:
+    """``start 000``: the state a trial starts in (every bit clear when not written)."""
+
+    state: BitState
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class ContextFeatureDecl:
+    """``centroid = sigma_cent3(cam_l, cam_r) scale 0.05``: one feature of the context c, a
+    sensor transform read once the first action has converged (section 7.2.3)."""
+
+    name: str
+    sensor: "Expr"
+    scale: float | None
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class SchemaContext:
+    """``context f1 = ..., f2 = ...``: the context features in the order of c."""
+
+    features: tuple[ContextFeatureDecl, ...]
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class SchemaGraded:
+    """``graded grasp 0.002``: the class's outcome is graded by its error e at convergence,
+    1 / (1 + e / e0) (section 7.2.3)."""
+
+    cls: SchemaName
+    e0: float
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class ParamRangeDecl:
+    """``theta in [0, pi / 2]``: a real parameter of an instantiation and its closed range."""
+
+    name: str
+    low: "Expr"
+    high: "Expr"
+    span: Span = _span()
+
+
+@dataclass(frozen=True)
+class SchemaInstance:
+    """``reach <- [label:] step then step ... [with p in [lo, hi], ...]``: one member template of
+    g^{-1}(reach) (eq. 6.6). Several steps make a macro action counted as one action (section
+    5.5.3); each step is a ``run`` step without the keyword."""
+
+    cls: SchemaName
+    label: str | None
+    steps: tuple[RunStep, ...]
+    params: tuple[ParamRangeDecl, ...]
+    span: Span = _span()
+
+
+SchemaEntry = Union[SchemaClasses, SchemaPolicy, SchemaAbsorbing, SchemaStart, SchemaContext, SchemaGraded,
+                    SchemaInstance]
+
+
+@dataclass(frozen=True)
+class SchemaDecl:
+    """``schema NAME { entries }``: an action schema S = <S', A', pi', T'> (eq. 6.1). T' is not
+    written: it is the default of eq. 7.24 for every schema. Entries keep their source order."""
+
+    name: str
+    entries: tuple[SchemaEntry, ...]
+    span: Span = _span()
+    name_span: Span = _span()
+
+    def of(self, kind: type) -> tuple:
+        """The entries of one kind, in source order."""
+        return tuple(e for e in self.entries if isinstance(e, kind))
+
+
 Statement = Union[Use, SceneDecl, ConstDecl, ContactDecl, DefDecl, ClassDecl, ObjectiveDecl,
                   RunStep, KindDecl, SpaceDecl, ResourceDecl, SetDecl, PotentialDecl, SensorDecl,
-                  EffectorDecl]
+                  EffectorDecl, SchemaDecl]
 
 
 @dataclass(frozen=True)

@@ -51,6 +51,7 @@ class CheckResult:
     objectives: dict[str, TypedController] = field(default_factory=dict)
     classes: dict = field(default_factory=dict)
     scene: str | None = None
+    schemas: dict = field(default_factory=dict)  # name -> TypedSchema (cbl.compiler.schema_check)
 
     @property
     def ok(self) -> bool:
@@ -545,7 +546,16 @@ def check_classes(module, ctx: Ctx, result: CheckResult):
         check_class_overlaps(compiled, ctx)
 
 
-PASSES = (check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes)
+def check_schemas(module, ctx: Ctx, result: CheckResult):
+    """Action schemas (eq. 6.1, 6.15-6.23): the rules live in ``cbl.compiler.schema_check``, which
+    needs the overlap decision, which needs this module (imported here as check_classes does)."""
+    from cbl.compiler.schema_check import check_schemas as run
+
+    run(module, ctx, result)
+
+
+PASSES = (check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes,
+          check_schemas)
 
 
 def check_module(module: ast.Module, vocab: Scope, user_files: set[str] | None = None,

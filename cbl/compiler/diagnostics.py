@@ -45,6 +45,13 @@ CODES: dict[str, str] = {
     "io": "a file that cannot be read (missing, a directory, no permission)",
     "usage": "a command line that cbl cannot act on",
     "too-deep": "an expression nested deeper than the front end's limit (cbl.compiler.depth.LIMIT)",
+    "schema-structure": "a schema entry missing, repeated or naming what is not there (classes, absorbing, start, graded)",
+    "schema-overlap": "two classes of one schema share a controller (eq. 6.15: a schema's classes are disjoint)",
+    "schema-instance": "an instantiation outside the class it is listed under (eq. 6.17), or two with one key",
+    "schema-state": "an abstract state that is not a bit string of the schema's width (eq. 6.21)",
+    "schema-policy": "the abstract policy names an unknown class, misses a reachable state, or has an unreachable entry",
+    "schema-range": "a parameter range that is not finite and non-empty, or a parameter declared twice or unused",
+    "schema-context": "a context entry that is not a sensor transform of declared resources (section 7.2.3)",
     "internal": "a bug in cbl",
 }
 

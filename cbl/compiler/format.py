@@ -58,11 +58,15 @@ def fmt_module(module: ast.Module, style: str = ASCII) -> str:
     pos = 0
     for st in module.statements:
         lines += _gap_lines(src[pos:st.span.start], at_start=pos == 0, at_end=False)
-        text = p.stmt(st)
         end = st.span.end
         rest = src[end:].split("\n", 1)[0]
         if re.match(r"[ \t]*#", rest):
             end += len(rest)  # the comment trailing the statement's last line is its own
+        if isinstance(st, ast.SchemaDecl):  # a block: one entry a line (schema_lines)
+            lines += schema_lines(p, st, src, rest.strip() if end > st.span.end else None)
+            pos = end
+            continue
+        text = p.stmt(st)
         is_class = isinstance(st, ast.ClassDecl)
         atomic_src = (st.pattern_span.start, st.pattern_span.end) if is_class else None
         atomic_out = (len(text) - len(st.pattern), len(text)) if is_class else None
@@ -105,7 +109,7 @@ def _is_statement(node) -> bool:
 
 _STATEMENT_NAMES = {"Use", "SceneDecl", "ConstDecl", "ContactDecl", "DefDecl", "ClassDecl",
                     "ObjectiveDecl", "RunStep", "KindDecl", "SpaceDecl", "ResourceDecl", "SetDecl",
-                    "PotentialDecl", "SensorDecl", "EffectorDecl"}
+                    "PotentialDecl", "SensorDecl", "EffectorDecl", "SchemaDecl"}
 
 
 class _Printer:
@@ -273,7 +277,76 @@ class _Printer:
             return f"sensor {self.name(st.name)}({_params(st.params)}) -> {_space(st.range)}"
         if k == "EffectorDecl":
             return f"effector {self.name(st.name)}({_params(st.params)}) : {_space(st.rows)} -> {_space(st.output)}"
+        if k == "SchemaDecl":
+            inner = ["    " + self.schema_entry(x) for x in st.entries]
+            return "\n".join([f"schema {st.name} {{", *inner, "}"])
         raise TypeError(f"cannot format {k}")
+
+    # action schemas (eq. 6.1): one entry a line ----------------------------------------------
+    def arrow(self, text: str) -> str:
+        if self.style == UNICODE:
+            return {"->": "→", "<-": "←", "in": "∈"}[text]
+        return text
+
+    def run_clauses(self, st: ast.RunStep) -> str:
+        """A step as ``run`` prints it, without the keyword (an instantiation's step)."""
+        return self.stmt(st)[len("run "):]
+
+    def schema_entry(self, en) -> str:
+        e = lambda x: self.expr(x, 1)  # noqa: E731
+        if isinstance(en, ast.SchemaClasses):
+            return "classes " + ", ".join(n.name for n in en.names)
+        if isinstance(en, ast.SchemaPolicy):
+            return "policy " + ", ".join(f"{r.state.bits} {self.arrow('->')} {r.cls.name}" for r in en.rules)
+        if isinstance(en, ast.SchemaAbsorbing):
+            return "absorbing " + ", ".join(b.bits for b in en.states)
+        if isinstance(en, ast.SchemaStart):
+            return f"start {en.state.bits}"
+        if isinstance(en, ast.SchemaContext):
+            feats = [f"{self.name(f.name)} = {e(f.sensor)}" + ("" if f.scale is None else f" scale {number_text(f.scale)}")
+                     for f in en.features]
+            return "context " + ", ".join(feats)
+        if isinstance(en, ast.SchemaGraded):
+            return f"graded {en.cls.name} {number_text(en.e0)}"
+        if isinstance(en, ast.SchemaInstance):
+            text = f"{en.cls.name} {self.arrow('<-')} " + (f"{self.name(en.label)}: " if en.label else "")
+            text += " then ".join(self.run_clauses(st) for st in en.steps)
+            if en.params:
+                text += " with " + ", ".join(f"{self.name(r.name)} {self.arrow('in')} [{self.expr(r.low, 1)}, "
+                                             f"{self.expr(r.high, 1)}]" for r in en.params)
+            return text
+        raise TypeError(f"cannot format {type(en).__name__}")
+
+
+def schema_lines(p: "_Printer", st: ast.SchemaDecl, src: str, trailing: str | None) -> list[str]:
+    """A schema block for ``cbl fmt``: ``schema NAME {``, each entry on its own line indented
+    ``layout.INDENT`` (wrapped and with its comments, as a statement is), ``}``. Comments between
+    entries stay where they were; ``trailing`` is the comment after the closing brace."""
+    pad = " " * layout.INDENT
+    brace = src.index("{", st.name_span.end)
+    head = f"schema {p.name(st.name)} {{"
+    pos = brace + 1
+    rest = src[pos:].split("\n", 1)[0]
+    if re.match(r"[ \t]*#", rest) and (not st.entries or st.entries[0].span.start > pos + len(rest)):
+        head += "  " + rest.strip()
+        pos += len(rest)
+    out = [head]
+    for i, en in enumerate(st.entries):
+        out += [pad + g if g else g for g in _gap_lines(src[pos:en.span.start], at_start=i == 0, at_end=False)]
+        text = p.schema_entry(en)
+        end = en.span.end
+        rest = src[end:].split("\n", 1)[0]
+        if re.match(r"[ \t]*#", rest):
+            end += len(rest)
+        src_toks, comments = layout.lex(src, en.span.start, end)
+        out_toks, _ = layout.lex(text, 0, len(text))
+        attached = layout.attach(src, src_toks, comments, out_toks)
+        out += [pad + g if g else g for g in layout.layout(text, out_toks, attached)]
+        pos = end
+    closing = st.span.end - 1
+    out += [pad + g if g else g for g in _gap_lines(src[pos:closing], at_start=not st.entries, at_end=True)]
+    out.append("}" + (f"  {trailing}" if trailing else ""))
+    return out
 
 
 def _params(params) -> str:
@@ -345,7 +418,41 @@ def fmt_latex_statement(st) -> str | None:
                                                                               for ch in st.pattern))
     if isinstance(st, ast.RunStep):
         return p.expr(st.controller, 0)
+    if isinstance(st, ast.SchemaDecl):
+        return latex_schema(st)
     return None
+
+
+def latex_schema(st: ast.SchemaDecl) -> str:
+    r"""A schema in the thesis's notation, one line each: the tuple (eq. 6.1, 7.25), the classes
+    in bit order as the bit vector b'(s') (eq. 6.21, 7.21), pi' (eq. 7.22), the absorbing
+    states, the context, and each instantiation as a member of g^{-1}(R) (eq. 6.6) with its
+    parameter ranges (``	riangleright`` joins the steps of a macro action)."""
+    p = _Printer(LATEX)
+    sub = _latex_escape(st.name[2:] if st.name.startswith("S_") else st.name)
+    cls = lambda n: r"R_{%s}" % _latex_escape(n)  # noqa: E731
+    out = [r"\mathcal{S}_{%s} = \langle S', A', \pi', T' \rangle" % sub]
+    for en in st.entries:
+        if isinstance(en, ast.SchemaClasses):
+            names = [n.name for n in en.names]
+            out.append(r"R = \{%s\}, \quad b'(s') = %s" % (", ".join(cls(n) for n in names),
+                                                             " ".join(r"p'(%s)" % cls(n) for n in reversed(names))))
+        elif isinstance(en, ast.SchemaPolicy):
+            out += [r"\pi'(%s) = %s" % (r.state.bits, cls(r.cls.name)) for r in en.rules]
+        elif isinstance(en, ast.SchemaAbsorbing):
+            out.append(r"\text{absorbing: } %s" % ", ".join(b.bits for b in en.states))
+        elif isinstance(en, ast.SchemaStart):
+            out.append(r"s'_0 = %s" % en.state.bits)
+        elif isinstance(en, ast.SchemaContext):
+            out.append(r"c = \langle %s \rangle" % ", ".join(p.expr(f.sensor, 1) for f in en.features))
+        elif isinstance(en, ast.SchemaGraded):
+            out.append(r"e_0(%s) = %s" % (cls(en.cls.name), number_text(en.e0)))
+        elif isinstance(en, ast.SchemaInstance):
+            body = r" \triangleright ".join(p.expr(x.controller, 1) for x in en.steps)
+            ranges = ", ".join(r"%s \in [%s, %s]" % (p.name(r.name), p.expr(r.low, 1), p.expr(r.high, 1))
+                               for r in en.params)
+            out.append(r"%s \in g^{-1}(%s)" % (body, cls(en.cls.name)) + (r", \quad " + ranges if ranges else ""))
+    return "\n".join(out)
 
 
 # ---- tokens of the canonical, fully expanded form (the alphabet Xi of eq. 3.33) --------------

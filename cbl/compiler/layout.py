@@ -125,7 +125,7 @@ def attach(text: str, source: list[Tok], comments, canonical: list[Tok]) -> dict
 
 # ---- layout ---------------------------------------------------------------------------------
 
-_CLAUSES = {"until", "while", "timeout", "for"}
+_CLAUSES = {"until", "while", "timeout", "for", "then", "with"}  # then, with: schema instantiations
 _OPEN, _CLOSE = set("([{"), set(")]}")
 _OPERATORS = {"<|", "+-", "&", "*", "/", "+", "-", "="}
 _NEVER = 10**9

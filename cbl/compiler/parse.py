@@ -375,6 +375,65 @@ class _ToAst(Transformer):
         return ast.VirtualContact(c[0], self._s(meta))
 
 
+    # action schemas (eq. 6.1): see ast.SchemaDecl
+    def schema_decl(self, meta, c):
+        name = c[0]
+        return ast.SchemaDecl(normalize_name(name), tuple(c[1:]), self._s(meta), _tok_span(self.path, name))
+
+    def schema_name(self, meta, c):
+        return ast.SchemaName(str(c[0]), self._s(meta))
+
+    def bit_state(self, meta, c):
+        return ast.BitState(str(c[0]), self._s(meta))
+
+    def schema_classes(self, meta, c):
+        return ast.SchemaClasses(tuple(c), self._s(meta))
+
+    def policy_rule(self, meta, c):
+        return ast.PolicyRule(c[0], c[2], self._s(meta))
+
+    def schema_policy(self, meta, c):
+        return ast.SchemaPolicy(tuple(c), self._s(meta))
+
+    def schema_absorbing(self, meta, c):
+        return ast.SchemaAbsorbing(tuple(c), self._s(meta))
+
+    def schema_start(self, meta, c):
+        return ast.SchemaStart(c[0], self._s(meta))
+
+    def schema_context(self, meta, c):
+        return ast.SchemaContext(tuple(c), self._s(meta))
+
+    def context_feature(self, meta, c):
+        return ast.ContextFeatureDecl(normalize_name(c[0]), c[1], c[2], self._s(meta))
+
+    def context_scale(self, meta, c):
+        return float(c[0]) if c and c[0] is not None else None
+
+    def schema_graded(self, meta, c):
+        return ast.SchemaGraded(c[0], float(c[1]), self._s(meta))
+
+    def schema_instance(self, meta, c):
+        cls, rest = c[0], c[1:]
+        label = normalize_name(rest[0]) if isinstance(rest[0], Token) else None
+        steps, params = rest[-2], rest[-1]
+        return ast.SchemaInstance(cls, label, steps, params, self._s(meta))
+
+    def inst_steps(self, meta, c):
+        return tuple(c)
+
+    def inst_step(self, meta, c):
+        controller, until, holding, (kind, seconds) = c
+        return ast.RunStep(controller, until, seconds if kind == "timeout" else None, self._s(meta),
+                           holding, seconds if kind == "for" else None)
+
+    def inst_params(self, meta, c):
+        return tuple(x for x in c if x is not None)
+
+    def param_range(self, meta, c):
+        return ast.ParamRangeDecl(normalize_name(c[0]), c[1], c[2], self._s(meta))
+
+
 
 def left_span(node) -> ast.Span:
     return getattr(node, "span", ast.Span.none())

@@ -17,7 +17,7 @@ from lark.exceptions import UnexpectedInput
 from cbl.compiler import ast
 from cbl.compiler.diagnostics import Diagnostic, Label
 
-STATEMENT_KEYWORDS = ("use", "const", "contact", "def", "class", "objective", "run", "scene",
+STATEMENT_KEYWORDS = ("use", "const", "contact", "def", "class", "objective", "run", "schema", "scene",
                       "kind", "space", "resource", "set", "potential", "sensor", "effector")
 _STATEMENT_START = re.compile(r"^[ \t]*(%s)\b" % "|".join(STATEMENT_KEYWORDS), re.M)
 # The name a declaration introduces, so that uses of it are not also reported as unknown.

@@ -38,7 +38,7 @@ _TOKEN_WORDS = {
     "COMMA": "','", "EQUAL": "'='", "VBAR": "'|'", "CIRCUMFLEX": "'^'", "COLON": "':'",
     "SUBJECT_TO": "'<|'", "PLUS_MINUS": "'+-'", "AND": "'&'", "PLUS": "'+'", "MINUS": "'-'",
     "MUL_OP": "'*'", "ARROW": "'->'", "QUANT": "a quantifier (+ * ?)", "EACH": "'each'",
-    "PATTERN_TEXT": "a pattern", "CONVERGED": "'converged'", "$END": "the end of the file",
+    "PATTERN_TEXT": "a pattern", "CONVERGED": "'converged'", "_LARROW": "'<-'", "$END": "the end of the file",
 }
 _CATEGORY_OF = {"POTENTIAL": "potential", "SENSOR": "sensor transform",
                 "EFFECTOR": "effector transform", "DEFINED": "defined controller"}
@@ -52,14 +52,14 @@ def _describe(tok_type: str) -> str:
     return tok_type
 
 
-_STATEMENT_TOKENS = {"_USE", "_CONST", "_CONTACT", "_DEF", "_CLASS", "_OBJECTIVE", "_RUN", "_SCENE", "_KIND",
+_STATEMENT_TOKENS = {"_USE", "_CONST", "_CONTACT", "_DEF", "_CLASS", "_OBJECTIVE", "_RUN", "_SCHEMA", "_SCENE", "_KIND",
                      "_SPACE", "_RESOURCE", "_SET", "_POTENTIAL", "_SENSOR", "_EFFECTOR", "$END"}
 _CLAUSE_TOKENS = ("_UNTIL", "_WHILE", "_TIMEOUT", "_FOR")
 _OPERATOR_TOKENS = ("SUBJECT_TO", "AND", "PLUS", "MINUS", "MUL_OP", "PLUS_MINUS")
 _FIRST = ("RPAR", "RSQB", "RBRACE", "COMMA", "EQUAL", "VBAR", "CIRCUMFLEX", "LPAR", "LSQB", "LBRACE",
           "POTENTIAL", "SENSOR", "EFFECTOR", "DEFINED", "NAME", "NUMBER", "INT", "STRING", "CONVERGED")
 # Every keyword a user may mistype, for "did you mean" on an unexpected word.
-KEYWORDS = ("use", "const", "contact", "def", "class", "objective", "run", "scene", "kind", "space",
+KEYWORDS = ("use", "const", "contact", "def", "class", "objective", "run", "schema", "scene", "kind", "space",
             "resource", "set", "potential", "sensor", "effector", "until", "while", "timeout", "for",
             "converged", "each")
 
@@ -167,7 +167,7 @@ def _mistake_span(exc, text: str, path: str) -> ast.Span:
     return span
 
 
-_RESERVED = {"use", "const", "def", "class", "objective", "run", "scene", "kind", "space", "resource", "set",
+_RESERVED = {"use", "const", "def", "class", "objective", "run", "schema", "scene", "kind", "space", "resource", "set",
              "potential", "sensor", "effector", "until", "while", "timeout", "for", "converged"}
 
 
