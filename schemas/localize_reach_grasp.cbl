@@ -22,3 +22,64 @@ class grasp = Xi* ( pi_g|A*^Xi* | pi_sgx|A*^Xi* | pi_rgtheta|A*^Xi* ) Xi*
 class hold = pi_gf|A*
 # eq. 7.18: a position controller subject to the grasp force controller.
 class transport = phi_p|tau_p(A*)^sigma_p(A*)(_) <| pi_gf|A*
+
+# ---- the schemas of section 7.2.2 ----------------------------------------------------------------
+# The steps are those of programs/localize_reach_grasp.cbl with the right hand's three contacts
+# (section 7.3: one hand, a three-contact opposition space): the open hand rides as the reach's
+# superior, the grasp is a macro action (section 5.5.3) that closes the fingers (the arm held by a
+# posture) and then slides to a grasp; the close is in class close, which neither schema lists,
+# so the grasp's bit is the slide's.
+objective tracked = phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))
+objective opposed3 = phi_fr^sigma_fr(r1, r2, r3)
+objective grasped3 = phi_fr^sigma_fr(r1, r2, r3) & phi_mr^sigma_mr(r1, r2, r3)
+
+# S_lrg (eq. 7.25): localize, reach, grasp. pi'_lrg is eq. 7.22, T' the default of eq. 7.24.
+schema S_lrg {
+    classes track, reach, grasp  # R_lrg in bit order (eq. 7.21): track is bit 0
+    policy 000 -> track, 001 -> reach, 011 -> grasp
+    absorbing 111
+    # Read once the track has converged (section 7.2.3); a difference of 5 cm counts as 1.
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05, major = sigma_maj3(cam_l, cam_r) scale 0.05
+    # The grasp's outcome is 1 / (1 + e / e0) of its moment residual e [N m] at convergence.
+    graded grasp 0.002
+    track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
+    # The reach of section 7.3: orientation theta about the major axis, position kappa along it.
+    reach <- rmaj3_pmaj: pi_rmaj3|(r1, r2, r3)(theta)
+        <| pi_pmaj|({r1, r2, r3})(kappa)
+        <| pi_open|right_hand
+        until converged timeout 10 with theta in [0, pi / 2], kappa in [0, 1]
+    grasp <- close_slide:
+        pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r1)),
+        sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r2)),
+        sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
+        <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+        until opposed3 timeout 6 then pi_sgx|(r1, r2, r3) until grasped3 timeout 20
+}
+
+# S_lrght (eq. 7.26): localize, reach, grasp, hold and transport. pi'_lrght is eq. 7.23; the same
+# T' requires the grasp force controller to stay converged while the object is lifted.
+schema S_lrght {
+    classes track, reach, grasp, hold, transport  # R_lrg in bit order (eq. 7.21)
+    policy 00000 -> track, 00001 -> reach, 00011 -> grasp, 00111 -> hold, 01111 -> transport
+    absorbing 11111
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05, major = sigma_maj3(cam_l, cam_r) scale 0.05
+    graded grasp 0.002
+    track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
+    reach <- rmaj3_pmaj: pi_rmaj3|(r1, r2, r3)(theta)
+        <| pi_pmaj|({r1, r2, r3})(kappa)
+        <| pi_open|right_hand
+        until converged timeout 10 with theta in [0, pi / 2], kappa in [0, 1]
+    grasp <- close_slide:
+        pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r1)),
+        sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r2)),
+        sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
+        <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+        until opposed3 timeout 6 then pi_sgx|(r1, r2, r3) until grasped3 timeout 20
+    # eq. 7.17: squeeze with the grasp force controller.
+    hold <- pi_gf|(r1, r2, r3) until converged timeout 5
+    # eq. 7.18: carry the hand's contacts to a fixed point at height h [m] (world frame) with the
+    # grasp force controller superior. The point is a constant: a reference read from the hand or
+    # the object would move with them as they are lifted.
+    transport <- lift: phi_p|tau_p(right)^sigma_p(right)([0.45, -0.25, h]) <| pi_gf|(r1, r2, r3)
+        until converged timeout 10 with h in [1.1, 1.3]
+}
