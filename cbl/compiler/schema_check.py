@@ -89,7 +89,7 @@ class _SchemaChecker:
         self.check_policy_instances(rules, instantiations)
         graded = self.check_graded()
         context = self.check_context()
-        chain = self.walk(policy, rules, absorbing, start) if self.names and not self.errors else ()
+        chain = self.walk(policy, rules, absorbing, start) if self.names and policy else ()
         if self.errors or sum(d.is_error for d in self.ctx.diags) > errors_before:
             return None
         return TypedSchema(
@@ -221,7 +221,7 @@ class _SchemaChecker:
         """Follow pi' and T' (eq. 7.24) from the start; report where the walk breaks and the
         entries and absorbing states it never reaches."""
         state = 0 if start is None else start
-        chain, came_from = [], None
+        chain, came_from, errors_before = [], None, self.errors
         while True:
             chain.append(state)
             if state in absorbing:
@@ -245,6 +245,8 @@ class _SchemaChecker:
                            f"take a class whose bit is clear in {self.bits(state)}")
                 break
             came_from, state = rules[state], nxt
+        if self.errors > errors_before:
+            return tuple(chain)  # what the walk never reached follows from the break just reported
         seen = set(chain)
         for s, r in sorted(rules.items()):
             if s not in seen:
@@ -299,9 +301,9 @@ class _SchemaChecker:
                 ok = False
                 continue
             if low > high:
-                self.error("schema-range", f"parameter {r.name}: the range [{number_text(low)}, {number_text(high)}] "
-                           "is empty (its lower bound is above its upper bound)", r.span,
-                           f"write {r.name} in [{number_text(high)}, {number_text(low)}]")
+                self.error("schema-range", f"parameter {r.name}: the range [{low:.6g}, {high:.6g}] is empty (its lower "
+                           "bound is above its upper bound)", r.span, f"swap the bounds: {r.name} in "
+                           f"[{fmt(r.high)}, {fmt(r.low)}]")
                 ok = False
                 continue
             if r.name not in used:
@@ -346,6 +348,8 @@ class _SchemaChecker:
             last = i == len(en.steps) - 1
             if inside == [en.cls.name] or (not last and not inside):
                 continue
+            if len(inside) > 1 and en.cls.name in inside:
+                continue  # the classes overlap: reported once, at the classes (eq. 6.15)
             what = fmt(step.controller)
             if len(en.steps) > 1:
                 what = f"step {i + 1} of this macro action, {what},"
