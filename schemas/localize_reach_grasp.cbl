@@ -39,7 +39,8 @@ schema S_lrg {
     policy 000 -> track, 001 -> reach, 011 -> grasp
     absorbing 111
     # Read once the track has converged (section 7.2.3); a difference of 5 cm counts as 1.
-    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05, major = sigma_maj3(cam_l, cam_r) scale 0.05
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
+    context major = sigma_maj3(cam_l, cam_r) scale 0.05
     # The grasp's outcome is 1 / (1 + e / e0) of its moment residual e [N m] at convergence.
     graded grasp 0.002
     track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
@@ -62,7 +63,8 @@ schema S_lrght {
     classes track, reach, grasp, hold, transport  # R_lrg in bit order (eq. 7.21)
     policy 00000 -> track, 00001 -> reach, 00011 -> grasp, 00111 -> hold, 01111 -> transport
     absorbing 11111
-    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05, major = sigma_maj3(cam_l, cam_r) scale 0.05
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
+    context major = sigma_maj3(cam_l, cam_r) scale 0.05
     graded grasp 0.002
     track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
     reach <- rmaj3_pmaj: pi_rmaj3|(r1, r2, r3)(theta)

@@ -29,13 +29,18 @@ schema S_lrg_example {
     policy 000 -> localize, 001 -> reach, 011 -> grasp
     absorbing 111
     # The localize controller recovers the context: the object's location and shape.
-    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05, major = sigma_maj3(cam_l, cam_r) scale 0.05
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
+    context major = sigma_maj3(cam_l, cam_r) scale 0.05
     graded grasp 0.002
     localize <- pi_t|pan_tilt(sigma_cent2(cam_l)) until localized timeout 5
-    reach <- left_side: pi_rmaj2|(l1, l23)(pi / 2) <| pi_pmaj|({l1, l23})(0) until converged timeout 10
-    reach <- right_side: pi_rmaj2|(r1, r23)(pi / 2) <| pi_pmaj|({r1, r23})(0) until converged timeout 10
-    reach <- left_top: pi_rmaj2|(l1, l23)(pi / 2) <| pi_pmaj|({l1, l23})(1) until converged timeout 10
-    reach <- right_top: pi_rmaj2|(r1, r23)(pi / 2) <| pi_pmaj|({r1, r23})(1) until converged timeout 10
+    reach <- left_side: pi_rmaj2|(l1, l23)(pi / 2) <| pi_pmaj|({l1, l23})(0) until converged
+        timeout 10
+    reach <- right_side: pi_rmaj2|(r1, r23)(pi / 2) <| pi_pmaj|({r1, r23})(0) until converged
+        timeout 10
+    reach <- left_top: pi_rmaj2|(l1, l23)(pi / 2) <| pi_pmaj|({l1, l23})(1) until converged
+        timeout 10
+    reach <- right_top: pi_rmaj2|(r1, r23)(pi / 2) <| pi_pmaj|({r1, r23})(1) until converged
+        timeout 10
     grasp <- pi_sgx|(l1, l23) until grasped_l2 timeout 20
     grasp <- pi_sgx|(l1, l2, l3) until grasped_l3 timeout 20
     grasp <- pi_sgx|(r1, r23) until grasped_r2 timeout 20

@@ -341,7 +341,7 @@ def schema_lines(p: "_Printer", st: ast.SchemaDecl, src: str, trailing: str | No
         src_toks, comments = layout.lex(src, en.span.start, end)
         out_toks, _ = layout.lex(text, 0, len(text))
         attached = layout.attach(src, src_toks, comments, out_toks)
-        out += [pad + g if g else g for g in layout.layout(text, out_toks, attached)]
+        out += [pad + g if g else g for g in layout.layout(text, out_toks, attached, base=len(pad))]
         pos = end
     closing = st.span.end - 1
     out += [pad + g if g else g for g in _gap_lines(src[pos:closing], at_start=not st.entries, at_end=True)]

@@ -33,12 +33,12 @@ INDENT = 4
 
 _LEX = re.compile(r"""(?P<comment>\#[^\n]*)
                     | (?P<string>"[^"\n]*")
-                    | (?P<op><\||\+-|->)
+                    | (?P<op><\||\+-|->|<-)
                     | (?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)
                     | (?P<name>[A-Za-z_φϕστπθκΞγ][A-Za-z0-9_φϕστπθκΞγ]*)
                     | (?P<space>\s+)
                     | (?P<other>.)""", re.X)
-_OPS = {"◁": "<|", "±": "+-", "∧": "&", "·": "*", "→": "->"}
+_OPS = {"◁": "<|", "±": "+-", "∧": "&", "·": "*", "→": "->", "←": "<-", "∈": "in"}
 
 
 @dataclass(frozen=True)
@@ -187,11 +187,13 @@ def _short_groups(toks: list[Tok]) -> list[bool]:
     return out
 
 
-def _split(toks: list[Tok], ranks: list[int], lo: int, hi: int, first_indent: int) -> list[tuple[int, int]]:
-    """Token index ranges covering [lo, hi), one a line, that fit ``WIDTH`` where they can."""
+def _split(toks: list[Tok], ranks: list[int], lo: int, hi: int, first_indent: int,
+           base: int = 0) -> list[tuple[int, int]]:
+    """Token index ranges covering [lo, hi), one a line, that fit ``WIDTH`` where they can;
+    ``base`` columns precede every line (a schema's entries)."""
 
     def fits(a, b, indent):
-        return indent + toks[b - 1].end - toks[a].start <= WIDTH
+        return base + indent + toks[b - 1].end - toks[a].start <= WIDTH
 
     if hi - lo <= 1 or fits(lo, hi, first_indent):
         return [(lo, hi)]
@@ -209,12 +211,12 @@ def _split(toks: list[Tok], ranks: list[int], lo: int, hi: int, first_indent: in
             merged.append((a, b))
     lines: list[tuple[int, int]] = []
     for a, b in merged:
-        lines += _split(toks, ranks, a, b, first_indent if not lines else INDENT)
+        lines += _split(toks, ranks, a, b, first_indent if not lines else INDENT, base)
     return lines
 
 
 def layout(text: str, toks: list[Tok], comments: dict[int, list[Comment]], wrap: bool = True,
-           keep_gap: bool = True) -> list[str]:
+           keep_gap: bool = True, base: int = 0) -> list[str]:
     """The lines of one statement: canonical ``text`` lexed into ``toks``, with ``comments`` by
     the index of the token they follow. Own-line comments after the last token come out at
     column 0, where the next statement's leading comments are. The last token's trailing
@@ -232,7 +234,7 @@ def layout(text: str, toks: list[Tok], comments: dict[int, list[Comment]], wrap:
         start = i + 1
     lines: list[str] = []
     for a, b in segments:
-        for la, lb in _split(toks, ranks, a, b, 0 if not lines else INDENT):
+        for la, lb in _split(toks, ranks, a, b, 0 if not lines else INDENT, base):
             lines.append(("" if not lines else " " * INDENT) + text[toks[la].start:toks[lb - 1].end])
         own, trailed = [], False
         for c in comments.get(b - 1, []):
