@@ -31,7 +31,7 @@ import math
 from cbl.compiler import ast, refs
 from cbl.compiler.check import CheckResult, Ctx, _step_clauses_fit, check_executable
 from cbl.compiler.diagnostics import Label, error, warning
-from cbl.compiler.expand import expand
+from cbl.compiler.expand import Expansion, expand
 from cbl.compiler.format import fmt, number_text
 from cbl.compiler.names import did_you_mean
 from cbl.compiler.overlap import decide
@@ -368,7 +368,7 @@ class _SchemaChecker:
                        notes=(f"parameters bound for the test: {bound}",) if bound else ())
             return None
         steps = tuple(fmt(s)[len("run "):] for s in en.steps)
-        return TypedInstantiation(en.label or " then ".join(steps), steps, ranges, en)
+        return TypedInstantiation(en.label or " then ".join(steps), steps, ranges, en, convergence_pairs(expanded[-1]))
 
     def check_step(self, step: ast.RunStep):
         """A step checks as a ``run`` step does (check.check_steps); its expansion, or None."""
@@ -475,3 +475,30 @@ def _names_in(node) -> set[str]:
     if not dataclasses.is_dataclass(node) or isinstance(node, ast.Span):
         return set()
     return set().union(*(_names_in(getattr(node, f.name)) for f in dataclasses.fields(node)))
+
+
+def convergence_pairs(expanded) -> frozenset[tuple[str, str]]:
+    """The (potential, sensor transform) pairs of an expanded controller, the nested controllers
+    of its references included (the grasp inside pi_sgx), sensors as canonical text: what must be
+    converged with low error for it to be converged (eq. 6.18).
+
+    Example:
+        >>> from cbl.compiler.parse import parse_expr
+        >>> sorted(convergence_pairs(parse_expr("phi_p|tau_p(r1)^sigma_p(r1) <| phi_k|tau_k(right_arm)^sigma_k(right_arm)")))
+        [('phi_k', 'sigma_k(right_arm)'), ('phi_p', 'sigma_p(r1)')]
+    """
+    out: set[tuple[str, str]] = set()
+    stack = [expanded]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Expansion):
+            stack.append(node.body)  # the body is the call with its parameters bound
+        elif isinstance(node, tuple):
+            stack.extend(node)
+        elif isinstance(node, ast.Primitive):
+            if node.sensor is not None:
+                out.add((node.potential, fmt(node.sensor)))
+            stack.extend(node.references)
+        elif dataclasses.is_dataclass(node) and not isinstance(node, ast.Span):
+            stack.extend(getattr(node, f.name) for f in dataclasses.fields(node))
+    return frozenset(out)

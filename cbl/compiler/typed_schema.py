@@ -36,12 +36,16 @@ class TypedInstantiation:
             a macro action counted as one action (section 5.5.3).
         parameters: its real parameters in the order written.
         source: the entry it was checked from.
+        pairs: the (potential, sensor transform) pairs of its last step's expansion, sensors as
+            canonical text (``("phi_p", "sigma_p(pan_tilt)")``): the step converged when every
+            pair is converged with low error (eq. 6.18), which sets the class's bit.
     """
 
     key: str
     steps: tuple[str, ...]
     parameters: tuple[TypedRange, ...]
     source: ast.SchemaInstance = field(compare=False, repr=False)
+    pairs: frozenset[tuple[str, str]] = frozenset()
 
 
 @dataclass(frozen=True)
