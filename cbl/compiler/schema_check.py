@@ -368,7 +368,8 @@ class _SchemaChecker:
                        notes=(f"parameters bound for the test: {bound}",) if bound else ())
             return None
         steps = tuple(fmt(s)[len("run "):] for s in en.steps)
-        return TypedInstantiation(en.label or " then ".join(steps), steps, ranges, en, convergence_pairs(expanded[-1]))
+        last = expand(en.steps[-1].controller, self.ctx.scope, []) if values else expanded[-1]  # names unbound
+        return TypedInstantiation(en.label or " then ".join(steps), steps, ranges, en, convergence_objectives(last))
 
     def check_step(self, step: ast.RunStep):
         """A step checks as a ``run`` step does (check.check_steps); its expansion, or None."""
@@ -477,17 +478,19 @@ def _names_in(node) -> set[str]:
     return set().union(*(_names_in(getattr(node, f.name)) for f in dataclasses.fields(node)))
 
 
-def convergence_pairs(expanded) -> frozenset[tuple[str, str]]:
-    """The (potential, sensor transform) pairs of an expanded controller, the nested controllers
-    of its references included (the grasp inside pi_sgx), sensors as canonical text: what must be
-    converged with low error for it to be converged (eq. 6.18).
+def convergence_objectives(expanded) -> frozenset[str]:
+    """The objectives of an expanded controller: each primitive, the nested controllers of its
+    references included (the grasp inside pi_sgx), as canonical text without its effector. The
+    controller is converged when each has a low error (eq. 6.18); with the reference kept, the
+    grasp force controller's phi_f^sigma_f(T)(sigma_c(T)) is not the sliding grasp's
+    phi_f^sigma_f(T)(kappa_f * sigma_n(T)), which a (potential, sensor) pair could not tell apart.
 
     Example:
         >>> from cbl.compiler.parse import parse_expr
-        >>> sorted(convergence_pairs(parse_expr("phi_p|tau_p(r1)^sigma_p(r1) <| phi_k|tau_k(right_arm)^sigma_k(right_arm)")))
-        [('phi_k', 'sigma_k(right_arm)'), ('phi_p', 'sigma_p(r1)')]
+        >>> sorted(convergence_objectives(parse_expr("phi_p|tau_p(r1)^sigma_p(r1)([0, 0, 1]) <| phi_k|tau_k(right_arm)^sigma_k(right_arm)")))
+        ['phi_k^sigma_k(right_arm)', 'phi_p^sigma_p(r1)([0, 0, 1])']
     """
-    out: set[tuple[str, str]] = set()
+    out: set[str] = set()
     stack = [expanded]
     while stack:
         node = stack.pop()
@@ -497,7 +500,7 @@ def convergence_pairs(expanded) -> frozenset[tuple[str, str]]:
             stack.extend(node)
         elif isinstance(node, ast.Primitive):
             if node.sensor is not None:
-                out.add((node.potential, fmt(node.sensor)))
+                out.add(fmt(ast.Primitive(node.potential, None, node.sensor, node.references)))
             stack.extend(node.references)
         elif dataclasses.is_dataclass(node) and not isinstance(node, ast.Span):
             stack.extend(getattr(node, f.name) for f in dataclasses.fields(node))

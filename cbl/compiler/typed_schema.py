@@ -36,16 +36,17 @@ class TypedInstantiation:
             a macro action counted as one action (section 5.5.3).
         parameters: its real parameters in the order written.
         source: the entry it was checked from.
-        pairs: the (potential, sensor transform) pairs of its last step's expansion, sensors as
-            canonical text (``("phi_p", "sigma_p(pan_tilt)")``): the step converged when every
-            pair is converged with low error (eq. 6.18), which sets the class's bit.
+        objectives: the objectives of its last step (each primitive of the expansion, nested
+            controllers of references included, without its effector: canonical text such as
+            ``phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))``, parameters unbound). The step is
+            converged when every one has a low error (eq. 6.18), which sets the class's bit.
     """
 
     key: str
     steps: tuple[str, ...]
     parameters: tuple[TypedRange, ...]
     source: ast.SchemaInstance = field(compare=False, repr=False)
-    pairs: frozenset[tuple[str, str]] = frozenset()
+    objectives: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
