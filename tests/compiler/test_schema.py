@@ -9,11 +9,14 @@ import sys
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from cbl.compiler import ast
 from cbl.compiler.api import check_file, check_source
-from cbl.compiler.format import ASCII, UNICODE, fmt_latex_statement, fmt_module
+from cbl.compiler.format import ASCII, UNICODE, fmt, fmt_latex_statement, fmt_module
 from cbl.compiler.parse import ParseFailed, parse
+from strategies import expressions
 
 ROOT = Path(__file__).resolve().parents[2]
 SCHEMAS = sorted((ROOT / "schemas").glob("*.cbl"))
@@ -155,3 +158,47 @@ def test_cbl_check_reports_an_instantiation_in_the_wrong_class_with_both_sides()
     assert proc.returncode == 1
     assert "schemas.cbl:17:14: error[schema-instance]: pi_gf|(r1, r23) is in class hold, but is listed as an " \
            "instantiation of reach" in proc.stdout
+
+
+# ---- generated schemas ---------------------------------------------------------------------------
+
+
+_NAMES = st.sampled_from(["track", "reach", "grasp", "hold", "transport", "r_x", "c2"])
+_BITS = st.text("01", min_size=1, max_size=5)
+_NUM = st.floats(0, 10, allow_nan=False).map(lambda v: ast.Number(v))
+
+
+def _step():
+    until = st.one_of(st.none(), st.just(ast.Name("converged")), st.sampled_from(["tracked", "grasped"]).map(ast.Name))
+    return st.builds(lambda c, u, t: ast.RunStep(c, u, t), expressions(6), until,
+                     st.one_of(st.none(), st.floats(0.5, 30).map(lambda v: round(v, 2))))
+
+
+_ENTRY = st.one_of(
+    st.lists(_NAMES, min_size=1, max_size=4).map(lambda ns: ast.SchemaClasses(tuple(ast.SchemaName(n) for n in ns))),
+    st.lists(st.tuples(_BITS, _NAMES), min_size=1, max_size=3).map(
+        lambda rs: ast.SchemaPolicy(tuple(ast.PolicyRule(ast.BitState(b), ast.SchemaName(n)) for b, n in rs))),
+    st.lists(_BITS, min_size=1, max_size=2).map(lambda bs: ast.SchemaAbsorbing(tuple(ast.BitState(b) for b in bs))),
+    _BITS.map(lambda b: ast.SchemaStart(ast.BitState(b))),
+    st.builds(lambda n, s, k: ast.SchemaContext((ast.ContextFeatureDecl(n, ast.Transform("sigma_cent3", (
+        ast.ResourceName("cam_l"), ast.ResourceName("cam_r"))), k),)), st.sampled_from(["centroid", "axis"]),
+        st.none(), st.one_of(st.none(), st.floats(0.01, 5).map(lambda v: round(v, 3)))),
+    st.builds(lambda n, e: ast.SchemaGraded(ast.SchemaName(n), e), _NAMES, st.floats(1e-4, 1).map(lambda v: round(v, 5))),
+    st.builds(lambda n, label, steps, ps: ast.SchemaInstance(ast.SchemaName(n), label, tuple(steps), tuple(
+        ast.ParamRangeDecl(p, lo, hi) for p, lo, hi in ps)), _NAMES, st.one_of(st.none(), st.sampled_from(["m", "slide"])),
+        st.lists(_step(), min_size=1, max_size=2),
+        st.lists(st.tuples(st.sampled_from(["theta", "kappa"]), _NUM, _NUM), max_size=2, unique_by=lambda t: t[0])),
+)
+_SCHEMAS = st.builds(lambda name, entries: ast.SchemaDecl(name, tuple(entries)), st.sampled_from(["S", "S_lrg"]),
+                     st.lists(_ENTRY, max_size=6))
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(_SCHEMAS, min_size=1, max_size=2), st.sampled_from([ASCII, UNICODE]))
+def test_generated_schemas_round_trip_through_fmt(schemas, style):
+    """parse(fmt(x)) == x for generated schema declarations, and fmt is idempotent, in both spellings."""
+    text = "\n".join(fmt(s, style) for s in schemas) + "\n"
+    assert parse(text).statements == tuple(schemas), text
+    once = fmt_module(parse(text), style)
+    assert parse(once).statements == tuple(schemas), once
+    assert fmt_module(parse(once), style) == once
