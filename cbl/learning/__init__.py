@@ -7,6 +7,8 @@ Modules, in the order data flows:
     state           abstract states (eq. 6.18-6.22) and the underlying state the learner keeps
     instantiation   templates of an abstract action and the actions drawn from them (eq. 6.6)
     schema          the abstract schema <S', A', pi', T'> (eq. 6.1, 7.22-7.26)
+    from_cbl        a checked ``schema`` declaration lowered into it
+    abstract_state  f(s) of a checked schema from the objectives that hold (eq. 6.18-6.22)
     outcome         the value of one action (section 7.2.3)
     knn             P(success | s, c, a) by k nearest neighbours (section 7.2.3)
     pstar           P*(a | s, c), eq. 6.14, memoised
