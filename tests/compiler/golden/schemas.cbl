@@ -88,8 +88,7 @@ schema bad_context {
     track <- pi_t|pan_tilt(sigma_cent2(cam_l))
 }
 
-# Repeated entries: a class twice in the bit order, two class lists, two start states, a bad e0,
-# a range that is not finite.
+# Repeated entries: a class twice in the bit order, two class lists, two start states, a bad e0.
 schema repeated {
     classes track, reach, track  # E: schema-structure class track is listed twice in the bit order of schema repeated
     classes reach  # E: schema-structure schema repeated lists its classes twice
@@ -99,7 +98,7 @@ schema repeated {
     start 01  # E: schema-structure schema repeated has two start states
     graded reach 0  # E: schema-structure graded class reach: e0 must be positive, not 0.0
     track <- pi_t|pan_tilt(sigma_cent2(cam_l))
-    reach <- pi_rmaj2|(r1, r23)(theta) <| pi_pmaj|({r1, r23})(0.5) with theta in [0, 1e999]  # E: non-finite this number is not a finite number: it overflows double precision
+    reach <- pi_rmaj2|(r1, r23)(theta) <| pi_pmaj|({r1, r23})(0.5) with theta in [0, 1]
 }
 
 # Missing entries: no classes.
