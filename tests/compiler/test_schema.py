@@ -202,3 +202,18 @@ def test_generated_schemas_round_trip_through_fmt(schemas, style):
     once = fmt_module(parse(text), style)
     assert parse(once).statements == tuple(schemas), once
     assert fmt_module(parse(once), style) == once
+
+
+def test_cbl_fmt_prints_a_schema_in_latex_and_rewrites_it_in_unicode(tmp_path):
+    """`cbl fmt --latex` prints pi' lines; `cbl fmt --unicode` rewrites the file, which still checks clean."""
+    src = ROOT / "schemas" / "localize_reach_grasp_6_6_1.cbl"
+    proc = subprocess.run([sys.executable, "-m", "cbl", "fmt", "--latex", str(src)], capture_output=True, text=True,
+                          cwd=ROOT, timeout=120)
+    assert proc.returncode == 0 and r"\pi'(011) = R_{grasp}" in proc.stdout
+    copy = tmp_path / "example.cbl"
+    copy.write_text(src.read_text(encoding="utf-8"), encoding="utf-8")
+    proc = subprocess.run([sys.executable, "-m", "cbl", "fmt", "--unicode", str(copy)], capture_output=True, text=True,
+                          cwd=ROOT, timeout=120)
+    assert proc.returncode == 0 and "reach ← left_side: π_rmaj2" in copy.read_text(encoding="utf-8")
+    assert check_file(copy).diagnostics == []
+    assert parse(copy.read_text(encoding="utf-8")) == parse(src.read_text(encoding="utf-8"))
