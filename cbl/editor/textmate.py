@@ -25,7 +25,7 @@ GRAMMAR_PATH = Path(__file__).resolve().parents[2] / "editors" / "vscode" / "syn
 
 # Keywords that start a declaration or a step, and the rest (clauses and flags).
 _DECLARATION = ("use", "scene", "const", "contact", "def", "class", "objective", "kind", "space",
-                "resource", "set", "potential", "sensor", "effector")
+                "resource", "set", "potential", "sensor", "effector", "schema")
 _NOT_NAME = r"(?<![A-Za-z0-9_θκΞγ])"
 _END = r"(?![A-Za-z0-9_θκΞγ])"
 
@@ -67,7 +67,8 @@ def build_grammar() -> dict:
         ("constant.numeric.cbl", r"(?<![A-Za-z0-9_.])(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?"),
         ("keyword.operator.subject-to.cbl", r"<\||◁"),
         ("keyword.operator.plus-minus.cbl", r"\+-|±"),
-        ("keyword.operator.arrow.cbl", r"->|→"),
+        ("keyword.operator.arrow.cbl", r"->|→|<-|←"),
+        ("keyword.operator.membership.cbl", r"∈"),
         ("keyword.operator.and.cbl", r"&|∧"),
         ("keyword.operator.arithmetic.cbl", r"[+\-*/·]"),
         ("keyword.operator.composition.cbl", r"[|^]"),

@@ -23,7 +23,9 @@ CATEGORY = {"phi_": "entity.name.function.potential.cbl", "φ_": "entity.name.fu
 OPERATORS = {"<|": "keyword.operator.subject-to.cbl", "◁": "keyword.operator.subject-to.cbl",
              "+-": "keyword.operator.plus-minus.cbl", "±": "keyword.operator.plus-minus.cbl",
              "&": "keyword.operator.and.cbl", "∧": "keyword.operator.and.cbl",
-             "->": "keyword.operator.arrow.cbl", "→": "keyword.operator.arrow.cbl"}
+             "->": "keyword.operator.arrow.cbl", "→": "keyword.operator.arrow.cbl",
+             "<-": "keyword.operator.arrow.cbl", "←": "keyword.operator.arrow.cbl",
+             "∈": "keyword.operator.membership.cbl"}
 
 
 def test_shipped_grammar_is_the_one_built_from_the_sources():
