@@ -1,5 +1,6 @@
-"""``cbl graph``: pictures of a controller's composition, a program's steps, or the
-controller-state transitions of recorded runs (the thesis's Fig. 5.4).
+"""``cbl graph``: pictures of a controller's composition, a program's steps, an action schema's
+abstract states and policy (Fig. 6.2), or the controller-state transitions of recorded runs
+(the thesis's Fig. 5.4).
 
 DOT text always (stdout, or ``--out F.dot``); ``--out F.png`` or ``F.svg`` also draws it (with
 matplotlib, or Graphviz's ``dot`` where installed) and writes the DOT beside it as ``F.dot``.
@@ -18,6 +19,7 @@ from cbl.errors import UsageError
 from cbl.graph.controller import controller_graph, program_graph
 from cbl.graph.dot import to_dot
 from cbl.graph.draw import draw
+from cbl.graph.schema import schema_graph
 from cbl.graph.transitions import transition_graph
 from cbl.runtime.result import RunResult
 
@@ -26,6 +28,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     what = p.add_mutually_exclusive_group(required=True)
     what.add_argument("program", nargs="?", metavar="PROGRAM", help="a .cbl program: each run step's controller tree")
     what.add_argument("--expr", metavar="CONTROLLER", help="one controller's composition tree")
+    what.add_argument("--schema", nargs=2, metavar=("FILE", "NAME"), help="an action schema of a checked file: its "
+                      "abstract states and policy (Fig. 6.2)")
     what.add_argument("--run", nargs="+", metavar="RESULT", help="result.json files (or their folders) of cbl run: "
                       "the observed controller-state transitions, with counts")
     p.add_argument("--out", metavar="FILE", help=".dot, .png or .svg (default: DOT on stdout)")
@@ -40,6 +44,16 @@ def run(args) -> int:
             print_diagnostics(r.diagnostics, {"<expr>": args.expr})
             return 1
         graph = controller_graph(r.typed, name=args.expr)
+    elif args.schema:
+        path, name = args.schema
+        text = read_text(path)
+        result = check_source(text, path)
+        if not result.ok:
+            print_diagnostics(result.diagnostics, {path: text})
+            return 1
+        if name not in result.schemas:
+            raise UsageError(f"{path}: no schema named {name!r}; it has {', '.join(result.schemas) or 'none'}")
+        graph = schema_graph(result.schemas[name])
     elif args.run:
         graph = transition_graph([_load_result(p) for p in args.run], name="controller-state transitions")
     else:

@@ -143,9 +143,11 @@ def draw(graph: Graph, out: str | Path, layout: str = "auto") -> Path:
                     bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
     for n in graph.nodes:
         x, y = pos[n.id]
-        style = "round,pad=0.4" if n.shape == "ellipse" else "square,pad=0.4"
+        style = {"ellipse": "round,pad=0.4", "circle": "circle,pad=0.3",
+                 "doublecircle": "circle,pad=0.3"}.get(n.shape, "square,pad=0.4")
         ax.text(x, y, n.label, ha="center", va="center", fontsize=8,
-                bbox=dict(boxstyle=style, fc="#eef3fb" if n.shape == "ellipse" else "#fdf6e3", ec="0.3"))
+                bbox=dict(boxstyle=style, fc="#fdf6e3" if n.shape == "box" else "#eef3fb", ec="0.3",
+                          lw=2.5 if n.shape == "doublecircle" else 1.0))
     ax.set_xlim(min(xs) - X_GAP, max(xs) + X_GAP)
     ax.set_ylim(min(ys) - Y_GAP, max(ys) + Y_GAP)
     ax.set_title(graph.name, fontsize=10)

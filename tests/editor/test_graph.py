@@ -108,3 +108,20 @@ def test_cli_reports_bad_input_without_a_traceback(tmp_path):
     bad.write_text(json.dumps({"program": "x"}))
     p = _cbl("--run", bad)
     assert p.returncode == 2 and "not a cbl run result" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_schema_graph_is_the_thesis_figure_6_2():
+    """S_lrg draws as Fig. 6.2: four abstract states from 000 to the absorbing 111 (doubled), one
+    arrow per policy entry to the state T' expects, labelled with its class."""
+    from cbl.graph.schema import schema_graph
+
+    text = (ROOT / "schemas" / "localize_reach_grasp.cbl").read_text()
+    schema = check_source(text, "schemas/localize_reach_grasp.cbl").schemas["S_lrg"]
+    g = _parse(to_dot(schema_graph(schema)))
+    nodes = {n.get_label().strip('"').split("\\n")[0]: n for n in _nodes(g)}
+    assert set(nodes) == {"000", "001", "011", "111"}
+    assert nodes["111"].get_shape() == "doublecircle" and nodes["000"].get_shape() == "circle"
+    names = {n.get_name(): k for k, n in nodes.items()}
+    edges = {(names[e.get_source()], names[e.get_destination()]): e.get_label().strip('"') for e in g.get_edges()}
+    assert set(edges) == {("000", "001"), ("001", "011"), ("011", "111")}
+    assert edges[("001", "011")].startswith("reach (")
