@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cbl.compiler import ast
-from cbl.compiler.check import CheckResult, Ctx, check_module
+from cbl.compiler.check import CheckResult, Ctx, check_module, non_finite_numbers
 from cbl.compiler.diagnostics import Diagnostic, error, sort_key
 from cbl.compiler.expand import expand
 from cbl.compiler.format import ASCII, fmt, tokens
@@ -119,6 +119,8 @@ def _check_expr(text: str, uses: tuple[str, ...], path: str) -> ExprResult:
     scope = load_scope(tuple(uses))
     diags: list[Diagnostic] = []
     ctx = Ctx(scope, diags, {path})
+    diags.extend(non_finite_numbers(expr))
+    ctx.numbers_checked = True
     for name, decl in scope.consts.items():
         from cbl.compiler import refs
 

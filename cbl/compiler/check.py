@@ -12,6 +12,7 @@ Rules (issue 2):
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
@@ -71,7 +72,8 @@ class Ctx:
         self.stack: list[Expansion] = []
         self.user_files = user_files
         self._relocated: set = set()
-        self.wildcards: set[str] = set()  # reference names that stand for any value (definitions.py)
+        self.wildcards: set[str] = set()
+        self.numbers_checked = False  # non-finite literals already reported where written  # reference names that stand for any value (definitions.py)
 
     fmt = staticmethod(fmt)
 
@@ -388,6 +390,20 @@ def _resource_hint(decls, scope) -> str | None:
 # ---- passes -------------------------------------------------------------------------------------
 
 
+def check_numbers(module, ctx: Ctx, result: CheckResult):
+    """Rule 6: every number literal of the file is finite, wherever it appears (an unused
+    definition included): ``1e400`` overflows to infinity, which ``cbl fmt`` could not write back."""
+    for st in module.statements:
+        ctx.diags.extend(non_finite_numbers(st))
+    ctx.numbers_checked = True
+
+
+def non_finite_numbers(node) -> list[Diagnostic]:
+    return [error("non-finite", "this number is not a finite number: it overflows double precision", n.span,
+                  "write a number below about 1.8e308")
+            for n in walk(node) if isinstance(n, ast.Number) and not math.isfinite(n.value)]
+
+
 def check_constants(module, ctx: Ctx, result: CheckResult):
     """Rule 6: constants are finite numbers (vectors of them). The vocabulary's constants
     (``kappa_f``) are evaluated too, so definitions that use them check in every file."""
@@ -468,8 +484,9 @@ def check_steps(module, ctx: Ctx, result: CheckResult):
             continue
         errors_before = sum(d.is_error for d in ctx.diags)
         typed = ctx.controller(e)
-        if typed is None and sum(d.is_error for d in ctx.diags) == errors_before:
-            # never drop a step silently: a controller that fails to type must say why
+        if typed is None and sum(d.is_error for d in ctx.diags) == errors_before and ctx.diags_ok():
+            # never drop a step silently: a controller that fails to type must say why (unless an
+            # error elsewhere, e.g. in a constant it uses, already explains it)
             ctx.report("internal", f"{fmt(st.controller)} could not be checked and no reason was found "
                        "(a bug in cbl)", st.span)
             continue
@@ -544,7 +561,7 @@ def check_classes(module, ctx: Ctx, result: CheckResult):
         check_class_overlaps(compiled, ctx)
 
 
-PASSES = (check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes)
+PASSES = (check_numbers, check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes)
 
 
 def check_module(module: ast.Module, vocab: Scope, user_files: set[str] | None = None,

@@ -48,7 +48,7 @@ def expand(expr, scope: Scope, diags: list[Diagnostic], _stack: tuple[str, ...] 
         return None
     except ExpansionFailed:
         return None
-    if tree_depth(result) > LIMIT:
+    if result is not expr and tree_depth(result) > LIMIT:  # unexpanded, the parser bounded it
         diags.append(_too_deep(expr))
         return None
     return result

@@ -113,6 +113,9 @@ def parse_expr(text: str, path: str = "<expr>") -> ast.Expr:
     >>> type(parse_expr("phi_p|tau_p(r1)^sigma_p(r1)")).__name__
     'Primitive'
     """
+    if not re.sub(r"#[^\n]*", "", text).strip():
+        raise ParseFailed([error("syntax", "an empty controller expression" + (" (only a comment)" if text.strip() else ""),
+                                 ast.Span(path, 1, 1, 1, 2, 0, 1), "write a controller, e.g. pi_gf|(left, right)")])
     first = re.match(r"\s*([A-Za-z_]\w*)", text)
     if first and first.group(1) in STATEMENT_KEYWORDS and first.group(1) != "contact":
         word = first.group(1)

@@ -58,6 +58,8 @@ def _partial(expr, ctx) -> TypedRef | None:
 
 
 def _number(e: ast.Number, ctx):
+    if not math.isfinite(e.value) and ctx.numbers_checked and e.span.file in ctx.user_files:
+        return None  # check_numbers reported it where it is written
     if not math.isfinite(e.value):
         ctx.report("non-finite", "this number is not a finite number: it overflows double precision",
                    e.span, "write a number below about 1.8e308")
