@@ -127,7 +127,7 @@ def _check_expr(text: str, uses: tuple[str, ...], path: str) -> ExprResult:
         t = refs.infer(decl.value, ctx)
         if t is not None and t.value is not None:
             ctx.constants[name] = (t.value, t.type)
-    expanded = expand(expr, scope, diags)
+    expanded = expand(expr, scope, diags, check_arguments=True)
     typed = ctx.controller(expanded) if expanded is not None else None
     return ExprResult(text, expr, expanded, typed, sorted(diags, key=sort_key))
 

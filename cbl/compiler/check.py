@@ -73,7 +73,8 @@ class Ctx:
         self.user_files = user_files
         self._relocated: set = set()
         self.wildcards: set[str] = set()
-        self.numbers_checked = False  # non-finite literals already reported where written  # reference names that stand for any value (definitions.py)
+        self.numbers_checked = False
+        self.failed_objectives: set[str] = set()  # declared objectives that did not check  # non-finite literals already reported where written  # reference names that stand for any value (definitions.py)
 
     fmt = staticmethod(fmt)
 
@@ -191,6 +192,8 @@ class Ctx:
                 self.report("unknown-name", f"unknown objective '{e.name}'", e.span,
                             did_you_mean(e.name, self.scope.objectives) or "declare it with 'objective NAME = ...'")
                 return None
+            if e.name in self.failed_objectives:
+                return None  # its declaration's error is reported once, at the declaration
             return self.objective(decl.objective)
         if isinstance(e, ast.Conj):
             terms = [self.objective(t) for t in e.terms]
@@ -201,6 +204,19 @@ class Ctx:
                     "an objective is a potential with a sensor: phi_f^sigma_f(left, right)(sigma_c(left, right))")
         return None
 
+    def _resources_known(self, p: ast.Primitive) -> bool:
+        """Report every unknown resource of a primitive once, at its first occurrence (the
+        effector comes first in the text: ``tau_p(r9)^sigma_p(r9)`` points at the first r9)."""
+        seen: set[str] = set()
+        for t in (p.effector, p.sensor):
+            for node in walk(t.resources if t is not None else ()):
+                if isinstance(node, ast.ResourceName) and node.name not in self.scope.resources \
+                        and node.name not in seen:
+                    seen.add(node.name)
+                    hint = did_you_mean(node.name, self.scope.resources) or self.use_hint(node.name)
+                    self.report("unknown-name", f"unknown resource '{node.name}'", node.span, hint)
+        return not seen
+
     def primitive(self, p: ast.Primitive) -> TypedPrimitive | None:
         domains = self.scope.potentials.get(p.potential)
         if domains is None:
@@ -210,6 +226,8 @@ class Ctx:
         if p.sensor is None:
             self.report("missing-sensor", f"controller {fmt(p)} has no sensor transform", p.span,
                         f"write the sensor after '^', e.g. {p.potential}|...^sigma_p(r1)")
+            return None
+        if not self._resources_known(p):
             return None
         sensor = self.transform(p.sensor, "sensor")
         if sensor is None:
@@ -465,11 +483,12 @@ def _check_body_names(d, body, ctx: Ctx, res_params, ref_params):
 def check_objectives(module, ctx: Ctx, result: CheckResult):
     for st in module.statements:
         if isinstance(st, ast.ObjectiveDecl) and ctx.scope.objectives.get(st.name) is st:
-            e = expand(st.objective, ctx.scope, ctx.diags)
-            if e is not None:
-                typed = ctx.objective(e)
-                if typed is not None:
-                    result.objectives[st.name] = typed
+            e = expand(st.objective, ctx.scope, ctx.diags, check_arguments=True)
+            typed = ctx.objective(e) if e is not None else None
+            if typed is not None:
+                result.objectives[st.name] = typed
+            else:
+                ctx.failed_objectives.add(st.name)
 
 
 def check_steps(module, ctx: Ctx, result: CheckResult):
@@ -479,7 +498,7 @@ def check_steps(module, ctx: Ctx, result: CheckResult):
             result.scene = st.path
         if not isinstance(st, ast.RunStep):
             continue
-        e = expand(st.controller, ctx.scope, ctx.diags)
+        e = expand(st.controller, ctx.scope, ctx.diags, check_arguments=True)
         if e is None:
             continue
         errors_before = sum(d.is_error for d in ctx.diags)
@@ -492,12 +511,12 @@ def check_steps(module, ctx: Ctx, result: CheckResult):
             continue
         until = holding = None
         if st.until is not None and not (isinstance(st.until, ast.Name) and st.until.name == "converged"):
-            u = expand(st.until, ctx.scope, ctx.diags)
+            u = expand(st.until, ctx.scope, ctx.diags, check_arguments=True)
             until = ctx.objective(u) if u is not None else None
             if until is None:
                 continue
         if st.holding is not None:
-            h = expand(st.holding, ctx.scope, ctx.diags)
+            h = expand(st.holding, ctx.scope, ctx.diags, check_arguments=True)
             holding = ctx.objective(h) if h is not None else None
             if holding is None:
                 continue

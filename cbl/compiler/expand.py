@@ -7,6 +7,7 @@ the user wrote, and the canonical token sequence used by patterns sees only the 
 
 from __future__ import annotations
 
+import contextvars
 import dataclasses
 from dataclasses import dataclass
 
@@ -30,17 +31,24 @@ class Expansion:
         return self.call.span
 
 
+_CHECK_ARGUMENTS: contextvars.ContextVar[bool] = contextvars.ContextVar("check_arguments", default=False)
+
+
 class ExpansionFailed(CblError):
     """A call could not be expanded; the reason is already in the diagnostics."""
 
 
-def expand(expr, scope: Scope, diags: list[Diagnostic], _stack: tuple[str, ...] = ()):
+def expand(expr, scope: Scope, diags: list[Diagnostic], _stack: tuple[str, ...] = (), *,
+           check_arguments: bool = False):
     """Replace every defined-controller call in ``expr`` by an ``Expansion``.
 
     Returns None when a call cannot be expanded; the reason is appended to ``diags``. Nesting
     is bounded: a definition used inside another's reference adds its body's depth, so the
-    expanded tree is measured (without recursion) against ``depth.LIMIT``.
+    expanded tree is measured (without recursion) against ``depth.LIMIT``. With
+    ``check_arguments`` (a program's own calls, not the placeholder calls of class patterns),
+    unknown resources in a call's lists are reported at the names before the body is expanded.
     """
+    token = _CHECK_ARGUMENTS.set(check_arguments)
     try:
         result = _expand(expr, scope, diags, _stack, 0)
     except _TooDeep:
@@ -48,6 +56,8 @@ def expand(expr, scope: Scope, diags: list[Diagnostic], _stack: tuple[str, ...] 
         return None
     except ExpansionFailed:
         return None
+    finally:
+        _CHECK_ARGUMENTS.reset(token)
     if result is not expr and tree_depth(result) > LIMIT:  # unexpanded, the parser bounded it
         diags.append(_too_deep(expr))
         return None
@@ -150,6 +160,8 @@ def _expand_call_uncached(call: ast.Call, scope: Scope, diags, stack, level):
         diags.append(error("recursive", f"definition {call.name} refers to itself", call.span,
                            "a definition cannot use itself, directly or through others"))
         raise ExpansionFailed
+    if _CHECK_ARGUMENTS.get():
+        _check_arguments(call, scope, diags)
     resources = _bind_resources(call, d, diags)
     refs = _bind_references(call, d, diags)
     # Arguments belong to the caller: expand them in the caller's context first.
@@ -157,6 +169,28 @@ def _expand_call_uncached(call: ast.Call, scope: Scope, diags, stack, level):
     body = _substitute(d.body, resources, refs)
     body = _expand(body, scope, diags, stack + (call.name,), level + 1)
     return Expansion(call, d, body)
+
+
+def _check_arguments(call: ast.Call, scope: Scope, diags) -> None:
+    """Unknown resources in a call's lists are the caller's mistake: report each once, at the
+    name, before the body repeats it."""
+    seen: set[str] = set()
+    for g in (call.bar, call.hat):
+        for r in _names(g.items if g is not None else ()):
+            if r.name not in scope.resources and r.name not in seen:
+                seen.add(r.name)
+                diags.append(error("unknown-name", f"unknown resource '{r.name}'", r.span,
+                                   did_you_mean(r.name, scope.resources)))
+    if seen:
+        raise ExpansionFailed
+
+
+def _names(items):
+    for r in items:
+        if type(r) is ast.ResourceName:
+            yield r
+        elif type(r) is ast.VirtualContact:
+            yield from _names(r.members)
 
 
 def _signature(d: ast.DefDecl) -> str:

@@ -72,11 +72,47 @@ class Scope:
 
 
 def did_you_mean(name: str, candidates) -> str | None:
-    """A "did you mean" hint drawn only from names really in scope."""
-    matches = difflib.get_close_matches(name, list(candidates), n=3, cutoff=0.6)
-    if not matches:
+    """A "did you mean" hint drawn only from names really in scope, closest first.
+
+    Closeness is the edit distance with transpositions (``r32`` is one step from ``r23``),
+    ignoring case (``LEFT`` finds ``left``), ties broken by difflib's similarity.
+
+    >>> did_you_mean("r32", ["r2", "r3", "r23", "l1"])
+    "did you mean 'r23'?"
+    >>> did_you_mean("LEFT", ["left", "right"])
+    "did you mean 'left'?"
+    """
+    candidates = [c for c in dict.fromkeys(candidates) if c != name]
+    if not candidates or not name:
         return None
+    low = name.lower()
+    scored = []
+    for c in candidates:
+        d = _edit_distance(low, c.lower())
+        ratio = difflib.SequenceMatcher(None, low, c.lower()).ratio()
+        prefix = min(len(low), len(c)) >= 3 and (c.lower().startswith(low) or low.startswith(c.lower()))
+        if d <= max(1, len(name) // 3) or ratio >= 0.7 or prefix:
+            scored.append((d, abs(len(c) - len(name)), -ratio, c))
+    if not scored:
+        return None
+    scored.sort()
+    best = scored[0][0]
+    matches = [c for d, _, _, c in scored if d == best][:3]
     return "did you mean " + " or ".join(f"'{m}'" for m in matches) + "?"
+
+
+def _edit_distance(a: str, b: str) -> int:
+    """Optimal string alignment distance: insertions, deletions, substitutions, transpositions."""
+    prev2, prev = None, list(range(len(b) + 1))
+    for i in range(1, len(a) + 1):
+        cur = [i] + [0] * len(b)
+        for j in range(1, len(b) + 1):
+            cost = a[i - 1] != b[j - 1]
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+            if prev2 is not None and i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        prev2, prev = prev, cur
+    return prev[len(b)]
 
 
 def declare(module: ast.Module, scope: Scope, diags: list[Diagnostic]) -> None:

@@ -185,6 +185,8 @@ def _char_diagnostic(text: str, pos: int, path: str, allowed, unbalanced) -> Dia
     if ch in ")]}":
         return error("unbalanced", f"'{ch}' closes a bracket that was never opened", span,
                      "remove it, or add the matching opening bracket")
+    if unbalanced is not None and ch in "<|,":  # `(left, right <| ...`: the bracket is the mistake
+        return unbalanced
     if ch == "<" and text.startswith("<|", pos):
         return error("syntax", "unexpected '<|': a controller is missing before it", span,
                      "write subordinate <| superior, with one controller on each side of every '<|'")
