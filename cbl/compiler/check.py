@@ -140,6 +140,11 @@ class Ctx:
         resources = [self.resource(r) for r in t.resources]
         if any(r is None for r in resources):
             return None
+        names = [r.name for r in resources]
+        repeated = sorted({n for n in names if names.count(n) > 1})
+        if repeated:
+            self.report("repeated-resource", f"{t.name} lists {repeated[0]} twice", t.span,
+                        f"list each resource once: {t.name}({', '.join(dict.fromkeys(names))})", severity="warning")
         for decl in decls:
             if match_params(decl.params, [r.kind for r in resources]):
                 if role == "sensor":
@@ -217,6 +222,18 @@ class Ctx:
                     self.report("unknown-name", f"unknown resource '{node.name}'", node.span, hint)
         return not seen
 
+    def _same_resources(self, p, sensor, effector) -> None:
+        """Lint: a controller senses what it actuates; only sensed-only resources (gravity,
+        section 4.4.2) may be added on the sensor's side, as pi_g|T^S does."""
+        sensor_only = self.scope.sensor_only_kinds()
+        sensed = {r.name for r in sensor.resources if r.kind not in sensor_only}
+        acted = {r.name for r in effector.resources}
+        if sensed != acted:
+            self.report("resource-mismatch", f"effector {fmt(p.effector)} and sensor {fmt(p.sensor)} are over "
+                        "different resources", p.span,
+                        "a controller usually senses the resources it moves; check the resource lists",
+                        severity="warning")
+
     def primitive(self, p: ast.Primitive) -> TypedPrimitive | None:
         domains = self.scope.potentials.get(p.potential)
         if domains is None:
@@ -252,6 +269,8 @@ class Ctx:
                 ok = False
         if not ok:
             return None
+        if effector is not None:
+            self._same_resources(p, sensor, effector)
         reference = None
         if p.references:
             reference = self.reference(p, sensor)

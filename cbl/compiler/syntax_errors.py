@@ -167,6 +167,17 @@ def _mistake_span(exc, text: str, path: str) -> ast.Span:
     return span
 
 
+# Characters a word processor or a PDF substitutes for the language's ASCII ones.
+LOOK_ALIKES = {
+    "\u2212": ("-", "the minus sign"), "\u2013": ("-", "an en dash"), "\u2014": ("-", "an em dash"),
+    "\uff08": ("(", "a fullwidth '('"), "\uff09": (")", "a fullwidth ')'"), "\uff3b": ("[", "a fullwidth '['"),
+    "\uff3d": ("]", "a fullwidth ']'"), "\uff5b": ("{", "a fullwidth '{'"), "\uff5d": ("}", "a fullwidth '}'"),
+    "\uff0c": (",", "a fullwidth comma"), "\uff1d": ("=", "a fullwidth '='"), "\uff5c": ("|", "a fullwidth '|'"),
+    "\u201c": ('"', "a left smart quote"), "\u201d": ('"', "a right smart quote"),
+    "\u2018": ("'", "a left smart quote"), "\u2019": ("'", "a right smart quote"),
+    "\u00a0": (" ", "a no-break space"), "\u2217": ("*", "the asterisk operator"), "\u00d7": ("*", "a times sign"),
+}
+
 _RESERVED = {"use", "const", "def", "class", "objective", "run", "scene", "kind", "space", "resource", "set",
              "potential", "sensor", "effector", "until", "while", "timeout", "for", "converged"}
 
@@ -192,6 +203,10 @@ def _char_diagnostic(text: str, pos: int, path: str, allowed, unbalanced) -> Dia
                      "write subordinate <| superior, with one controller on each side of every '<|'")
     if ch == "<":
         return error("syntax", "unexpected '<'", span, "the subject-to operator is written '<|' (or '◁')")
+    if ch in LOOK_ALIKES:
+        fix, name = LOOK_ALIKES[ch]
+        return error("look-alike", f"{name} (U+{ord(ch):04X}) looks like '{fix}' but is not part of the language",
+                     span, f"replace it with '{fix}' (text pasted from a word processor often has these)")
     if not (ch.isalnum() or ch in "_()[]{},|^<+-*/=&:.\"#" or ch.isspace()):
         return error("stray-char", f"unexpected character {ch!r}", span,
                      "cbl controllers use letters, digits, _ ( ) [ ] { } , | ^ <| +- * / & and =")
