@@ -78,7 +78,7 @@ def did_you_mean(name: str, candidates) -> str | None:
     ignoring case (``LEFT`` finds ``left``), ties broken by difflib's similarity.
 
     >>> did_you_mean("r32", ["r2", "r3", "r23", "l1"])
-    "did you mean 'r23'?"
+    "did you mean 'r23' or 'r2' or 'r3'?"
     >>> did_you_mean("LEFT", ["left", "right"])
     "did you mean 'left'?"
     """

@@ -60,7 +60,7 @@ def test_reference_text_keeps_the_parentheses_it_needs():
     from cbl.runtime.program import Program
 
     refs = ["sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) + 0.4 * sigma_maj3(cam_l, cam_r) - sigma_p(r1))",
-            "sigma_p(r1) - (sigma_p(r2) - sigma_p(r3))", "-(sigma_p(r2) + sigma_p(r3))",
+            "sigma_p(r1) - (sigma_p(r2) - sigma_p(r3))", "-(sigma_p(r2) - sigma_p(r3)) + sigma_p(r1)",
             "sigma_p(r2) - sigma_p(r3) + sigma_p(r1)", "2.0 * sigma_p(r1) / 2.0"]
     text = "use dexter\n" + "".join(f"run phi_p|tau_p(r1)^sigma_p(r1)({r})\n" for r in refs)
     program = Program(check_source(text, "refs.cbl"))
