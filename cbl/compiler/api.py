@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cbl.compiler import ast
-from cbl.compiler.check import CheckResult, Ctx, check_module
+from cbl.compiler.check import CheckResult, Ctx, check_module, non_finite_numbers
 from cbl.compiler.diagnostics import Diagnostic, error, sort_key
 from cbl.compiler.expand import expand
 from cbl.compiler.format import ASCII, fmt, tokens
@@ -126,13 +126,15 @@ def _check_expr(text: str, uses: tuple[str, ...], path: str, scope=None) -> Expr
     scope = scope if scope is not None else load_scope(tuple(uses))
     diags: list[Diagnostic] = []
     ctx = Ctx(scope, diags, {path})
+    diags.extend(non_finite_numbers(expr))
+    ctx.numbers_checked = True
     for name, decl in scope.consts.items():
         from cbl.compiler import refs
 
         t = refs.infer(decl.value, ctx)
         if t is not None and t.value is not None:
             ctx.constants[name] = (t.value, t.type)
-    expanded = expand(expr, scope, diags)
+    expanded = expand(expr, scope, diags, check_arguments=True)
     typed = ctx.controller(expanded) if expanded is not None else None
     return ExprResult(text, expr, expanded, typed, sorted(diags, key=sort_key))
 

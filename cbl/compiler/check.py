@@ -12,6 +12,7 @@ Rules (issue 2):
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
@@ -72,7 +73,9 @@ class Ctx:
         self.stack: list[Expansion] = []
         self.user_files = user_files
         self._relocated: set = set()
-        self.wildcards: set[str] = set()  # reference names that stand for any value (definitions.py)
+        self.wildcards: set[str] = set()
+        self.numbers_checked = False
+        self.failed_objectives: set[str] = set()  # declared objectives that did not check  # non-finite literals already reported where written  # reference names that stand for any value (definitions.py)
 
     fmt = staticmethod(fmt)
 
@@ -138,6 +141,11 @@ class Ctx:
         resources = [self.resource(r) for r in t.resources]
         if any(r is None for r in resources):
             return None
+        names = [r.name for r in resources]
+        repeated = sorted({n for n in names if names.count(n) > 1})
+        if repeated:
+            self.report("repeated-resource", f"{t.name} lists {repeated[0]} twice", t.span,
+                        f"list each resource once: {t.name}({', '.join(dict.fromkeys(names))})", severity="warning")
         for decl in decls:
             if match_params(decl.params, [r.kind for r in resources]):
                 if role == "sensor":
@@ -190,6 +198,8 @@ class Ctx:
                 self.report("unknown-name", f"unknown objective '{e.name}'", e.span,
                             did_you_mean(e.name, self.scope.objectives) or "declare it with 'objective NAME = ...'")
                 return None
+            if e.name in self.failed_objectives:
+                return None  # its declaration's error is reported once, at the declaration
             return self.objective(decl.objective)
         if isinstance(e, ast.Conj):
             terms = [self.objective(t) for t in e.terms]
@@ -200,6 +210,31 @@ class Ctx:
                     "an objective is a potential with a sensor: phi_f^sigma_f(left, right)(sigma_c(left, right))")
         return None
 
+    def _resources_known(self, p: ast.Primitive) -> bool:
+        """Report every unknown resource of a primitive once, at its first occurrence (the
+        effector comes first in the text: ``tau_p(r9)^sigma_p(r9)`` points at the first r9)."""
+        seen: set[str] = set()
+        for t in (p.effector, p.sensor):
+            for node in walk(t.resources if t is not None else ()):
+                if isinstance(node, ast.ResourceName) and node.name not in self.scope.resources \
+                        and node.name not in seen:
+                    seen.add(node.name)
+                    hint = did_you_mean(node.name, self.scope.resources) or self.use_hint(node.name)
+                    self.report("unknown-name", f"unknown resource '{node.name}'", node.span, hint)
+        return not seen
+
+    def _same_resources(self, p, sensor, effector) -> None:
+        """Lint: a controller senses what it actuates; only sensed-only resources (gravity,
+        section 4.4.2) may be added on the sensor's side, as pi_g|T^S does."""
+        sensor_only = self.scope.sensor_only_kinds()
+        sensed = {r.name for r in sensor.resources if r.kind not in sensor_only}
+        acted = {r.name for r in effector.resources}
+        if sensed != acted:
+            self.report("resource-mismatch", f"effector {fmt(p.effector)} and sensor {fmt(p.sensor)} are over "
+                        "different resources", p.span,
+                        "a controller usually senses the resources it moves; check the resource lists",
+                        severity="warning")
+
     def primitive(self, p: ast.Primitive) -> TypedPrimitive | None:
         domains = self.scope.potentials.get(p.potential)
         if domains is None:
@@ -209,6 +244,8 @@ class Ctx:
         if p.sensor is None:
             self.report("missing-sensor", f"controller {fmt(p)} has no sensor transform", p.span,
                         f"write the sensor after '^', e.g. {p.potential}|...^sigma_p(r1)")
+            return None
+        if not self._resources_known(p):
             return None
         sensor = self.transform(p.sensor, "sensor")
         if sensor is None:
@@ -233,6 +270,8 @@ class Ctx:
                 ok = False
         if not ok:
             return None
+        if effector is not None:
+            self._same_resources(p, sensor, effector)
         reference = None
         if p.references:
             reference = self.reference(p, sensor)
@@ -389,6 +428,20 @@ def _resource_hint(decls, scope) -> str | None:
 # ---- passes -------------------------------------------------------------------------------------
 
 
+def check_numbers(module, ctx: Ctx, result: CheckResult):
+    """Rule 6: every number literal of the file is finite, wherever it appears (an unused
+    definition included): ``1e400`` overflows to infinity, which ``cbl fmt`` could not write back."""
+    for st in module.statements:
+        ctx.diags.extend(non_finite_numbers(st))
+    ctx.numbers_checked = True
+
+
+def non_finite_numbers(node) -> list[Diagnostic]:
+    return [error("non-finite", "this number is not a finite number: it overflows double precision", n.span,
+                  "write a number below about 1.8e308")
+            for n in walk(node) if isinstance(n, ast.Number) and not math.isfinite(n.value)]
+
+
 def check_constants(module, ctx: Ctx, result: CheckResult):
     """Rule 6: constants are finite numbers (vectors of them). The vocabulary's constants
     (``kappa_f``) are evaluated too, so definitions that use them check in every file."""
@@ -450,11 +503,12 @@ def _check_body_names(d, body, ctx: Ctx, res_params, ref_params):
 def check_objectives(module, ctx: Ctx, result: CheckResult):
     for st in module.statements:
         if isinstance(st, ast.ObjectiveDecl) and ctx.scope.objectives.get(st.name) is st:
-            e = expand(st.objective, ctx.scope, ctx.diags)
-            if e is not None:
-                typed = ctx.objective(e)
-                if typed is not None:
-                    result.objectives[st.name] = typed
+            e = expand(st.objective, ctx.scope, ctx.diags, check_arguments=True)
+            typed = ctx.objective(e) if e is not None else None
+            if typed is not None:
+                result.objectives[st.name] = typed
+            else:
+                ctx.failed_objectives.add(st.name)
 
 
 def check_steps(module, ctx: Ctx, result: CheckResult):
@@ -464,24 +518,25 @@ def check_steps(module, ctx: Ctx, result: CheckResult):
             result.scene = st.path
         if not isinstance(st, ast.RunStep):
             continue
-        e = expand(st.controller, ctx.scope, ctx.diags)
+        e = expand(st.controller, ctx.scope, ctx.diags, check_arguments=True)
         if e is None:
             continue
         errors_before = sum(d.is_error for d in ctx.diags)
         typed = ctx.controller(e)
-        if typed is None and sum(d.is_error for d in ctx.diags) == errors_before:
-            # never drop a step silently: a controller that fails to type must say why
+        if typed is None and sum(d.is_error for d in ctx.diags) == errors_before and ctx.diags_ok():
+            # never drop a step silently: a controller that fails to type must say why (unless an
+            # error elsewhere, e.g. in a constant it uses, already explains it)
             ctx.report("internal", f"{fmt(st.controller)} could not be checked and no reason was found "
                        "(a bug in cbl)", st.span)
             continue
         until = holding = None
         if st.until is not None and not (isinstance(st.until, ast.Name) and st.until.name == "converged"):
-            u = expand(st.until, ctx.scope, ctx.diags)
+            u = expand(st.until, ctx.scope, ctx.diags, check_arguments=True)
             until = ctx.objective(u) if u is not None else None
             if until is None:
                 continue
         if st.holding is not None:
-            h = expand(st.holding, ctx.scope, ctx.diags)
+            h = expand(st.holding, ctx.scope, ctx.diags, check_arguments=True)
             holding = ctx.objective(h) if h is not None else None
             if holding is None:
                 continue
@@ -554,7 +609,7 @@ def check_schemas(module, ctx: Ctx, result: CheckResult):
     run(module, ctx, result)
 
 
-PASSES = (check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes,
+PASSES = (check_numbers, check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes,
           check_schemas)
 
 

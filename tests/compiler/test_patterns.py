@@ -93,7 +93,7 @@ def test_bad_patterns_are_located(pattern, fragment):
     ("pi_gf|(r1, r99)", "unknown resource 'r99' in pattern", 22, "declared resources: r1, r2, r23"),
     ("xi*", "unknown set 'xi' in pattern", 11, "did you mean 'Xi'?"),
     ("Q*", "unknown set 'Q' in pattern", 11, "sets in scope: A, C, H"),
-    ("Xi* phi_q|tau_p(A*)^sigma_p(A*)(_)", "unknown name 'phi_q' in pattern", 15, "'phi_p'"),
+    ("Xi* phi_q|tau_p(A*)^sigma_p(A*)(_)", "unknown name 'phi_q' in pattern", 15, "did you mean 'phi_"),  # the potentials one letter away
 ])
 def test_pattern_names_are_resolved_with_a_located_did_you_mean(pattern, message, column, hint):
     """A misspelt set, resource, Xi or potential in a pattern is a located error with help from
