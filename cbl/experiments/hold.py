@@ -97,7 +97,10 @@ class ObjectSetup:
 
 # Towel roll: the palm-down start of tests/grasp/test_sliding_grasp.py (tips about 5 mm from the
 # surface). Box: tips at the box's mid-height (7 cm box on a 0.751 m table), hand closed to 1.35
-# rad so the tip centres stand 5.4 cm from the box's mid-plane, 1 cm off its faces.
+# rad. That was meant to stand the tip centres 5.4 cm from the box's mid-plane, 1 cm off its faces;
+# measured, it puts them 2.4 cm from it, 21.5 mm inside the box, and the physics watchdog ends the
+# first step as a physics fault. Flexion 1.02 rad gives the 5.4 cm, but from there the guarded
+# move times out (an open defect, see experiments/hold/README.md).
 # kappa_gf: the tips stand 6 cm (roll) and 4.5 cm (box) from their centroid; lifting needs
 # 2 mu N >= m g per virtual finger pair: roll 0.25 kg, mu 0.6 -> N >= 2.0 N; box 0.39 kg, mu 0.5
 # -> N >= 3.8 N. 60 N/m gives the roll 3.6 N; the box needs 120 N/m (5.4 N; at 60 N/m, 2.7 N, it
