@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from importlib import resources
 from pathlib import Path
 
@@ -26,6 +24,8 @@ import lark
 from lark import Lark
 from lark.grammar import Rule
 from lark.lexer import TerminalDef
+
+from cbl.fileio import write_atomic
 
 OPTIONS = {"parser": "lalr", "lexer": "contextual", "propagate_positions": True, "maybe_placeholders": True}
 TABLES_FILE = "parser_tables.json"
@@ -114,19 +114,7 @@ def write_tables(path: Path | None = None) -> Path:
     """Regenerate the shipped tables (atomically: temporary file, fsync, rename)."""
     path = path or Path(__file__).with_name(TABLES_FILE)
     grammar = grammar_text()
-    text = dumps(build(grammar), grammar)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_atomic(path, dumps(build(grammar), grammar))
     return path
 
 

@@ -28,9 +28,7 @@ Example:
 from __future__ import annotations
 
 import json
-import os
 import re
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -39,6 +37,7 @@ from pydantic import TypeAdapter
 from pydantic_core import to_jsonable_python
 
 from cbl.errors import UsageError
+from cbl.fileio import write_atomic
 from cbl.experiments.backend import Backend, InProcess, ProcessPool, default_workers
 from cbl.experiments.progress import Progress, Silent
 from cbl.experiments.work import Trials, WorkItem
@@ -212,7 +211,7 @@ class _Store:
                     self.path(i).unlink()
         elif resume and any(self.folder.glob("*.json")):
             raise ResumeMismatch(f"{self.folder}: has records but no {MANIFEST}: not a sweep this can resume")
-        _write_atomic(self.folder / MANIFEST, json.dumps(manifest, indent=1, allow_nan=True) + "\n")
+        write_atomic(self.folder / MANIFEST, json.dumps(manifest, indent=1, allow_nan=True) + "\n")
         if not resume:
             return {}
         kept = {}
@@ -246,7 +245,7 @@ class _Store:
     def write(self, item: WorkItem, result_json: str) -> None:
         record = (f'{{"schema_version": {SCHEMA_VERSION}, "kind": {json.dumps(self.kind)}, '
                   f'"id": {json.dumps(item.id)}, "seed": {item.seed}, "result": {result_json}}}\n')
-        _write_atomic(self.path(item.id), record)
+        write_atomic(self.path(item.id), record)
 
 
 def _short(exc: Exception) -> str:
@@ -254,23 +253,3 @@ def _short(exc: Exception) -> str:
     return text[:160]
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to a temporary file beside ``path``, fsync it, rename it into place and
-    fsync the folder, so that after a crash ``path`` is either the old file or the new one."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    folder = os.open(path.parent, os.O_RDONLY)
-    try:
-        os.fsync(folder)
-    finally:
-        os.close(folder)
