@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
+from cbl.compiler.definitions import check_definition_bodies
 from cbl.compiler.diagnostics import Diagnostic, Label, error, sort_key, warning
 from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, walk
 from cbl.compiler.format import fmt
@@ -50,6 +51,7 @@ class CheckResult:
     objectives: dict[str, TypedController] = field(default_factory=dict)
     classes: dict = field(default_factory=dict)
     scene: str | None = None
+    schemas: dict = field(default_factory=dict)  # name -> TypedSchema (cbl.compiler.schema_check)
 
     @property
     def ok(self) -> bool:
@@ -70,6 +72,7 @@ class Ctx:
         self.stack: list[Expansion] = []
         self.user_files = user_files
         self._relocated: set = set()
+        self.wildcards: set[str] = set()  # reference names that stand for any value (definitions.py)
 
     fmt = staticmethod(fmt)
 
@@ -77,10 +80,12 @@ class Ctx:
         return not any(d.is_error for d in self.diags)
 
     def report(self, code: str, message: str, span: ast.Span, hint: str | None = None, severity="error"):
-        """Report at ``span``; inside a vocabulary definition, at the user's call instead."""
+        """Report at ``span``; inside a definition, at the call the user wrote instead, with a
+        note at the definition (a definition is a macro: its errors belong to the call that
+        bound its parameters, and two calls are two errors)."""
         labels: tuple[Label, ...] = ()
-        if span.file not in self.user_files and self.stack:
-            outer = next((x for x in reversed(self.stack) if x.call.span.file in self.user_files), self.stack[0])
+        if self.stack:
+            outer = next((x for x in self.stack if x.call.span.file in self.user_files), self.stack[0])
             chain = " -> ".join(x.call.name for x in self.stack[self.stack.index(outer):])
             message = f"{message} (in the expansion of {chain})"
             labels = (Label(span, f"in the definition of {self.stack[-1].call.name}"),)
@@ -507,6 +512,12 @@ def _step_clauses_fit(st: ast.RunStep, ctx: Ctx) -> bool:
 
 def check_executable(typed, node, ctx: Ctx) -> bool:
     out = typed.output
+    if out is None and isinstance(node, ast.Conj):
+        ctx.report("not-executable", f"{fmt(node)} joins objectives with '&': a conjunction is a condition, "
+                   "not something to run", node.span,
+                   "run one controller and put the objective after 'until' or 'while' "
+                   "(run A until grasped); to run two controllers at once, use '<|' (subordinate <| superior)")
+        return False
     if out is None:
         ctx.report("not-executable", f"{fmt(node)} is an objective (no effector): there is nothing to run",
                    node.span, "add an effector transform after '|', or use it after 'until'")
@@ -521,7 +532,8 @@ def check_executable(typed, node, ctx: Ctx) -> bool:
 
 
 def check_classes(module, ctx: Ctx, result: CheckResult):
-    from cbl.compiler.patterns import check_class_overlaps, compile_class
+    from cbl.compiler.overlap import check_class_overlaps
+    from cbl.compiler.patterns import compile_class
 
     compiled = {}
     for st in module.statements:
@@ -530,11 +542,20 @@ def check_classes(module, ctx: Ctx, result: CheckResult):
             if pattern is not None:
                 compiled[st.name] = pattern
     result.classes = compiled
-    if len(compiled) > 1 and ctx.diags_ok():
+    if compiled and ctx.diags_ok():
         check_class_overlaps(compiled, ctx)
 
 
-PASSES = (check_constants, check_definitions, check_objectives, check_steps, check_classes)
+def check_schemas(module, ctx: Ctx, result: CheckResult):
+    """Action schemas (eq. 6.1, 6.15-6.23): the rules live in ``cbl.compiler.schema_check``, which
+    needs the overlap decision, which needs this module (imported here as check_classes does)."""
+    from cbl.compiler.schema_check import check_schemas as run
+
+    run(module, ctx, result)
+
+
+PASSES = (check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes,
+          check_schemas)
 
 
 def check_module(module: ast.Module, vocab: Scope, user_files: set[str] | None = None,
