@@ -9,7 +9,7 @@ import math
 import sys
 from pathlib import Path
 
-from cbl.cli import experiment_hold
+from cbl.cli import experiment_hold, experiment_lrg
 from cbl.cli.common import write_atomic
 from cbl.errors import UsageError
 from cbl.experiments.grasp import SCENES, plot_orientations, plot_residuals, run_experiment
@@ -31,12 +31,15 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="store every trial's per-cycle residual traces in grasp.json (MBs for 30 trials)")
     g.add_argument("--out", metavar="DIR", help="output folder (default runs/grasp_OBJECT_N)")
     experiment_hold.add_parser(sub)
+    experiment_lrg.add_parser(sub)
 
 
 def run(args) -> int:
     """Run the chosen experiment; results in ``--out``."""
     if args.experiment == "hold":
         return experiment_hold.run(args)
+    if args.experiment == "lrg-learning":
+        return experiment_lrg.run(args)
     if args.trials < 1:
         raise UsageError(f"--trials must be at least 1, got {args.trials}")
     if not 0 < args.max_tilt_deg <= 90:

@@ -23,6 +23,7 @@ SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
     ("fmt", "cbl.cli.fmt", "rewrite .cbl files in canonical form"),
     ("run", "cbl.cli.run", "run a .cbl program on the simulated Dexter"),
     ("experiment", "cbl.cli.experiment", "run the thesis's experiments (grasp trials)"),
+    ("learn", "cbl.cli.learn", "learn a schema's instantiations on the robot (Table 6.2), and view them"),
     ("robot", "cbl.cli.robot", "describe the simulated Dexter"),
     ("scene", "cbl.cli.scene", "validate and render scene files"),
     ("vision", "cbl.cli.vision", "measure objects with the stereo head"),

@@ -1,0 +1,77 @@
+"""``cbl experiment lrg-learning``: Experiment 7.3, learning localize-reach-grasp on the towel roll
+(see :mod:`cbl.experiments.lrg_learning`). Progress on stderr; ``lrg_learning.json`` and the
+figures (``fig_7_3.png``, ``fig_7_4.png``, ``sweep.png``) in ``--out``; ``--redraw`` draws them
+again from the JSON.
+
+:mod:`cbl.cli.experiment` adds it with ``add_parser(sub)`` and calls ``run(args)``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from cbl.errors import UsageError
+from cbl.experiments.lrg_learning import RESULTS_FILE, draw_figures, load_results, run_learning, run_sweep, summary
+from cbl.experiments.lrg_process import SimRunner
+from cbl.learning.from_cbl import SchemaSourceError, load_schema
+
+SCHEMA_FILE = "schemas/localize_reach_grasp.cbl"
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("lrg-learning", help="learning localize-reach-grasp on the towel roll (section 7.3)")
+    add_arguments(p)
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--experiments", type=int, default=8, help="independent learners (default 8)")
+    p.add_argument("--trials", type=int, default=26, help="trials per experiment (default 26)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", metavar="DIR", help="output folder (default runs/lrg_learning)")
+    p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE", help="the file declaring S_lrg")
+    p.add_argument("--random", action="store_true", help="also run the random-instantiation baseline")
+    p.add_argument("--flat", action="store_true", help="also run the flat SARSA(lambda) learner")
+    p.add_argument("--no-schema", action="store_true", help="skip the schema learner (baselines only)")
+    p.add_argument("--sweep", action="store_true", help="the floor sweep instead: a theta x kappa grid, no learning")
+    p.add_argument("--grid", type=int, nargs=2, default=(7, 5), metavar=("THETAS", "KAPPAS"))
+    p.add_argument("--per-cell", type=int, default=3, help="sweep trials per cell (default 3)")
+    p.add_argument("--redraw", action="store_true", help="only draw the figures again from --out's JSON")
+
+
+def _say(line: str) -> None:
+    print(line, file=sys.stderr, flush=True)
+
+
+def run(args) -> int:
+    out = Path(args.out) if args.out else Path("runs") / "lrg_learning"
+    if args.redraw:
+        if not (out / RESULTS_FILE).exists():
+            raise UsageError(f"{out}: no {RESULTS_FILE} to draw from")
+        results = load_results(out)
+    else:
+        for name in ("experiments", "trials", "per_cell"):
+            if getattr(args, name) < 1:
+                raise UsageError(f"--{name.replace('_', '-')} must be at least 1, got {getattr(args, name)}")
+        if min(args.grid) < 2:
+            raise UsageError(f"--grid needs at least 2 values per parameter, got {args.grid[0]} {args.grid[1]}")
+        try:
+            schema = load_schema(args.schema, "S_lrg")
+        except SchemaSourceError as exc:
+            raise UsageError(str(exc)) from None
+        runner = lambda: SimRunner(seed=args.seed)  # noqa: E731
+        if args.sweep:
+            results = run_sweep(schema, runner, out, n_theta=args.grid[0], n_kappa=args.grid[1],
+                                per_cell=args.per_cell, seed=args.seed, progress=_say)
+        else:
+            modes = ([] if args.no_schema else ["schema"]) + (["random"] if args.random else []) + \
+                (["flat"] if args.flat else [])
+            if not modes:
+                raise UsageError("--no-schema without --random or --flat runs nothing")
+            results = run_learning(schema, runner, out, experiments=args.experiments, trials=args.trials,
+                                   seed=args.seed, modes=modes, progress=_say)
+    files = draw_figures(results, out)
+    print(summary(results))
+    print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")
+    return 0

@@ -1,0 +1,363 @@
+"""Experiment 7.3: learning localize-reach-grasp on the towel roll (thesis section 7.3, Fig. 7.3, 7.4).
+
+The roll stands at about the same place (:func:`cbl.experiments.lrg_process.roll_position`,
+jittered up to 2 cm), vision only, the right hand's three contacts; the reach instantiations are
+``pi_rmaj3(theta) <| pi_pmaj(kappa)``, theta in [0, pi/2], kappa in [0, 1] (S_lrg of
+``schemas/localize_reach_grasp.cbl``). Three ways to choose the reach, the same trial budget:
+
+- ``schema``: the schema learner of Table 6.2, greedy (:class:`cbl.learning.learner.SchemaLearner`);
+- ``random``: the same learner choosing uniformly from g^{-1}(a') (no learning in the choice);
+- ``flat``: tabular SARSA(lambda) over the controller state bits and the sampled instantiations of
+  every class, in any order (:class:`cbl.learning.flat.FlatSarsaLearner`, section 6.1).
+
+And the floor: a sweep of the reach parameters over a grid, no learning (:func:`run_sweep`).
+
+Every trial gives one :class:`LrgRecord`; ``lrg_learning.json`` in the output folder holds them all
+and is rewritten (atomically) after every trial, so a killed run keeps what it measured. The
+figures are drawn from that file (:func:`draw_figures`) and can be redrawn from it.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict
+
+from cbl.experiments.lrg_process import RobotProcess, Runner
+from cbl.fileio import write_atomic
+from cbl.learning.flat import FlatConfig, FlatSarsaLearner
+from cbl.learning.instantiation import Action
+from cbl.learning.learner import LearnerConfig, SchemaLearner
+from cbl.learning.outcome import graded_outcome
+from cbl.learning.schema import AbstractSchema
+
+SCHEMA_VERSION = 1
+RESULTS_FILE = "lrg_learning.json"
+REACH = "reach"
+Mode = Literal["schema", "random", "flat", "sweep"]
+
+
+class LrgRecord(BaseModel):
+    """One trial of the experiment (or one cell trial of the sweep).
+
+    Attributes:
+        mode: ``schema``, ``random``, ``flat`` or ``sweep``.
+        experiment, trial: which (both from 0).
+        instantiation: the reach's template key; ``parameters`` its values (theta [rad], kappa).
+        context: sigma_cent3 and sigma_maj3 [m] as the track left them (None: never read).
+        initial_moment_residual_nm: the moment residual on the slide's first cycle [N m].
+        final_force_residual, final_moment_residual_nm: at the slide's end.
+        angle_deg: the contacts' plane to the roll's true axis at the start of the grasp [deg].
+        states: the abstract states of the trial (eq. 6.21 bit strings, or the flat learner's).
+        grasped: the grasp's class bit set (its objective held).
+        outcome: the grasp's outcome (1 / (1 + e / e0)); 0 when no grasp ran.
+        physics_fault: the trial ended in a physics fault (kept out of experience).
+        roll_xy_m: where the roll stood; wall_s: the trial's wall time [s].
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    mode: str
+    experiment: int
+    trial: int
+    instantiation: str | None = None
+    parameters: dict[str, float] = {}
+    context: list[float] | None = None
+    initial_moment_residual_nm: float | None = None
+    final_force_residual: float | None = None
+    final_moment_residual_nm: float | None = None
+    angle_deg: float | None = None
+    states: list[str] = []
+    grasped: bool = False
+    outcome: float = 0.0
+    physics_fault: bool = False
+    roll_xy_m: tuple[float, float] | None = None
+    wall_s: float = 0.0
+
+
+class LrgResults(BaseModel):
+    """``lrg_learning.json``: the run's settings and every record so far."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    schema_version: int = SCHEMA_VERSION
+    seed: int
+    experiments: int
+    trials: int
+    records: list[LrgRecord] = []
+
+    def of(self, mode: str) -> list[LrgRecord]:
+        return [r for r in self.records if r.mode == mode]
+
+
+def _measured(process: RobotProcess, mode: str, experiment: int, trial: int, **fields) -> LrgRecord:
+    m = process.measures.get((experiment, trial))
+    return LrgRecord(mode=mode, experiment=experiment, trial=trial,
+                     initial_moment_residual_nm=m.initial_moment_residual_nm if m else None,
+                     final_force_residual=m.final_force_residual if m else None,
+                     final_moment_residual_nm=m.final_moment_residual_nm if m else None,
+                     angle_deg=m.angle_deg if m else None, roll_xy_m=m.roll_xy_m if m else None, **fields)
+
+
+def _save(out: Path, results: LrgResults) -> None:
+    write_atomic(out / RESULTS_FILE, results.model_dump_json(indent=1) + "\n")
+
+
+def load_results(out: Path) -> LrgResults:
+    """The records of a run folder."""
+    return LrgResults.model_validate_json((Path(out) / RESULTS_FILE).read_text(encoding="utf-8"))
+
+
+def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, experiments: int,
+                 trials: int, seed: int, modes: Sequence[str] = ("schema",),
+                 progress: Callable[[str], None] = lambda _: None) -> LrgResults:
+    """``experiments`` x ``trials`` of each mode; each experiment's learner starts afresh
+    (seeded from seed and the experiment), its experience in ``out/MODE/expK``. A folder with
+    results already continues: a learner resumes from its experience file, and trials already
+    recorded are not run again."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    results = load_results(out) if (out / RESULTS_FILE).exists() else \
+        LrgResults(seed=seed, experiments=experiments, trials=trials)
+    done = {(r.mode, r.experiment, r.trial) for r in results.records}
+    process = RobotProcess(schema, make_runner())
+    try:
+        for mode in modes:
+            for e in range(experiments):
+                if mode == "flat":
+                    _flat(schema, process, results, done, out, e, trials, seed, progress)
+                    continue
+                folder = out / mode / f"exp{e}"
+                config = LearnerConfig(seed=seed, experiment=e, explore="greedy" if mode == "schema" else "random")
+                learner = SchemaLearner.resume(folder, schema, config) if (folder / "learner.json").exists() \
+                    else SchemaLearner(schema, config, folder)
+                while len(learner.records) < trials:
+                    rec = learner.run_trial(process)
+                    if (mode, e, rec.trial) in done:
+                        continue
+                    reach = next((a for a in rec.actions if a.cls == REACH), None)
+                    grasp = next((a for a in rec.actions if a.cls in schema.graded), None)
+                    r = _measured(process, mode, e, rec.trial, instantiation=reach.key if reach else None,
+                                  parameters=reach.parameters if reach else {}, context=rec.context,
+                                  states=rec.states, grasped=rec.reached_absorbing,
+                                  outcome=grasp.outcome if grasp else 0.0,
+                                  physics_fault=rec.physics_fault is not None, wall_s=rec.wall_s)
+                    results.records.append(r)
+                    _save(out, results)
+                    progress(_line(r))
+    finally:
+        process.close()
+    return results
+
+
+def _flat(schema, process, results, done, out, e, trials, seed, progress) -> None:
+    """The flat learner's episodes for experiment ``e`` (its table is not saved: a resumed flat
+    run starts its table afresh, so run it to its end in one go)."""
+    learner = FlatSarsaLearner(schema, FlatConfig(seed=seed, experiment=e))
+    graded = next(iter(schema.graded))
+    while len(learner.episodes) < trials:
+        t0 = time.perf_counter()
+        ep = learner.run_episode(process)
+        t = len(learner.episodes) - 1
+        if ("flat", e, t) in done:
+            continue
+        reach = next((a for a in ep.actions if a.cls == REACH), None)
+        grasp_bit = 1 << schema.classes.index(graded)
+        r = _measured(process, "flat", e, t, instantiation=reach.key if reach else None,
+                      parameters=dict(zip(("theta", "kappa"), reach.values)) if reach else {},
+                      states=[schema.bits(s) for s in ep.states], grasped=bool(ep.states[-1] & grasp_bit),
+                      outcome=ep.outcome, physics_fault=ep.fault, wall_s=time.perf_counter() - t0)
+        results.records.append(r)
+        _save(out, results)
+        progress(_line(r))
+
+
+def sweep_grid(schema: AbstractSchema, n_theta: int, n_kappa: int) -> list[tuple[float, float]]:
+    """(theta, kappa) over an even grid of the reach's ranges, theta-major."""
+    reach = schema.instantiations[REACH][0]
+    (th, ka) = reach.parameters
+    return [(float(t), float(k)) for t in np.linspace(th.low, th.high, n_theta)
+            for k in np.linspace(ka.low, ka.high, n_kappa)]
+
+
+def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, n_theta: int, n_kappa: int,
+              per_cell: int, seed: int, progress: Callable[[str], None] = lambda _: None) -> LrgResults:
+    """The floor: every grid cell's reach, then the grasp, ``per_cell`` times; no learning. A
+    cell trial is "experiment" cell index, "trial" its repeat; the roll's jitter is seeded from them."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    results = load_results(out) if (out / RESULTS_FILE).exists() else \
+        LrgResults(seed=seed, experiments=n_theta * n_kappa, trials=per_cell)
+    done = {(r.mode, r.experiment, r.trial) for r in results.records}
+    process = RobotProcess(schema, make_runner())
+    reach = schema.instantiations[REACH][0]
+    chain = [(cls, schema.instantiations[cls][0]) for cls in (schema.policy[schema.bits(s)] for s in schema.chain()
+                                                                if not schema.is_absorbing(s))]
+    try:
+        for cell, (theta, kappa) in enumerate(sweep_grid(schema, n_theta, n_kappa)):
+            for rep in range(per_cell):
+                if ("sweep", cell, rep) in done:
+                    continue
+                t0 = time.perf_counter()
+                state, states, fault = process.start(cell, rep).state, [], False
+                states.append(schema.bits(state))
+                outcome = 0.0
+                for cls, template in chain:
+                    values = (theta, kappa) if template.key == reach.key else ()
+                    res = process.execute(Action(cls, template.key, values))
+                    states.append(schema.bits(res.state))
+                    if res.fault is not None:
+                        fault = True
+                        break
+                    if cls in schema.graded and res.error is not None:
+                        outcome = graded_outcome(res.error, schema.graded[cls])
+                    if not res.state & (1 << schema.classes.index(cls)):
+                        break
+                r = _measured(process, "sweep", cell, rep, instantiation=reach.key,
+                              parameters={"theta": theta, "kappa": kappa}, states=states,
+                              grasped=schema.is_absorbing(res.state) and not fault, outcome=outcome,
+                              physics_fault=fault, wall_s=time.perf_counter() - t0)
+                results.records.append(r)
+                _save(out, results)
+                progress(_line(r))
+    finally:
+        process.close()
+    return results
+
+
+def _line(r: LrgRecord) -> str:
+    p = " ".join(f"{k} {v:.3f}" for k, v in r.parameters.items())
+    imr = "-" if r.initial_moment_residual_nm is None else f"{r.initial_moment_residual_nm:.4g}"
+    ang = "-" if r.angle_deg is None else f"{r.angle_deg:.1f}"
+    return (f"{r.mode} exp {r.experiment} trial {r.trial + 1}: {p} states {' '.join(r.states)} initial moment "
+            f"residual {imr} N m angle {ang} deg outcome {r.outcome:.3f}"
+            f"{' PHYSICS FAULT' if r.physics_fault else ''} ({r.wall_s:.0f} s)")
+
+
+# ---- figures and summaries --------------------------------------------------------------------
+
+def by_trial(records: Sequence[LrgRecord], field: str, trials: int) -> list[list[float]]:
+    """Per trial index, the finite values of ``field`` over experiments (physics faults left out)."""
+    out: list[list[float]] = [[] for _ in range(trials)]
+    for r in records:
+        v = getattr(r, field)
+        if not r.physics_fault and v is not None and math.isfinite(v) and r.trial < trials:
+            out[r.trial].append(float(v))
+    return out
+
+
+def sweep_cells(records: Sequence[LrgRecord]) -> list[dict]:
+    """Per sweep cell: theta, kappa, trials, grasped, median initial moment residual (None: no value)."""
+    cells: dict[int, list[LrgRecord]] = {}
+    for r in records:
+        cells.setdefault(r.experiment, []).append(r)
+    rows = []
+    for cell, rs in sorted(cells.items()):
+        vals = [r.initial_moment_residual_nm for r in rs if r.initial_moment_residual_nm is not None and not r.physics_fault]
+        rows.append({"cell": cell, "theta": rs[0].parameters["theta"], "kappa": rs[0].parameters["kappa"],
+                     "trials": len(rs), "grasped": sum(r.grasped for r in rs),
+                     "faults": sum(r.physics_fault for r in rs),
+                     "median_initial_moment_residual_nm": float(np.median(vals)) if vals else None,
+                     "mean_angle_deg": float(np.mean([r.angle_deg for r in rs if r.angle_deg is not None]))
+                     if any(r.angle_deg is not None for r in rs) else None})
+    return rows
+
+
+def draw_figures(results: LrgResults, out: Path) -> list[Path]:
+    """Fig. 7.3 (median initial moment residual by trial) and Fig. 7.4 (mean angle of the contacts'
+    plane to the major axis by trial, one standard deviation) per mode present; the sweep's cell
+    medians as a heat map when the run has a sweep. Returns the files written."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    written = []
+    modes = [m for m in ("schema", "random", "flat") if results.of(m)]
+    if modes:
+        trials = results.trials
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        for mode in modes:
+            per = by_trial(results.of(mode), "initial_moment_residual_nm", trials)
+            xs = [i + 1 for i, v in enumerate(per) if v]
+            ax.plot(xs, [float(np.median(per[i - 1])) for i in xs], marker="o", ms=3, label=mode)
+        ax.set_yscale("log")
+        ax.set_xlabel("trial")
+        ax.set_ylabel("median initial moment residual [N m]")
+        ax.set_title("Fig. 7.3: initial moment residual by trial")
+        ax.legend()
+        written.append(_write_fig(fig, out / "fig_7_3.png"))
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        for mode in modes:
+            per = by_trial(results.of(mode), "angle_deg", trials)
+            xs = [i + 1 for i, v in enumerate(per) if v]
+            mean = np.array([np.mean(per[i - 1]) for i in xs])
+            sd = np.array([np.std(per[i - 1]) for i in xs])
+            ax.errorbar(xs, mean, yerr=sd, marker="o", ms=3, capsize=2, label=mode)
+        ax.set_xlabel("trial")
+        ax.set_ylabel("contacts' plane to major axis [deg]")
+        ax.set_title("Fig. 7.4: orientation by trial (mean, 1 sd)")
+        ax.legend()
+        written.append(_write_fig(fig, out / "fig_7_4.png"))
+    rows = sweep_cells(results.of("sweep"))
+    if rows:
+        thetas = sorted({r["theta"] for r in rows})
+        kappas = sorted({r["kappa"] for r in rows})
+        grid = np.full((len(kappas), len(thetas)), np.nan)
+        for r in rows:
+            if r["median_initial_moment_residual_nm"] is not None:
+                grid[kappas.index(r["kappa"]), thetas.index(r["theta"])] = r["median_initial_moment_residual_nm"]
+        fig, ax = plt.subplots(figsize=(6, 3.6))
+        im = ax.imshow(np.log10(grid), origin="lower", aspect="auto",
+                       extent=(thetas[0], thetas[-1], kappas[0], kappas[-1]) if len(thetas) > 1 and len(kappas) > 1 else None)
+        fig.colorbar(im, ax=ax, label="log10 median initial moment residual [N m]")
+        ax.set_xlabel("theta [rad]")
+        ax.set_ylabel("kappa")
+        ax.set_title("floor sweep (no learning)")
+        written.append(_write_fig(fig, out / "sweep.png"))
+    return written
+
+
+def _write_fig(fig, path: Path) -> Path:
+    import matplotlib.pyplot as plt
+
+    buf = io.BytesIO()
+    fig.tight_layout()
+    fig.savefig(buf, format="png", dpi=110)
+    plt.close(fig)
+    write_atomic(path, buf.getvalue())
+    return path
+
+
+def summary(results: LrgResults) -> str:
+    """Text: per mode, the median initial moment residual of trials 1-3 and of the last ten trials,
+    the grasps and faults; for the sweep, the best cell."""
+    lines = []
+    for mode in ("schema", "random", "flat"):
+        rs = [r for r in results.of(mode) if not r.physics_fault]
+        if not rs:
+            continue
+        first = [r.initial_moment_residual_nm for r in rs if r.trial < 3 and r.initial_moment_residual_nm is not None]
+        late0 = max(0, results.trials - 10)
+        late = [r.initial_moment_residual_nm for r in rs if r.trial >= late0 and r.initial_moment_residual_nm is not None]
+        theta_late = [r.parameters.get("theta") for r in rs if r.trial >= late0 and "theta" in r.parameters]
+        med = lambda v: f"{np.median(v):.4g}" if v else "-"  # noqa: E731
+        lines.append(f"{mode}: {len(rs)} trials, {sum(r.grasped for r in rs)} grasped, "
+                     f"{sum(r.physics_fault for r in results.of(mode))} physics faults; median initial moment "
+                     f"residual trials 1-3 {med(first)} N m (n={len(first)}), trials {late0 + 1}-{results.trials} "
+                     f"{med(late)} N m (n={len(late)}); median theta there {med(theta_late)} rad")
+    rows = [r for r in sweep_cells(results.of("sweep")) if r["median_initial_moment_residual_nm"] is not None]
+    if results.of("sweep"):
+        cells = sweep_cells(results.of("sweep"))
+        lines.append(f"sweep: {len(cells)} cells, {sum(c['trials'] for c in cells)} trials, "
+                     f"{sum(c['grasped'] for c in cells)} grasped, {sum(c['faults'] for c in cells)} physics faults")
+        if rows:
+            best = min(rows, key=lambda r: r["median_initial_moment_residual_nm"])
+            lines.append(f"sweep best cell: theta {best['theta']:.3f} rad kappa {best['kappa']:.2f}: median initial "
+                         f"moment residual {best['median_initial_moment_residual_nm']:.4g} N m")
+    return "\n".join(lines)

@@ -1,0 +1,291 @@
+"""The robot as a :class:`cbl.learning.process.Process`: S_lrg's actions run on the simulated Dexter.
+
+Each instantiation of ``schemas/localize_reach_grasp.cbl``'s S_lrg is a checked template in
+``cbl/experiments/programs/`` (``lrg_track``, ``lrg_reach3``, ``lrg_grasp3``) whose parameters
+are named constants; :meth:`RobotProcess.execute` binds the chosen action's values through the
+compiler (:func:`cbl.experiments.templates.program`, i.e. :func:`cbl.compiler.bind.bind`) and
+runs it with :meth:`cbl.runtime.program.Program.run` and hooks on the trial's robot, the same
+check -> plan -> execute path as ``cbl run``.
+
+What the learner is told, read from the run's steps and objectives:
+
+- the abstract state (eq. 6.18-6.22): a class's bit is set when every step of its action
+  converged (a step ``until`` an objective converges when that objective holds, i.e. has low
+  error); earlier bits are kept, as T' (eq. 7.24) requires of a successful transition;
+- the context (section 7.2.3): the schema's context sensors (``sigma_cent3(cam_l, cam_r)``,
+  ``sigma_maj3(cam_l, cam_r)``) read once the first action has converged;
+- the grasp's error at convergence: the moment residual (``grasped3[2]``) at the end of the slide;
+- a physics fault (a step with status ``physics-fault``, or :class:`cbl.errors.PhysicsFault`
+  raised) is reported as the action's fault, which keeps the trial out of experience.
+
+What the experiment records besides (:class:`TrialMeasures`, judged from the simulator's truth
+and never fed to a controller): the moment residual on the first cycle of the slide (the thesis's
+"initial moment residual", Fig. 7.3), the final force and moment residuals, and the angle between
+the contacts' plane and the roll's true axis at the start of the grasp (Fig. 7.4).
+
+The simulator sits behind :class:`Runner` (:class:`SimRunner`), so the process's reading of
+outcomes is tested with a fake runner without PyBullet.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import NamedTuple, Protocol
+
+import numpy as np
+
+from cbl.errors import PhysicsFault, RuntimeFailure
+from cbl.experiments.opposition import opposition_angle
+from cbl.experiments.start_pose import grasp_params
+from cbl.experiments.templates import program
+from cbl.experiments.vision_trials import fingertips, object_truth, towel_roll_scene
+from cbl.learning.errors import LearningError
+from cbl.learning.instantiation import Action
+from cbl.learning.process import ActionResult, TrialStart
+from cbl.learning.schema import AbstractSchema
+from cbl.runtime.endings import Status
+from cbl.runtime.program import Hooks
+from cbl.runtime.sensors.vision import vision_of
+from cbl.runtime.state import Robot
+from cbl.sim.scene_world import SceneWorld
+
+# The template that runs each instantiation key of S_lrg (schemas/localize_reach_grasp.cbl); an
+# unnamed instantiation's key is its canonical text.
+TRACK_KEY = "pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5"
+TEMPLATES = {TRACK_KEY: "lrg_track", "rmaj3_pmaj": "lrg_reach3", "close_slide": "lrg_grasp3"}
+# The graded grasp's objective: the slide's step and its moment-residual term.
+GRASP_STEP = "grasped3"
+MOMENT_TERM = "grasped3[2]"
+FORCE_TERM = "grasped3[1]"
+# Where the roll stands [m] (section 7.3: "at about the same place"), jittered up to JITTER_M.
+ROLL_XY = (0.53, -0.07)
+JITTER_M = 0.02
+CONTACTS = ("r1", "r2", "r3")
+_FAULT = re.compile(r"physics fault: (\S+) (\S+) (\S+) over the bound (\S+)")
+
+
+class StepReport(NamedTuple):
+    """One step of an action's run: its name (None: unnamed), status, end, and objective errors."""
+
+    name: str | None
+    status: str
+    converged: bool
+    low_error: bool
+    errors: dict[str, float | None]
+    message: str | None = None
+
+
+class RunReport(NamedTuple):
+    """What a :class:`Runner` saw of one template's run.
+
+    Attributes:
+        steps: the steps that ran, in order.
+        first_errors: objective name -> error on the first control cycle of the grasp step (empty
+            when it did not run).
+        tips_m: fingertip positions of r1, r2, r3 at the start of the grasp step (None: it did not
+            run).
+        axis: the roll's true axis at that moment (judging only).
+        fault: a physics fault that ended the run.
+    """
+
+    steps: tuple[StepReport, ...]
+    first_errors: dict[str, float | None] = {}
+    tips_m: tuple | None = None
+    axis: tuple | None = None
+    fault: PhysicsFault | None = None
+
+
+class Runner(Protocol):
+    """Runs templates on one trial's world (the simulator, or a fake in tests)."""
+
+    def begin(self, experiment: int, trial: int) -> None:
+        """A fresh world for this trial."""
+
+    def run(self, template: str, values: Mapping[str, float]) -> RunReport:
+        """Template ``template`` with ``values`` bound, run to its end."""
+
+    def read(self, sensor: str) -> tuple[float, ...]:
+        """A context sensor transform's value now (its cbl text, ``sigma_cent3(cam_l, cam_r)``)."""
+
+    def end(self) -> None:
+        """Close the trial's world."""
+
+
+@dataclass
+class TrialMeasures:
+    """What one trial measured besides what the learner is told (Fig. 7.3, 7.4)."""
+
+    roll_xy_m: tuple[float, float] | None = None
+    initial_moment_residual_nm: float | None = None
+    final_force_residual: float | None = None
+    final_moment_residual_nm: float | None = None
+    angle_deg: float | None = None
+    steps: list = field(default_factory=list)
+
+
+def roll_position(seed: int, experiment: int, trial: int, centre=ROLL_XY) -> tuple[float, float]:
+    """Where the roll stands in a trial: ``centre`` [m] jittered uniformly within a disc of
+    :data:`JITTER_M`, seeded from (seed, experiment, trial)."""
+    rng = np.random.default_rng([seed, experiment, trial, 7])
+    r, a = JITTER_M * math.sqrt(float(rng.uniform())), float(rng.uniform(0, 2 * math.pi))
+    return centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)
+
+
+def plane_angle_deg(tips_m, axis) -> float:
+    """Angle [deg] in [0, 90] between the contacts' plane and ``axis`` (Fig. 7.4): 90 when the plane
+    is perpendicular to the axis (level contacts around a standing roll)."""
+    return 90.0 - math.degrees(opposition_angle(tips_m, axis))
+
+
+def _none(x: float) -> float | None:
+    return None if x is None or not math.isfinite(x) else float(x)
+
+
+class RobotProcess:
+    """S_lrg's actions on a :class:`Runner` (the process of Table 6.2's steps 1-2 and 5-6).
+
+    Args:
+        schema: the action schema (its classes, context sensors and instantiation keys).
+        runner: what runs the templates (:class:`SimRunner` for the simulated Dexter).
+    """
+
+    def __init__(self, schema: AbstractSchema, runner: Runner):
+        unknown = sorted({t.key for ts in schema.instantiations.values() for t in ts} - set(TEMPLATES))
+        if unknown:
+            raise LearningError(f"schema {schema.name}: no robot template runs the instantiation(s) "
+                                f"{', '.join(unknown)} (the robot runs {', '.join(TEMPLATES)})")
+        self.schema, self.runner = schema, runner
+        self.state = 0
+        self.context_read = False
+        self.measures: dict[tuple[int, int], TrialMeasures] = {}
+        self._current: TrialMeasures | None = None
+        self._open = False
+
+    def start(self, experiment: int, trial: int) -> TrialStart:
+        """A fresh world (the roll at its jittered place) and state 0 (nothing converged)."""
+        self.close()
+        self.runner.begin(experiment, trial)
+        self._open = True
+        self.state, self.context_read = self.schema.start_state, False
+        self._current = self.measures[(experiment, trial)] = TrialMeasures(
+            roll_xy_m=getattr(self.runner, "roll_xy_m", None))
+        return TrialStart(self.state)
+
+    def execute(self, action: Action) -> ActionResult:
+        """Run ``action``'s template with its values bound; the next state, error, context, fault."""
+        template = self.schema.template(action.cls, action.key)
+        report = self.runner.run(TEMPLATES[action.key], action.parameters(template))
+        m = self._current
+        m.steps.extend(s._asdict() for s in report.steps)
+        fault = report.fault or next((_fault_of(s) for s in report.steps if s.status == Status.PHYSICS_FAULT.value), None)
+        done = bool(report.steps) and all(s.converged for s in report.steps)
+        if done and fault is None:
+            self.state |= 1 << self.schema.classes.index(action.cls)
+        error = context = None
+        if action.cls in self.schema.graded:
+            grasp = next((s for s in report.steps if s.name == GRASP_STEP), None)
+            if grasp is not None:
+                error = _none(grasp.errors.get(MOMENT_TERM))
+                m.final_moment_residual_nm = error
+                m.final_force_residual = _none(grasp.errors.get(FORCE_TERM))
+                m.initial_moment_residual_nm = _none(report.first_errors.get(MOMENT_TERM))
+            if report.tips_m is not None and report.axis is not None:
+                m.angle_deg = plane_angle_deg(report.tips_m, report.axis)
+        if done and fault is None and not self.context_read:
+            context = tuple(v for f in self.schema.context for v in self.runner.read(f.sensor))
+            self.context_read = True
+        return ActionResult(self.state, error=error, context=context, fault=fault)
+
+    def close(self) -> None:
+        """Close the current trial's world, if one is open."""
+        if self._open:
+            self.runner.end()
+            self._open = False
+
+
+def _fault_of(step: StepReport) -> PhysicsFault:
+    """The :class:`PhysicsFault` a ``physics-fault`` step's message states."""
+    m = _FAULT.search(step.message or "")
+    if m is None:
+        return PhysicsFault(step.name or "unknown", step.message or "physics-fault", float("nan"), float("nan"))
+    return PhysicsFault(m[1], m[2], float(m[3]), float(m[4]))
+
+
+class _Watch(Hooks):
+    """The hooks of one template's run: the grasp step's first-cycle errors and where the
+    fingertips and the roll's axis are when it starts; every step's report."""
+
+    def __init__(self, robot: Robot):
+        self.robot = robot
+        self.first: dict[str, float | None] = {}
+        self.tips = self.axis = None
+        self.reports: list[StepReport] = []
+
+    def before_step(self, step, executor) -> None:
+        if step.name == GRASP_STEP:
+            self.tips = tuple(map(tuple, fingertips(self.robot.world, CONTACTS)))
+            self.axis = tuple(object_truth(self.robot.world, "roll")[1])
+
+    def after_cycle(self, step, executor) -> None:
+        if step.name == GRASP_STEP and not self.first:
+            self.first = {t.name: _none(t.error) for t in executor.objective(GRASP_STEP)}
+
+    def after_step(self, step, outcome, executor) -> None:
+        errors = {t.name: _none(t.error) for t in executor.tracks}
+        self.reports.append(StepReport(step.name, str(outcome.status), outcome.converged, False, errors,
+                                       outcome.message))
+
+
+class SimRunner:
+    """Templates run on the simulated Dexter: one :class:`SceneWorld` per trial with the roll
+    standing at :func:`roll_position`, the right hand's flat open rest
+    (:func:`cbl.experiments.start_pose.grasp_params`).
+
+    Args:
+        seed: the series' seed (roll positions and simulator noise come from it and the trial).
+        position: (seed, experiment, trial) -> (x, y) [m]; default :func:`roll_position`.
+    """
+
+    def __init__(self, seed: int = 0, settings=None,
+                 position: Callable[[int, int, int], tuple[float, float]] = roll_position):
+        self.seed, self.settings, self.position = seed, settings, position
+        self.world = self.robot = self.scene = None
+        self.roll_xy_m = None
+
+    def begin(self, experiment: int, trial: int) -> None:
+        self.roll_xy_m = self.position(self.seed, experiment, trial)
+        self.scene = towel_roll_scene(*self.roll_xy_m)
+        self.world = SceneWorld(self.scene, grasp_params(), seed=(self.seed * 1_000_003 + experiment * 1_009 + trial) % 2 ** 31)
+        self.robot = Robot(self.world, self.settings)
+
+    def run(self, template: str, values: Mapping[str, float]) -> RunReport:
+        prog = program(template, values, self.robot.settings, self.scene)
+        watch = _Watch(self.robot)
+        try:
+            result = prog.run(self.robot, hooks=watch)
+        except RuntimeFailure as exc:   # no blob, a sensor that cannot be read: the action failed
+            result = getattr(exc, "partial", None)
+            watch.reports.append(StepReport(None, Status.FAULT.value, False, False, {}, str(exc)))
+        except PhysicsFault as exc:
+            return RunReport(tuple(watch.reports), watch.first, watch.tips, watch.axis, exc)
+        steps = list(watch.reports)
+        if result is not None:   # low error as the run's result judged it (every objective of the step)
+            for i, r in enumerate(result.steps[:len(steps)]):
+                steps[i] = steps[i]._replace(low_error=r.low_error)
+        return RunReport(tuple(steps), watch.first, watch.tips, watch.axis)
+
+    def read(self, sensor: str) -> tuple[float, ...]:
+        m = re.fullmatch(r"(sigma_\w+)\(([^)]*)\)", sensor.replace(" ", ""))
+        vision = vision_of(self.robot)
+        if m is None or not hasattr(vision, m[1]):
+            raise LearningError(f"the robot cannot read the context sensor {sensor}")
+        value = getattr(vision, m[1])(*m[2].split(","))
+        return tuple(float(v) for v in np.atleast_1d(value))
+
+    def end(self) -> None:
+        if self.world is not None:
+            self.world.close()
+        self.world = self.robot = None
