@@ -37,6 +37,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sweep", action="store_true", help="the floor sweep instead: a theta x kappa grid, no learning")
     p.add_argument("--grid", type=int, nargs=2, default=(7, 5), metavar=("THETAS", "KAPPAS"))
     p.add_argument("--per-cell", type=int, default=3, help="sweep trials per cell (default 3)")
+    p.add_argument("--cells", type=int, nargs="+", metavar="K",
+                   help="run only these sweep cells (numbered theta-major from 0; default all)")
     p.add_argument("--redraw", action="store_true", help="only draw the figures again from --out's JSON")
 
 
@@ -54,6 +56,8 @@ def run(args) -> int:
         for name in ("experiments", "trials", "per_cell"):
             if getattr(args, name) < 1:
                 raise UsageError(f"--{name.replace('_', '-')} must be at least 1, got {getattr(args, name)}")
+        if args.cells and not all(0 <= c < args.grid[0] * args.grid[1] for c in args.cells):
+            raise UsageError(f"--cells: a {args.grid[0]} x {args.grid[1]} grid has cells 0-{args.grid[0] * args.grid[1] - 1}")
         if min(args.grid) < 2:
             raise UsageError(f"--grid needs at least 2 values per parameter, got {args.grid[0]} {args.grid[1]}")
         try:
@@ -63,7 +67,7 @@ def run(args) -> int:
         runner = lambda: SimRunner(seed=args.seed)  # noqa: E731
         if args.sweep:
             results = run_sweep(schema, runner, out, n_theta=args.grid[0], n_kappa=args.grid[1],
-                                per_cell=args.per_cell, seed=args.seed, progress=_say)
+                                per_cell=args.per_cell, seed=args.seed, cells=args.cells, progress=_say)
         else:
             modes = ([] if args.no_schema else ["schema"]) + (["random"] if args.random else []) + \
                 (["flat"] if args.flat else [])

@@ -170,7 +170,7 @@ def _flat(schema, process, results, done, out, e, trials, seed, progress) -> Non
         reach = next((a for a in ep.actions if a.cls == REACH), None)
         grasp_bit = 1 << schema.classes.index(graded)
         r = _measured(process, "flat", e, t, instantiation=reach.key if reach else None,
-                      parameters=dict(zip(("theta", "kappa"), reach.values)) if reach else {},
+                      parameters=reach.parameters(schema.template(REACH, reach.key)) if reach else {},
                       states=[schema.bits(s) for s in ep.states], grasped=bool(ep.states[-1] & grasp_bit),
                       outcome=ep.outcome, physics_fault=ep.fault, wall_s=time.perf_counter() - t0)
         results.records.append(r)
@@ -187,9 +187,11 @@ def sweep_grid(schema: AbstractSchema, n_theta: int, n_kappa: int) -> list[tuple
 
 
 def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, n_theta: int, n_kappa: int,
-              per_cell: int, seed: int, progress: Callable[[str], None] = lambda _: None) -> LrgResults:
-    """The floor: every grid cell's reach, then the grasp, ``per_cell`` times; no learning. A
-    cell trial is "experiment" cell index, "trial" its repeat; the roll's jitter is seeded from them."""
+              per_cell: int, seed: int, cells: Sequence[int] | None = None,
+              progress: Callable[[str], None] = lambda _: None) -> LrgResults:
+    """The floor: every grid cell's reach (or only the cells numbered in ``cells``, theta-major
+    from 0, in that order), then the grasp, ``per_cell`` times; no learning. A cell trial is "experiment" cell
+    index, "trial" its repeat; the roll's jitter is seeded from them."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     results = load_results(out) if (out / RESULTS_FILE).exists() else \
@@ -200,7 +202,9 @@ def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Pa
     chain = [(cls, schema.instantiations[cls][0]) for cls in (schema.policy[schema.bits(s)] for s in schema.chain()
                                                                 if not schema.is_absorbing(s))]
     try:
-        for cell, (theta, kappa) in enumerate(sweep_grid(schema, n_theta, n_kappa)):
+        grid = sweep_grid(schema, n_theta, n_kappa)
+        for cell in (range(len(grid)) if cells is None else cells):   # in the order given
+            theta, kappa = grid[cell]
             for rep in range(per_cell):
                 if ("sweep", cell, rep) in done:
                     continue

@@ -31,7 +31,7 @@ class FakeRunner:
 
     def begin(self, experiment, trial):
         assert not self.open
-        self.open = True
+        self.open, self.theta = True, None
 
     def end(self):
         self.open = False
@@ -49,6 +49,8 @@ class FakeRunner:
             ok = not self.reach_fails
             return RunReport(tuple(StepReport("converged", "converged" if ok else "timeout", ok, ok, {})
                                    for _ in range(3)))
+        if name == "lrg_grasp3" and self.theta is None:   # no reach before: the fingers close on air
+            return RunReport((StepReport("opposed3", "timeout", False, False, {}),))
         if name == "lrg_grasp3":
             e = 0.001 + 0.01 * self.theta
             return RunReport((StepReport("opposed3", "objective-holds", True, True, {}),
