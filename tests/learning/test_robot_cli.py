@@ -6,6 +6,7 @@ import json
 
 import pytest
 
+from cbl.cli.learn import _greedy
 from cbl.cli.main import main
 from cbl.experiments.lrg_process import RobotProcess
 from cbl.learning.experience import EXPERIENCE_FILE
@@ -74,3 +75,15 @@ def test_experience_records_carry_the_schema_state_bits(learned):
     lines = [json.loads(x) for x in (learned / EXPERIENCE_FILE).read_text().splitlines()]
     assert all(r["schema_version"] == 1 and r["states"] == ["000", "001", "011", "111"] for r in lines)
     assert all(set(r["actions"][1]["parameters"]) == {"theta", "kappa"} for r in lines)
+
+
+def test_greedy_only_runs_what_was_learned_and_leaves_the_folder(learned, capsys):
+    """The greedy run of a saved experience prints its trials and changes no file of the run."""
+    schema = load_schema(SCHEMA, "S_lrg")
+    files = {p.name: p.read_bytes() for p in learned.iterdir()}
+    assert _greedy(learned, schema, RobotProcess(schema, FakeRunner()), 2) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [ln.split(":")[0] for ln in lines] == ["trial 7", "trial 8"] and all("absorbing True" in ln for ln in lines)
+    assert {p.name: p.read_bytes() for p in learned.iterdir()} == files
+    assert main(["learn", SCHEMA, "--out", str(learned.parent / "none"), "--greedy-only", "1"]) == 2
+    assert "nothing learned to run" in capsys.readouterr().err
