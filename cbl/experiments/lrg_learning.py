@@ -59,6 +59,7 @@ class LrgRecord(BaseModel):
         outcome: the grasp's outcome (1 / (1 + e / e0)); 0 when no grasp ran.
         physics_fault: the trial ended in a physics fault (kept out of experience).
         roll_xy_m: where the roll stood; wall_s: the trial's wall time [s].
+        steps: ``name status`` of every step that ran, in order.
     """
 
     model_config = ConfigDict(extra="forbid")
@@ -79,6 +80,7 @@ class LrgRecord(BaseModel):
     physics_fault: bool = False
     roll_xy_m: tuple[float, float] | None = None
     wall_s: float = 0.0
+    steps: list[str] = []
 
 
 class LrgResults(BaseModel):
@@ -102,7 +104,8 @@ def _measured(process: RobotProcess, mode: str, experiment: int, trial: int, **f
                      initial_moment_residual_nm=m.initial_moment_residual_nm if m else None,
                      final_force_residual=m.final_force_residual if m else None,
                      final_moment_residual_nm=m.final_moment_residual_nm if m else None,
-                     angle_deg=m.angle_deg if m else None, roll_xy_m=m.roll_xy_m if m else None, **fields)
+                     angle_deg=m.angle_deg if m else None, roll_xy_m=m.roll_xy_m if m else None,
+                     steps=[f"{s['name']} {s['status']}" for s in m.steps] if m else [], **fields)
 
 
 def _save(out: Path, results: LrgResults) -> None:

@@ -10,7 +10,8 @@ check -> plan -> execute path as ``cbl run``.
 What the learner is told, read from the run's steps and objectives:
 
 - the abstract state (eq. 6.18-6.22): a class's bit is set when every step of its action
-  converged (a step ``until`` an objective converges when that objective holds, i.e. has low
+  converged (the grasp's close excepted: it ends on contact or its time limit, and the slide
+  after it always runs and judges the grasp, as in the grasp trials of section 4.5) (a step ``until`` an objective converges when that objective holds, i.e. has low
   error); earlier bits are kept, as T' (eq. 7.24) requires of a successful transition;
 - the context (section 7.2.3): the schema's context sensors (``sigma_cent3(cam_l, cam_r)``,
   ``sigma_maj3(cam_l, cam_r)``) read once the first action has converged;
@@ -56,7 +57,9 @@ from cbl.sim.scene_world import SceneWorld
 # unnamed instantiation's key is its canonical text.
 TRACK_KEY = "pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5"
 TEMPLATES = {TRACK_KEY: "lrg_track", "rmaj3_pmaj": "lrg_reach3", "close_slide": "lrg_grasp3"}
-# The graded grasp's objective: the slide's step and its moment-residual term.
+# The grasp macro's close (judged by the slide after it, as the grasp trials of section 4.5 are)
+# and the graded grasp's objective: the slide's step and its moment-residual term.
+CLOSE_STEP = "opposed3"
 GRASP_STEP = "grasped3"
 MOMENT_TERM = "grasped3[2]"
 FORCE_TERM = "grasped3[1]"
@@ -85,8 +88,8 @@ class RunReport(NamedTuple):
         steps: the steps that ran, in order.
         first_errors: objective name -> error on the first control cycle of the grasp step (empty
             when it did not run).
-        tips_m: fingertip positions of r1, r2, r3 at the start of the grasp step (None: it did not
-            run).
+        tips_m: fingertip positions of r1, r2, r3 at the start of the close, i.e. where the reach
+            left them (None: it did not run).
         axis: the roll's true axis at that moment (judging only).
         fault: a physics fault that ended the run.
     """
@@ -181,7 +184,8 @@ class RobotProcess:
         m = self._current
         m.steps.extend(s._asdict() for s in report.steps)
         fault = report.fault or next((_fault_of(s) for s in report.steps if s.status == Status.PHYSICS_FAULT.value), None)
-        done = bool(report.steps) and all(s.converged for s in report.steps)
+        done = bool(report.steps) and report.steps[-1].converged and \
+            all(s.converged for s in report.steps if s.name != CLOSE_STEP)
         if done and fault is None:
             self.state |= 1 << self.schema.classes.index(action.cls)
         error = context = None
@@ -215,8 +219,9 @@ def _fault_of(step: StepReport) -> PhysicsFault:
 
 
 class _Watch(Hooks):
-    """The hooks of one template's run: the grasp step's first-cycle errors and where the
-    fingertips and the roll's axis are when it starts; every step's report."""
+    """The hooks of one template's run: the grasp step's first-cycle errors, where the fingertips
+    and the roll's axis are when the close starts, every step's report; the slide runs after the
+    close however the close ended."""
 
     def __init__(self, robot: Robot):
         self.robot = robot
@@ -225,7 +230,7 @@ class _Watch(Hooks):
         self.reports: list[StepReport] = []
 
     def before_step(self, step, executor) -> None:
-        if step.name == GRASP_STEP:
+        if step.name == CLOSE_STEP:
             self.tips = tuple(map(tuple, fingertips(self.robot.world, CONTACTS)))
             self.axis = tuple(object_truth(self.robot.world, "roll")[1])
 
@@ -237,6 +242,9 @@ class _Watch(Hooks):
         errors = {t.name: _none(t.error) for t in executor.tracks}
         self.reports.append(StepReport(step.name, str(outcome.status), outcome.converged, False, errors,
                                        outcome.message))
+
+    def go_on(self, step, outcome) -> bool:
+        return step.name == CLOSE_STEP and outcome.status != Status.PHYSICS_FAULT
 
 
 class SimRunner:

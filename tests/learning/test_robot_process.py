@@ -50,10 +50,11 @@ class FakeRunner:
             return RunReport(tuple(StepReport("converged", "converged" if ok else "timeout", ok, ok, {})
                                    for _ in range(3)))
         if name == "lrg_grasp3" and self.theta is None:   # no reach before: the fingers close on air
-            return RunReport((StepReport("opposed3", "timeout", False, False, {}),))
+            return RunReport((StepReport("opposed3", "timeout", False, False, {}),
+                              StepReport(GRASP_STEP, "timeout", False, False, {FORCE_TERM: 0.9, MOMENT_TERM: 0.05})))
         if name == "lrg_grasp3":
             e = 0.001 + 0.01 * self.theta
-            return RunReport((StepReport("opposed3", "objective-holds", True, True, {}),
+            return RunReport((StepReport("opposed3", "timeout", False, False, {}),
                               StepReport(GRASP_STEP, "objective-holds", True, True, {FORCE_TERM: 0.02, MOMENT_TERM: e})),
                              first_errors={MOMENT_TERM: 3 * e},
                              tips_m=((0.05, 0, 1), (-0.05, 0.02, 1), (-0.05, -0.02, 1)), axis=(0, 0, 1))
