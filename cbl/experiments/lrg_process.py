@@ -10,9 +10,10 @@ check -> plan -> execute path as ``cbl run``.
 What the learner is told, read from the run's steps and objectives:
 
 - the abstract state (eq. 6.18-6.22): a class's bit is set when every step of its action
-  converged (the grasp's close excepted: it ends on contact or its time limit, and the slide
-  after it always runs and judges the grasp, as in the grasp trials of section 4.5) (a step ``until`` an objective converges when that objective holds, i.e. has low
-  error); earlier bits are kept, as T' (eq. 7.24) requires of a successful transition;
+  converged (a step ``until`` an objective converges when that objective holds, i.e. has low
+  error), the grasp's close excepted: it ends on contact or its time limit, and the slide after
+  it always runs and judges the grasp, as in the grasp trials of section 4.5. Earlier bits are
+  kept, as T' (eq. 7.24) requires of a successful transition;
 - the context (section 7.2.3): the schema's context sensors (``sigma_cent3(cam_l, cam_r)``,
   ``sigma_maj3(cam_l, cam_r)``) read once the first action has converged;
 - the grasp's error at convergence: the moment residual (``grasped3[2]``) at the end of the slide;
@@ -183,7 +184,8 @@ class RobotProcess:
         report = self.runner.run(TEMPLATES[action.key], action.parameters(template))
         m = self._current
         m.steps.extend(s._asdict() for s in report.steps)
-        fault = report.fault or next((_fault_of(s) for s in report.steps if s.status == Status.PHYSICS_FAULT.value), None)
+        fault = report.fault or next((_fault_of(s) for s in report.steps if s.status == Status.PHYSICS_FAULT.value),
+                                     None)
         done = bool(report.steps) and report.steps[-1].converged and \
             all(s.converged for s in report.steps if s.name != CLOSE_STEP)
         if done and fault is None:
@@ -266,7 +268,8 @@ class SimRunner:
     def begin(self, experiment: int, trial: int) -> None:
         self.roll_xy_m = self.position(self.seed, experiment, trial)
         self.scene = towel_roll_scene(*self.roll_xy_m)
-        self.world = SceneWorld(self.scene, grasp_params(), seed=(self.seed * 1_000_003 + experiment * 1_009 + trial) % 2 ** 31)
+        sim_seed = (self.seed * 1_000_003 + experiment * 1_009 + trial) % 2 ** 31
+        self.world = SceneWorld(self.scene, grasp_params(), seed=sim_seed)
         self.robot = Robot(self.world, self.settings)
 
     def run(self, template: str, values: Mapping[str, float]) -> RunReport:

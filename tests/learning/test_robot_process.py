@@ -2,10 +2,7 @@
 
 from __future__ import annotations
 
-import json
 import math
-import subprocess
-import sys
 
 import pytest
 
@@ -14,7 +11,6 @@ from cbl.experiments.lrg_process import (GRASP_STEP, MOMENT_TERM, FORCE_TERM, TE
 from cbl.experiments.templates import program, template
 from cbl.learning.errors import LearningError
 from cbl.learning.from_cbl import load_schema
-from cbl.learning.instantiation import Action
 from cbl.learning.learner import LearnerConfig, SchemaLearner
 from cbl.runtime.program import Program
 
