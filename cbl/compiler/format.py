@@ -325,12 +325,17 @@ def schema_lines(p: "_Printer", st: ast.SchemaDecl, src: str, trailing: str | No
     pad = " " * layout.INDENT
     brace = src.index("{", st.name_span.end)
     head = f"schema {p.name(st.name)} {{"
+    # comments written between ``schema`` and ``{`` follow the brace: the first on its line, the
+    # others on their own lines at the top of the block
+    before = re.findall(r"#[^\n]*", src[st.span.start:brace])
     pos = brace + 1
     rest = src[pos:].split("\n", 1)[0]
     if re.match(r"[ \t]*#", rest) and (not st.entries or st.entries[0].span.start > pos + len(rest)):
-        head += "  " + rest.strip()
+        before.append(rest.strip())
         pos += len(rest)
-    out = [head]
+    if before:
+        head += "  " + before[0]
+    out = [head] + [pad + c for c in before[1:]]
     for i, en in enumerate(st.entries):
         out += [pad + g if g else g for g in _gap_lines(src[pos:en.span.start], at_start=i == 0, at_end=False)]
         text = p.schema_entry(en)

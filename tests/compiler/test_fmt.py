@@ -188,3 +188,12 @@ def test_fmt_latex_keeps_definition_names_and_prints_classes(tmp_path):
     classes = [line for line in r.stdout.splitlines() if line.startswith(r"\mathrm{class}")]
     assert len(classes) == 6
     assert classes[-2] == r"\mathrm{class}\ \mathit{hold} = \texttt{pi\_gf\textbar{}A*}"
+
+
+def test_comments_between_schema_and_its_brace_are_kept():
+    """Comments after ``schema`` and after the schema's name (found by the random-boundary test)
+    survive formatting, follow the brace, and format to themselves."""
+    text = (ROOT / "schemas" / "localize_reach_grasp.cbl").read_text(encoding="utf-8")
+    text = text.replace("schema S_lrg {", "schema  # after the keyword\nS_lrg  # after the name\n{", 1)
+    once = assert_formats_safely(text)
+    assert "schema S_lrg {  # after the keyword\n    # after the name\n" in once
