@@ -17,6 +17,7 @@ from pathlib import Path
 from cbl.cli.common import print_diagnostics
 from cbl.compiler import ast
 from cbl.compiler.diagnostics import CODES, error
+from cbl.fileio import FileReadError, read_user_bytes
 
 DUMPS = ("ast", "expanded", "tokens", "types", "plan")
 STDIN = "-"
@@ -116,19 +117,22 @@ def _expand_paths(paths: list[str]) -> list[str]:
     return out
 
 
+# The largest program check reads [bytes]: a device (/dev/zero never ends) or a FIFO is refused
+# before a byte is read, as for the files a program names (cbl.fileio.read_user_bytes).
+MAX_PROGRAM_BYTES = 64 << 20
+
+
 def _read(path: str) -> tuple[bytes | None, object]:
     """A file's bytes, or an ``io`` diagnostic saying why it cannot be read."""
-    try:
-        if path == STDIN:
+    if path == STDIN:
+        try:
             return sys.stdin.buffer.read(), None
-        return Path(path).read_bytes(), None
-    except FileNotFoundError:
-        why = "no such file"
-    except IsADirectoryError:
-        why = "is a directory"
-    except OSError as exc:
-        why = exc.strerror or str(exc)
-    return None, error("io", f"cannot read {path}: {why}", ast.Span.none(path))
+        except OSError as exc:
+            return None, error("io", f"cannot read {path}: {exc.strerror or exc}", ast.Span.none(path))
+    try:
+        return read_user_bytes(path, MAX_PROGRAM_BYTES), None
+    except FileReadError as exc:
+        return None, error("io", f"cannot read {path}: {exc.reason}", ast.Span.none(path))
 
 
 def _usage(message: str, fmt: str) -> int:

@@ -128,3 +128,10 @@ def test_shipped_files_are_canonical():
     files = [str(p) for d in ("programs", "schemas", "cbl/vocab") for p in sorted((ROOT / d).glob("*.cbl"))]
     r = cbl("fmt", "--check", *files)
     assert r.returncode == 0, r.stdout
+
+
+def test_check_refuses_a_device_before_reading_it():
+    """`cbl check /dev/zero` (a device that never ends) is an io error, exit 2, at once: only
+    regular files are read."""
+    r = cbl("check", "/dev/zero")
+    assert r.returncode == 2 and "is not a regular file" in r.stdout + r.stderr
