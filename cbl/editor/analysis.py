@@ -18,10 +18,10 @@ from cbl.compiler.api import check_source
 from cbl.compiler.check import CheckResult
 from cbl.compiler.expand import expand
 from cbl.compiler.format import expanded_text, tokens
+from cbl.compiler.typed import TypedCall, TypedConj, TypedPrimitive, TypedRef, TypedSubjectTo, TypedTransform
 from cbl.editor.keywords import grammar_keywords
 from cbl.runtime import registry  # noqa: F401 - registers every implementation in IMPLEMENTED
 from cbl.runtime.implements import IMPLEMENTED
-from cbl.compiler.typed import TypedCall, TypedConj, TypedPrimitive, TypedRef, TypedSubjectTo, TypedTransform
 
 # An identifier as the lexer reads it (grammar.lark NAME and the four category prefixes).
 WORD = re.compile(r"[A-Za-z_θκΞπγφϕστ][A-Za-z0-9_θκΞγ]*")
@@ -130,6 +130,13 @@ class Analysis:
         self.text = text
         self.path = path
         self.result: CheckResult = check_source(text, path)
+
+    def with_text(self, text: str) -> "Analysis":
+        """This analysis's checked results with the cursor text ``text``: completion while the
+        file does not parse uses the scope of the last version that did."""
+        copy = Analysis.__new__(Analysis)
+        copy.text, copy.path, copy.result = text, self.path, self.result
+        return copy
 
     @property
     def diagnostics(self):
@@ -391,21 +398,6 @@ def describe_typed(node) -> str:
         return f"reference ({node.op}): {node.type.describe()}"
     if isinstance(node, TypedConj):
         return f"conjunction of {len(node.terms)} objectives"
-    return ""
-
-
-def _typed_canonical(node) -> str:
-    """A compact text of a checked controller (for hover of a definition's expansion)."""
-    if isinstance(node, TypedPrimitive):
-        eff = f"|{node.effector.name}({', '.join(r.name for r in node.effector.resources)})" if node.effector else ""
-        sen = f"^{node.sensor.name}({', '.join(r.name for r in node.sensor.resources)})"
-        return f"{node.potential}{eff}{sen}" + ("(...)" if node.reference is not None else "")
-    if isinstance(node, TypedSubjectTo):
-        return " <| ".join(_typed_canonical(t) for t in node.terms)
-    if isinstance(node, TypedCall):
-        return _typed_canonical(node.body)
-    if isinstance(node, TypedConj):
-        return " & ".join(_typed_canonical(t) for t in node.terms)
     return ""
 
 

@@ -210,20 +210,13 @@ def completion(ls: CblLanguageServer, params: types.CompletionParams):
             return types.CompletionList(is_incomplete=False, items=[])
         # complete against the text as typed now, with the scope of the last version that parsed
         doc = ls.workspace.get_text_document(uri)
-        current = a if a.text == doc.source else _with_text(a, doc.source)
+        current = a if a.text == doc.source else a.with_text(doc.source)
         items = current.completions(params.position.line, params.position.character)
         return types.CompletionList(is_incomplete=False, items=[
             types.CompletionItem(label=c.label, kind=_COMPLETION_KIND.get(c.kind), detail=c.detail or c.kind)
             for c in items])
 
     return guarded(ls, answer, types.CompletionList(is_incomplete=False, items=[]))()
-
-
-def _with_text(analysis: Analysis, text: str) -> Analysis:
-    """An analysis with the scope of ``analysis`` but the cursor text of ``text``."""
-    copy = Analysis.__new__(Analysis)
-    copy.text, copy.path, copy.result = text, analysis.path, analysis.result
-    return copy
 
 
 @server.feature(types.TEXT_DOCUMENT_FORMATTING)

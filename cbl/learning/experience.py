@@ -25,7 +25,8 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from cbl.errors import PhysicsFault
 from cbl.learning.errors import ExperienceError
-from cbl.learning.files import append_line, write_atomic
+from cbl.fileio import write_atomic
+from cbl.learning.files import append_line
 from cbl.learning.instantiation import Action
 from cbl.learning.knn import Experience
 from cbl.learning.schema import AbstractSchema

@@ -1,11 +1,9 @@
-"""Durable writes: one line appended and fsynced; whole files through :func:`cbl.fileio.write_atomic`."""
+"""Appending one record line durably (whole files are written by :func:`cbl.fileio.write_atomic`)."""
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
-
-from cbl.fileio import write_atomic  # noqa: F401 - the learning modules write files through it
 
 
 def append_line(path: Path, line: str) -> None:

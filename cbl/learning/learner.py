@@ -40,7 +40,7 @@ from cbl.learning.errors import ExperienceError, LearningError
 from cbl.learning.experience import (EXPERIENCE_FILE, ActionRecord, FaultRecord, LearnerSnapshot, TrialRecord,
                                      append_trial, drop_damaged_tail, experiences, read_experience)
 from cbl.learning.exploration import Choice, Greedy, make_explorer
-from cbl.learning.files import write_atomic
+from cbl.fileio import write_atomic
 from cbl.learning.instantiation import Action
 from cbl.learning.knn import Experience, KnnConfig, KnnEstimator
 from cbl.learning.outcome import action_outcome

@@ -21,7 +21,7 @@ from matplotlib.figure import Figure
 
 from cbl.learning.errors import ExperienceError
 from cbl.learning.experience import EXPERIENCE_FILE, read_experience
-from cbl.learning.files import write_atomic
+from cbl.fileio import write_atomic
 from cbl.learning.instantiation import Action
 from cbl.learning.learner import RUN_FILE, RunHeader, SchemaLearner
 from cbl.learning.state import UnderlyingState
