@@ -14,7 +14,7 @@ import json
 import sys
 from pathlib import Path
 
-from cbl.cli.common import print_diagnostics
+from cbl.cli.common import MAX_PROGRAM_BYTES, print_diagnostics
 from cbl.compiler import ast
 from cbl.compiler.diagnostics import CODES, error
 from cbl.fileio import FileReadError, read_user_bytes
@@ -115,11 +115,6 @@ def _expand_paths(paths: list[str]) -> list[str]:
         else:
             out.append(p)
     return out
-
-
-# The largest program check reads [bytes]: a device (/dev/zero never ends) or a FIFO is refused
-# before a byte is read, as for the files a program names (cbl.fileio.read_user_bytes).
-MAX_PROGRAM_BYTES = 64 << 20
 
 
 def _read(path: str) -> tuple[bytes | None, object]:

@@ -1,29 +1,40 @@
-"""Helpers shared by subcommands: reading inputs, printing diagnostics (atomic writes are
-:func:`cbl.fileio.write_atomic`, re-exported here for the subcommands)."""
+"""Helpers shared by subcommands: reading a program as ``cbl check`` reads it, printing
+diagnostics (atomic writes are :func:`cbl.fileio.write_atomic`, re-exported here for the
+subcommands)."""
 
 from __future__ import annotations
 
 import sys
-from pathlib import Path
 
+from cbl.compiler.api import decode_source
 from cbl.compiler.diagnostics import render
 from cbl.errors import UsageError
-from cbl.fileio import write_atomic
+from cbl.fileio import FileReadError, read_user_bytes, write_atomic
 
-__all__ = ["print_diagnostics", "read_text", "write_atomic"]
+__all__ = ["MAX_PROGRAM_BYTES", "print_diagnostics", "read_text", "write_atomic"]
+
+# The largest program cbl reads [bytes]: a device (/dev/zero never ends) or a FIFO is refused
+# before a byte is read, as for the files a program names (cbl.fileio.read_user_bytes).
+MAX_PROGRAM_BYTES = 64 << 20
 
 
 def read_text(path: str) -> str:
+    """A program's text as ``cbl check`` reads it: a regular file of at most
+    ``MAX_PROGRAM_BYTES``, UTF-8, a leading byte-order mark dropped, line ends kept as written
+    (CRLF stays CRLF, so diagnostics point at the columns the user sees).
+
+    Raises:
+        UsageError: the file is missing, not a regular file, too large or not UTF-8 (located).
+    """
     try:
-        return Path(path).read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise UsageError(f"{path}: no such file") from None
-    except IsADirectoryError:
-        raise UsageError(f"{path}: is a directory") from None
-    except UnicodeDecodeError as exc:
-        raise UsageError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
-    except OSError as exc:
-        raise UsageError(f"{path}: {exc.strerror}") from None
+        data = read_user_bytes(path, MAX_PROGRAM_BYTES)
+    except FileReadError as exc:
+        raise UsageError(f"{path}: {exc.reason}") from None
+    text, bad = decode_source(data, path)
+    if bad is not None:
+        s = bad.span
+        raise UsageError(f"{path}:{s.line}:{s.column}: {bad.message}")
+    return text
 
 
 def print_diagnostics(diagnostics, sources: dict[str, str], stream=None) -> None:

@@ -6,6 +6,7 @@ change as a unified diff; both write nothing and exit 1 when a file would change
 ruff do). ``--unicode`` writes the Greek spelling, ``--latex`` prints the thesis's notation of
 each definition, objective, class and run step (or of ``--expr``) without writing.
 
+The file keeps its line ends (those of its first line: CRLF stays CRLF) and its byte-order mark.
 A file that cannot be read or parsed is reported with its location and skipped; the other files
 are still formatted, and the exit status is 1. A symbolic link is written through: the file it
 points to is replaced (atomically), the link stays.
@@ -17,14 +18,13 @@ import argparse
 import difflib
 import os
 import sys
-from pathlib import Path
 
-from cbl.cli.common import print_diagnostics, write_atomic
-from cbl.compiler import ast
-from cbl.compiler.diagnostics import error
+from cbl.cli.common import MAX_PROGRAM_BYTES, print_diagnostics, write_atomic
+from cbl.compiler.api import decode_source
 from cbl.compiler.format import ASCII, LATEX, UNICODE, fmt, fmt_latex_statement, fmt_module
 from cbl.compiler.parse import ParseFailed, parse, parse_expr
 from cbl.errors import UsageError
+from cbl.fileio import FileReadError, read_user_bytes
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -56,9 +56,10 @@ def run(args) -> int:
 
 def _format_file(path: str, style: str, args) -> int:
     """Format one file; 1 if it is unreadable, broken, or (with --check/--diff) would change."""
-    text = _read(path)
-    if text is None:
+    read = _read(path)
+    if read is None:
         return 1
+    text, eol, bom = read
     try:
         module = parse(text, path)
     except ParseFailed as exc:
@@ -70,7 +71,9 @@ def _format_file(path: str, style: str, args) -> int:
             if line is not None:
                 print(line)
         return 0
-    new = fmt_module(module, style)
+    # The formatter writes "\n"; the file keeps the line end and byte-order mark it had.
+    new = bom + fmt_module(module, style).replace("\n", eol)
+    text = bom + text
     if new == text:
         return 0
     if args.check:
@@ -85,26 +88,26 @@ def _format_file(path: str, style: str, args) -> int:
     return 0
 
 
-def _read(path: str) -> str | None:
-    """The file's text, or None after printing a located error (missing, unreadable, not UTF-8)."""
+def _read(path: str) -> tuple[str, str, str] | None:
+    """(text, line end, byte-order mark) of the file, the text with a leading BOM dropped and
+    its line ends as written; or None after printing a located error (missing, unreadable, not
+    UTF-8)."""
     try:
-        data = Path(path).read_bytes()
-    except FileNotFoundError:
-        print(f"{path}: error: no such file", file=sys.stdout)
+        data = read_user_bytes(path, MAX_PROGRAM_BYTES)
+    except FileReadError as exc:
+        print(f"{path}: error: {exc.reason}", file=sys.stdout)
         return None
-    except IsADirectoryError:
-        print(f"{path}: error: is a directory", file=sys.stdout)
+    text, bad = decode_source(data, path)
+    if bad is not None:
+        print_diagnostics([bad], {path: data.decode("utf-8", errors="replace")})
         return None
-    except OSError as exc:
-        print(f"{path}: error: {exc.strerror}", file=sys.stdout)
-        return None
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = data[:exc.start].count(b"\n") + 1
-        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        span = ast.Span(path, line, col, line, col + 1)
-        d = error("stray-char", f"the file is not UTF-8 (byte 0x{data[exc.start]:02x})", span,
-                  "save the file as UTF-8")
-        print_diagnostics([d], {path: data.decode("utf-8", errors="replace")})
-        return None
+    return text, line_end(text), BOM if data.startswith(BOM.encode("utf-8")) else ""
+
+
+BOM = "\ufeff"
+
+
+def line_end(text: str) -> str:
+    """The file's line end: that of its first line ("\\r\\n" or "\\n"), as black decides."""
+    i = text.find("\n")
+    return "\r\n" if i > 0 and text[i - 1] == "\r" else "\n"

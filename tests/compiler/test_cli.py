@@ -1,4 +1,5 @@
-"""`cbl check` and `cbl fmt` end to end through a subprocess: exit codes and text."""
+"""`cbl check` and `cbl fmt` end to end: exit codes and text, in process (tests/cli.py) and, as a
+smoke test, through a real `cbl` subprocess."""
 
 from __future__ import annotations
 
@@ -11,9 +12,21 @@ ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = Path(__file__).parent / "golden"
 
 
-def cbl(*args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "cbl", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=120)
+from tests.cli import cbl
+
+__all__ = ["cbl"]
+
+
+def test_a_real_process_checks_and_formats(tmp_path):
+    """Smoke test of the installed entry point in a fresh interpreter: `python -m cbl check` says
+    OK with exit 0, and `fmt --check` of a file that would change exits 1."""
+    p = tmp_path / "a.cbl"
+    p.write_text("use dexter\nrun   pi_gf|(r1,r23)\n", encoding="utf-8")
+    r = subprocess.run([sys.executable, "-m", "cbl", "check", str(p)], capture_output=True, text=True, timeout=120)
+    assert (r.returncode, r.stdout) == (0, f"{p}: OK\n"), r.stderr
+    r = subprocess.run([sys.executable, "-m", "cbl", "fmt", "--check", str(p)], capture_output=True, text=True,
+                       timeout=120)
+    assert (r.returncode, r.stdout) == (1, f"would reformat {p}\n"), r.stderr
 
 
 def test_check_shipped_programs_ok():

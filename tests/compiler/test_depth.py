@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import subprocess
 import sys
 
 import pytest
@@ -11,6 +10,7 @@ from cbl.compiler import depth
 from cbl.compiler.api import _check_source, check_expr
 from cbl.compiler.format import fmt_module
 from cbl.compiler.parse import parse
+from tests.cli import cbl
 
 PRIM = "phi_p|tau_p(r1)^sigma_p(r1)"
 
@@ -93,7 +93,7 @@ def test_cli_reports_deep_input_with_exit_1(tmp_path):
     """cbl check on a 4,960-term sum exits 1 with a too-deep error and no traceback."""
     f = tmp_path / "deep.cbl"
     f.write_text(_sum(4960), encoding="utf-8")
-    p = subprocess.run([sys.executable, "-m", "cbl", "check", str(f)], capture_output=True, text=True)
+    p = cbl("check", f)
     assert p.returncode == 1, p.stderr
     assert "error[too-deep]" in p.stdout
     assert "Traceback" not in p.stdout + p.stderr

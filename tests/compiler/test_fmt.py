@@ -2,16 +2,18 @@
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cbl.cli.common import read_text
 from cbl.compiler import ast, layout
 from cbl.compiler.format import ASCII, UNICODE, fmt, fmt_module
 from cbl.compiler.parse import parse
+from cbl.errors import UsageError
+from tests.cli import cbl
 from tests.compiler.strategies import top_level
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -19,9 +21,6 @@ SHIPPED = sorted(p for d in ("programs", "schemas", "cbl/vocab") for p in (ROOT 
 SETTINGS = settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
-def cbl(*args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "cbl", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=120)
 
 
 def comments(text: str) -> list[str]:
@@ -169,7 +168,7 @@ def test_one_bad_file_does_not_stop_the_others(tmp_path):
     bad.write_bytes("use dexter\n# caf\u00e9\nrun pi_gf|(r1, r23)\n".encode("latin-1"))
     r = cbl("fmt", str(ok1), str(bad), str(tmp_path / "missing.cbl"), str(ok2))
     assert r.returncode == 1
-    assert f"{bad}:2:6: error[stray-char]: the file is not UTF-8 (byte 0xe9)" in r.stdout
+    assert f"{bad}:2:6: error[encoding]: the file is not UTF-8 text (byte 0xe9)" in r.stdout
     assert "missing.cbl: error: no such file" in r.stdout
     assert ok1.read_text() == ok2.read_text() == "use dexter\nrun pi_gf|(r1, r23)\n"
     assert "Traceback" not in r.stdout + r.stderr
@@ -197,3 +196,31 @@ def test_comments_between_schema_and_its_brace_are_kept():
     text = text.replace("schema S_lrg {", "schema  # after the keyword\nS_lrg  # after the name\n{", 1)
     once = assert_formats_safely(text)
     assert "schema S_lrg {  # after the keyword\n    # after the name\n" in once
+
+
+def test_fmt_keeps_crlf_line_ends_and_a_byte_order_mark(tmp_path):
+    """A CRLF file is formatted with CRLF on every line (and is canonical afterwards); a file with
+    a byte-order mark keeps it; an LF file stays LF."""
+    crlf = tmp_path / "crlf.cbl"
+    crlf.write_bytes(b"use dexter\r\n# a comment\r\nrun   pi_gf|(r1,r23)  # c\r\n")
+    assert cbl("fmt", crlf).returncode == 0
+    assert crlf.read_bytes() == b"use dexter\r\n# a comment\r\nrun pi_gf|(r1, r23)  # c\r\n"
+    assert cbl("fmt", "--check", crlf).returncode == 0
+    bom = tmp_path / "bom.cbl"
+    bom.write_bytes(b"\xef\xbb\xbfuse dexter\nrun   pi_gf|(r1,r23)\n")
+    assert cbl("fmt", bom).returncode == 0
+    assert bom.read_bytes() == b"\xef\xbb\xbfuse dexter\nrun pi_gf|(r1, r23)\n"
+    lf = tmp_path / "lf.cbl"
+    lf.write_bytes(b"use dexter\nrun   pi_gf|(r1,r23)\n")
+    assert cbl("fmt", lf).returncode == 0 and b"\r" not in lf.read_bytes()
+
+
+def test_run_reads_a_program_as_check_does(tmp_path):
+    """cbl.cli.common.read_text (cbl run, cbl graph) keeps CRLF as written and drops a byte-order
+    mark, as check does; a non-UTF-8 program is a usage error with its line and column."""
+    p = tmp_path / "p.cbl"
+    p.write_bytes(b"\xef\xbb\xbfuse dexter\r\nrun pi_gf|(r1, r23)\r\n")
+    assert read_text(str(p)) == "use dexter\r\nrun pi_gf|(r1, r23)\r\n"
+    p.write_bytes(b"use dexter\n# caf\xe9\n")
+    with pytest.raises(UsageError, match=r"p.cbl:2:6: the file is not UTF-8 text \(byte 0xe9\)"):
+        read_text(str(p))

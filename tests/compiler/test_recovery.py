@@ -6,7 +6,7 @@ import json
 
 from cbl.compiler.api import check_source, decode_source
 
-from tests.compiler.test_cli import cbl
+from tests.cli import cbl
 
 FOUR = """use dexter
 const a = 1 +
@@ -82,9 +82,6 @@ def test_unreadable_file_does_not_stop_the_others(tmp_path):
 
 def test_stdin_directories_and_warnings_as_errors(tmp_path):
     """`-` reads stdin; a directory is checked recursively; --warnings-as-errors turns exit 0 into 1."""
-    import subprocess
-    import sys
-
     sub = tmp_path / "a" / "b"
     sub.mkdir(parents=True)
     (sub / "w.cbl").write_text("use dexter\ndef pi_x|T = pi_gf|(left, right)\nrun pi_gf|(left, right)\n",
@@ -94,8 +91,7 @@ def test_stdin_directories_and_warnings_as_errors(tmp_path):
     assert r.returncode == 0
     assert r.stdout.splitlines()[-2:] == [f"{sub / 'w.cbl'}: OK (1 warning)", f"{tmp_path / 'a' / 'ok.cbl'}: OK"]
     assert cbl("check", "--warnings-as-errors", str(tmp_path / "a")).returncode == 1
-    p = subprocess.run([sys.executable, "-m", "cbl", "check", "-"], input="use dexter\nrun pi_gf|(left right)\n",
-                       capture_output=True, text=True)
+    p = cbl("check", "-", input="use dexter\nrun pi_gf|(left right)\n")
     assert p.returncode == 1 and "<stdin>:2:17: error[syntax]" in p.stdout
 
 

@@ -4,8 +4,6 @@ errors, the shipped schemas, and what the check hands on (TypedSchema)."""
 from __future__ import annotations
 
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -16,6 +14,7 @@ from cbl.compiler import ast
 from cbl.compiler.api import check_file, check_source
 from cbl.compiler.format import ASCII, UNICODE, fmt, fmt_latex_statement, fmt_module
 from cbl.compiler.parse import ParseFailed, parse
+from tests.cli import cbl
 from tests.compiler.strategies import expressions
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -145,16 +144,14 @@ def test_a_schema_with_errors_gives_no_typed_record():
 
 def test_cbl_check_on_the_schemas_folder_exits_zero():
     """`cbl check schemas/*.cbl` prints OK for each file and exits 0."""
-    proc = subprocess.run([sys.executable, "-m", "cbl", "check", *map(str, SCHEMAS)], capture_output=True,
-                          text=True, cwd=ROOT, timeout=120)
+    proc = cbl("check", *SCHEMAS)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert proc.stdout.count(": OK") == len(SCHEMAS)
 
 
 def test_cbl_check_reports_an_instantiation_in_the_wrong_class_with_both_sides():
     """The eq. 6.17 error names the class it is in and the class it is listed under, and exits 1."""
-    proc = subprocess.run([sys.executable, "-m", "cbl", "check", str(GOLDEN)], capture_output=True, text=True,
-                          cwd=ROOT, timeout=120)
+    proc = cbl("check", GOLDEN)
     assert proc.returncode == 1
     assert "schemas.cbl:17:14: error[schema-instance]: pi_gf|(r1, r23) is in class hold, but is listed as an " \
            "instantiation of reach" in proc.stdout
@@ -207,13 +204,11 @@ def test_generated_schemas_round_trip_through_fmt(schemas, style):
 def test_cbl_fmt_prints_a_schema_in_latex_and_rewrites_it_in_unicode(tmp_path):
     """`cbl fmt --latex` prints pi' lines; `cbl fmt --unicode` rewrites the file, which still checks clean."""
     src = ROOT / "schemas" / "localize_reach_grasp_6_6_1.cbl"
-    proc = subprocess.run([sys.executable, "-m", "cbl", "fmt", "--latex", str(src)], capture_output=True, text=True,
-                          cwd=ROOT, timeout=120)
+    proc = cbl("fmt", "--latex", src)
     assert proc.returncode == 0 and r"\pi'(011) = R_{grasp}" in proc.stdout
     copy = tmp_path / "example.cbl"
     copy.write_text(src.read_text(encoding="utf-8"), encoding="utf-8")
-    proc = subprocess.run([sys.executable, "-m", "cbl", "fmt", "--unicode", str(copy)], capture_output=True, text=True,
-                          cwd=ROOT, timeout=120)
+    proc = cbl("fmt", "--unicode", copy)
     assert proc.returncode == 0 and "reach ← left_side: π_rmaj2" in copy.read_text(encoding="utf-8")
     assert check_file(copy).diagnostics == []
     assert parse(copy.read_text(encoding="utf-8")) == parse(src.read_text(encoding="utf-8"))
