@@ -21,8 +21,6 @@ SHIPPED = sorted(p for d in ("programs", "schemas", "cbl/vocab") for p in (ROOT 
 SETTINGS = settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
-
-
 def comments(text: str) -> list[str]:
     """The comment texts of a file, in order (strings and class patterns hold none)."""
     return [body for _, _, body in layout.lex(text, 0, len(text))[1]]

@@ -4,8 +4,6 @@ controller and a recorded run, and pictures written without Graphviz."""
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pydot
@@ -15,6 +13,7 @@ from cbl.graph.controller import controller_graph, program_graph
 from cbl.graph.dot import to_dot
 from cbl.graph.transitions import START, transition_counts, transition_graph
 from cbl.runtime.result import RunResult
+from tests.cli import cbl
 
 ROOT = Path(__file__).resolve().parents[2]
 RUN = Path(__file__).parent / "data" / "sliding_grasp_result.json"
@@ -81,8 +80,7 @@ def test_run_transitions_count_repeated_runs():
 
 
 def _cbl(*args, cwd=ROOT):
-    return subprocess.run([sys.executable, "-m", "cbl", "graph", *map(str, args)], cwd=cwd,
-                          capture_output=True, text=True, timeout=120)
+    return cbl("graph", *args, cwd=cwd)
 
 
 def test_cli_writes_png_svg_and_dot_without_graphviz(tmp_path):

@@ -5,8 +5,6 @@ box grasped near and far from its centre of gravity."""
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -15,6 +13,7 @@ from cbl.errors import PhysicsFault
 
 from cbl.experiments.hold import HOLD_THRESHOLD_N, LIFT_M, hold_errors
 from cbl.runtime.effectors.force import rigid_motions
+from tests.cli import cbl
 
 
 def test_object_frame_removes_exactly_the_rigid_motions():
@@ -53,16 +52,18 @@ def test_hold_error_ignores_the_weight_share_and_sees_a_couple():
 def test_bad_arguments_are_diagnosed_with_exit_2():
     """An offset on the upright roll and an unknown object end with a message and exit 2, not
     a traceback."""
-    run = lambda *a: subprocess.run([sys.executable, "-m", "cbl.cli.main", "experiment", "hold", *a],  # noqa: E731
-                                    capture_output=True, text=True, timeout=60)
+    def run(*a):
+        return cbl("experiment", "hold", *a)
+
     r = run("--object", "towel_roll", "--offset-m", "0.05")
     assert r.returncode == 2 and "stands upright" in r.stderr and "Traceback" not in r.stderr
     r = run("--object", "teapot")
     assert r.returncode == 2 and "invalid choice" in r.stderr
     r = run("--object", "cracker_box", "--offset-m", "0.3")
     assert r.returncode == 2 and "too far" in r.stderr and "Traceback" not in r.stderr
-    cli = lambda *a: subprocess.run([sys.executable, "-m", "cbl", "experiment", *a],  # noqa: E731
-                                    capture_output=True, text=True, timeout=60)
+    def cli(*a):
+        return cbl("experiment", *a)
+
     r = cli("hold", "--object", "towel_roll", "--offset-m", "0.05")
     assert r.returncode == 2 and "stands upright" in r.stderr and "Traceback" not in r.stderr
     r = cli("grasp", "--trials", "0")

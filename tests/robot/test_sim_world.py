@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from cbl.world.scene import load_scene
+from tests.cli import cbl
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = ROOT / "scenes"
@@ -146,10 +147,10 @@ def test_cli_scene_check_bad_file(tmp_path):
     path = tmp_path / "bad.json"
     path.write_text(json.dumps({"objects": [{"name": "towel_roll", "position_m": [0.5, 0, 0.9],
                                              "mass_kg": -0.5}]}))
-    res = _cbl("scene", "check", str(path))
+    res = cbl("scene", "check", path)
     assert res.returncode == 1
     assert f"{path}: objects[0].mass_kg: mass must be positive" in res.stderr
-    ok = _cbl("scene", "check", str(SCENES / "empty.json"))
+    ok = cbl("scene", "check", SCENES / "empty.json")
     assert ok.returncode == 0 and "OK" in ok.stdout
 
 
@@ -167,7 +168,7 @@ def test_cli_scene_render_writes_png(tmp_path):
 
 def test_cli_robot_info_json_lists_resources():
     """`cbl robot info --json` parses and lists the resources the language needs."""
-    res = _cbl("robot", "info", "--json")
+    res = cbl("robot", "info", "--json")
     assert res.returncode == 0
     info = json.loads(res.stdout)
     r = info["resources"]

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from tests.cli import cbl as cbl_here
 
 ROOT = Path(__file__).resolve().parents[2]
 REACH = "use dexter\nrun phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) until converged timeout 5\n"
@@ -72,7 +73,7 @@ def test_bad_scene_path_names_the_program_line(tmp_path):
     """A scene that cannot be read is a diagnostic at the program's scene line, exit 1."""
     prog = tmp_path / "p.cbl"
     prog.write_text('use dexter\nscene "no/such/scene.json"\n' + REACH.split("\n", 1)[1])
-    r = cbl("run", prog, "--out", tmp_path / "o")
+    r = cbl_here("run", prog, "--out", tmp_path / "o")
     assert r.returncode == 1
     assert f"{prog}:2:1: error[scene]" in r.stdout and "cannot read scene file" in r.stdout
 
@@ -82,7 +83,7 @@ def test_refused_controller_names_the_program_line(tmp_path):
     before the simulation, naming the .cbl line, exit 1, with no result written."""
     prog = tmp_path / "p.cbl"
     prog.write_text("use dexter\n\nrun phi_p|tau_p(r1)^sigma_p(r1)(sigma_cent3(cam_l, cam_l)) timeout 1\n")
-    r = cbl("run", prog, "--out", tmp_path / "o")
+    r = cbl_here("run", prog, "--out", tmp_path / "o")
     assert r.returncode == 1
     assert f"{prog}:3:33: error[vision]: sigma_cent3(cam_l, cam_l) needs two different cameras" in r.stdout
     assert not (tmp_path / "o" / "result.json").exists()
@@ -104,9 +105,9 @@ def test_checker_errors_exit_1_and_missing_program_exits_2(tmp_path):
     """A program with type errors prints diagnostics (exit 1); a missing file is usage (exit 2)."""
     prog = tmp_path / "p.cbl"
     prog.write_text("use dexter\nrun phi_p|tau_p(r1)^sigma_f(r1)([0.5, 0.0, 0.9])\n")
-    r = cbl("run", prog)
+    r = cbl_here("run", prog)
     assert r.returncode == 1 and "sensor-mismatch" in r.stdout
-    assert cbl("run", tmp_path / "missing.cbl").returncode == 2
+    assert cbl_here("run", tmp_path / "missing.cbl").returncode == 2
 
 
 @pytest.mark.sim

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from tests.cli import cbl as cbl_here
 
 ROOT = Path(__file__).resolve().parents[2]
 REACH = "run phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) until converged timeout 5\n"
@@ -48,7 +49,7 @@ def test_out_naming_a_file_is_a_message(tmp_path):
     """--out naming an existing file is a usage message (exit 2), not an internal error."""
     target = tmp_path / "taken"
     target.write_text("keep me")
-    r = cbl("run", program(tmp_path, REACH), "--out", target)
+    r = cbl_here("run", program(tmp_path, REACH), "--out", target)
     assert r.returncode == 2
     assert f"--out {target}: is a file, not a folder" in r.stderr and "internal error" not in r.stderr
     assert target.read_text() == "keep me"
@@ -63,7 +64,7 @@ def test_busy_folder_is_refused_and_left_alone(tmp_path):
     try:
         fcntl.flock(fd, fcntl.LOCK_EX)
         os.write(fd, b"4242\n")
-        r = cbl("run", program(tmp_path, REACH), "--out", out)
+        r = cbl_here("run", program(tmp_path, REACH), "--out", out)
     finally:
         os.close(fd)
     assert r.returncode == 2

@@ -6,8 +6,6 @@ from __future__ import annotations
 import ast
 import inspect
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -18,6 +16,7 @@ from cbl.compiler.api import check_source
 from cbl.errors import UsageError
 from cbl.runtime.program import Program
 from cbl.runtime.settings import PHYSICS_STEP_S, Settings, load_settings, settings_warnings
+from tests.cli import cbl
 
 ROOT = Path(__file__).resolve().parents[2]
 REACH = "use dexter\nrun phi_p|tau_p(r1)^sigma_p(r1)([0.50, -0.30, 0.90]) until converged timeout 5\n"
@@ -107,9 +106,7 @@ def test_cli_refuses_bad_settings_with_exit_2(tmp_path):
     any simulation and without an internal error."""
     prog = tmp_path / "r.cbl"
     prog.write_text(REACH)
-    r = subprocess.run([sys.executable, "-m", "cbl", "run", str(prog), "--out", str(tmp_path / "o"),
-                        "--settings", str(write(tmp_path, {"control_period_s": 0.0002}))],
-                       cwd=ROOT, capture_output=True, text=True, timeout=120)
+    r = cbl("run", prog, "--out", tmp_path / "o", "--settings", write(tmp_path, {"control_period_s": 0.0002}))
     assert r.returncode == 2 and "control_period_s: the control period must be" in r.stderr, r.stderr
     assert "internal error" not in r.stderr and not (tmp_path / "o").exists()
 

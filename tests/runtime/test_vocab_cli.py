@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 
 from cbl.cli.vocab import vocabulary_rows
 from cbl.compiler.vocabulary import load_scope
+from tests.cli import cbl
 
 
 def _cbl(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "cbl", "vocab", *args], capture_output=True, text=True)
+    return cbl("vocab", *args)
 
 
 def test_vocab_lists_every_declared_transform_once_per_overload():

@@ -7,6 +7,8 @@ import json
 import subprocess
 import sys
 
+from tests.cli import cbl
+
 
 @pytest.mark.sim
 def test_measure_writes_table_json_and_png(tmp_path):
@@ -24,8 +26,6 @@ def test_measure_writes_table_json_and_png(tmp_path):
 
 def test_unknown_object_is_a_usage_error(tmp_path):
     """An object not in the library is refused with the library's names, not a traceback."""
-    proc = subprocess.run([sys.executable, "-m", "cbl.cli.vision", "measure", "--objects",
-                           "teapot", "--out", str(tmp_path)], capture_output=True, text=True,
-                          timeout=60)
+    proc = cbl("vision", "measure", "--objects", "teapot", "--out", tmp_path)
     assert proc.returncode == 2 and "teapot" in proc.stderr
     assert "Traceback" not in proc.stderr and "towel_roll" in proc.stderr
