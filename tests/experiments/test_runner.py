@@ -49,6 +49,7 @@ def test_one_and_two_workers_give_identical_results():
     assert os.getpid() not in {r.pid for r in two}
 
 
+@pytest.mark.slow
 def test_local_ray_gives_identical_results():
     """Items run as tasks on a local Ray instance (2 CPUs) give the results of one worker."""
     import ray  # in the test extra: a missing Ray fails this test, never skips it
@@ -82,6 +83,7 @@ def test_records_read_back_equal_results_and_keep_nan(tmp_path):
     assert str(again[0].undefined) == "nan"
 
 
+@pytest.mark.slow
 def test_killed_sweep_keeps_finished_items_and_resume_matches_uninterrupted(tmp_path):
     """A sweep killed (SIGKILL) mid-run keeps its finished records untouched; --resume runs only
     the rest and ends with the results of an uninterrupted run."""
