@@ -20,17 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from cbl.robot import names
+from cbl.robot.names import finger_dof, spread_dof
 from cbl.robot.params import RobotParams, default_params
-
-
-def finger_dof(side: str, finger: str) -> str:
-    """Name of a finger's motor DOF, e.g. ``right_f3``."""
-    return f"{side}_{finger}"
-
-
-def spread_dof(side: str) -> str:
-    """Name of a hand's spread DOF, e.g. ``right_spread``."""
-    return f"{side}_spread"
 
 
 def actuated_dofs() -> tuple[str, ...]:

@@ -14,6 +14,16 @@ HEAD_JOINTS = ("head_pan", "head_tilt", "cam_l_verge", "cam_r_verge")
 CAMERA_LINKS = {"cam_l": "cam_l_optical", "cam_r": "cam_r_optical"}
 
 
+def finger_dof(side: str, finger: str) -> str:
+    """Name of a finger's motor DOF, e.g. ``right_f3``."""
+    return f"{side}_{finger}"
+
+
+def spread_dof(side: str) -> str:
+    """Name of a hand's spread DOF, e.g. ``right_spread``."""
+    return f"{side}_spread"
+
+
 def arm_joint(side: str, i: int) -> str:
     """Name of WAM joint ``i`` (1..7) of ``side``."""
     return f"{side}_j{i}"

@@ -12,7 +12,7 @@ Also: virtual contacts ``l23 r23 left right``, gravity ``grav``, cameras ``cam_l
 from __future__ import annotations
 
 from cbl.robot import names
-from cbl.robot.coupling import finger_dof, spread_dof
+from cbl.robot.names import finger_dof, spread_dof
 
 # contact -> (side, finger)
 CONTACTS: dict[str, tuple[str, str]] = {
@@ -49,6 +49,16 @@ ACTUATED_GROUPS: dict[str, tuple[str, ...]] = {
     "left_hand": (spread_dof("left"),) + tuple(finger_dof("left", f) for f in names.FINGERS),
     "right_hand": (spread_dof("right"),) + tuple(finger_dof("right", f) for f in names.FINGERS),
     "head": names.HEAD_JOINTS,
+}
+
+# Head resources: the camera whose image they servo and the joints they turn. ``pan_tilt`` is
+# Dexter's (the vocabulary's); ``verge_l`` and ``verge_r`` turn one camera about its vergence
+# axis, for programs that declare them (``resource head verge_r(1)``) to centre the blob in the
+# second image too (see ``programs/track_stereo.cbl``).
+HEAD_RESOURCES: dict[str, tuple[str, tuple[str, ...]]] = {
+    "pan_tilt": ("cam_l", ("head_pan", "head_tilt")),
+    "verge_l": ("cam_l", ("cam_l_verge",)),
+    "verge_r": ("cam_r", ("cam_r_verge",)),
 }
 
 # The head resource moves the pan and tilt joints.

@@ -20,13 +20,15 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from cbl.compiler import ast
 from cbl.compiler.diagnostics import Diagnostic, Label, error
 from cbl.errors import SceneError
-from cbl.robot.resources import ACTUATED_GROUPS, CAMERAS, CONTACTS, GRAVITY
-from cbl.runtime.sensors.kinematic import HEAD_RESOURCES
-from cbl.world.scene import Scene, load_scene
+from cbl.robot.resources import ACTUATED_GROUPS, CAMERAS, CONTACTS, GRAVITY, HEAD_RESOURCES
+
+if TYPE_CHECKING:
+    from cbl.world.scene import Scene
 
 SCENE_HINT = "check the file with cbl scene check FILE"
 PATH_HINT = "a scene path is relative to the program's folder; " + SCENE_HINT
@@ -43,6 +45,8 @@ def dexter_resources() -> dict[str, tuple[str, int | None]]:
     return out
 
 
+NO_SCENE = "(empty)"
+
 # robot vocabulary (the name ``use`` gives) -> its implemented resources
 ROBOTS = {"dexter": dexter_resources}
 
@@ -52,22 +56,32 @@ class Preflight:
     """The outcome: diagnostics (errors when the program cannot run), and the scene to run in.
 
     Attributes:
-        scene: the validated scene; None when it is at fault.
         scene_path: the scene file as a progress line names it, ``(empty)`` without one.
+        loaded: the validated scene the program (or ``--scene``) names; None when it names none
+            or the file is at fault.
     """
 
     diagnostics: list[Diagnostic] = field(default_factory=list)
-    scene: Scene | None = None
-    scene_path: str = "(empty)"
+    scene_path: str = NO_SCENE
+    loaded: Scene | None = None
 
     @property
     def ok(self) -> bool:
         return not any(d.is_error for d in self.diagnostics)
 
+    @property
+    def scene(self) -> Scene | None:
+        """The scene to run in: the named one, Dexter at an empty table when none is named
+        (built only here, so that `cbl check` of such a program never loads the robot
+        parameters), or None when the named file is at fault."""
+        return empty_scene() if self.scene_path == NO_SCENE else self.loaded
+
 
 def empty_scene() -> Scene:
     """Dexter at an empty table: the scene of a program that names none."""
-    return Scene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready"}})
+    from cbl.world import scene as world_scene  # the robot parameters: see _check_scene
+
+    return world_scene.Scene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready"}})
 
 
 def scene_file(name: str, program: str | Path) -> Path:
@@ -108,11 +122,15 @@ def _check_scene(check, program, override: str | None, out: Preflight) -> None:
     elif decl is not None:
         path, span = scene_file(decl.path, program), decl.span
     else:
-        out.scene = empty_scene()
         return
     out.scene_path = str(path)
+    # Imported only for a program with a scene: cbl.world.scene validates against the robot
+    # parameters (numpy, pydantic models, the parameter file), half a second that every
+    # `cbl check` of a program without a scene would pay. cbl.world is a layer below; no cycle.
+    from cbl.world import scene as world_scene
+
     try:
-        out.scene = load_scene(path)
+        out.loaded = world_scene.load_scene(path)
     except SceneError as exc:
         out.diagnostics += _scene_diagnostics(exc, path, span)
 

@@ -31,7 +31,8 @@ import numpy as np
 
 from cbl.errors import SimulationError
 from cbl.robot import names
-from cbl.robot.coupling import FingerClutch, actuated_dofs, actuated_from_full, finger_dof
+from cbl.robot.coupling import FingerClutch, actuated_dofs, actuated_from_full
+from cbl.robot.names import finger_dof
 from cbl.robot.kinematics import Kinematics
 
 

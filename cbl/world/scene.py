@@ -40,8 +40,8 @@ from cbl.errors import SceneError
 from cbl.fileio import FileReadError, field_errors, parse_user_json, read_user_json
 from cbl.robot.params import RobotParams, default_params
 from cbl.robot import names
-from cbl.robot.coupling import actuated_dofs, finger_dof, spread_dof
-from cbl.robot.names import all_joints
+from cbl.robot.coupling import actuated_dofs
+from cbl.robot.names import all_joints, finger_dof, spread_dof
 from cbl.world.objects import collision_shape, library
 
 SCHEMA_VERSION = 1

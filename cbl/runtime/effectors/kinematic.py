@@ -6,10 +6,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from cbl.robot.resources import CAMERAS, contact_frame
+from cbl.robot.resources import CAMERAS, HEAD_RESOURCES, contact_frame
 from cbl.runtime.effectors.base import EachEffector, Effector
 from cbl.runtime.implements import implements
-from cbl.runtime.sensors.kinematic import HEAD_RESOURCES, check_head, dof_indices
+from cbl.runtime.sensors.kinematic import check_head, dof_indices
 
 
 @implements("tau_p", "3.12")

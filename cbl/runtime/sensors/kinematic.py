@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cbl.robot.resources import ACTUATED_GROUPS, contact_frame
+from cbl.robot.resources import ACTUATED_GROUPS, HEAD_RESOURCES, contact_frame
 from cbl.runtime.implements import implements
 from cbl.runtime.linalg import matrix_to_rotvec
 from cbl.runtime.sensors.base import EachSensor, Sensor
@@ -52,16 +52,6 @@ def dof_indices(robot, resources) -> np.ndarray:
     """Indices into the actuated DOFs of the joint groups in ``resources``."""
     return np.array([robot.dof_index[d] for r in resources for d in ACTUATED_GROUPS[r.name]])
 
-
-# Head resources: the camera whose image they servo and the joints they turn. ``pan_tilt`` is
-# Dexter's (the vocabulary's); ``verge_l`` and ``verge_r`` turn one camera about its vergence
-# axis, for programs that declare them (``resource head verge_r(1)``) to centre the blob in the
-# second image too (see ``programs/track_stereo.cbl``).
-HEAD_RESOURCES: dict[str, tuple[str, tuple[str, ...]]] = {
-    "pan_tilt": ("cam_l", ("head_pan", "head_tilt")),
-    "verge_l": ("cam_l", ("cam_l_verge",)),
-    "verge_r": ("cam_r", ("cam_r_verge",)),
-}
 
 
 def check_head(resources) -> None:
