@@ -27,7 +27,7 @@ def split_too_deep(statements: list, path: str) -> tuple[list, list[Diagnostic]]
         if too_deep is None:
             kept.append(statement)
         else:
-            errors.append(_diagnostic(statement, too_deep, path))
+            errors.append(too_deep_diagnostic(statement, too_deep, path))
     return kept, errors
 
 
@@ -52,7 +52,8 @@ def _first_too_deep(root: Tree) -> Tree | Token | None:
     return None
 
 
-def _diagnostic(statement: Tree, node, path: str) -> Diagnostic:
+def too_deep_diagnostic(statement: Tree | Token, node: Tree | Token, path: str) -> Diagnostic:
+    """The error at ``node`` (the first too-deep node, or a token), noting its statement."""
     span = _span(node, path)
     start = _span(statement, path)
     labels = (Label(start, "in this statement"),) if start.line and start.line != span.line else ()

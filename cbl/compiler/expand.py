@@ -81,10 +81,30 @@ def tree_depth(node) -> int:
         x, level = stack.pop()
         if isinstance(x, tuple):
             stack.extend((y, level) for y in x)
-        elif dataclasses.is_dataclass(x) and not isinstance(x, ast.Span):
+            continue
+        names = _child_fields(type(x))
+        if names is not None:
             deepest = max(deepest, level)
-            stack.extend((getattr(x, f.name), level + 1) for f in dataclasses.fields(x))
+            stack.extend((getattr(x, n), level + 1) for n in names)
     return deepest
+
+
+_FIELDS: dict[type, tuple[str, ...] | None] = {}
+
+
+def _child_fields(cls: type) -> tuple[str, ...] | None:
+    """The field names of an AST node class that can hold nodes (not its span), or None for a
+    value that is no node (a span, a name, a number). Looked up once per class: the walks below
+    visit every node of every step, and ``dataclasses.fields`` per node dominated checking a
+    large file."""
+    try:
+        return _FIELDS[cls]
+    except KeyError:
+        names = None
+        if dataclasses.is_dataclass(cls) and not issubclass(cls, ast.Span):
+            names = tuple(f.name for f in dataclasses.fields(cls) if f.name != "span")
+        _FIELDS[cls] = names
+        return names
 
 
 def _expand(node, scope, diags, stack, level):
@@ -346,10 +366,12 @@ def walk(node):
     if isinstance(node, tuple):
         for x in node:
             yield from walk(x)
-    elif dataclasses.is_dataclass(node) and not isinstance(node, ast.Span):
-        yield node
-        for f in dataclasses.fields(node):
-            yield from walk(getattr(node, f.name))
+    else:
+        names = _child_fields(type(node))
+        if names is not None:
+            yield node
+            for n in names:
+                yield from walk(getattr(node, n))
 
 
 def _calls_in(node) -> set[str]:

@@ -9,7 +9,7 @@ import functools
 import re
 
 from lark import Lark, Token, Transformer, Tree
-from lark.exceptions import UnexpectedInput, VisitError
+from lark.exceptions import VisitError
 
 from cbl.compiler import ast, tables
 from cbl.compiler.depth import split_too_deep
@@ -66,13 +66,9 @@ def parse_recovering(text: str, path: str = "<input>") -> tuple[ast.Module, list
     empty = _empty_patterns(text, path)
     source = _blank_lines(text, [d.span.line for d in empty]) if empty else text
     broken: set[str] = {m.group(1) for m in _EMPTY_CLASS.finditer(text)}
-    try:
-        statements, diags = parser().parse(source).children, []
-    except UnexpectedInput:
-        statements, diags, more = recover(source, path, parser(), _syntax_diagnostic)
-        broken |= more
-        if not diags and not empty:  # the pieces parse apart but not together: report the whole file
-            diags = _collect_errors(source, path)
+    # Statement by statement (cbl.compiler.recover): a syntax error costs no second parse.
+    statements, diags, more = recover(source, path, parser(), _syntax_diagnostic)
+    broken |= more
     statements, deep = split_too_deep(statements, path)
     for d in deep:
         broken |= _declared_names(source, d.span)
@@ -475,4 +471,4 @@ def _shift_span(s: ast.Span, delta: int) -> ast.Span:
                     max(0, s.end + delta))
 
 
-from cbl.compiler.syntax_errors import _collect_errors, _point, _syntax_diagnostic  # noqa: E402  (uses parser())
+from cbl.compiler.syntax_errors import _point, _syntax_diagnostic  # noqa: E402  (uses parser())

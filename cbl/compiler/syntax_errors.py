@@ -104,15 +104,6 @@ def _did_you_mean_keyword(word: str) -> str | None:
     return f"did you mean '{match[0]}'?" if match else None
 
 
-def _collect_errors(text: str, path: str) -> list[Diagnostic]:
-    """The diagnostic of parsing ``text`` whole (when its pieces parse apart but not together)."""
-    try:
-        _parser().parse(text)
-    except UnexpectedInput as exc:
-        return [_syntax_diagnostic(exc, text, path)]
-    return []
-
-
 def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:
     mistake = known_mistake(exc, _parser())
     if mistake is not None:

@@ -4,7 +4,15 @@ from __future__ import annotations
 
 import json
 
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+from lark.exceptions import UnexpectedInput
+
 from cbl.compiler.api import check_source, decode_source
+from cbl.compiler.depth import LIMIT, split_too_deep
+from cbl.compiler.parse import parse_recovering, parser
+from cbl.compiler.recover import LEXICAL_MIN_CHARS, lexical_too_deep
 
 from tests.cli import cbl
 
@@ -111,3 +119,62 @@ def test_explain_prints_the_registered_meaning():
     assert r.returncode == 0 and r.stdout.startswith("too-deep: an expression nested deeper")
     r = cbl("check", "--explain", "sensor-mismatc")
     assert r.returncode == 2 and "did you mean 'sensor-mismatch'" in r.stderr
+
+
+def test_a_statement_wrapped_before_a_keyword_line_is_joined_back():
+    """A statement whose continuation line begins with `contact` (also a resource kind) is not
+    cut there: the file parses into the same statements as a whole-file parse."""
+    text = "use dexter\nsensor sigma_zz(\ncontact) -> Position\nrun pi_gf|(left, right)\n"
+    module, diags, _ = parse_recovering(text, "w.cbl")
+    assert diags == []
+    assert [type(s).__name__ for s in module.statements] == ["Use", "SensorDecl", "RunStep"]
+    assert module.statements[2].span.line == 4
+
+
+@pytest.mark.parametrize("text, line", [
+    ("use dexter\nobjective t = " + " + ".join(["phi_p"] * 50_000) + "^sigma_p(pan_tilt)\n", 2),
+    ("use dexter\nconst k = " + "[" * 20_000 + "1" + "]" * 20_000 + "\n", 2),
+    ("use dexter\nrun pi_gf|(left, right)\ndef pi_c|T = " + " + ".join(["pi_x"] * 20_000) + "\n", 3),
+    ("use dexter\nconst k = 1 * " + " * ".join(["-" * 150 + "2"] * 40) + "\n", 2),
+])
+def test_huge_nesting_is_refused_from_the_text_without_a_parse(text, line, monkeypatch):
+    """A statement thousands of levels deep (the fuzzer's large mutants) is one located too-deep
+    error found on the text: the parser never sees that statement, only the short ones."""
+    real = parser().parse
+    seen: list[int] = []
+    monkeypatch.setattr(parser(), "parse", lambda chunk, *a, **k: seen.append(len(chunk)) or real(chunk, *a, **k))
+    module, diags, _ = parse_recovering(text, "big.cbl")
+    assert [(d.code, d.span.line) for d in diags] == [("too-deep", line)]
+    assert f"limit {LIMIT}" in diags[0].message
+    assert seen and max(seen) < LEXICAL_MIN_CHARS
+
+
+def _nested(inner):
+    sizes = st.integers(1, 130)
+    return st.one_of(
+        st.lists(inner, min_size=2, max_size=130).map(" + ".join),
+        st.lists(inner, min_size=2, max_size=130).map(" * ".join),
+        st.tuples(inner, sizes).map(lambda t: "-" * t[1] + t[0]),
+        st.tuples(inner, sizes).map(lambda t: "(" * t[1] + t[0] + ")" * t[1]),
+        st.lists(inner, min_size=1, max_size=3).map(lambda xs: "[" + ", ".join(xs) + "]"),
+        st.tuples(inner, inner).map(lambda t: f"phi_p|tau_p(r1)^sigma_p(r1)({t[0]}) <| pi_gf|(left, right)({t[1]})"),
+    )
+
+
+_EXPRESSIONS = st.recursive(st.sampled_from(["1", "0.5", "x", "pi_gf|(left, right)"]), _nested, max_leaves=40)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(_EXPRESSIONS, st.sampled_from(["const k = {}", "run {} until converged timeout 5", "objective o = {} & x"]))
+def test_the_text_bound_never_refuses_what_the_tree_accepts(expr, form):
+    """Soundness of the lexical bound: whenever it calls a statement too deep, the parse tree's
+    measure (cbl.compiler.depth) does too, for mixed sums, products, minuses, brackets and
+    references around the limit."""
+    text = form.format(expr)
+    try:
+        tree = parser().parse(text)
+    except UnexpectedInput:
+        assume(False)
+    kept, deep = split_too_deep(tree.children, "t.cbl")
+    if lexical_too_deep(text, "t.cbl") is not None:
+        assert deep, text
