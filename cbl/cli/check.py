@@ -17,6 +17,8 @@ from pathlib import Path
 from cbl.cli.common import MAX_PROGRAM_BYTES, print_diagnostics
 from cbl.compiler import ast
 from cbl.compiler.diagnostics import CODES, error
+from cbl.compiler.explanations import EXPLANATIONS
+from cbl.compiler.explanations import render as explanation_text
 from cbl.fileio import FileReadError, read_user_bytes
 
 DUMPS = ("ast", "expanded", "tokens", "types", "plan")
@@ -146,9 +148,11 @@ def _explain(code: str, fmt: str) -> int:
         hint = did_you_mean(code, CODES) or f"the codes are: {', '.join(sorted(CODES))}"
         return _usage(f"unknown diagnostic code '{code}'; {hint}", fmt)
     if fmt == "json":
-        print(json.dumps({"code": code, "summary": CODES[code]}, indent=2))
+        e = EXPLANATIONS[code]
+        print(json.dumps({"code": code, "summary": CODES[code], "meaning": e.meaning, "example": e.example,
+                          "example_kind": e.example_kind, "fix": e.fix, "fixed": e.fixed}, indent=2))
     else:
-        print(f"{code}: {CODES[code]}")
+        print(explanation_text(code, CODES[code]))
     return 0
 
 

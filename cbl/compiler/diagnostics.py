@@ -1,7 +1,9 @@
 """Diagnostics: one record, one registry of codes, one renderer (mypy ``errors.py``, rustc).
 
-Every message the front end emits has a code registered in ``CODES`` with a one-line summary,
-so ``cbl check --explain`` style documentation and tests can enumerate them.
+Every message the front end emits has a code registered in ``CODES`` with a one-line summary;
+``cbl check --explain CODE`` prints the summary with the long explanation of
+:mod:`cbl.compiler.explanations` (what it means, an example, how to fix it), which has an entry
+for every code.
 """
 
 from __future__ import annotations
