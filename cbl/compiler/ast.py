@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Union
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Span:
     """A region of source text. Lines and columns are 1-based; ``end_column`` is exclusive."""
 
@@ -36,7 +36,7 @@ def _span() -> Span:
 # ---- resources ------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ResourceName:
     """A resource named directly (``r1``, ``grav``) or a resource-list parameter (``T``)."""
 
@@ -44,7 +44,7 @@ class ResourceName:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class VirtualContact:
     """An inline virtual contact ``{r2, r3}`` (eq. 4.32); ``{T}`` groups a list parameter."""
 
@@ -58,7 +58,7 @@ ResourceArg = Union[ResourceName, VirtualContact]
 # ---- expressions ----------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Number:
     """A numeric literal; ``integer`` remembers it was written without a point (for ``cbl fmt``)."""
 
@@ -67,7 +67,7 @@ class Number:
     integer: bool = field(default=False, compare=False)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Vector:
     """``[a, b, c]``: a constant vector (or a vector of scalar expressions)."""
 
@@ -75,7 +75,7 @@ class Vector:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class RefSet:
     """``{a, b}`` in reference position: a set of references, nearest member wins (eq. 3.5)."""
 
@@ -83,7 +83,7 @@ class RefSet:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Name:
     """A named constant or a reference parameter of a definition."""
 
@@ -91,7 +91,7 @@ class Name:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Func:
     """A built-in function on references: ``unit``, ``norm``, ``line``, ``plane``, ``cone``."""
 
@@ -100,13 +100,13 @@ class Func:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Neg:
     operand: "Expr"
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class BinOp:
     """Arithmetic on typed values: ``+ - * /``."""
 
@@ -116,7 +116,7 @@ class BinOp:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PlusMinus:
     """``c +- d``: the two-member reference set {c + d, c - d} (Appendix A, sigma_maj3)."""
 
@@ -125,7 +125,7 @@ class PlusMinus:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Transform:
     """A sensor (``sigma_*``) or effector (``tau_*``) transform applied to resources."""
 
@@ -138,7 +138,7 @@ class Transform:
         return self.name.startswith("sigma_")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Primitive:
     """``phi|tau(G)^sigma(G)(refs)`` (eq. 3.6); without an effector it is an objective.
 
@@ -153,7 +153,7 @@ class Primitive:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ResourceGroup:
     """The resource list on the bar or hat of a defined-controller call: ``(r1, r23)`` or ``T``."""
 
@@ -162,7 +162,7 @@ class ResourceGroup:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Call:
     """A defined controller ``pi_x|bar^hat(refs)``; a missing hat equals the bar."""
 
@@ -173,7 +173,7 @@ class Call:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SubjectTo:
     """``pi_k <| ... <| pi_1``: terms as written, highest priority last (eq. 3.32)."""
 
@@ -181,7 +181,7 @@ class SubjectTo:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Conj:
     """``o1 & o2``: a conjunction of objectives (Table 5.6)."""
 
@@ -196,26 +196,26 @@ Expr = Union[Number, Vector, RefSet, Name, Func, Neg, BinOp, PlusMinus, Transfor
 # ---- statements -----------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Use:
     name: str
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SceneDecl:
     path: str
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ConstDecl:
     name: str
     value: Expr
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ContactDecl:
     """``contact r123 = {r1, r2, r3}``: a named virtual contact."""
 
@@ -224,7 +224,7 @@ class ContactDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class DefDecl:
     """``def pi_s|T(x) = body``: resource-list parameters on bar and hat, reference parameters."""
 
@@ -236,7 +236,7 @@ class DefDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ClassDecl:
     """``class reach = PATTERN``; the pattern text is parsed by ``cbl.compiler.patterns``."""
 
@@ -246,14 +246,14 @@ class ClassDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ObjectiveDecl:
     name: str
     objective: Expr
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class RunStep:
     """``run CONTROLLER [until converged | until OBJECTIVE] [while OBJECTIVE] [timeout SECONDS |
     for SECONDS]``.
@@ -273,14 +273,14 @@ class RunStep:
 # Vocabulary declarations
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class KindDecl:
     name: str
     flags: tuple[str, ...]
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SpaceDecl:
     """``space Position(3)``, ``space Joint(joints) actuator``, ``space Displacement(3) tangent Position``."""
 
@@ -291,7 +291,7 @@ class SpaceDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ResourceDecl:
     """``resource contact r1 r2 r3`` or ``resource joints right_arm(7)``."""
 
@@ -301,7 +301,7 @@ class ResourceDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SetDecl:
     """``set A = {l1, ..., right}``: a resource class for patterns (``A*``)."""
 
@@ -310,14 +310,14 @@ class SetDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PotentialDecl:
     name: str
     domains: tuple[str, ...]
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SigParam:
     """One parameter of a transform signature: accepted resource kinds and a quantifier."""
 
@@ -325,13 +325,13 @@ class SigParam:
     quantifier: str  # "" (exactly one), "?", "+", "*"
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SpaceRef:
     name: str
     each: bool
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SensorDecl:
     name: str
     params: tuple[SigParam, ...]
@@ -339,7 +339,7 @@ class SensorDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class EffectorDecl:
     name: str
     params: tuple[SigParam, ...]
@@ -351,7 +351,7 @@ class EffectorDecl:
 # ---- action schemas (eq. 6.1, 6.15-6.23, 7.19-7.26) -------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaName:
     """A class named inside a schema (``reach``), with where it was written."""
 
@@ -359,7 +359,7 @@ class SchemaName:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class BitState:
     """An abstract state written as eq. 6.21 prints it (``011``: the last class first)."""
 
@@ -367,7 +367,7 @@ class BitState:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaClasses:
     """``classes track, reach, grasp``: the classes R of the schema in bit order (eq. 6.21, 7.21)."""
 
@@ -375,7 +375,7 @@ class SchemaClasses:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PolicyRule:
     """``001 -> reach``: one entry pi'(s') = R of the abstract policy (eq. 6.2, 7.22)."""
 
@@ -384,7 +384,7 @@ class PolicyRule:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaPolicy:
     """``policy 000 -> track, 001 -> reach``: the abstract policy pi'."""
 
@@ -392,7 +392,7 @@ class SchemaPolicy:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaAbsorbing:
     """``absorbing 111``: the states that end a trial (Table 6.2, step 10)."""
 
@@ -400,7 +400,7 @@ class SchemaAbsorbing:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaStart:
     """``start 000``: the state a trial starts in (every bit clear when not written)."""
 
@@ -408,7 +408,7 @@ class SchemaStart:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ContextFeatureDecl:
     """``centroid = sigma_cent3(cam_l, cam_r) scale 0.05``: one feature of the context c, a
     sensor transform read once the first action has converged (section 7.2.3)."""
@@ -419,7 +419,7 @@ class ContextFeatureDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaContext:
     """``context f1 = ..., f2 = ...``: the context features in the order of c."""
 
@@ -427,7 +427,7 @@ class SchemaContext:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaGraded:
     """``graded grasp 0.002``: the class's outcome is graded by its error e at convergence,
     1 / (1 + e / e0) (section 7.2.3)."""
@@ -437,7 +437,7 @@ class SchemaGraded:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ParamRangeDecl:
     """``theta in [0, pi / 2]``: a real parameter of an instantiation and its closed range."""
 
@@ -447,7 +447,7 @@ class ParamRangeDecl:
     span: Span = _span()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaInstance:
     """``reach <- [label:] step then step ... [with p in [lo, hi], ...]``: one member template of
     g^{-1}(reach) (eq. 6.6). Several steps make a macro action counted as one action (section
@@ -464,7 +464,7 @@ SchemaEntry = Union[SchemaClasses, SchemaPolicy, SchemaAbsorbing, SchemaStart, S
                     SchemaInstance]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SchemaDecl:
     """``schema NAME { entries }``: an action schema S = <S', A', pi', T'> (eq. 6.1). T' is not
     written: it is the default of eq. 7.24 for every schema. Entries keep their source order."""
@@ -484,7 +484,7 @@ Statement = Union[Use, SceneDecl, ConstDecl, ContactDecl, DefDecl, ClassDecl, Ob
                   EffectorDecl, SchemaDecl]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Module:
     """One parsed file."""
 

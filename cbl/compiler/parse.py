@@ -66,13 +66,21 @@ def parse_recovering(text: str, path: str = "<input>") -> tuple[ast.Module, list
     empty = _empty_patterns(text, path)
     source = _blank_lines(text, [d.span.line for d in empty]) if empty else text
     broken: set[str] = {m.group(1) for m in _EMPTY_CLASS.finditer(text)}
+    deep: list[Diagnostic] = []
+
+    def build(tree: Tree) -> tuple:
+        # One piece's statements, depth-checked and turned into AST at once: no parse tree
+        # outlives its piece, so a large file never holds the parse trees of all its statements.
+        kept, too_deep = split_too_deep(tree.children, path)
+        deep.extend(too_deep)
+        return _build(Tree("start", kept), path)
+
     # Statement by statement (cbl.compiler.recover): a syntax error costs no second parse.
-    statements, diags, more = recover(source, path, parser(), _syntax_diagnostic)
+    statements, diags, more = recover(source, path, parser(), _syntax_diagnostic, build)
     broken |= more
-    statements, deep = split_too_deep(statements, path)
     for d in deep:
         broken |= _declared_names(source, d.span)
-    module = ast.Module(path, _build(Tree("start", statements), path), text)
+    module = ast.Module(path, tuple(statements), text)
     return module, empty + diags + deep, broken
 
 

@@ -49,10 +49,12 @@ def pieces(text: str) -> list[tuple[int, int, str]]:
 MAX_JOIN = 64
 
 
-def recover(text: str, path: str, parser, describe) -> tuple[list, list[Diagnostic], set[str]]:
-    """Parse piece by piece: (statement trees, syntax diagnostics, names the broken pieces declare).
+def recover(text: str, path: str, parser, describe, build) -> tuple[list, list[Diagnostic], set[str]]:
+    """Parse piece by piece: (statements, syntax diagnostics, names the broken pieces declare).
 
-    ``describe(exc, chunk, path)`` turns a Lark error inside one piece into a diagnostic.
+    ``describe(exc, chunk, path)`` turns a Lark error inside one piece into a diagnostic;
+    ``build(tree)`` turns the parse tree of one piece (positions already those of the file) into
+    its statements, so that the tree can go as soon as its piece is done.
     """
     statements: list = []
     diags: list[Diagnostic] = []
@@ -78,7 +80,7 @@ def recover(text: str, path: str, parser, describe) -> tuple[list, list[Diagnost
                 continue
             tree, last = joined
         shift_tree(tree, lines, offset)
-        statements.extend(tree.children)
+        statements.extend(build(tree))
         i = last + 1
     return statements, diags, broken
 
