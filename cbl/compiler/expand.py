@@ -74,19 +74,43 @@ def _too_deep(node) -> Diagnostic:
                  "definitions used inside one another's references add up their nesting: flatten some")
 
 
-def tree_depth(node) -> int:
-    """How many AST nodes deep ``node`` nests (spans and tuples do not count), iteratively."""
+def tree_depth(node, _shared: bool = True) -> int:
+    """How many AST nodes deep ``node`` nests (spans and tuples do not count), iteratively.
+
+    The definition and body of an expansion are measured once (:func:`_shared_depth`): the
+    expansion memo shares them between every call of a definition."""
     deepest, stack = 0, [(node, 1)]
     while stack:
         x, level = stack.pop()
         if isinstance(x, tuple):
             stack.extend((y, level) for y in x)
             continue
+        if _shared and type(x) is Expansion:
+            deepest = max(deepest, level, level + _shared_depth(x.definition), level + _shared_depth(x.body))
+            stack.append((x.call, level + 1))
+            continue
         names = _child_fields(type(x))
         if names is not None:
             deepest = max(deepest, level)
             stack.extend((getattr(x, n), level + 1) for n in names)
     return deepest
+
+
+_SHARED: dict[int, tuple[object, int]] = {}
+
+
+def _shared_depth(node) -> int:
+    """``tree_depth`` of a definition or an expansion body, looked up by identity (the entry
+    holds the node, so the id stays its own); computed without the lookup inside, so that
+    measuring never recurses."""
+    hit = _SHARED.get(id(node))
+    if hit is not None and hit[0] is node:
+        return hit[1]
+    depth = tree_depth(node, _shared=False)
+    if len(_SHARED) > 4096:
+        _SHARED.clear()
+    _SHARED[id(node)] = (node, depth)
+    return depth
 
 
 _FIELDS: dict[type, tuple[str, ...] | None] = {}

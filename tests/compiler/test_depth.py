@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import pytest
 
 from cbl.compiler import depth
 from cbl.compiler.api import _check_source, check_expr
+from cbl.compiler.expand import tree_depth
 from cbl.compiler.format import fmt_module
 from cbl.compiler.parse import parse
 from tests.cli import cbl
@@ -97,3 +99,15 @@ def test_cli_reports_deep_input_with_exit_1(tmp_path):
     assert p.returncode == 1, p.stderr
     assert "error[too-deep]" in p.stdout
     assert "Traceback" not in p.stdout + p.stderr
+
+
+def test_measuring_shared_expansions_once_gives_the_plain_depth():
+    """tree_depth with definitions and bodies looked up by identity equals the plain walk for
+    every expanded run step of the shipped programs and golden files (checked twice, so the
+    second check reuses the memo)."""
+    root = Path(__file__).resolve().parents[2]
+    files = sorted((root / "programs").glob("*.cbl")) + sorted((root / "tests/compiler/golden").glob("*.cbl"))
+    steps = [st for f in files for _ in range(2) for st in (_check_source(f.read_text(encoding="utf-8"), str(f)).steps or [])
+             if st.expanded is not None]
+    assert len(steps) > 40
+    assert all(tree_depth(st.expanded) == tree_depth(st.expanded, _shared=False) for st in steps)
