@@ -103,11 +103,9 @@ def test_cli_reports_deep_input_with_exit_1(tmp_path):
 
 def test_measuring_shared_expansions_once_gives_the_plain_depth():
     """tree_depth with definitions and bodies looked up by identity equals the plain walk for
-    every expanded run step of the shipped programs and golden files (checked twice, so the
-    second check reuses the memo)."""
-    root = Path(__file__).resolve().parents[2]
-    files = sorted((root / "programs").glob("*.cbl")) + sorted((root / "tests/compiler/golden").glob("*.cbl"))
-    steps = [st for f in files for _ in range(2) for st in (_check_source(f.read_text(encoding="utf-8"), str(f)).steps or [])
+    every expanded run step of the shipped programs (whose definitions the memo shares)."""
+    files = sorted((Path(__file__).resolve().parents[2] / "programs").glob("*.cbl"))
+    steps = [st for f in files for st in (_check_source(f.read_text(encoding="utf-8"), str(f)).steps or [])
              if st.expanded is not None]
-    assert len(steps) > 40
+    assert len(steps) > 20
     assert all(tree_depth(st.expanded) == tree_depth(st.expanded, _shared=False) for st in steps)

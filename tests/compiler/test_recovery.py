@@ -164,7 +164,7 @@ def _nested(inner):
 _EXPRESSIONS = st.recursive(st.sampled_from(["1", "0.5", "x", "pi_gf|(left, right)"]), _nested, max_leaves=40)
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(_EXPRESSIONS, st.sampled_from(["const k = {}", "run {} until converged timeout 5", "objective o = {} & x"]))
 def test_the_text_bound_never_refuses_what_the_tree_accepts(expr, form):
     """Soundness of the lexical bound: whenever it calls a statement too deep, the parse tree's

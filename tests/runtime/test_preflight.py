@@ -178,24 +178,18 @@ def test_non_utf8_and_deeply_nested_scenes_are_located_errors(cbl, tmp_path):
         assert f"{scene}: {expect}" in r.stdout
 
 
-def test_check_with_a_scene_does_not_import_the_simulator():
-    """Checking a program with a scene validates it without importing pybullet or pinocchio."""
-    code = ("import sys; from cbl.cli.main import main; rc = main(['check', 'programs/sliding_grasp.cbl']);"
-            "assert 'pybullet' not in sys.modules and 'pinocchio' not in sys.modules; sys.exit(rc)")
-    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60)
-    assert r.returncode == 0, r.stdout + r.stderr
-
-
-def test_check_without_a_scene_does_not_load_the_robot_parameters(tmp_path):
-    """Programs that name no scene are checked, their resources judged against Dexter's, without
-    importing the robot parameters, the scene model or numpy; an unimplemented resource is
-    still an error."""
+def test_check_imports_neither_the_simulator_nor_for_no_scene_the_robot_parameters(tmp_path):
+    """In one fresh interpreter: programs that name no scene are checked, their resources judged
+    against Dexter's, without importing the robot parameters, the scene model or numpy (an
+    unimplemented resource is still an error); a program with a scene is then validated without
+    importing pybullet or pinocchio."""
     ok, bad = tmp_path / "ok.cbl", tmp_path / "bad.cbl"
     ok.write_text("use dexter\nrun pi_gf|(r1, r23)\n", encoding="utf-8")
     bad.write_text("use dexter\nresource contact r7\nrun pi_gf|(r1, r7)\n", encoding="utf-8")
     code = (f"import sys; from cbl.cli.main import main; rcs = main(['check', {str(ok)!r}]), "
             f"main(['check', {str(bad)!r}]); heavy = [m for m in ('cbl.robot.params', 'cbl.world.scene', 'numpy') "
-            "if m in sys.modules]; print(rcs, heavy)")
+            "if m in sys.modules]; print(rcs, heavy); rc = main(['check', 'programs/sliding_grasp.cbl']); "
+            "print(rc, [m for m in ('pybullet', 'pinocchio') if m in sys.modules])")
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60)
-    assert r.stdout.splitlines()[-1] == "(0, 1) []", r.stdout + r.stderr
+    assert r.stdout.splitlines()[-3:] == ["(0, 1) []", "programs/sliding_grasp.cbl: OK", "0 []"], r.stdout + r.stderr
     assert "error[no-implementation]: resource r7 (contact) has no implementation on dexter" in r.stdout
