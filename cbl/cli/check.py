@@ -17,8 +17,7 @@ from pathlib import Path
 from cbl.cli.common import MAX_PROGRAM_BYTES, print_diagnostics
 from cbl.compiler import ast
 from cbl.compiler.diagnostics import CODES, error
-from cbl.compiler.explanations import EXPLANATIONS
-from cbl.compiler.explanations import render as explanation_text
+from cbl.compiler.explanations import EXPLANATIONS, render as explanation_text
 from cbl.fileio import FileReadError, read_user_bytes
 
 DUMPS = ("ast", "expanded", "tokens", "types", "plan")

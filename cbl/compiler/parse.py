@@ -9,12 +9,12 @@ import functools
 import re
 
 from lark import Lark, Token, Transformer, Tree
-from lark.exceptions import VisitError
+from lark.exceptions import UnexpectedInput, VisitError
 
 from cbl.compiler import ast, tables
 from cbl.compiler.depth import split_too_deep
 from cbl.compiler.diagnostics import Diagnostic, Label, error
-from cbl.compiler.recover import DECLARED, STATEMENT_KEYWORDS, recover
+from cbl.compiler.recover import DECLARED, LEXICAL_MIN_CHARS, STATEMENT_KEYWORDS, recover
 from cbl.errors import CompileError
 
 # Unicode spellings of the thesis's notation and their ASCII tokens.
@@ -59,6 +59,11 @@ def parse(text: str, path: str = "<input>") -> ast.Module:
     return module
 
 
+# Files shorter than this are parsed whole first, and piece by piece only when that fails;
+# longer ones piece by piece, each long piece measured on its text first.
+WHOLE_PARSE_MAX_CHARS = LEXICAL_MIN_CHARS
+
+
 def parse_recovering(text: str, path: str = "<input>") -> tuple[ast.Module, list[Diagnostic], set[str]]:
     """Parse what can be parsed: the module of every statement that parses, one diagnostic per
     statement that does not, and the names those broken statements declare (so that their uses
@@ -75,9 +80,17 @@ def parse_recovering(text: str, path: str = "<input>") -> tuple[ast.Module, list
         deep.extend(too_deep)
         return _build(Tree("start", kept), path)
 
-    # Statement by statement (cbl.compiler.recover): a syntax error costs no second parse.
-    statements, diags, more = recover(source, path, parser(), _syntax_diagnostic, build)
-    broken |= more
+    statements = None
+    if len(source) < WHOLE_PARSE_MAX_CHARS:  # one parser call is cheaper than one per statement
+        try:
+            statements, diags = list(build(parser().parse(source))), []
+        except UnexpectedInput:
+            pass
+    if statements is None:
+        # Statement by statement (cbl.compiler.recover): a large file's syntax error costs no
+        # second parse, and no parse tree of the whole file is ever held.
+        statements, diags, more = recover(source, path, parser(), _syntax_diagnostic, build)
+        broken |= more
     for d in deep:
         broken |= _declared_names(source, d.span)
     module = ast.Module(path, tuple(statements), text)
