@@ -22,16 +22,6 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("cbl.cli", "cbl.__main__"),
 )
 
-# Circular imports inside packages that belong to other work in progress; the test fails on any
-# cycle not listed here, and on a listed one that no longer exists (so the list only shrinks).
-KNOWN_CYCLES: frozenset[frozenset[str]] = frozenset({
-    frozenset({"cbl.compiler.parse", "cbl.compiler.syntax_errors"}),
-    frozenset({"cbl.compiler.check", "cbl.compiler.generate", "cbl.compiler.overlap", "cbl.compiler.schema_check",
-               "cbl.compiler.vocabulary"}),
-    frozenset({"cbl.runtime.sensors.contact", "cbl.runtime.sensors.residual"}),
-})
-
-
 def modules() -> dict[str, Path]:
     """Every module of the package, by dotted name."""
     out = {}
@@ -120,11 +110,10 @@ def test_every_import_goes_down_the_layer_stack():
     assert not upward, "upward imports:\n" + "\n".join(upward)
 
 
-def test_no_circular_imports_beyond_the_known_ones():
-    """The module import graph has no cycle except the listed ones, each of which still exists."""
+def test_no_circular_imports():
+    """The module import graph has no cycle."""
     found = cycles(graph())
-    assert found - KNOWN_CYCLES == set(), f"new import cycles: {[sorted(c) for c in found - KNOWN_CYCLES]}"
-    assert KNOWN_CYCLES - found == set(), f"gone, remove from KNOWN_CYCLES: {[sorted(c) for c in KNOWN_CYCLES - found]}"
+    assert not found, f"import cycles: {[sorted(c) for c in found]}"
 
 
 def test_the_contract_sees_an_upward_and_a_circular_import():

@@ -39,7 +39,7 @@ def run(args) -> int:
     from cbl.compiler.api import check_expr, check_source, decode_source
     from cbl.compiler.diagnostics import sort_key
     from cbl.runtime.preflight import preflight
-    from cbl.compiler.vocabulary import available, vocab_path, vocab_source
+    from cbl.compiler.vocab_files import available, vocab_path, vocab_source
 
     if args.explain:
         return _explain(args.explain, args.format)

@@ -7,13 +7,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cbl.compiler import ast
-from cbl.compiler.check import CheckResult, Ctx, check_module, non_finite_numbers
+from cbl.compiler.check import CheckResult, Ctx, non_finite_numbers
 from cbl.compiler.diagnostics import Diagnostic, error, sort_key
 from cbl.compiler.expand import expand
 from cbl.compiler.format import ASCII, fmt, tokens
 from cbl.compiler.names import did_you_mean
 from cbl.compiler.parse import ParseFailed, parse_expr, parse_recovering
-from cbl.compiler.vocabulary import available, load_scope
+from cbl.compiler.passes import check_module
+from cbl.compiler.vocab_files import available
+from cbl.compiler.vocabulary import load_scope
 from cbl.errors import CompileError
 
 DEFAULT_USES = ("dexter",)

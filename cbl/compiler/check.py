@@ -1,4 +1,5 @@
-"""Feature-checked type agreement (sections 3.1-3.4), run as an ordered tuple of passes.
+"""Feature-checked type agreement (sections 3.1-3.4): the checking context and the passes over
+declarations, objectives and steps (``cbl.compiler.passes`` runs them in order).
 
 Rules (issue 2):
  1. a sensor transform's range matches its potential's domain (eq. 3.2);
@@ -16,14 +17,14 @@ import math
 from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
-from cbl.compiler.definitions import check_definition_bodies
-from cbl.compiler.diagnostics import Diagnostic, Label, error, sort_key, warning
+from cbl.compiler.diagnostics import Diagnostic, Label, error, warning
 from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, walk
 from cbl.compiler.format import fmt
-from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, declare, did_you_mean
+from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, did_you_mean
 from cbl.compiler.typed import (TypedCall, TypedConj, TypedController, TypedPrimitive, TypedSubjectTo,
                                 TypedTransform)
 from cbl.compiler.types import GENERIC, ValueType, kinds_agree, shapes_agree
+from cbl.compiler.vocab_files import robot_vocabulary_names
 
 
 @dataclass(frozen=True)
@@ -100,8 +101,6 @@ class Ctx:
         self.diags.append(make(code, message, span, hint, labels=labels))
 
     def use_hint(self, name: str) -> str | None:
-        from cbl.compiler.vocabulary import robot_vocabulary_names
-
         if name in robot_vocabulary_names() and "dexter" not in self.scope.used:
             return "add 'use dexter' at the top of the file for Dexter's resources and reach controllers"
         return None
@@ -584,44 +583,3 @@ def check_executable(typed, node, ctx: Ctx) -> bool:
                    f"e.g. pi_s|T({fmt(node)}) (eq. 3.29)")
         return False
     return True
-
-
-def check_classes(module, ctx: Ctx, result: CheckResult):
-    from cbl.compiler.overlap import check_class_overlaps
-    from cbl.compiler.patterns import compile_class
-
-    compiled = {}
-    for st in module.statements:
-        if isinstance(st, ast.ClassDecl) and ctx.scope.classes.get(st.name) is st:
-            pattern = compile_class(st, ctx)
-            if pattern is not None:
-                compiled[st.name] = pattern
-    result.classes = compiled
-    if compiled and ctx.diags_ok():
-        check_class_overlaps(compiled, ctx)
-
-
-def check_schemas(module, ctx: Ctx, result: CheckResult):
-    """Action schemas (eq. 6.1, 6.15-6.23): the rules live in ``cbl.compiler.schema_check``, which
-    needs the overlap decision, which needs this module (imported here as check_classes does)."""
-    from cbl.compiler.schema_check import check_schemas as run
-
-    run(module, ctx, result)
-
-
-PASSES = (check_numbers, check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes,
-          check_schemas)
-
-
-def check_module(module: ast.Module, vocab: Scope, user_files: set[str] | None = None,
-                 diags: list[Diagnostic] | None = None) -> CheckResult:
-    """Declare a module's names on top of ``vocab`` and run every pass over it."""
-    diags = [] if diags is None else diags
-    scope = vocab.child()
-    declare(module, scope, diags)
-    ctx = Ctx(scope, diags, user_files or {module.path})
-    result = CheckResult(module, scope, diags)
-    for p in PASSES:
-        p(module, ctx, result)
-    result.diagnostics = sorted(diags, key=sort_key)
-    return result

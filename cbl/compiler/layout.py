@@ -26,7 +26,7 @@ import difflib
 import re
 from dataclasses import dataclass
 
-from cbl.compiler.parse import normalize_name
+from cbl.compiler.spelling import normalize_name
 
 WIDTH = 100
 INDENT = 4

@@ -5,39 +5,19 @@ syntax errors turned into located diagnostics (never raw Lark exceptions).
 from __future__ import annotations
 
 import dataclasses
-import functools
 import re
 
-from lark import Lark, Token, Transformer, Tree
+from lark import Token, Transformer, Tree
 from lark.exceptions import UnexpectedInput, VisitError
 
-from cbl.compiler import ast, tables
+from cbl.compiler import ast
 from cbl.compiler.depth import split_too_deep
 from cbl.compiler.diagnostics import Diagnostic, Label, error
 from cbl.compiler.recover import DECLARED, STATEMENT_KEYWORDS, recover
+from cbl.compiler.spelling import normalize_name
+from cbl.compiler.syntax_errors import _collect_errors, _point, _syntax_diagnostic
+from cbl.compiler.tables import parser
 from cbl.errors import CompileError
-
-# Unicode spellings of the thesis's notation and their ASCII tokens.
-_GREEK = {"φ": "phi", "ϕ": "phi", "σ": "sigma", "τ": "tau", "π": "pi", "θ": "theta",
-          "κ": "kappa", "Ξ": "Xi", "γ": "gamma"}
-_GREEK_RE = re.compile("|".join(_GREEK))
-
-
-
-def normalize_name(name: str) -> str:
-    """``φ_p`` -> ``phi_p``, ``π_gθ`` -> ``pi_gtheta``; ASCII names are returned unchanged."""
-    name = str(name)
-    if name.isascii():
-        return name
-    return _GREEK_RE.sub(lambda m: _GREEK[m.group(0)], name)
-
-
-@functools.lru_cache(maxsize=1)
-def parser() -> Lark:
-    """The Lark LALR parser, from the tables shipped in the package (``tables.py``: JSON, never a
-    pickle from a shared directory)."""
-    return tables.load_parser()
-
 
 class ParseFailed(CompileError):
     """The text does not parse; ``diagnostics`` holds every syntax error found."""
@@ -474,5 +454,3 @@ def _shift_span(s: ast.Span, delta: int) -> ast.Span:
                     s.end_column + (delta if s.end_line == 1 else 0), max(0, s.start + delta),
                     max(0, s.end + delta))
 
-
-from cbl.compiler.syntax_errors import _collect_errors, _point, _syntax_diagnostic  # noqa: E402  (uses parser())

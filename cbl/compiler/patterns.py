@@ -33,7 +33,7 @@ from cbl.compiler import ast
 from cbl.compiler.expand import expand
 from cbl.compiler.format import expanded_text, tokens
 from cbl.compiler.names import BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS, did_you_mean
-from cbl.compiler.parse import normalize_name
+from cbl.compiler.spelling import normalize_name
 from cbl.errors import CblError
 
 MAX_DEPTH = 8

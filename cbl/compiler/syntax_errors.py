@@ -12,18 +12,8 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 from cbl.compiler import ast
 from cbl.compiler.diagnostics import Diagnostic, Label, error
 from cbl.compiler.mistakes import known_mistake
-
-
-def _parser():
-    from cbl.compiler.parse import parser
-
-    return parser()
-
-
-def _normalize(name):
-    from cbl.compiler.parse import normalize_name
-
-    return normalize_name(name)
+from cbl.compiler.spelling import normalize_name
+from cbl.compiler.tables import parser
 
 
 def _tok_span(path, tok) -> ast.Span:
@@ -107,14 +97,14 @@ def _did_you_mean_keyword(word: str) -> str | None:
 def _collect_errors(text: str, path: str) -> list[Diagnostic]:
     """The diagnostic of parsing ``text`` whole (when its pieces parse apart but not together)."""
     try:
-        _parser().parse(text)
+        parser().parse(text)
     except UnexpectedInput as exc:
         return [_syntax_diagnostic(exc, text, path)]
     return []
 
 
 def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:
-    mistake = known_mistake(exc, _parser())
+    mistake = known_mistake(exc, parser())
     if mistake is not None:
         span = _mistake_span(exc, text, path)
         return error(mistake.code, mistake.message, span, mistake.hint)
@@ -144,7 +134,7 @@ def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic
     wanted = [t for t in ("POTENTIAL", "SENSOR", "EFFECTOR", "DEFINED") if t in expected_types]
     if found_desc and wanted and tok.type not in expected_types:
         want = " or ".join(_describe(t) for t in wanted)
-        return error("wrong-category", f"found {found_desc} {_normalize(found)} where {want} was expected",
+        return error("wrong-category", f"found {found_desc} {normalize_name(found)} where {want} was expected",
                      span, _category_hint(tok.type, wanted))
     if unbalanced is not None:
         return unbalanced

@@ -15,6 +15,7 @@ Regenerate after editing the grammar: ``python -m cbl.compiler.tables``
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 from importlib import resources
@@ -70,6 +71,12 @@ def load_parser(tables_text: str | None = None) -> Lark:
         tables_text = _shipped_tables()
     parser = loads(tables_text, grammar) if tables_text is not None else None
     return parser if parser is not None else build(grammar)
+
+
+@functools.lru_cache(maxsize=1)
+def parser() -> Lark:
+    """The Lark LALR parser every stage shares, loaded once (``load_parser``)."""
+    return load_parser()
 
 
 def shipped_tables_current() -> bool:

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from cbl.compiler import ast
 from cbl.compiler.names import BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS
-from cbl.compiler.vocabulary import available, vocab_module
+from cbl.compiler.vocab_files import available, vocab_module
 from cbl.editor.keywords import grammar_keywords
 
 GRAMMAR_PATH = Path(__file__).resolve().parents[2] / "editors" / "vscode" / "syntaxes" / "cbl.tmLanguage.json"

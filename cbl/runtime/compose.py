@@ -48,6 +48,7 @@ from cbl.errors import RuntimeFailure
 from cbl.runtime import references as R
 from cbl.runtime.linalg import damped_pinv, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
+from cbl.runtime.sensors.contact import remembered_normal, touching_average
 
 
 @dataclass
@@ -199,9 +200,6 @@ class Evaluator:
         Pushing every member along the average normal drives each one sideways on a curved
         surface: measured on the towel roll, r3 slid around the roll away from r2 and lost
         contact, and once off the surface it was pushed along r2's normal, past the roll."""
-        from cbl.runtime.sensors.contact import remembered_normal
-        from cbl.runtime.sensors.residual import touching_average
-
         if len(r.leaves) == 1 or item.size != 3:
             return item
         size = float(np.linalg.norm(item))

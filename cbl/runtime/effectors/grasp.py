@@ -24,11 +24,10 @@ import numpy as np
 from cbl.runtime.effectors.base import Effector
 from cbl.runtime.implements import implements
 from cbl.runtime.linalg import cross3, norm, skew, tangent_basis
+from cbl.runtime.sensors.contact import touching_average
 
 
 def _normal(cycle, r) -> np.ndarray:
-    from cbl.runtime.sensors.residual import touching_average
-
     n = touching_average(cycle, r)[1]
     size = norm(n)
     return n / size if size > 1e-9 else np.zeros(3)
@@ -108,10 +107,7 @@ class ForceResidualRotation(_Grasp):
 class MomentResidualRotation(_Grasp):
     """tau_mrr(contact+): Moment -> Rotation (eq. 4.39), moments about the contact centroid."""
 
-
     def blocks(self, cycle, resources):
-        from cbl.runtime.sensors.residual import touching_average
-
         points = [touching_average(cycle, r)[0] for r in resources]
         c = np.mean(points, axis=0)
         return [-sum(skew(np.cross(p - c, _normal(cycle, r))) for p, r in zip(points, resources))]

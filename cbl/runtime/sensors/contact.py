@@ -59,7 +59,7 @@ class ContactMoment(_SummedSensor):
 class ContactNormal(EachSensor):
     """sigma_n(contact+): unit contact normal, pointing into the touched surface (eq. 4.10).
     A virtual contact averages the normals of its members that touch (eq. 4.32; see
-    :func:`cbl.runtime.sensors.residual.touching_average`).
+    :func:`touching_average`).
 
     A contact that has just lost its surface keeps its last located normal for
     ``Settings.contact_memory_s``, so the sliding force term kappa_f sigma_n (eq. 4.24) presses
@@ -72,8 +72,6 @@ class ContactNormal(EachSensor):
         return remembered_normal(cycle, name)
 
     def item(self, cycle, r):
-        from cbl.runtime.sensors.residual import touching_average
-
         n = touching_average(cycle, r)[1]
         if norm(n) > 1e-9 or len(r.leaves) == 1:
             return n if len(r.leaves) > 1 else self.leaf(cycle, r.leaves[0][0])
@@ -107,3 +105,34 @@ def contact_point(cycle, name: str) -> np.ndarray:
     """The located contact point, or the tip centre without contact [m]."""
     r = cycle.readings[name]
     return np.asarray(r.estimate.point_world if r.estimate is not None else r.centre_world, float)
+
+
+def touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
+    """A resource's contact point and normal: a virtual contact averages the members that touch
+    (eq. 4.32), so a member off the surface does not halve the virtual finger's normal and
+    leave a force residual no sliding can remove; with no member touching, the tip centres'
+    average and a zero normal. Computed once per cycle (force and moment terms share it)."""
+    cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
+    if cache is None:
+        return _touching_average(cycle, r)
+    key = ("touching", r.leaves)
+    found = cache.get(key)
+    if found is None:
+        found = cache[key] = _touching_average(cycle, r)
+    return found
+
+
+def _touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
+    touching = [(n, w) for n, w in r.leaves if cycle.readings[n].estimate is not None]
+    if not touching:
+        return sum(w * contact_point(cycle, n) for n, w in r.leaves), np.zeros(3)
+    total = sum(w for _, w in touching)
+    point = sum(w * contact_point(cycle, n) for n, w in touching) / total
+    normal = sum(w * contact_normal(cycle, n) for n, w in touching) / total
+    if len(r.leaves) > 1:
+        # A virtual finger applies one unit frictionless force along its average normal: two
+        # tips 25 mm either side of a 5 cm roll's diameter average to 0.9, which would leave a
+        # force residual of 0.1 that no sliding removes.
+        size = float(np.linalg.norm(normal))
+        normal = normal / size if size > 1e-9 else normal
+    return point, normal

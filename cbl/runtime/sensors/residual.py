@@ -20,7 +20,7 @@ from cbl.errors import RuntimeFailure
 from cbl.runtime.implements import implements
 from cbl.runtime.linalg import cross3
 from cbl.runtime.sensors.base import Sensor
-from cbl.runtime.sensors.contact import contact_normal, contact_point
+from cbl.runtime.sensors.contact import touching_average
 from cbl.runtime.sensors.kinematic import ContactPosition
 
 GRAVITY_NORMAL = np.array([0.0, 0.0, -1.0])  # eq. 4.37
@@ -44,37 +44,6 @@ def held_object_com(cycle, points: list[np.ndarray]) -> np.ndarray:
                key=lambda h: float(np.linalg.norm(np.array(
                    w.pb.getBasePositionAndOrientation(h.body_id, physicsClientId=w.cid)[0]) - centre)))
     return np.array(w.pb.getBasePositionAndOrientation(best.body_id, physicsClientId=w.cid)[0])
-
-
-def touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
-    """A resource's contact point and normal: a virtual contact averages the members that touch
-    (eq. 4.32), so a member off the surface does not halve the virtual finger's normal and
-    leave a force residual no sliding can remove; with no member touching, the tip centres'
-    average and a zero normal. Computed once per cycle (force and moment terms share it)."""
-    cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
-    if cache is None:
-        return _touching_average(cycle, r)
-    key = ("touching", r.leaves)
-    found = cache.get(key)
-    if found is None:
-        found = cache[key] = _touching_average(cycle, r)
-    return found
-
-
-def _touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
-    touching = [(n, w) for n, w in r.leaves if cycle.readings[n].estimate is not None]
-    if not touching:
-        return sum(w * contact_point(cycle, n) for n, w in r.leaves), np.zeros(3)
-    total = sum(w for _, w in touching)
-    point = sum(w * contact_point(cycle, n) for n, w in touching) / total
-    normal = sum(w * contact_normal(cycle, n) for n, w in touching) / total
-    if len(r.leaves) > 1:
-        # A virtual finger applies one unit frictionless force along its average normal: two
-        # tips 25 mm either side of a 5 cm roll's diameter average to 0.9, which would leave a
-        # force residual of 0.1 that no sliding removes.
-        norm = float(np.linalg.norm(normal))
-        normal = normal / norm if norm > 1e-9 else normal
-    return point, normal
 
 
 def points_and_normals(cycle, resources) -> tuple[list[np.ndarray], list[np.ndarray]]:
