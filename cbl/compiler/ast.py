@@ -127,11 +127,14 @@ class PlusMinus:
 
 @dataclass(frozen=True)
 class Transform:
-    """A sensor (``sigma_*``) or effector (``tau_*``) transform applied to resources."""
+    """A sensor (``sigma_*``) or effector (``tau_*``) transform applied to resources, or a sensor
+    transform applied to the values of other sensor transforms (``inputs``, eq. 7.2:
+    ``sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r))``; its ``resources`` are then empty)."""
 
     name: str
     resources: tuple[ResourceArg, ...]
     span: Span = _span()
+    inputs: tuple["Transform", ...] = ()
 
     @property
     def is_sensor(self) -> bool:

@@ -20,7 +20,7 @@ from cbl.compiler import ast, refs
 from cbl.compiler.diagnostics import Diagnostic, Label, error, warning
 from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, walk
 from cbl.compiler.format import fmt
-from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, did_you_mean
+from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, did_you_mean, takes_sensors
 from cbl.compiler.typed import (TypedCall, TypedConj, TypedController, TypedPrimitive, TypedSubjectTo,
                                 TypedTransform)
 from cbl.compiler.types import GENERIC, ValueType, kinds_agree, shapes_agree
@@ -137,6 +137,8 @@ class Ctx:
                 self.report("unknown-name", f"unknown {role} transform '{t.name}'", t.span,
                             did_you_mean(t.name, table))
             return None
+        if role == "sensor" and (t.inputs or all(takes_sensors(d, self.scope) for d in decls)):
+            return self._sensor_of_sensors(t, decls)
         resources = [self.resource(r) for r in t.resources]
         if any(r is None for r in resources):
             return None
@@ -153,6 +155,35 @@ class Ctx:
                 return TypedTransform(t.name, tuple(resources), space_type(decl.rows, resources, self.scope),
                                       space_type(decl.output, resources, self.scope), t.span)
         self._no_overload(t, role, decls, resources)
+        return None
+
+    def _sensor_of_sensors(self, t: ast.Transform, decls) -> TypedTransform | None:
+        """A sensor applied to sensors' values (eq. 7.2): each argument is checked as a sensor, and
+        the spaces they yield select the overload, as resource kinds do for the others."""
+        wanted = [d for d in decls if takes_sensors(d, self.scope)]
+        example = ", ".join(d.params[0].kinds[0] for d in wanted[:1])
+        if not t.inputs:
+            self.report("sensor-mismatch", f"{t.name} takes sensor transforms as arguments, not resources",
+                        t.span, f"{t.name} combines sensors' values: write e.g. "
+                        "sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r)) (eq. 7.2)")
+            return None
+        if not wanted:
+            self.report("sensor-mismatch", f"{t.name} takes resources, not sensor transforms", t.span,
+                        _resource_hint(decls, self.scope))
+            return None
+        inputs = [self.transform(x, "sensor") for x in t.inputs]
+        if any(x is None for x in inputs):
+            return None
+        spaces = [x.type.kind for x in inputs]
+        resources = tuple(r for x in inputs for r in x.resources)
+        for decl in wanted:
+            if match_params(decl.params, spaces):
+                return TypedTransform(t.name, resources, space_type(decl.range, list(resources), self.scope),
+                                      None, t.span, tuple(inputs))
+        accepted = " or ".join("(" + ", ".join("|".join(p.kinds) for p in d.params) + ")" for d in wanted)
+        got = ", ".join(f"{fmt(x)} ({k})" for x, k in zip(t.inputs, spaces))
+        self.report("sensor-mismatch", f"sensor {t.name} takes sensors that yield {accepted}, not {got}", t.span,
+                    f"each argument of {t.name} is a sensor transform that yields {example}")
         return None
 
     def _no_overload(self, t, role, decls, resources):

@@ -264,7 +264,8 @@ def _substitute(node, resources: dict[str, tuple], refs: dict[str, object]):
         value = refs.get(node.name, node)
         return ast.Vector(value.items, node.span) if isinstance(value, _Items) else value
     if t is ast.Transform:
-        return dataclasses.replace(node, resources=_resources(node.resources, resources))
+        return dataclasses.replace(node, resources=_resources(node.resources, resources),
+                                   inputs=tuple(_substitute(x, resources, refs) for x in node.inputs))
     if t is ast.Primitive:
         return dataclasses.replace(
             node, effector=_substitute(node.effector, resources, refs) if node.effector else None,

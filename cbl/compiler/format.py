@@ -189,6 +189,8 @@ class _Printer:
         return self.resource(r.name)
 
     def transform(self, t: ast.Transform) -> str:
+        if t.inputs:
+            return f"{self.name(t.name)}({', '.join(self.transform(x) for x in t.inputs)})"
         return f"{self.name(t.name)}({self.resources(t.resources)})"
 
     def refs(self, refs) -> str:

@@ -215,13 +215,31 @@ def _potential(st: ast.PotentialDecl, scope, diags):
         scope.potentials[st.name] = st.domains
 
 
+def takes_sensors(decl: ast.SensorDecl, scope) -> bool:
+    """Whether a sensor's parameters name spaces, i.e. it takes sensor transforms as arguments
+    (``sensor sigma_tri(ImagePosition, ImagePosition) -> Position``, eq. 7.2)."""
+    return all(k in scope.spaces and k not in scope.kinds for p in decl.params for k in p.kinds)
+
+
 def _check_signature(st, spaces: list[ast.SpaceRef], scope, diags) -> bool:
+    if isinstance(st, ast.SensorDecl) and takes_sensors(st, scope):
+        if any(p.quantifier for p in st.params):
+            diags.append(error("vocabulary", f"{st.name} takes sensor values: each parameter is one sensor, "
+                               "without a quantifier", st.span))
+            return False
+        return _spaces_known(st, spaces, scope, diags)
     for p in st.params:
         for k in p.kinds:
             if k not in scope.kinds:
-                diags.append(error("vocabulary", f"{st.name} takes unknown resource kind '{k}'", st.span,
-                                   did_you_mean(k, scope.kinds)))
+                hint = (f"{k} is a space: a sensor over sensors names only spaces ({st.name}(ImagePosition, "
+                        "ImagePosition)), never resource kinds" if k in scope.spaces
+                        else did_you_mean(k, scope.kinds))
+                diags.append(error("vocabulary", f"{st.name} takes unknown resource kind '{k}'", st.span, hint))
                 return False
+    return _spaces_known(st, spaces, scope, diags)
+
+
+def _spaces_known(st, spaces: list[ast.SpaceRef], scope, diags) -> bool:
     for s in spaces:
         if s.name not in scope.spaces:
             diags.append(error("vocabulary", f"{st.name} refers to unknown space {s.name}", st.span,

@@ -329,6 +329,9 @@ class _ToAst(Transformer):
 
     effector = sensor
 
+    def sensor_of_sensors(self, meta, c):
+        return ast.Transform(normalize_name(c[0]), (), self._s(meta), tuple(c[1:]))
+
     def call(self, meta, c):
         bar, hat = c[1], c[2]
         if hat is not None and bar is not None and hat.items == bar.items:

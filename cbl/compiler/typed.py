@@ -16,7 +16,8 @@ class TypedTransform:
     """A sensor or effector transform bound to resolved resources.
 
     ``type`` is the sensor's range or the effector's row space; ``output`` the effector's
-    output (column) space, None for sensors.
+    output (column) space, None for sensors. A sensor over sensors (``inputs``) has the
+    resources of its inputs, in order.
     """
 
     name: str
@@ -24,6 +25,14 @@ class TypedTransform:
     type: ValueType
     output: ValueType | None = None
     span: Span = field(default_factory=Span.none, compare=False)
+    inputs: tuple["TypedTransform", ...] = ()  # the argument sensors of sigma_tri(...) (eq. 7.2)
+
+    @property
+    def text(self) -> str:
+        """``sigma_p(r1, r23)``; ``sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r))``."""
+        if self.inputs:
+            return f"{self.name}({', '.join(x.text for x in self.inputs)})"
+        return f"{self.name}({', '.join(r.name for r in self.resources)})"
 
 
 @dataclass(frozen=True)

@@ -382,7 +382,7 @@ def _one_line(text: str) -> str:
 def describe_typed(node) -> str:
     """A checked term's type with its features, in the checker's words."""
     if isinstance(node, TypedTransform):
-        head = f"`{node.name}({', '.join(r.name for r in node.resources)})`"
+        head = f"`{node.text}`"
         if node.output is not None:
             return f"{head}: effector, rows {node.type.describe()} -> outputs {node.output.describe()}"
         return f"{head}: {node.type.describe()}"

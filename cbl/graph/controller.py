@@ -12,7 +12,7 @@ from cbl.graph.model import Graph
 
 def transform_text(t: TypedTransform) -> str:
     """``sigma_p(r1, r23)``."""
-    return f"{t.name}({', '.join(r.name for r in t.resources)})"
+    return t.text
 
 
 def controller_graph(controller, name: str = "controller", graph: Graph | None = None) -> Graph:

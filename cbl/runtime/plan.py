@@ -45,8 +45,11 @@ class BoundSensor:
     resources: tuple[BoundResource, ...]
     kind: str
     text: str
+    inputs: tuple["BoundSensor", ...] = ()  # the argument sensors of a sensor over sensors (eq. 7.2)
 
     def read(self, cycle) -> np.ndarray:
+        if self.inputs:
+            return _once_per_cycle(cycle, ("sensor", self.text), lambda: self.impl.combine(cycle, self.inputs))
         return _once_per_cycle(cycle, ("sensor", self.text), lambda: self.impl.read(cycle, self.resources))
 
 
@@ -162,9 +165,11 @@ def lower_objective(objective, ctx: PlanContext, name: str | None = None) -> lis
 
 def bind_transform(t: T.TypedTransform, role: str, ctx: PlanContext, span):
     resources = tuple(bind_resource(r, ctx.scope.resources) for r in t.resources)
-    kinds = {r.kind for r in t.resources}
+    inputs = tuple(bind_transform(x, "sensor", ctx, span) for x in t.inputs)
+    # A sensor over sensors is chosen by the spaces its arguments yield, as the checker chose it.
+    kinds = {x.type.kind for x in t.inputs} if inputs else {r.kind for r in t.resources}
     impl = (ctx.registry.sensor if role == "sensor" else ctx.registry.effector)(t.name, kinds)
-    text = f"{t.name}({', '.join(r.name for r in t.resources)})"
+    text = t.text
     if impl is None:
         raise RuntimeFailure(f"no implementation of {role} {t.name} for {'|'.join(sorted(kinds))} resources",
                              span, code="vocabulary")
@@ -174,7 +179,7 @@ def bind_transform(t: T.TypedTransform, role: str, ctx: PlanContext, span):
         exc.span = exc.span or span
         raise
     if role == "sensor":
-        return BoundSensor(t.name, impl, resources, t.type.kind, text)
+        return BoundSensor(t.name, impl, resources, t.type.kind, text, inputs)
     return BoundEffector(t.name, impl, resources, t.output.kind, text)
 
 
@@ -282,8 +287,7 @@ def _describe_ref(ref: T.TypedRef) -> tuple[str, int]:
         vals = [number_text(v) for v in ref.value]
         return (vals[0] if len(vals) == 1 else "[" + ", ".join(vals) + "]"), _ATOM
     if op == "sensor":
-        t = ref.transform
-        return f"{t.name}({', '.join(r.name for r in t.resources)})", _ATOM
+        return ref.transform.text, _ATOM
     if op == "controller":
         return describe_controller(ref.controller), _ATOM
     parts = [_describe_ref(x) for x in ref.args]
@@ -313,7 +317,7 @@ def describe_controller(c) -> str:
         sep = " <| " if isinstance(c, T.TypedSubjectTo) else " & "
         return sep.join(describe_controller(t) for t in c.terms)
     eff = f"|{c.effector.name}({', '.join(r.name for r in c.effector.resources)})" if c.effector else ""
-    sen = f"{c.sensor.name}({', '.join(r.name for r in c.sensor.resources)})"
+    sen = c.sensor.text
     ref = f"({describe_ref(c.reference)})" if c.reference is not None else ""
     return f"{c.potential}{eff}^{sen}{ref}"
 

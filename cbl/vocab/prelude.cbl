@@ -52,10 +52,13 @@ sensor sigma_c(contact+) -> Force each       # grasp force reference
 # Internal contact forces: each contact's force less an equal share of their net force, what a
 # hold is judged on once the contacts carry the object's weight (cbl's; section 7.4.2).
 sensor sigma_fi(contact+) -> Force each
-# vision (section 7.1.1); triangulation is internal to the three-dimensional transforms
+# vision (section 7.1.1)
 sensor sigma_cent2(camera) -> ImagePosition           # blob centroid in one image
 sensor sigma_maj2(camera) -> ImageDisplacement        # blob major half-axis in one image
 sensor sigma_min2(camera) -> ImageDisplacement        # blob minor half-axis in one image
+# Triangulation takes the values of two image-position sensors, one per camera of the stereo
+# pair: sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r)) is eq. 7.2 as written.
+sensor sigma_tri(ImagePosition, ImagePosition) -> Position
 sensor sigma_cent3(camera, camera) -> Position        # triangulated centroid
 sensor sigma_maj3(camera, camera) -> Displacement     # major half-axis
 sensor sigma_min3(camera, camera) -> Displacement     # minor half-axis

@@ -18,7 +18,12 @@ res_name = st.sampled_from(RESOURCES).map(ast.ResourceName)
 res_arg = st.recursive(res_name, lambda inner: st.lists(inner, min_size=1, max_size=3)
                        .map(lambda xs: ast.VirtualContact(tuple(xs))), max_leaves=4)
 res_list = st.lists(res_arg, min_size=1, max_size=3).map(tuple)
-sensor = st.builds(ast.Transform, st.sampled_from(SENSORS), res_list)
+# A sensor over resources, or over other sensors (sigma_tri(sigma_cent2(cam_l), ...), eq. 7.2).
+sensor = st.recursive(
+    st.builds(ast.Transform, st.sampled_from(SENSORS), res_list),
+    lambda inner: st.builds(lambda name, inputs: ast.Transform(name, (), inputs=tuple(inputs)),
+                            st.sampled_from(["sigma_tri"] + SENSORS), st.lists(inner, min_size=1, max_size=3)),
+    max_leaves=4)
 effector = st.builds(ast.Transform, st.sampled_from(EFFECTORS), res_list)
 number = st.one_of(st.integers(0, 1000).map(lambda i: ast.Number(float(i), integer=True)),
                    st.floats(0, 1e6, allow_nan=False, allow_infinity=False).map(ast.Number))

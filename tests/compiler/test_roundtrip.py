@@ -66,3 +66,18 @@ def test_step_clauses_round_trip(step):
     assert once == text
     assert parse(once).statements == parse(text).statements
     assert check_source(text, "s.cbl").ok
+
+
+def test_a_sensor_over_sensors_round_trips_in_every_spelling():
+    """Eq. 7.2 written in cbl prints and parses back in ASCII and Unicode, and prints as the
+    thesis writes it in LaTeX."""
+    from cbl.compiler.format import LATEX
+
+    text = "phi_p|tau_p(r1)^sigma_p(r1)(sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r)))"
+    tree = parse_expr(text)
+    assert fmt(tree, ASCII) == text
+    assert fmt(tree, UNICODE) == "φ_p|τ_p(r1)^σ_p(r1)(σ_tri(σ_cent2(cam_l), σ_cent2(cam_r)))"
+    assert parse_expr(fmt(tree, UNICODE)) == tree
+    assert fmt(tree, LATEX).endswith(r"(\sigma_{tri}(\sigma_{cent2}(\gamma_{cam\_l}), \sigma_{cent2}(\gamma_{cam\_r})))")
+    inner = tree.references[0]
+    assert inner.resources == () and [t.name for t in inner.inputs] == ["sigma_cent2", "sigma_cent2"]

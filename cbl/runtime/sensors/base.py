@@ -3,8 +3,9 @@
 A sensor is called as ``read(cycle, resources) -> np.ndarray``: the :class:`cbl.runtime.state.Cycle`
 of this control cycle and the resolved resources (:class:`cbl.runtime.resources.BoundResource`),
 returning the flat value (items one after the other, ``count * dim`` numbers). That is the whole
-interface a new sensor (``cbl.vision``) has to implement; register it in
-:mod:`cbl.runtime.registry`.
+interface a new sensor (``cbl.vision``) has to implement; register it with
+:func:`cbl.runtime.implements.implements`. A sensor over sensors (:class:`SensorOfSensors`)
+implements ``combine(cycle, inputs)`` instead.
 """
 
 from __future__ import annotations
@@ -43,6 +44,20 @@ class Sensor(ABC):
         return True
 
     per_member: ClassVar[bool] = False  # values per physical resource: ``leaf(cycle, name)``
+
+
+class SensorOfSensors(Sensor):
+    """A sensor transform over other sensor transforms' values, as sigma_tri combines two image
+    positions (eq. 7.2). ``kinds`` names the spaces its arguments yield; the plan binds the
+    argument sensors and calls :meth:`combine` with them instead of :meth:`read`."""
+
+    def read(self, cycle, resources):
+        raise TypeError(f"{self.name} reads the sensors it is applied to: call combine()")
+
+    @abstractmethod
+    def combine(self, cycle, inputs) -> np.ndarray:
+        """The value now from the bound argument sensors (``inputs[i].read(cycle)`` is one
+        argument's value; ``inputs[i].resources`` what it senses)."""
 
 
 class EachSensor(Sensor):

@@ -32,8 +32,9 @@ import numpy as np
 
 from cbl.errors import RuntimeFailure, SensorUnavailable
 from cbl.runtime.implements import implements
-from cbl.runtime.sensors.base import Sensor
+from cbl.runtime.sensors.base import Sensor, SensorOfSensors
 from cbl.vision.errors import NoBlobError, VisionError
+from cbl.vision.triangulate import triangulate
 
 FRAME_PERIOD_S = 0.1  # simulated time one stereo measurement is held [s]
 CAMERAS = ("cam_l", "cam_r")
@@ -150,3 +151,32 @@ class BlobLength(VisionSensor):
     """sigma_len(camera, camera): length 2 |maj3| [m]."""
 
     method, cameras = "sigma_len", 2
+
+
+@implements("sigma_tri", "7.2")
+class Triangulation(SensorOfSensors):
+    """sigma_tri(ImagePosition, ImagePosition): the point [m], base frame, seen at one image
+    position in each camera of the stereo pair (section 7.1.1). Eq. 7.2 writes the centroid with
+    it, ``sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r))``: the image centroids triangulated,
+    where ``sigma_cent3`` triangulates the blob's outline (:class:`cbl.vision.sensors.StereoVision`).
+
+    Each argument senses one camera; the pixels are triangulated with the calibration of the
+    frame they were measured in (:func:`cbl.vision.triangulate.triangulate`)."""
+
+    kinds = frozenset({"ImagePosition"})
+
+    def check(self, resources, context) -> None:
+        names = [r.name for r in resources]
+        if len(names) != 2 or any(n not in CAMERAS for n in names) or names[0] == names[1]:
+            raise RuntimeFailure(f"sigma_tri triangulates image positions of two different cameras "
+                                 f"({', '.join(CAMERAS)}), not of ({', '.join(names)})", code="vision",
+                                 hint="write sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r))")
+
+    def combine(self, cycle, inputs):
+        left, right = (x.read(cycle) for x in inputs)
+        views = vision_of(cycle.robot).views()
+        cams = [views[x.resources[0].name].camera for x in inputs]
+        try:
+            return triangulate(cams[0], left, cams[1], right)
+        except VisionError as exc:
+            raise _failure(f"sigma_tri({', '.join(x.text for x in inputs)})", exc) from None
