@@ -1,6 +1,7 @@
 """The import contract: every cbl module imports only from its own layer or the layers below it,
 and no modules import each other in a circle. Imports inside functions count: an import moved
-into a function to dodge a cycle is still a cycle."""
+into a function to dodge a cycle is still a cycle. Imports sit at module level, except those of
+the heavy or optional libraries in DEFERRED, imported where they are used."""
 
 from __future__ import annotations
 
@@ -21,6 +22,11 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("cbl.experiments", "cbl.learning", "cbl.graph", "cbl.editor"),
     ("cbl.cli", "cbl.__main__"),
 )
+
+# Imported inside the function that needs them, for their import cost (pybullet, pinocchio,
+# matplotlib) or because they are optional extras (ray, and pygls behind the language server).
+DEFERRED = ("pybullet", "pinocchio", "matplotlib", "cbl.experiments.ray_backend", "cbl.editor.server")
+
 
 def modules() -> dict[str, Path]:
     """Every module of the package, by dotted name."""
@@ -116,8 +122,34 @@ def test_no_circular_imports():
     assert not found, f"import cycles: {[sorted(c) for c in found]}"
 
 
+def function_imports(path: Path) -> list[tuple[int, str]]:
+    """(line, module) of every import inside a function of ``path``."""
+    out = set()
+    for fn in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for node in ast.walk(fn):
+                if isinstance(node, ast.Import):
+                    out.update((node.lineno, a.name) for a in node.names)
+                elif isinstance(node, ast.ImportFrom):
+                    out.add((node.lineno, "." * node.level + (node.module or "")))
+    return sorted(out)
+
+
+def deferred(module: str) -> bool:
+    return any(module == d or module.startswith(d + ".") for d in DEFERRED)
+
+
+def test_only_heavy_or_optional_libraries_are_imported_inside_functions():
+    """Every import inside a function is of a DEFERRED library; everything else is imported at
+    module level, where the layer and cycle checks see it at a glance."""
+    found = [f"{p.relative_to(CBL.parent)}:{line}: {m}" for p in sorted(CBL.rglob("*.py"))
+             for line, m in function_imports(p) if not deferred(m)]
+    assert not found, "imports inside functions:\n" + "\n".join(found)
+
+
 def test_the_contract_sees_an_upward_and_a_circular_import():
     """The checks find a planted upward import and a planted two-module cycle."""
     edges = {"cbl.runtime.x": {"cbl.cli.y"}, "cbl.cli.y": {"cbl.runtime.x"}}
     assert layer("cbl.cli.y") > layer("cbl.runtime.x")
     assert cycles(edges) == {frozenset(edges)}
+    assert deferred("matplotlib.pyplot") and not deferred("cbl.runtime.plan")

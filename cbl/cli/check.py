@@ -12,12 +12,21 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from dataclasses import fields, is_dataclass
 from pathlib import Path
 
 from cbl.cli.common import print_diagnostics
 from cbl.compiler import ast
-from cbl.compiler.diagnostics import CODES, error
+from cbl.compiler.api import check_expr, check_source, decode_source
+from cbl.compiler.diagnostics import CODES, error, sort_key
+from cbl.compiler.format import expanded_text, tokens
+from cbl.compiler.names import did_you_mean
+from cbl.compiler.types import ValueType
+from cbl.compiler.vocab_files import available, vocab_path, vocab_source
+from cbl.compiler.vocabulary import load_scope
 from cbl.fileio import FileReadError, read_user_bytes
+from cbl.runtime.plan import dump_plan
+from cbl.runtime.preflight import preflight
 
 DUMPS = ("ast", "expanded", "tokens", "types", "plan")
 STDIN = "-"
@@ -36,11 +45,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
-    from cbl.compiler.api import check_expr, check_source, decode_source
-    from cbl.compiler.diagnostics import sort_key
-    from cbl.runtime.preflight import preflight
-    from cbl.compiler.vocab_files import available, vocab_path, vocab_source
-
     if args.explain:
         return _explain(args.explain, args.format)
     if not args.files and not args.expr:
@@ -145,8 +149,6 @@ def _usage(message: str, fmt: str) -> int:
 
 
 def _explain(code: str, fmt: str) -> int:
-    from cbl.compiler.names import did_you_mean
-
     if code not in CODES:
         hint = did_you_mean(code, CODES) or f"the codes are: {', '.join(sorted(CODES))}"
         return _usage(f"unknown diagnostic code '{code}'; {hint}", fmt)
@@ -159,8 +161,6 @@ def _explain(code: str, fmt: str) -> int:
 
 def _output_note(r) -> str:
     """Say what a checked expression outputs, and whether it can run on its own."""
-    from cbl.compiler.vocabulary import load_scope
-
     out = getattr(r.typed, "output", None) if r.ok else None
     if r.typed is None or not r.ok:
         return ""
@@ -174,8 +174,6 @@ def _output_note(r) -> str:
 
 
 def _dump(kind: str, expr, expanded, typed) -> str:
-    from cbl.compiler.format import expanded_text, tokens
-
     if kind == "ast":
         return repr(expr)
     if kind == "expanded":
@@ -183,17 +181,12 @@ def _dump(kind: str, expr, expanded, typed) -> str:
     if kind == "tokens":
         return " ".join(tokens(expanded))
     if kind == "plan":
-        from cbl.runtime.plan import dump_plan
-
         return dump_plan(typed)
     return json.dumps(_typed_json(typed), indent=2)
 
 
 def _typed_json(node):
     """The checked tree as JSON: each controller with its output, each objective's domain."""
-    from dataclasses import fields, is_dataclass
-
-    from cbl.compiler.types import ValueType
 
     if isinstance(node, ValueType):
         return node.describe() + (f" over ({', '.join(node.resources)})" if node.resources else "")

@@ -31,8 +31,17 @@ import sys
 from pathlib import Path
 
 from cbl.cli.common import read_text
+from cbl.compiler.api import check_source
+from cbl.compiler.diagnostics import render
 from cbl.errors import RuntimeFailure, UsageError
 from cbl.fileio import fsync_folder, write_atomic
+from cbl.runtime.diagnostics import failure_diagnostic_text
+from cbl.runtime.preflight import preflight
+from cbl.runtime.program import Program
+from cbl.runtime.result import RunResult
+from cbl.runtime.settings import Settings, load_settings, settings_warnings
+from cbl.runtime.state import Robot
+from cbl.sim.scene_world import SceneWorld
 
 LOCK_NAME = ".cbl-run.lock"
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
@@ -53,11 +62,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def run(args) -> int:
-    from cbl.compiler.api import check_source
-    from cbl.runtime.diagnostics import failure_diagnostic_text
-    from cbl.runtime.preflight import preflight
-    from cbl.runtime.settings import settings_warnings
-
     if args.gui and not os.environ.get("DISPLAY"):
         raise UsageError("--gui needs a display (DISPLAY is not set); run headless and open the plots")
     text = read_text(args.program)
@@ -76,8 +80,6 @@ def run(args) -> int:
             say(render_diagnostic(d, sources))
         return 1
     try:
-        from cbl.runtime.program import Program
-
         program = Program(check, settings, pre.scene)
     except RuntimeFailure as exc:
         say(failure_diagnostic_text(exc, sources))
@@ -92,11 +94,6 @@ def run(args) -> int:
 
 
 def _simulate(args, program, pre, settings, out_dir: Path, signalled, say, sources) -> int:
-    from cbl.runtime.diagnostics import failure_diagnostic_text
-    from cbl.runtime.result import RunResult
-    from cbl.runtime.state import Robot
-    from cbl.sim.scene_world import SceneWorld
-
     def store(result) -> None:
         nonlocal last
         last = result
@@ -214,16 +211,12 @@ def _results_folder(path: Path):
 def render_diagnostic(d, sources: dict[str, str]) -> str:
     """A diagnostic as ``cbl check`` prints it; one about a file as a whole (no line: a scene
     given with --scene with a bad field) is ``file: severity[code]: message``."""
-    from cbl.compiler.diagnostics import render
-
     if d.span.line > 0:
         return render(d, sources)
     return f"{d.span.file}: {d.severity}[{d.code}]: {d.message}" + (f"\n  help: {d.hint}" if d.hint else "")
 
 
 def _settings(args):
-    from cbl.runtime.settings import Settings, load_settings
-
     settings = load_settings(args.settings) if args.settings else Settings()
     updates = {}
     if args.null_space:

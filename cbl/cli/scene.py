@@ -41,7 +41,7 @@ def _load(path: str):
 
 def write_png(image, out: Path) -> None:
     """Write an (H, W, 3) uint8 image as PNG atomically (temp file, then rename)."""
-    import matplotlib
+    import matplotlib  # matplotlib is imported where a figure is drawn: its import cost
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

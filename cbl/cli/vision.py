@@ -104,7 +104,7 @@ def format_table(summary: list[dict]) -> str:
 
 def plot(summary: list[dict], path: Path) -> None:
     """Objects in the length-eccentricity plane (Fig. 7.15): measured, true, Appendix B."""
-    import matplotlib
+    import matplotlib  # matplotlib is imported where a figure is drawn: its import cost
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from cbl.compiler import ast
+from cbl.compiler import ast, refs
 from cbl.compiler.check import CheckResult, Ctx, non_finite_numbers
 from cbl.compiler.diagnostics import Diagnostic, error, sort_key
 from cbl.compiler.expand import expand
@@ -131,8 +131,6 @@ def _check_expr(text: str, uses: tuple[str, ...], path: str, scope=None) -> Expr
     diags.extend(non_finite_numbers(expr))
     ctx.numbers_checked = True
     for name, decl in scope.consts.items():
-        from cbl.compiler import refs
-
         t = refs.infer(decl.value, ctx)
         if t is not None and t.value is not None:
             ctx.constants[name] = (t.value, t.type)

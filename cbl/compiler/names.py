@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass, field
 
 from cbl.compiler import ast
-from cbl.compiler.diagnostics import Diagnostic, error
+from cbl.compiler.diagnostics import Diagnostic, Label, error
 from cbl.compiler.types import Space
 
 BUILTIN_CONSTANTS = {"pi": math.pi}
@@ -135,7 +135,6 @@ def _claim(name: str, span: ast.Span, scope: Scope, diags: list[Diagnostic], nam
     key = f"{namespace}:{name}" if namespace else name
     if key in scope.where:
         prev = scope.where[key]
-        from cbl.compiler.diagnostics import Label
 
         diags.append(error("duplicate", f"'{name}' is already declared", span,
                            "choose another name", labels=(Label(prev, "first declared here"),)))

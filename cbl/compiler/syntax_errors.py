@@ -5,6 +5,7 @@ stray characters. Lark exceptions never reach the user raw.
 
 from __future__ import annotations
 
+import difflib
 import re
 
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -83,8 +84,6 @@ def _expected_of(exc) -> set:
 
 
 def _did_you_mean_keyword(word: str) -> str | None:
-    import difflib
-
     if not word.isidentifier():
         return None
     lower = word.lower()

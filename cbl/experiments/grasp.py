@@ -211,7 +211,7 @@ def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_
 
 
 def _png(fig) -> bytes:
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # matplotlib is imported where a figure is drawn: its import cost
 
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=100)
@@ -221,7 +221,7 @@ def _png(fig) -> bytes:
 
 def plot_orientations(result: GraspExperiment) -> bytes:
     """Fig. 4.4 / 4.8: histograms of hand orientation before and after the grasp controller."""
-    import matplotlib
+    import matplotlib  # matplotlib is imported where a figure is drawn: its import cost
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -241,7 +241,7 @@ def plot_orientations(result: GraspExperiment) -> bytes:
 
 def plot_residuals(result: GraspExperiment) -> bytes:
     """Fig. 4.6 / 4.7: mean force and moment residual over control cycles, good vs the rest."""
-    import matplotlib
+    import matplotlib  # matplotlib is imported where a figure is drawn: its import cost
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -280,7 +280,7 @@ def draw_figures(results: LrgResults, out: Path) -> list[Path]:
     """Fig. 7.3 (median initial moment residual by trial) and Fig. 7.4 (mean angle of the contacts'
     plane to the major axis by trial, one standard deviation) per mode present; the sweep's cell
     medians as a heat map when the run has a sweep. Returns the files written."""
-    import matplotlib
+    import matplotlib  # matplotlib is imported where a figure is drawn: its import cost
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -331,7 +331,7 @@ def draw_figures(results: LrgResults, out: Path) -> list[Path]:
 
 
 def _write_fig(fig, path: Path) -> Path:
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # matplotlib is imported where a figure is drawn: its import cost
 
     buf = io.BytesIO()
     fig.tight_layout()

@@ -37,7 +37,7 @@ class Kinematics:
     """
 
     def __init__(self, params: RobotParams | None = None, urdf_path: Path | None = None):
-        import pinocchio as pin
+        import pinocchio as pin  # pinocchio is imported where kinematics is built: its import cost
 
 
         self._pin = pin

@@ -3,11 +3,11 @@ the ``.cbl`` line of the controller that failed, a caret, then ``help:``."""
 
 from __future__ import annotations
 
+from cbl.compiler.diagnostics import _excerpt
+
 
 def failure_diagnostic_text(exc, sources: dict[str, str]) -> str:
     """Render a :class:`cbl.errors.RuntimeFailure` against the program's source text."""
-    from cbl.compiler.diagnostics import _excerpt
-
     span = getattr(exc, "span", None)
     code = getattr(exc, "code", "runtime")
     lines = []

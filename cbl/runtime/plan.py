@@ -19,7 +19,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cbl.compiler import typed as T
+from cbl.compiler.format import number_text
+from cbl.compiler.vocabulary import load_scope
 from cbl.errors import RuntimeFailure
+from cbl.robot import names
+from cbl.robot.coupling import actuated_dofs
+from cbl.robot.params import default_params
 from cbl.runtime import references as R
 from cbl.runtime.registry import Registry, default_registry
 from cbl.runtime.resources import BoundResource, bind_resource
@@ -215,9 +220,6 @@ class _LimitsOnly:
     """Joint limits and DOF order for sensors' neutral references, without a simulator."""
 
     def __init__(self, ctx):
-        from cbl.robot.coupling import actuated_dofs
-        from cbl.robot.params import default_params
-
         p = default_params()
         self.dofs = actuated_dofs()
         self.dof_index = {d: i for i, d in enumerate(self.dofs)}
@@ -228,8 +230,6 @@ class _LimitsOnly:
 
 def _actuated_limits(p) -> dict[str, tuple[float, float]]:
     """Actuated DOF limits from the parameter table (what JointServo clips to)."""
-    from cbl.robot import names
-
     lim: dict[str, tuple[float, float]] = {}
     for side in names.SIDES:
         for i, jl in enumerate(p.wam.limits):
@@ -280,8 +280,6 @@ def describe_ref(ref: T.TypedRef) -> str:
 
 
 def _describe_ref(ref: T.TypedRef) -> tuple[str, int]:
-    from cbl.compiler.format import number_text
-
     op = ref.op
     if ref.value is not None and op not in ("set", "pm"):
         vals = [number_text(v) for v in ref.value]
@@ -381,8 +379,6 @@ def check_executable(step, ctx: PlanContext) -> None:
 def dump_plan(typed) -> str:
     """``cbl check --dump plan``: the lowered plan of a checked controller (Dexter vocabulary),
     or the reason it cannot be lowered."""
-    from cbl.compiler.vocabulary import load_scope
-
     try:
         return describe_plan(lower(typed, PlanContext(load_scope(("dexter",)))))
     except RuntimeFailure as exc:

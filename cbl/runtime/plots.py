@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 
 from cbl.fileio import write_atomic
@@ -13,9 +14,7 @@ def plot_step(path: Path, title: str, tracks) -> None:
     Drawn on a bare Agg figure with a fixed layout and at most ``MAX_POINTS`` samples a line
     (every k-th cycle): pyplot's figure manager and ``tight_layout`` cost more than the drawing,
     and a 10 s step has 2,000 cycles per track, more than the 800-pixel-wide plot can show."""
-    import io
-
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.backends.backend_agg import FigureCanvasAgg  # import cost: only where a plot is drawn
     from matplotlib.figure import Figure
 
     fig = Figure(figsize=(8, 6))

@@ -15,6 +15,7 @@ inertia (up to 0.15 N) in a random direction, and the guarded move's force term
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -134,7 +135,6 @@ def apply_op(op: str, args: list, floor: float = 1e-12):
     (module docstring)."""
     if any(isinstance(a, Candidates) for a in args):
         sets = [a.members if isinstance(a, Candidates) else [a] for a in args]
-        import itertools
 
         return Candidates([apply_op(op, list(c), floor) for c in itertools.product(*sets)])
     if op == "neg":

@@ -14,8 +14,9 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from cbl.robot.coupling import actuated_dofs, actuated_from_full, coupling_matrix
+from cbl.robot.coupling import _driven, actuated_dofs, actuated_from_full, coupling_matrix
 from cbl.robot.resources import CONTACTS
+from cbl.runtime.settings import Settings
 from cbl.sim.loadcell import LoadCells
 
 
@@ -29,9 +30,7 @@ class Robot:
     """
 
     def __init__(self, scene_world, settings=None):
-        import pinocchio as pin
-
-        from cbl.runtime.settings import Settings
+        import pinocchio as pin  # pinocchio is imported where kinematics is built: its import cost
 
         self.settings = settings or Settings()
         self.scene_world = scene_world
@@ -60,7 +59,6 @@ class Robot:
         self.upper = np.array([limits[d][1] for d in self.dofs])
         # Joint stiffness per actuated DOF, K_j of eq. 3.15, 3.19 [N m/rad].
         row = {n: i for i, n in enumerate(self.world.movable_joints)}
-        from cbl.robot.coupling import _driven  # the joints each DOF drives
 
         self.stiffness = np.array([self.servo.kp[row[_driven(d)[0][0]]] for d in self.dofs])
         self._clutch_key = None

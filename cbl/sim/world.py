@@ -58,7 +58,7 @@ class World:
     def __init__(self, params: RobotParams | None = None, *, timestep_s: float = 1e-3,
                  solver_iterations: int = 150, seed: int = 0, gravity_m_s2: float = 9.81,
                  gui: bool = False, bounds: WatchdogBounds = DEFAULT_BOUNDS):
-        import pybullet
+        import pybullet  # pybullet is imported where a world is made: its import cost
 
         self.pb = pybullet
         self.params = params or default_params()

@@ -246,7 +246,7 @@ def _overlaps(scene: Scene, lib) -> list[SceneIssue]:
             < a[2].bounding_radius_m() + b[2].bounding_radius_m()]
     if not near:
         return []
-    import pybullet as pb
+    import pybullet as pb  # pybullet is imported where a world is made: its import cost
 
     cid = pb.connect(pb.DIRECT)
     try:

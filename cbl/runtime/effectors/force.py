@@ -14,7 +14,10 @@ import numpy as np
 
 from cbl.robot.resources import contact_frame
 from cbl.runtime.effectors.base import EachEffector, Effector
+from cbl.runtime.effectors.kinematic import PositionJacobian
 from cbl.runtime.implements import implements
+from cbl.runtime.linalg import skew
+from cbl.runtime.sensors.kinematic import ContactPosition
 
 
 @implements("tau_f", "3.19")
@@ -29,8 +32,6 @@ class ForceJacobian(EachEffector):
 
     def constraint_jacobian(self, cycle, resources):
         """J per contact (unscaled): the rows that move each contact along its force."""
-        from cbl.runtime.effectors.kinematic import PositionJacobian
-
         return PositionJacobian().jacobian(cycle, resources)
 
     def member_blocks(self, cycle, resources) -> list[list[np.ndarray]]:
@@ -39,8 +40,6 @@ class ForceJacobian(EachEffector):
 
     def member_jacobians(self, cycle, resources) -> list[list[np.ndarray]]:
         """Per resource, the position Jacobian (3 x 26) of each physical member."""
-        from cbl.runtime.effectors.kinematic import PositionJacobian
-
         pj = PositionJacobian()
         return [[pj.leaf(cycle, name) for name, _ in r.leaves] for r in resources]
 
@@ -64,8 +63,6 @@ def rigid_motions(points: list[np.ndarray]) -> np.ndarray:
     >>> rigid_motions([np.zeros(3), np.array([0.1, 0.0, 0.0])]).shape
     (6, 5)
     """
-    from cbl.runtime.linalg import skew
-
     c = np.mean(points, axis=0)
     basis = np.vstack([np.hstack([np.eye(3), -skew(p - c)]) for p in points])
     u, s, _ = np.linalg.svd(basis, full_matrices=False)
@@ -97,8 +94,6 @@ class GraspForceJacobian(Effector):
 
     def projector(self, cycle, resources) -> np.ndarray:
         """P (3k x 3k): the complement of the rigid motions at the contacts' positions."""
-        from cbl.runtime.sensors.kinematic import ContactPosition
-
         key = ("tau_gf.P", tuple(r.name for r in resources))
         p = cycle.cache.get(key)
         if p is None:
@@ -108,8 +103,6 @@ class GraspForceJacobian(Effector):
         return p
 
     def jacobian(self, cycle, resources):
-        from cbl.runtime.effectors.kinematic import PositionJacobian
-
         pj = PositionJacobian()
         j = np.vstack([pj.block(cycle, r) for r in resources])
         return self.projector(cycle, resources) @ j / cycle.robot.stiffness

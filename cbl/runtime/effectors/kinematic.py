@@ -10,6 +10,7 @@ from cbl.robot.resources import CAMERAS, contact_frame
 from cbl.runtime.effectors.base import EachEffector, Effector
 from cbl.runtime.implements import implements
 from cbl.runtime.sensors.kinematic import HEAD_RESOURCES, check_head, dof_indices
+from cbl.sim.camera import intrinsics
 
 
 @implements("tau_p", "3.12")
@@ -59,8 +60,6 @@ class HeadImageJacobian(Effector):
         check_head(resources)
 
     def jacobian(self, cycle, resources):
-        from cbl.sim.camera import intrinsics
-
         hp = cycle.robot.params.head
         f = intrinsics(hp.width_px, hp.height_px, hp.vertical_fov_deg)[0, 0]
         blocks = []

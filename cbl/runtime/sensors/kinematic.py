@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cbl.errors import RuntimeFailure
 from cbl.robot.resources import ACTUATED_GROUPS, contact_frame
 from cbl.runtime.implements import implements
 from cbl.runtime.linalg import matrix_to_rotvec
@@ -66,8 +67,6 @@ HEAD_RESOURCES: dict[str, tuple[str, tuple[str, ...]]] = {
 
 def check_head(resources) -> None:
     """Refuse head resources the runtime does not know (plan time)."""
-    from cbl.errors import RuntimeFailure
-
     for r in resources:
         if r.name not in HEAD_RESOURCES:
             raise RuntimeFailure(f"head resource {r.name} has no camera and joints in the runtime",

@@ -34,6 +34,7 @@ from cbl.errors import RuntimeFailure, SensorUnavailable
 from cbl.runtime.implements import implements
 from cbl.runtime.sensors.base import Sensor, SensorOfSensors
 from cbl.vision.errors import NoBlobError, VisionError
+from cbl.vision.held import HeldStereoVision
 from cbl.vision.triangulate import triangulate
 
 FRAME_PERIOD_S = 0.1  # simulated time one stereo measurement is held [s]
@@ -44,8 +45,6 @@ _VISION: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 def vision_of(robot, period_s: float = FRAME_PERIOD_S):
     """The held stereo vision of a :class:`cbl.runtime.state.Robot` (one per robot)."""
-    from cbl.vision.held import HeldStereoVision
-
     v = _VISION.get(robot)
     if v is None:
         v = _VISION[robot] = HeldStereoVision(robot.world, period_s)
