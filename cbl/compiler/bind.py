@@ -2,10 +2,13 @@
 learners set a program's parameters (never by assembling program text).
 
 A program is written as an ordinary ``.cbl`` file whose parameters are named ``const``
-declarations with example values, so ``cbl check`` checks it on its own. :func:`bind` replaces
-the values of named constants in the parsed module and checks the result again: the bound
-program is typed exactly like a written one, and a value of the wrong shape is a located
-diagnostic at the constant it was bound to.
+declarations with example values, and named ``set`` declarations for lists of resources
+(``set fingers = {r1, r23}``, used as ``sigma_fr(fingers)``), so ``cbl check`` checks it on its
+own. :func:`bind` replaces the values of named constants and the members of named sets in the
+parsed module, leaves out the steps named in ``without`` (a step's name is its ``until``
+objective's, else its defined controller's), and checks the result again: the bound program is
+typed exactly like a written one, and a value of the wrong shape is a located diagnostic at the
+declaration it was bound to.
 
 Example:
     >>> from cbl.compiler.api import check_source
@@ -17,7 +20,11 @@ Example:
     >>> bind(template, {"y": 1.0})
     Traceback (most recent call last):
     ...
-    cbl.compiler.bind.BindError: reach.cbl: error[bind]: the program declares no constant y to bind (it declares x)
+    cbl.compiler.bind.BindError: reach.cbl: error[bind]: the program declares no constant y (or set of that name) to bind (it declares x)
+    >>> grasp = check_source("use dexter\\nset fingers = {r1, r23}\\nobjective g = phi_fr^sigma_fr(fingers)\\n"
+    ...                      "run pi_gf|fingers until g timeout 2\\n", "grasp.cbl")
+    >>> [r.name for r in bind(grasp, {"fingers": ("r1", "r2", "r3")}).objectives["g"].sensor.resources]
+    ['r1', 'r2', 'r3']
 """
 
 from __future__ import annotations
@@ -29,11 +36,11 @@ from pathlib import Path
 
 from cbl.compiler import ast
 from cbl.compiler.api import check_file, check_parsed
-from cbl.compiler.check import CheckResult
+from cbl.compiler.check import CheckResult, step_name
 from cbl.compiler.diagnostics import error
 from cbl.errors import CompileError
 
-Value = float | Sequence[float]
+Value = float | Sequence[float] | Sequence[str]  # a number, a vector, or a set's resource names
 
 
 class BindError(CompileError):
@@ -54,43 +61,76 @@ def load_template(path: str | Path) -> CheckResult:
     return result
 
 
-def bind(template: CheckResult, values: Mapping[str, Value]) -> CheckResult:
-    """The program ``template`` with the constants named in ``values`` set to them, checked.
+def bind(template: CheckResult, values: Mapping[str, Value], without: Sequence[str] = ()) -> CheckResult:
+    """The program ``template`` with the constants and sets named in ``values`` set to them and
+    the steps named in ``without`` left out, checked.
 
     Args:
         template: a checked program (``ok``).
-        values: constant name -> a number, or a sequence of numbers for a vector constant. A
-            value must have the shape of the constant's declared value (a number for a number,
-            a vector of as many numbers for a vector).
+        values: constant name -> a number, or a sequence of numbers for a vector constant; set
+            name -> a sequence of resource names. A constant's value must have the shape of its
+            declared value (a number for a number, a vector of as many numbers for a vector).
+        without: names of steps to leave out (each must name a step of the template).
 
     Raises:
         BindError: with a located diagnostic, for an undeclared name, a value of another shape,
-            a non-finite number, or a bound program that does not check.
+            a non-finite number, a step name the template does not have, or a bound program that
+            does not check (an unknown resource in a set is reported at the set).
     """
     module = template.module
-    decls = {st.name: st for st in module.statements if isinstance(st, ast.ConstDecl)}
+    decls = {st.name: st for st in module.statements if isinstance(st, (ast.ConstDecl, ast.SetDecl))}
     diags = []
-    replaced: dict[int, ast.ConstDecl] = {}
+    replaced: dict[int, ast.ConstDecl | ast.SetDecl] = {}
     for name, value in values.items():
         decl = decls.get(name)
         if decl is None:
             declared = ", ".join(decls) or "no constants"
-            diags.append(error("bind", f"the program declares no constant {name} to bind (it declares {declared})",
-                               ast.Span.none(module.path)))
+            diags.append(error("bind", f"the program declares no constant {name} (or set of that name) to bind "
+                               f"(it declares {declared})", ast.Span.none(module.path)))
             continue
-        node, problem = _literal(value, decl)
+        if isinstance(decl, ast.SetDecl):
+            node, problem = _members(value, decl)
+            span, shape = decl.span, "a set of resource names"
+        else:
+            node, problem = _literal(value, decl)
+            span, shape = decl.value.span, _shape_text(template, name)
         if problem is not None:
-            diags.append(error("bind", f"cannot bind {name}: {problem}", decl.value.span,
-                               f"{name} is declared as {_shape_text(template, name)}"))
+            diags.append(error("bind", f"cannot bind {name}: {problem}", span, f"{name} is declared as {shape}"))
             continue
-        replaced[id(decl)] = dataclasses.replace(decl, value=node)
+        field = "members" if isinstance(decl, ast.SetDecl) else "value"
+        replaced[id(decl)] = dataclasses.replace(decl, **{field: node})
+    dropped = _steps_named(template, without, diags)
     if diags:
         raise BindError(diags)
-    statements = tuple(replaced.get(id(st), st) for st in module.statements)
+    statements = tuple(replaced.get(id(st), st) for st in module.statements if id(st) not in dropped)
     result = check_parsed(dataclasses.replace(module, statements=statements))
     if not result.ok:
         raise BindError(result.errors)
     return result
+
+
+def _steps_named(template: CheckResult, names: Sequence[str], diags: list) -> set[int]:
+    """The ids of the run statements of the steps named ``names``; an unknown name is a diagnostic."""
+    by_name: dict[str, list[int]] = {}
+    for step in template.steps:
+        by_name.setdefault(step_name(step) or "", []).append(id(step.source))
+    out: set[int] = set()
+    for name in names:
+        if name not in by_name or not name:
+            known = ", ".join(n for n in by_name if n) or "no named steps"
+            diags.append(error("bind", f"the program has no step named {name} to leave out (it has {known})",
+                               ast.Span.none(template.module.path)))
+            continue
+        out.update(by_name[name])
+    return out
+
+
+def _members(value: Value, decl: ast.SetDecl) -> tuple[tuple | None, str | None]:
+    """The set's members as resource names at the declaration's span, or why ``value`` is not a
+    list of names."""
+    if isinstance(value, str) or not all(isinstance(v, str) for v in value) or not value:
+        return None, f"{value!r} is not a non-empty list of resource names"
+    return tuple(ast.ResourceName(v, decl.span) for v in value), None
 
 
 def _literal(value: Value, decl: ast.ConstDecl) -> tuple[ast.Expr | None, str | None]:
@@ -103,6 +143,8 @@ def _literal(value: Value, decl: ast.ConstDecl) -> tuple[ast.Expr | None, str | 
         if not math.isfinite(value):
             return None, f"{value} is not a finite number"
         return ast.Number(float(value), span), None
+    if isinstance(value, str) or any(isinstance(v, str) for v in value):
+        return None, f"resource names {value!r} where a {'vector' if isinstance(declared, ast.Vector) else 'number'} is declared"
     items = [float(v) for v in value]
     if not isinstance(declared, ast.Vector):
         return None, f"a vector of {len(items)} where a number is declared"

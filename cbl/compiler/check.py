@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
 from cbl.compiler.diagnostics import Diagnostic, Label, error, warning
-from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, walk
+from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, spread_sets, walk
 from cbl.compiler.format import fmt
 from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, did_you_mean, takes_sensors
 from cbl.compiler.typed import (TypedCall, TypedConj, TypedController, TypedPrimitive, TypedSubjectTo,
@@ -39,6 +39,22 @@ class TypedStep:
     expanded: object = field(compare=False, default=None)
     holding: TypedController | None = None  # ``while``
     duration_s: float | None = None  # ``for``
+
+
+def step_name(step) -> str | None:
+    """A checked step's name: its ``until`` objective's, else its defined controller's.
+
+    >>> from cbl.compiler.api import check_source
+    >>> r = check_source("use dexter\\nobjective g = phi_fr^sigma_fr(r1, r23)\\n"
+    ...                  "run pi_sgx|(r1, r23) until g timeout 2\\nrun pi_gf|(r1, r23) timeout 1\\n")
+    >>> [step_name(s) for s in r.steps]
+    ['g', 'pi_gf']
+    """
+    if isinstance(step.source.until, ast.Name):
+        return step.source.until.name
+    if isinstance(step.source.controller, ast.Call):
+        return step.source.controller.name
+    return None
 
 
 @dataclass
@@ -230,7 +246,7 @@ class Ctx:
                 return None
             if e.name in self.failed_objectives:
                 return None  # its declaration's error is reported once, at the declaration
-            return self.objective(decl.objective)
+            return self.objective(spread_sets(decl.objective, self.scope))
         if isinstance(e, ast.Conj):
             terms = [self.objective(t) for t in e.terms]
             return None if any(t is None for t in terms) else TypedConj(tuple(terms), e.span)

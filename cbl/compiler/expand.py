@@ -94,10 +94,13 @@ def _expand(node, scope, diags, stack, level):
     t = type(node)
     down = level + 1
     if t is ast.Call:
-        return _expand_call(node, scope, diags, stack, level)
+        return _expand_call(_spread_call(node, scope), scope, diags, stack, level)
     if t is ast.Primitive:
+        node = _spread_primitive(node, scope)
         refs = _expand_all(node.references, scope, diags, stack, down)
         return node if refs is node.references else dataclasses.replace(node, references=refs)
+    if t is ast.Transform and node.is_sensor:
+        return _spread_transform(node, scope)  # a sensor used as a reference
     if t is ast.SubjectTo or t is ast.Conj:
         terms = _expand_all(node.terms, scope, diags, stack, down)
         return node if terms is node.terms else dataclasses.replace(node, terms=terms)
@@ -120,6 +123,62 @@ def _expand(node, scope, diags, stack, level):
         items = _expand_all(node.args, scope, diags, stack, down)
         return node if items is node.args else dataclasses.replace(node, args=items)
     return node  # Number, Name, Transform, Expansion: nothing to expand
+
+
+# A set declared in the program (``set fingers = {r1, r23}``) names a list of resources: in a
+# resource list it stands for its members in order, so ``sigma_fr(fingers)`` is
+# ``sigma_fr(r1, r23)``. An experiment binds a set to choose the resources of one program
+# (cbl.compiler.bind).
+def _spread(items: tuple, scope: Scope) -> tuple:
+    if not scope.sets or not any(type(r) is ast.ResourceName and r.name in scope.sets for r in items):
+        return items
+    out = []
+    for r in items:
+        if type(r) is ast.ResourceName and r.name in scope.sets:
+            out.extend(ast.ResourceName(m, r.span) for m in scope.sets[r.name])
+        else:
+            out.append(r)
+    return tuple(out)
+
+
+def _spread_transform(t: ast.Transform | None, scope: Scope) -> ast.Transform | None:
+    if t is None:
+        return None
+    resources = _spread(t.resources, scope)
+    inputs = tuple(_spread_transform(x, scope) for x in t.inputs)
+    if resources is t.resources and all(a is b for a, b in zip(inputs, t.inputs)):
+        return t
+    return dataclasses.replace(t, resources=resources, inputs=inputs)
+
+
+def _spread_primitive(p: ast.Primitive, scope: Scope) -> ast.Primitive:
+    effector, sensor = _spread_transform(p.effector, scope), _spread_transform(p.sensor, scope)
+    if effector is p.effector and sensor is p.sensor:
+        return p
+    return dataclasses.replace(p, effector=effector, sensor=sensor)
+
+
+def _spread_call(call: ast.Call, scope: Scope) -> ast.Call:
+    groups = []
+    for g in (call.bar, call.hat):
+        items = _spread(g.items, scope) if g is not None else ()
+        groups.append(g if g is None or items is g.items
+                      else ast.ResourceGroup(items, True if len(items) != 1 else g.parenthesized, g.span))
+    if groups[0] is call.bar and groups[1] is call.hat:
+        return call
+    return dataclasses.replace(call, bar=groups[0], hat=groups[1])
+
+
+def spread_sets(node, scope: Scope):
+    """``node`` with the program's sets spread in its primitives' resource lists (calls are
+    spread when they are expanded)."""
+    t = type(node)
+    if t is ast.Primitive:
+        return _spread_primitive(node, scope)
+    if t is ast.SubjectTo or t is ast.Conj:
+        terms = tuple(spread_sets(x, scope) for x in node.terms)
+        return node if all(a is b for a, b in zip(terms, node.terms)) else dataclasses.replace(node, terms=terms)
+    return node
 
 
 def _expand_all(items: tuple, scope, diags, stack, level) -> tuple:

@@ -2,8 +2,8 @@
 the object (from above, then down), a guarded move until the fingertips touch (pi_gm, eq. 5.13),
 then the sliding grasp controller pi_sgx (eq. 4.31) until the force and moment residuals hold.
 
-Every phase is a step of a checked program (``programs/grasp_trial_2.cbl`` and its variants for
-three contacts and the via start) with the set-up's targets bound to its constants, run by
+Every phase is a step of a checked program (``programs/grasp_trial.cbl``) with the set-up's
+targets bound to its constants and the grasp's contacts to its set ``fingers``, run by
 :meth:`cbl.runtime.program.Program.run`; only the set-up (the start pose and the guarded move's
 inward targets) uses where the object is.
 """
@@ -100,7 +100,7 @@ def clear_of_table(kin, params, pose: StartPose, clearance_m: float = 0.008) -> 
 
 def trial_values(kin, params, pose: StartPose, axis_point, radius_m: float = 0.05) -> tuple[bool, dict]:
     """Whether the trial reaches via the untilted pose, and the values of its program's
-    constants (``programs/grasp_trial_*.cbl``): the
+    constants (``programs/grasp_trial.cbl``): the
     reach targets (via the untilted drawn-back pose for side starts tilted under
     VIA_BELOW_TILT_RAD), the open hand and the guarded-move targets."""
     pose = open_for_tilt(kin, params, pose)
@@ -193,8 +193,8 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
     robot.servo.hold_current()
     axis_point, _ = scene_world.world.object_pose(object_id)
     via, values = trial_values(robot.kin, robot.params, pose, axis_point, radius_m)
-    name = f"grasp_trial_{contacts}" + ("_via" if via else "")
-    prog = program(name, values, robot.settings, scene)
+    values["fingers"] = ("r1", "r23") if contacts == 2 else ("r1", "r2", "r3")
+    prog = program("grasp_trial", values, robot.settings, scene, without=() if via else ("pi_via",))
     t0 = robot.time_s
     m = Measure(robot, contacts)
     prog.run(robot, hooks=m)

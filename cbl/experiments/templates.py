@@ -1,10 +1,10 @@
 """The experiments' programs: checked ``.cbl`` templates in ``cbl/experiments/programs/`` whose
-parameters are named constants, bound per trial through the compiler (:func:`cbl.compiler.bind.bind`)."""
+parameters are named constants and sets, bound per trial through the compiler (:func:`cbl.compiler.bind.bind`)."""
 
 from __future__ import annotations
 
 import functools
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -22,9 +22,10 @@ def template(name: str) -> CheckResult:
     return load_template(PROGRAMS / f"{name}.cbl")
 
 
-def program(name: str, values: Mapping[str, Value], settings, scene) -> Program:
-    """Template ``name`` with ``values`` bound to its constants, lowered for ``scene``."""
-    return Program(bind(template(name), values), settings, scene)
+def program(name: str, values: Mapping[str, Value], settings, scene, without: Sequence[str] = ()) -> Program:
+    """Template ``name`` with ``values`` bound to its constants and sets and the steps named in
+    ``without`` left out, lowered for ``scene``."""
+    return Program(bind(template(name), values, without), settings, scene)
 
 
 def points(prefix: str, names, positions) -> dict[str, tuple[float, ...]]:

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cbl.compiler import ast
+from cbl.compiler.check import step_name
 from cbl.compiler.format import fmt
 from cbl.errors import PhysicsFault, RuntimeFailure
 from cbl.runtime.convergence import state_bits
@@ -77,15 +78,6 @@ class Hooks:
     def go_on(self, step: LoweredStep, outcome: StepOutcome) -> bool:
         """Whether the program goes on after ``step``: by default only when it succeeded."""
         return outcome.converged
-
-
-def step_name(step) -> str | None:
-    """A checked step's name: its ``until`` objective's, else its defined controller's."""
-    if isinstance(step.source.until, ast.Name):
-        return step.source.until.name
-    if isinstance(step.source.controller, ast.Call):
-        return step.source.controller.name
-    return None
 
 
 class Program:

@@ -1,13 +1,16 @@
-# One trial of `cbl experiment grasp --contacts 3` (section 4.5; cbl/experiments/grasp_trial.py
-# binds the constants to the start pose its set-up solves from where the object stands): the
-# open hand's fingertip reach via the untilted drawn-back pose (the set-up's choice for side
-# starts tilted under -0.3 rad) to the drawn-back pose, the reach in to the start pose, each
-# fingertip's guarded move toward the object (eq. 5.13, its targets inside the object, so it
-# ends on its time limit or a stall), then the sliding grasp (eq. 4.31) until the force and
-# moment residuals hold. The reach moves the arm only: the open hand posture is its superior
-# (tau_k's task null space leaves the fingers still).
+# One trial of `cbl experiment grasp` (section 4.5; cbl/experiments/grasp_trial.py binds the
+# constants to the start pose its set-up solves from where the object stands, and `fingers` to
+# the grasp's contacts: r1 against the virtual finger r23 for two contacts, r1, r2, r3 for
+# three). The open hand's fingertip reach via the untilted drawn-back pose (a step the set-up
+# keeps only for side starts tilted under -0.3 rad) to the drawn-back pose, the reach in to the
+# start pose, each fingertip's guarded move toward the object (eq. 5.13, its targets inside the
+# object, so it ends on its time limit or a stall), then the sliding grasp (eq. 4.31) until the
+# force and moment residuals hold. The reach moves the arm only: the open hand posture is its
+# superior (tau_k's task null space leaves the fingers still).
 use dexter
 
+# the contacts of the grasp
+set fingers = {r1, r23}
 # the open hand: spread and the three flexions [rad]
 const hand = [0.0, 0.9, 0.9, 0.9]
 # fingertip targets [m] of r3, r2, r1 (the order the set-up lists them), values bound per trial
@@ -25,13 +28,16 @@ const gm_r1 = [0.5549, -0.1461, 0.8195]
 const gm_r2 = [0.4455, -0.1575, 0.8573]
 const gm_r3 = [0.4456, -0.1581, 0.9036]
 
-objective grasped = phi_fr^sigma_fr(r1, r2, r3) & phi_mr^sigma_mr(r1, r2, r3)
+objective grasped = phi_fr^sigma_fr(fingers) & phi_mr^sigma_mr(fingers)
 # the open hand's posture (the reach's superior); "reached" is its low error at the start pose
 objective open = phi_k^sigma_k(right_hand)(hand)
 
-run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(via_r3, via_r2, via_r1)
+# the reach via the untilted drawn-back pose, named so that the set-up can leave it out
+def pi_via(x) =
+    phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(x)
     <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(hand)
-    timeout 3
+
+run pi_via(via_r3, via_r2, via_r1) timeout 3
 run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(away_r3, away_r2, away_r1)
     <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(hand)
     timeout 3
@@ -39,4 +45,4 @@ run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(start_r3, start_r2, start_r1)
     <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(hand)
     timeout 3
 run pi_gm|(r1, r2, r3)(gm_r1, gm_r2, gm_r3) timeout 2.5
-run pi_sgx|(r1, r2, r3) until grasped timeout 20
+run pi_sgx|fingers until grasped timeout 20
