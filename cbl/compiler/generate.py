@@ -107,24 +107,38 @@ def candidate_controllers(scope: Scope, budget: int = 1500, seed: int = 0):
     other references, which keeps the search to a few thousand type checks.
     """
     rng = random.Random(seed)
-    checker = TypeOracle(scope)
     lists = resource_lists(scope)
-    contact_lists = lists.get("contact", [])
-    grav = [r.name for r in scope.resources.values() if r.kind in scope.sensor_only_kinds()]
+    found = _Candidates(TypeOracle(scope), budget)
     pool = _reference_pool(scope, lists, rng)
-    made: list[tuple[str, object, object]] = []
-    seen: set[str] = set()
+    for phase in (_defined_controllers, _primitives):
+        phase(found, scope, lists, pool)
+    _subject_to_pairs(found, rng)
+    for text, x, _ in found.made:
+        yield text, x
 
-    def offer(text):
-        if text in seen or len(made) >= budget:
+
+class _Candidates:
+    """The controllers found so far, in the order found; each text is type-checked once."""
+
+    def __init__(self, checker: TypeOracle, budget: int):
+        self.checker, self.budget = checker, budget
+        self.made: list[tuple[str, object, object]] = []
+        self.seen: set[str] = set()
+
+    def offer(self, text: str):
+        """(expanded, typed) if ``text`` is new, within the budget and well typed, else None."""
+        if text in self.seen or len(self.made) >= self.budget:
             return None
-        seen.add(text)
-        r = checker.checked(text)
+        self.seen.add(text)
+        r = self.checker.checked(text)
         if r is not None:
-            made.append((text, r[0], r[1]))
+            self.made.append((text, r[0], r[1]))
         return r
 
-    # defined controllers over fitting resource lists, with a few references each
+
+def _defined_controllers(found: _Candidates, scope: Scope, lists, pool) -> None:
+    """Every defined controller over fitting resource lists, with a few references each."""
+    grav = [r.name for r in scope.resources.values() if r.kind in scope.sensor_only_kinds()]
     for name, d in scope.defs.items():
         bars = [lst for kind_lists in lists.values() for lst in kind_lists] if d.bar else [""]
         attempts = wins = 0
@@ -138,20 +152,31 @@ def candidate_controllers(scope: Scope, budget: int = 1500, seed: int = 0):
                 head = name + (f"|{bar}" if bar else "") + (f"^{hat}" if hat else "")
                 if not d.params:
                     attempts += 1
-                    wins += offer(head) is not None
+                    wins += found.offer(head) is not None
                     continue
                 refs = ([f"pi_gx|{bar}"] if "pi_gx" in scope.defs and bar else []) + pool
-                per_bar = 0
-                for ref in refs:
-                    attempts += 1
-                    if offer(f"{head}({ref})") is not None:
-                        wins += 1
-                        per_bar += 1
-                        if per_bar >= 2:
-                            break
-                    elif checker.last_codes - {"reference-mismatch", "type", ""}:
-                        break  # the resource list itself does not fit this definition
-    # primitives: potential, matching sensor and effector over one resource list
+                tried, won = _with_references(found, head, refs)
+                attempts, wins = attempts + tried, wins + won
+
+
+def _with_references(found: _Candidates, head: str, refs) -> tuple[int, int]:
+    """Offer ``head(ref)`` for the references in turn until two check or the resource list itself
+    does not fit; (attempts, successes)."""
+    attempts = wins = 0
+    for ref in refs:
+        attempts += 1
+        if found.offer(f"{head}({ref})") is not None:
+            wins += 1
+            if wins >= 2:
+                break
+        elif found.checker.last_codes - {"reference-mismatch", "type", ""}:
+            break  # the resource list itself does not fit this definition
+    return attempts, wins
+
+
+def _primitives(found: _Candidates, scope: Scope, lists, pool) -> None:
+    """Primitives: a potential with a matching sensor and effector over one resource list."""
+    contact_lists = lists.get("contact", [])
     for pot, domains in scope.potentials.items():
         wins = 0
         for sname, sdecls in scope.sensors.items():
@@ -162,21 +187,23 @@ def candidate_controllers(scope: Scope, budget: int = 1500, seed: int = 0):
                     if wins > PER_DEF_WINS:
                         break
                     base = f"{pot}|{ename}{lst}^{sname}{lst}"
-                    if offer(base) is None:
+                    if found.offer(base) is None:
                         continue
                     wins += 1
                     for ref in pool[:8]:
-                        wins += offer(f"{base}({ref})") is not None
-    # subject-to pairs of executable controllers
-    executable = [(t, x, typed) for t, x, typed in made
+                        wins += found.offer(f"{base}({ref})") is not None
+
+
+def _subject_to_pairs(found: _Candidates, rng: random.Random) -> None:
+    """Subject-to pairs of a sample of the executable controllers found."""
+    scope = found.checker.scope
+    executable = [(t, x, typed) for t, x, typed in found.made
                   if typed.output is not None and scope.spaces[typed.output.kind].actuator]
     rng.shuffle(executable)
     sample = executable[:24]
     for (a, _, _), (b, _, _) in itertools.product(sample, sample):
         if a != b:
-            offer(f"{_group(a)} <| {_group(b)}")
-    for text, x, _ in made:
-        yield text, x
+            found.offer(f"{_group(a)} <| {_group(b)}")
 
 
 PER_DEF_ATTEMPTS, PER_DEF_WINS = 120, 24
