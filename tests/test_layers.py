@@ -1,6 +1,7 @@
 """The import contract: every cbl module imports only from its own layer or the layers below it,
 and no modules import each other in a circle. Imports inside functions count: an import moved
-into a function to dodge a cycle is still a cycle."""
+into a function to dodge a cycle is still a cycle. Imports sit at module level, except those of
+the heavy or optional libraries in DEFERRED, imported where they are used."""
 
 from __future__ import annotations
 
@@ -22,14 +23,9 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("cbl.cli", "cbl.__main__"),
 )
 
-# Circular imports inside packages that belong to other work in progress; the test fails on any
-# cycle not listed here, and on a listed one that no longer exists (so the list only shrinks).
-KNOWN_CYCLES: frozenset[frozenset[str]] = frozenset({
-    frozenset({"cbl.compiler.parse", "cbl.compiler.syntax_errors"}),
-    frozenset({"cbl.compiler.check", "cbl.compiler.generate", "cbl.compiler.overlap", "cbl.compiler.schema_check",
-               "cbl.compiler.vocabulary"}),
-    frozenset({"cbl.runtime.sensors.contact", "cbl.runtime.sensors.residual"}),
-})
+# Imported inside the function that needs them, for their import cost (pybullet, pinocchio,
+# matplotlib) or because they are optional extras (ray, and pygls behind the language server).
+DEFERRED = ("pybullet", "pinocchio", "matplotlib", "cbl.experiments.ray_backend", "cbl.editor.server")
 
 
 def modules() -> dict[str, Path]:
@@ -120,11 +116,35 @@ def test_every_import_goes_down_the_layer_stack():
     assert not upward, "upward imports:\n" + "\n".join(upward)
 
 
-def test_no_circular_imports_beyond_the_known_ones():
-    """The module import graph has no cycle except the listed ones, each of which still exists."""
+def test_no_circular_imports():
+    """The module import graph has no cycle."""
     found = cycles(graph())
-    assert found - KNOWN_CYCLES == set(), f"new import cycles: {[sorted(c) for c in found - KNOWN_CYCLES]}"
-    assert KNOWN_CYCLES - found == set(), f"gone, remove from KNOWN_CYCLES: {[sorted(c) for c in KNOWN_CYCLES - found]}"
+    assert not found, f"import cycles: {[sorted(c) for c in found]}"
+
+
+def function_imports(path: Path) -> list[tuple[int, str]]:
+    """(line, module) of every import inside a function of ``path``."""
+    out = set()
+    for fn in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for node in ast.walk(fn):
+                if isinstance(node, ast.Import):
+                    out.update((node.lineno, a.name) for a in node.names)
+                elif isinstance(node, ast.ImportFrom):
+                    out.add((node.lineno, "." * node.level + (node.module or "")))
+    return sorted(out)
+
+
+def deferred(module: str) -> bool:
+    return any(module == d or module.startswith(d + ".") for d in DEFERRED)
+
+
+def test_only_heavy_or_optional_libraries_are_imported_inside_functions():
+    """Every import inside a function is of a DEFERRED library; everything else is imported at
+    module level, where the layer and cycle checks see it at a glance."""
+    found = [f"{p.relative_to(CBL.parent)}:{line}: {m}" for p in sorted(CBL.rglob("*.py"))
+             for line, m in function_imports(p) if not deferred(m)]
+    assert not found, "imports inside functions:\n" + "\n".join(found)
 
 
 def test_the_contract_sees_an_upward_and_a_circular_import():
@@ -132,3 +152,4 @@ def test_the_contract_sees_an_upward_and_a_circular_import():
     edges = {"cbl.runtime.x": {"cbl.cli.y"}, "cbl.cli.y": {"cbl.runtime.x"}}
     assert layer("cbl.cli.y") > layer("cbl.runtime.x")
     assert cycles(edges) == {frozenset(edges)}
+    assert deferred("matplotlib.pyplot") and not deferred("cbl.runtime.plan")

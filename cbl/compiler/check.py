@@ -1,4 +1,5 @@
-"""Feature-checked type agreement (sections 3.1-3.4), run as an ordered tuple of passes.
+"""Feature-checked type agreement (sections 3.1-3.4): the checking context and the passes over
+declarations, objectives and steps (``cbl.compiler.passes`` runs them in order).
 
 Rules (issue 2):
  1. a sensor transform's range matches its potential's domain (eq. 3.2);
@@ -16,14 +17,14 @@ import math
 from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
-from cbl.compiler.definitions import check_definition_bodies
-from cbl.compiler.diagnostics import Diagnostic, Label, error, sort_key, warning
-from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, walk
+from cbl.compiler.diagnostics import Diagnostic, Label, error, warning
+from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, spread_sets, walk
 from cbl.compiler.format import fmt
-from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, declare, did_you_mean
+from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, did_you_mean, takes_sensors
 from cbl.compiler.typed import (TypedCall, TypedConj, TypedController, TypedPrimitive, TypedSubjectTo,
                                 TypedTransform)
 from cbl.compiler.types import GENERIC, ValueType, kinds_agree, shapes_agree
+from cbl.compiler.vocab_files import robot_vocabulary_names
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,22 @@ class TypedStep:
     expanded: object = field(compare=False, default=None)
     holding: TypedController | None = None  # ``while``
     duration_s: float | None = None  # ``for``
+
+
+def step_name(step) -> str | None:
+    """A checked step's name: its ``until`` objective's, else its defined controller's.
+
+    >>> from cbl.compiler.api import check_source
+    >>> r = check_source("use dexter\\nobjective g = phi_fr^sigma_fr(r1, r23)\\n"
+    ...                  "run pi_sgx|(r1, r23) until g timeout 2\\nrun pi_gf|(r1, r23) timeout 1\\n")
+    >>> [step_name(s) for s in r.steps]
+    ['g', 'pi_gf']
+    """
+    if isinstance(step.source.until, ast.Name):
+        return step.source.until.name
+    if isinstance(step.source.controller, ast.Call):
+        return step.source.controller.name
+    return None
 
 
 @dataclass
@@ -100,8 +117,6 @@ class Ctx:
         self.diags.append(make(code, message, span, hint, labels=labels))
 
     def use_hint(self, name: str) -> str | None:
-        from cbl.compiler.vocabulary import robot_vocabulary_names
-
         if name in robot_vocabulary_names() and "dexter" not in self.scope.used:
             return "add 'use dexter' at the top of the file for Dexter's resources and reach controllers"
         return None
@@ -138,6 +153,8 @@ class Ctx:
                 self.report("unknown-name", f"unknown {role} transform '{t.name}'", t.span,
                             did_you_mean(t.name, table))
             return None
+        if role == "sensor" and (t.inputs or all(takes_sensors(d, self.scope) for d in decls)):
+            return self._sensor_of_sensors(t, decls)
         resources = [self.resource(r) for r in t.resources]
         if any(r is None for r in resources):
             return None
@@ -154,6 +171,35 @@ class Ctx:
                 return TypedTransform(t.name, tuple(resources), space_type(decl.rows, resources, self.scope),
                                       space_type(decl.output, resources, self.scope), t.span)
         self._no_overload(t, role, decls, resources)
+        return None
+
+    def _sensor_of_sensors(self, t: ast.Transform, decls) -> TypedTransform | None:
+        """A sensor applied to sensors' values (eq. 7.2): each argument is checked as a sensor, and
+        the spaces they yield select the overload, as resource kinds do for the others."""
+        wanted = [d for d in decls if takes_sensors(d, self.scope)]
+        example = ", ".join(d.params[0].kinds[0] for d in wanted[:1])
+        if not t.inputs:
+            self.report("sensor-mismatch", f"{t.name} takes sensor transforms as arguments, not resources",
+                        t.span, f"{t.name} combines sensors' values: write e.g. "
+                        "sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r)) (eq. 7.2)")
+            return None
+        if not wanted:
+            self.report("sensor-mismatch", f"{t.name} takes resources, not sensor transforms", t.span,
+                        _resource_hint(decls, self.scope))
+            return None
+        inputs = [self.transform(x, "sensor") for x in t.inputs]
+        if any(x is None for x in inputs):
+            return None
+        spaces = [x.type.kind for x in inputs]
+        resources = tuple(r for x in inputs for r in x.resources)
+        for decl in wanted:
+            if match_params(decl.params, spaces):
+                return TypedTransform(t.name, resources, space_type(decl.range, list(resources), self.scope),
+                                      None, t.span, tuple(inputs))
+        accepted = " or ".join("(" + ", ".join("|".join(p.kinds) for p in d.params) + ")" for d in wanted)
+        got = ", ".join(f"{fmt(x)} ({k})" for x, k in zip(t.inputs, spaces))
+        self.report("sensor-mismatch", f"sensor {t.name} takes sensors that yield {accepted}, not {got}", t.span,
+                    f"each argument of {t.name} is a sensor transform that yields {example}")
         return None
 
     def _no_overload(self, t, role, decls, resources):
@@ -200,7 +246,7 @@ class Ctx:
                 return None
             if e.name in self.failed_objectives:
                 return None  # its declaration's error is reported once, at the declaration
-            return self.objective(decl.objective)
+            return self.objective(spread_sets(decl.objective, self.scope))
         if isinstance(e, ast.Conj):
             terms = [self.objective(t) for t in e.terms]
             return None if any(t is None for t in terms) else TypedConj(tuple(terms), e.span)
@@ -584,44 +630,3 @@ def check_executable(typed, node, ctx: Ctx) -> bool:
                    f"e.g. pi_s|T({fmt(node)}) (eq. 3.29)")
         return False
     return True
-
-
-def check_classes(module, ctx: Ctx, result: CheckResult):
-    from cbl.compiler.overlap import check_class_overlaps
-    from cbl.compiler.patterns import compile_class
-
-    compiled = {}
-    for st in module.statements:
-        if isinstance(st, ast.ClassDecl) and ctx.scope.classes.get(st.name) is st:
-            pattern = compile_class(st, ctx)
-            if pattern is not None:
-                compiled[st.name] = pattern
-    result.classes = compiled
-    if compiled and ctx.diags_ok():
-        check_class_overlaps(compiled, ctx)
-
-
-def check_schemas(module, ctx: Ctx, result: CheckResult):
-    """Action schemas (eq. 6.1, 6.15-6.23): the rules live in ``cbl.compiler.schema_check``, which
-    needs the overlap decision, which needs this module (imported here as check_classes does)."""
-    from cbl.compiler.schema_check import check_schemas as run
-
-    run(module, ctx, result)
-
-
-PASSES = (check_numbers, check_constants, check_definitions, check_definition_bodies, check_objectives, check_steps, check_classes,
-          check_schemas)
-
-
-def check_module(module: ast.Module, vocab: Scope, user_files: set[str] | None = None,
-                 diags: list[Diagnostic] | None = None) -> CheckResult:
-    """Declare a module's names on top of ``vocab`` and run every pass over it."""
-    diags = [] if diags is None else diags
-    scope = vocab.child()
-    declare(module, scope, diags)
-    ctx = Ctx(scope, diags, user_files or {module.path})
-    result = CheckResult(module, scope, diags)
-    for p in PASSES:
-        p(module, ctx, result)
-    result.diagnostics = sorted(diags, key=sort_key)
-    return result

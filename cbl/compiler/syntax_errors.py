@@ -5,6 +5,7 @@ stray characters. Lark exceptions never reach the user raw.
 
 from __future__ import annotations
 
+import difflib
 import re
 
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -12,18 +13,8 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 from cbl.compiler import ast
 from cbl.compiler.diagnostics import Diagnostic, Label, error
 from cbl.compiler.mistakes import known_mistake
-
-
-def _parser():
-    from cbl.compiler.parse import parser
-
-    return parser()
-
-
-def _normalize(name):
-    from cbl.compiler.parse import normalize_name
-
-    return normalize_name(name)
+from cbl.compiler.spelling import normalize_name
+from cbl.compiler.tables import parser
 
 
 def _tok_span(path, tok) -> ast.Span:
@@ -93,8 +84,6 @@ def _expected_of(exc) -> set:
 
 
 def _did_you_mean_keyword(word: str) -> str | None:
-    import difflib
-
     if not word.isidentifier():
         return None
     lower = word.lower()
@@ -105,7 +94,7 @@ def _did_you_mean_keyword(word: str) -> str | None:
 
 
 def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic:
-    mistake = known_mistake(exc, _parser())
+    mistake = known_mistake(exc, parser())
     if mistake is not None:
         span = _mistake_span(exc, text, path)
         return error(mistake.code, mistake.message, span, mistake.hint)
@@ -135,7 +124,7 @@ def _syntax_diagnostic(exc: UnexpectedInput, text: str, path: str) -> Diagnostic
     wanted = [t for t in ("POTENTIAL", "SENSOR", "EFFECTOR", "DEFINED") if t in expected_types]
     if found_desc and wanted and tok.type not in expected_types:
         want = " or ".join(_describe(t) for t in wanted)
-        return error("wrong-category", f"found {found_desc} {_normalize(found)} where {want} was expected",
+        return error("wrong-category", f"found {found_desc} {normalize_name(found)} where {want} was expected",
                      span, _category_hint(tok.type, wanted))
     if unbalanced is not None:
         return unbalanced

@@ -19,7 +19,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cbl.compiler import typed as T
+from cbl.compiler.format import number_text
+from cbl.compiler.vocabulary import load_scope
 from cbl.errors import RuntimeFailure
+from cbl.robot import names
+from cbl.robot.coupling import actuated_dofs
+from cbl.robot.params import default_params
 from cbl.runtime import references as R
 from cbl.runtime.registry import Registry, default_registry
 from cbl.runtime.resources import BoundResource, bind_resource
@@ -45,8 +50,11 @@ class BoundSensor:
     resources: tuple[BoundResource, ...]
     kind: str
     text: str
+    inputs: tuple["BoundSensor", ...] = ()  # the argument sensors of a sensor over sensors (eq. 7.2)
 
     def read(self, cycle) -> np.ndarray:
+        if self.inputs:
+            return _once_per_cycle(cycle, ("sensor", self.text), lambda: self.impl.combine(cycle, self.inputs))
         return _once_per_cycle(cycle, ("sensor", self.text), lambda: self.impl.read(cycle, self.resources))
 
 
@@ -162,9 +170,11 @@ def lower_objective(objective, ctx: PlanContext, name: str | None = None) -> lis
 
 def bind_transform(t: T.TypedTransform, role: str, ctx: PlanContext, span):
     resources = tuple(bind_resource(r, ctx.scope.resources) for r in t.resources)
-    kinds = {r.kind for r in t.resources}
+    inputs = tuple(bind_transform(x, "sensor", ctx, span) for x in t.inputs)
+    # A sensor over sensors is chosen by the spaces its arguments yield, as the checker chose it.
+    kinds = {x.type.kind for x in t.inputs} if inputs else {r.kind for r in t.resources}
     impl = (ctx.registry.sensor if role == "sensor" else ctx.registry.effector)(t.name, kinds)
-    text = f"{t.name}({', '.join(r.name for r in t.resources)})"
+    text = t.text
     if impl is None:
         raise RuntimeFailure(f"no implementation of {role} {t.name} for {'|'.join(sorted(kinds))} resources",
                              span, code="vocabulary")
@@ -174,7 +184,7 @@ def bind_transform(t: T.TypedTransform, role: str, ctx: PlanContext, span):
         exc.span = exc.span or span
         raise
     if role == "sensor":
-        return BoundSensor(t.name, impl, resources, t.type.kind, text)
+        return BoundSensor(t.name, impl, resources, t.type.kind, text, inputs)
     return BoundEffector(t.name, impl, resources, t.output.kind, text)
 
 
@@ -210,9 +220,6 @@ class _LimitsOnly:
     """Joint limits and DOF order for sensors' neutral references, without a simulator."""
 
     def __init__(self, ctx):
-        from cbl.robot.coupling import actuated_dofs
-        from cbl.robot.params import default_params
-
         p = default_params()
         self.dofs = actuated_dofs()
         self.dof_index = {d: i for i, d in enumerate(self.dofs)}
@@ -223,8 +230,6 @@ class _LimitsOnly:
 
 def _actuated_limits(p) -> dict[str, tuple[float, float]]:
     """Actuated DOF limits from the parameter table (what JointServo clips to)."""
-    from cbl.robot import names
-
     lim: dict[str, tuple[float, float]] = {}
     for side in names.SIDES:
         for i, jl in enumerate(p.wam.limits):
@@ -275,15 +280,12 @@ def describe_ref(ref: T.TypedRef) -> str:
 
 
 def _describe_ref(ref: T.TypedRef) -> tuple[str, int]:
-    from cbl.compiler.format import number_text
-
     op = ref.op
     if ref.value is not None and op not in ("set", "pm"):
         vals = [number_text(v) for v in ref.value]
         return (vals[0] if len(vals) == 1 else "[" + ", ".join(vals) + "]"), _ATOM
     if op == "sensor":
-        t = ref.transform
-        return f"{t.name}({', '.join(r.name for r in t.resources)})", _ATOM
+        return ref.transform.text, _ATOM
     if op == "controller":
         return describe_controller(ref.controller), _ATOM
     parts = [_describe_ref(x) for x in ref.args]
@@ -313,7 +315,7 @@ def describe_controller(c) -> str:
         sep = " <| " if isinstance(c, T.TypedSubjectTo) else " & "
         return sep.join(describe_controller(t) for t in c.terms)
     eff = f"|{c.effector.name}({', '.join(r.name for r in c.effector.resources)})" if c.effector else ""
-    sen = f"{c.sensor.name}({', '.join(r.name for r in c.sensor.resources)})"
+    sen = c.sensor.text
     ref = f"({describe_ref(c.reference)})" if c.reference is not None else ""
     return f"{c.potential}{eff}^{sen}{ref}"
 
@@ -377,8 +379,6 @@ def check_executable(step, ctx: PlanContext) -> None:
 def dump_plan(typed) -> str:
     """``cbl check --dump plan``: the lowered plan of a checked controller (Dexter vocabulary),
     or the reason it cannot be lowered."""
-    from cbl.compiler.vocabulary import load_scope
-
     try:
         return describe_plan(lower(typed, PlanContext(load_scope(("dexter",)))))
     except RuntimeFailure as exc:
