@@ -58,6 +58,12 @@ def check_parsed(module: ast.Module) -> CheckResult:
 
 
 def _check_module(module: ast.Module, path: str) -> CheckResult:
+    vocab, diags = module_vocabulary(module)
+    return check_module(module, vocab, {path}, diags)
+
+
+def module_vocabulary(module: ast.Module):
+    """The scope a module's ``use`` lines bring in, and a diagnostic for each unknown one."""
     diags: list[Diagnostic] = []
     uses = []
     vocabularies = available()
@@ -68,7 +74,7 @@ def _check_module(module: ast.Module, path: str) -> CheckResult:
             else:
                 diags.append(error("unknown-name", f"unknown vocabulary '{st.name}'", st.span,
                                    did_you_mean(st.name, vocabularies) or f"available: {', '.join(vocabularies)}"))
-    return check_module(module, load_scope(tuple(uses)), {path}, diags)
+    return load_scope(tuple(uses)), diags
 
 
 def decode_source(data: bytes, path: str) -> tuple[str | None, Diagnostic | None]:
