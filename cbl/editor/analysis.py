@@ -18,6 +18,7 @@ from cbl.compiler.api import check_source
 from cbl.compiler.check import CheckResult
 from cbl.compiler.expand import expand
 from cbl.compiler.format import expanded_text, tokens
+from cbl.compiler.incremental import IncrementalChecker
 from cbl.compiler.typed import TypedCall, TypedConj, TypedPrimitive, TypedRef, TypedSubjectTo, TypedTransform
 from cbl.editor.keywords import grammar_keywords
 from cbl.runtime import registry  # noqa: F401 - registers every implementation in IMPLEMENTED
@@ -124,12 +125,14 @@ class Analysis:
     Args:
         text: the document's text.
         path: its path, used in diagnostics and returned locations.
+        checker: the document's incremental checker (its results are check_source's).
     """
 
-    def __init__(self, text: str, path: str):
+    def __init__(self, text: str, path: str, checker: IncrementalChecker | None = None):
         self.text = text
         self.path = path
-        self.result: CheckResult = check_source(text, path)
+        # the checker of the document's earlier versions re-checks only what an edit touched
+        self.result: CheckResult = checker.check(text) if checker is not None else check_source(text, path)
 
     def with_text(self, text: str) -> "Analysis":
         """This analysis's checked results with the cursor text ``text``: completion while the

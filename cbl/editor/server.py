@@ -1,7 +1,9 @@
 """``cbl lsp``: the language server (LSP over stdio, on pygls).
 
 Diagnostics are ``cbl check``'s own (same codes, same ranges, warnings included), published
-after a short debounce while the user types. Hover, go to definition, references, completion,
+after a short debounce while the user types. Each document keeps an incremental checker
+(:mod:`cbl.compiler.incremental`), so a re-check after an edit redoes only the statements the
+edit touched and those that use what it changed. Hover, go to definition, references, completion,
 formatting and the outline are answered by :mod:`cbl.editor.analysis` from the last version of
 the document that parsed, so a half-typed line does not blank the editor's knowledge. An
 exception inside a handler becomes a log message; the server keeps running.
@@ -21,6 +23,7 @@ from pygls.lsp.server import LanguageServer
 from cbl import __version__
 from cbl.compiler.diagnostics import ERROR, NOTE, WARNING
 from cbl.compiler.format import fmt_module
+from cbl.compiler.incremental import IncrementalChecker
 from cbl.compiler.parse import ParseFailed, parse
 from cbl.editor.analysis import Analysis, Location
 
@@ -87,13 +90,16 @@ class CblLanguageServer(LanguageServer):
         self.latest: dict[str, Analysis] = {}
         self.parsed: dict[str, Analysis] = {}
         self.pending: dict[str, asyncio.Task] = {}
+        self.checkers: dict[str, IncrementalChecker] = {}
 
     def analyse(self, uri: str) -> Analysis:
         doc = self.workspace.get_text_document(uri)
         previous = self.latest.get(uri)
         if previous is not None and previous.text == doc.source:
             return previous
-        analysis = Analysis(doc.source, uri_to_path(uri))
+        path = uri_to_path(uri)
+        checker = self.checkers.setdefault(uri, IncrementalChecker(path))
+        analysis = Analysis(doc.source, path, checker)
         self.latest[uri] = analysis
         if analysis.result.module is not None:
             self.parsed[uri] = analysis
@@ -158,7 +164,7 @@ def did_save(ls: CblLanguageServer, params: types.DidSaveTextDocumentParams):
 @server.feature(types.TEXT_DOCUMENT_DID_CLOSE)
 def did_close(ls: CblLanguageServer, params: types.DidCloseTextDocumentParams):
     uri = params.text_document.uri
-    for table in (ls.latest, ls.parsed):
+    for table in (ls.latest, ls.parsed, ls.checkers):
         table.pop(uri, None)
     ls.text_document_publish_diagnostics(types.PublishDiagnosticsParams(uri=uri, diagnostics=[]))
 
