@@ -79,12 +79,30 @@ def tree_depth(node) -> int:
     deepest, stack = 0, [(node, 1)]
     while stack:
         x, level = stack.pop()
-        if isinstance(x, tuple):
+        t = type(x)
+        kind = _KINDS.get(t)
+        if kind is None:
+            kind = _KINDS[t] = _kind(t)
+        if kind is _TUPLE:
             stack.extend((y, level) for y in x)
-        elif dataclasses.is_dataclass(x) and not isinstance(x, ast.Span):
+        elif kind is not _LEAF:
             deepest = max(deepest, level)
-            stack.extend((getattr(x, f.name), level + 1) for f in dataclasses.fields(x))
+            stack.extend((getattr(x, n), level + 1) for n in kind)
     return deepest
+
+
+# What tree_depth sees in a value of each type: a tuple, a leaf, or a node's field names
+# (kept per type: asking dataclasses for the fields of every node cost most of the walk).
+_TUPLE, _LEAF = object(), object()
+_KINDS: dict[type, object] = {}
+
+
+def _kind(t: type):
+    if issubclass(t, tuple):
+        return _TUPLE
+    if dataclasses.is_dataclass(t) and not issubclass(t, ast.Span):
+        return tuple(f.name for f in dataclasses.fields(t))
+    return _LEAF
 
 
 def _expand(node, scope, diags, stack, level):
