@@ -170,7 +170,10 @@ class Analysis:
         scope = self.scope
         span = scope.where.get(name)
         out: list[str] = []
-        if name in scope.defs:
+        schema = self._schemas().get(name)
+        if schema is not None:
+            out.append(self._describe_schema(schema))
+        elif name in scope.defs:
             out.append(f"```cbl\n{self._decl_text(span)}\n```")
             expansion = self._expansion(name, offset)
             if expansion:
@@ -188,6 +191,20 @@ class Analysis:
                            + " (implemented by " + ", ".join(f"`{c.__module__}.{c.__qualname__}`"
                                                               for c in implementations) + ")")
         return out
+
+    def _schemas(self) -> dict[str, ast.SchemaDecl]:
+        module = self.result.module
+        return {} if module is None else {st.name: st for st in module.statements if isinstance(st, ast.SchemaDecl)}
+
+    def _describe_schema(self, decl: ast.SchemaDecl) -> str:
+        """A schema's classes in bit order and, once checked, its policy and the states it visits."""
+        typed = self.result.schemas.get(decl.name)
+        if typed is None:
+            return f"schema **{decl.name}** (does not check: see its diagnostics)"
+        policy = ", ".join(f"{state} -> {klass}" for state, klass in typed.policy.items())
+        return (f"schema **{typed.name}** (eq. 6.1): classes {', '.join(typed.classes)} "
+                f"(bit 0 first, eq. 6.21); {2 ** len(typed.classes)} abstract states; policy {policy}; "
+                f"from the start it visits {' -> '.join(typed.chain)}")
 
     def _decl_text(self, span: ast.Span | None) -> str:
         """The declaration's source lines, with their trailing comments (where the vocabulary
@@ -272,7 +289,9 @@ class Analysis:
         found = word_at(self.text, line, character)
         if found is None or self.scope is None:
             return None
-        span = self.scope.where.get(normalise(found[0]))
+        name = normalise(found[0])
+        schema = self._schemas().get(name)
+        span = schema.name_span if schema is not None else self.scope.where.get(name)
         return _to_location(span, self.path) if span is not None else None
 
     def references(self, line: int, character: int, include_declaration: bool = True) -> list[Location]:

@@ -104,6 +104,9 @@ def layered_layout(graph: Graph) -> dict[str, tuple[float, float]]:
     return pos
 
 
+DPI = 110
+
+
 def draw(graph: Graph, out: str | Path, layout: str = "auto") -> Path:
     """Write the picture to ``out`` (``.png`` or ``.svg``).
 
@@ -124,8 +127,21 @@ def draw(graph: Graph, out: str | Path, layout: str = "auto") -> Path:
     ys = [p[1] for p in pos.values()] or [0]
     width = max(6.0, (max(xs) - min(xs)) * 0.75 + 3)
     height = max(3.0, (max(ys) - min(ys)) / Y_GAP * 1.3 + 2)
-    fig, ax = plt.subplots(figsize=(min(width, 60), min(height, 40)))
+    fig, ax = plt.subplots(figsize=(min(width, 60), min(height, 40)), dpi=DPI)
     ax.set_axis_off()
+    ax.set_xlim(min(xs) - X_GAP, max(xs) + X_GAP)
+    ax.set_ylim(min(ys) - Y_GAP, max(ys) + Y_GAP)
+    # Nodes first, so that each arrow can end at its node's outline (patchA/patchB) instead of
+    # a fixed distance from its centre, where a wide box would cover the arrowhead.
+    boxes = {}
+    for n in graph.nodes:
+        x, y = pos[n.id]
+        style = {"ellipse": "round,pad=0.4", "circle": "circle,pad=0.3",
+                 "doublecircle": "circle,pad=0.3"}.get(n.shape, "square,pad=0.4")
+        boxes[n.id] = ax.text(x, y, n.label, ha="center", va="center", fontsize=8, zorder=3,
+                              bbox=dict(boxstyle=style, fc="#fdf6e3" if n.shape == "box" else "#eef3fb", ec="0.3",
+                                        lw=2.5 if n.shape == "doublecircle" else 1.0))
+    _equal_circles(fig, graph, boxes)
     for e in graph.edges:
         (x0, y0), (x1, y1) = pos[e.source], pos[e.target]
         if e.source == e.target:
@@ -134,23 +150,32 @@ def draw(graph: Graph, out: str | Path, layout: str = "auto") -> Path:
             ax.text(x0, y0 + 0.9, e.label, ha="center", fontsize=7, color="0.25")
             continue
         back = graph.kind != "tree" and x1 <= x0
-        ax.annotate("", xy=(x1, y1), xytext=(x0, y0),
-                    arrowprops=dict(arrowstyle="->", color="0.35", shrinkA=18, shrinkB=18,
+        # drawn after the nodes (zorder), so each node's outline is in place when an arrow is clipped to it
+        ax.annotate("", xy=(x1, y1), xytext=(x0, y0), zorder=3.5,
+                    arrowprops=dict(arrowstyle="-|>", color="0.35", shrinkA=1, shrinkB=1, mutation_scale=12,
+                                    patchA=boxes[e.source].get_bbox_patch(),
+                                    patchB=boxes[e.target].get_bbox_patch(),
                                     connectionstyle=f"arc3,rad={0.35 if back else 0.0}"))
         if e.label:
             mx, my = (x0 + x1) / 2, (y0 + y1) / 2 + (0.45 if back else 0.0)
-            ax.text(mx, my, e.label, ha="center", va="center", fontsize=7, color="0.25",
+            ax.text(mx, my, e.label, ha="center", va="center", fontsize=7, color="0.25", zorder=4,
                     bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
-    for n in graph.nodes:
-        x, y = pos[n.id]
-        style = {"ellipse": "round,pad=0.4", "circle": "circle,pad=0.3",
-                 "doublecircle": "circle,pad=0.3"}.get(n.shape, "square,pad=0.4")
-        ax.text(x, y, n.label, ha="center", va="center", fontsize=8,
-                bbox=dict(boxstyle=style, fc="#fdf6e3" if n.shape == "box" else "#eef3fb", ec="0.3",
-                          lw=2.5 if n.shape == "doublecircle" else 1.0))
-    ax.set_xlim(min(xs) - X_GAP, max(xs) + X_GAP)
-    ax.set_ylim(min(ys) - Y_GAP, max(ys) + Y_GAP)
     ax.set_title(graph.name, fontsize=10)
-    fig.savefig(out, format=fmt, bbox_inches="tight", dpi=110)
+    fig.savefig(out, format=fmt, bbox_inches="tight", dpi=DPI)
     plt.close(fig)
     return out
+
+
+def _equal_circles(fig, graph: Graph, boxes) -> None:
+    """Give every circle the radius of the widest, as the states of Fig. 6.2 are drawn alike
+    (a circle's size would otherwise follow its label)."""
+    circles = [n.id for n in graph.nodes if n.shape in ("circle", "doublecircle")]
+    if len(circles) < 2:
+        return
+    renderer = fig.canvas.get_renderer()
+    sizes = {n: max(boxes[n].get_window_extent(renderer).width, boxes[n].get_window_extent(renderer).height)
+             for n in circles}
+    widest = max(sizes.values())
+    for n in circles:
+        font_px = boxes[n].get_fontsize() * fig.dpi / 72
+        boxes[n].get_bbox_patch().set_boxstyle("circle", pad=0.3 + (widest - sizes[n]) / 2 / font_px)

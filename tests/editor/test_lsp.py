@@ -153,6 +153,37 @@ async def test_class_hover_says_whether_a_step_is_in_it(client: LanguageClient):
 
 
 @pytest.mark.asyncio
+async def test_step_hover_names_the_classes_it_belongs_to(client: LanguageClient, tmp_path):
+    """Hovering a run step says which of the file's classes its controller is in."""
+    path = tmp_path / "classes.cbl"
+    text = ("use dexter\nclass reach = phi_p|tau_p(A*)^sigma_p(A*)(_)\nclass hold = Xi* pi_gf|A* Xi*\n"
+            "run phi_p|tau_p(r1)^sigma_p(r1)([0.4, 0.1, 0.2]) timeout 2\n")
+    path.write_text(text)
+    uri = _open(client, path)
+    await _diagnostics(client, uri)
+    h = await client.text_document_hover_async(types.HoverParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "run ", 1)))
+    assert "in class **reach**" in h.contents.value and "hold" not in h.contents.value
+
+
+@pytest.mark.asyncio
+async def test_schema_hover_and_definition(client: LanguageClient):
+    """A schema's name hovers with its classes in bit order and policy, and is its own definition."""
+    text = SCHEMA.read_text()
+    uri = _open(client, SCHEMA)
+    await _diagnostics(client, uri)
+    where = _pos(text, "schema S_lrg", len("schema "))
+    h = await client.text_document_hover_async(types.HoverParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=where))
+    assert "schema **S_lrg**" in h.contents.value
+    assert "classes track, reach, grasp" in h.contents.value and "000 -> track" in h.contents.value
+    d = await client.text_document_definition_async(types.DefinitionParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=where))
+    d = d[0] if isinstance(d, list) else d
+    assert d.uri == uri and d.range.start == where
+
+
+@pytest.mark.asyncio
 async def test_garbage_never_takes_the_server_down(client: LanguageClient, tmp_path):
     """Bytes that are not cbl give diagnostics, hover at odd places answers, and the server still
     checks a good file afterwards."""
