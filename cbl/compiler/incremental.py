@@ -58,6 +58,7 @@ _LOCAL = (ast.ConstDecl, ast.DefDecl, ast.ObjectiveDecl, ast.RunStep, ast.Use, a
 class _Piece:
     """Statements parsed from one piece of text, with their positions for ``origin``."""
 
+    text: str  # the piece's text; one object per distinct text, so keys compare by identity
     statements: tuple
     names: tuple  # every identifier the piece's statements mention
     declares: tuple  # the names its statements declare
@@ -122,7 +123,7 @@ class IncrementalChecker:
             for st in statements:
                 _collect_names(st, names)
             declares = tuple(st.name for st in statements if isinstance(getattr(st, "name", None), str))
-            piece = _Piece(statements, tuple(sorted(names)), declares, (lines, offset),
+            piece = _Piece(chunk, statements, tuple(sorted(names)), declares, (lines, offset),
                            any(not isinstance(st, _LOCAL) for st in statements),
                            any(isinstance(st, ast.ClassDecl) for st in statements),
                            any(isinstance(st, (ast.ClassDecl, ast.DefDecl)) for st in statements))
@@ -163,6 +164,7 @@ class IncrementalChecker:
             piece = self._parse_piece(chunk)
             if piece is None:
                 return check_source(text, self.path)
+            chunk = piece.text
             placed = self._place(chunk, piece, lines, offset)
             placed_now[(chunk, lines, offset)] = placed
             statements.extend(placed)
@@ -391,8 +393,9 @@ class IncrementalChecker:
         new = [i for name, i in mine.items() if name not in kept]
         for i in new:
             fresh[i].constant = (module.statements[i].name, ctx.constants.get(module.statements[i].name))
+        kept_at = set(kept.values())
         return self._attribute(ctx.diags[before:], module.statements, fresh, check_constants,
-                               only=[i for i, st in enumerate(module.statements) if i not in kept.values()])
+                               only=[i for i in range(len(module.statements)) if i not in kept_at])
 
     def _check_classes(self, module, ctx: Ctx, result: CheckResult, reuse: bool) -> tuple:
         """The class pass, or its last results when nothing it depends on has changed."""

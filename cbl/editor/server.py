@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import asyncio
 import functools
+import gc
 import logging
 import traceback
 from urllib.parse import unquote, urlparse
@@ -100,6 +101,10 @@ class CblLanguageServer(LanguageServer):
         path = uri_to_path(uri)
         checker = self.checkers.setdefault(uri, IncrementalChecker(path))
         analysis = Analysis(doc.source, path, checker)
+        # The checkers keep every statement's trees; moving what is alive now out of the
+        # collector's view keeps a full collection (half a second on a 2,000-line file) from
+        # landing in the middle of a re-check.
+        gc.freeze()
         self.latest[uri] = analysis
         if analysis.result.module is not None:
             self.parsed[uri] = analysis
