@@ -8,16 +8,19 @@ How:
    the cut that syntax-error recovery uses (``recover.pieces``). Statement keywords are reserved
    words, so a piece boundary is a statement boundary: when every piece parses on its own, the
    file parses as their concatenation (the grammar is ``_statement*`` and LALR(1)).
-2. **Parse once per piece text.** A piece's statements are parsed with positions relative to the
-   piece, then moved to where the piece now is; a piece that has not moved keeps its very objects.
+2. **Parse once per piece text.** A piece's statements are kept with the positions where it was
+   first seen and moved to where the piece now is; a piece that has not moved keeps its very
+   objects. Many new pieces at once (the first check) are parsed in one run over the whole text.
 3. **Check per statement.** The passes that look at one statement at a time
    (``STATEMENT_PASSES``) run on one-statement modules, and each statement's diagnostics are kept
    under a key made of its text and the texts of the file's declarations it uses, transitively
    (a ``def``, ``const`` or ``objective`` it names, and every resource declaration of the file).
    Editing a declaration changes the key of every statement that uses it. Diagnostics reused for a
    statement that moved are moved with it; the typed steps and objectives are reused only for a
-   statement and declarations that have not moved, since their trees point into both. The other
-   passes (constants, classes, schemas: file-wide by nature) run in full every time.
+   statement and declarations that have not moved, since their trees point into both. Constants
+   are evaluated again only where their key changed. The class pass (overlaps, eq. 6.15) is
+   reused while the classes, every definition and what those use are unchanged; the schema
+   pass, cheap, runs every time.
 4. **Fall back.** Some passes change behaviour once the file has an error (definition bodies
    and class overlaps are checked only in an error-free file). So a reused result is trusted
    only when it has no error; otherwise the whole file is checked again with the passes over the
@@ -45,9 +48,10 @@ from cbl.compiler.recover import pieces
 STATEMENT_PASSES = (check_numbers, check_definitions, check_definition_bodies, check_objectives, check_steps)
 # Passes whose results hold typed trees (steps, objectives): reused only where nothing moved.
 _POSITIONAL = (check_objectives, check_steps)
+_SPARE = 500  # piece texts kept beyond the document's own, for undo and retyping
+_BATCH = 20  # more new pieces than this: parse the whole text in one run
 # Statements whose results are reused; the others are cheap and always checked again (a scene
 # sets the result's scene, a resource declaration is everyone's dependency).
-_BATCH = 20  # more new pieces than this: parse the whole text in one run
 _REUSED = (ast.ConstDecl, ast.DefDecl, ast.ObjectiveDecl, ast.RunStep)
 # Statements whose check depends on the statement alone and the declarations it names.
 _LOCAL = (ast.ConstDecl, ast.DefDecl, ast.ObjectiveDecl, ast.RunStep, ast.Use, ast.SceneDecl, ast.ClassDecl,
@@ -170,6 +174,10 @@ class IncrementalChecker:
             statements.extend(placed)
             owner.extend([(chunk, lines, offset)] * len(placed))
         self._placed = placed_now
+        if len(self._pieces) > 2 * len(parts) + _SPARE:  # forget the versions typed on the way
+            now = {chunk for _, _, chunk in parts}
+            self._pieces = {t: p for t, p in self._pieces.items() if t in now}
+            self._closures = {t: c for t, c in self._closures.items() if t in now}
         module = ast.Module(self.path, tuple(statements), text)
         keys = self._keys(module, owner)
         result = self._run(module, keys, reuse=bool(self._by_place))
