@@ -44,7 +44,7 @@ def compiled(robot, text, settings):
 
     def cycle():
         c = robot.sense()
-        return ev.output(node, c, np.ones(robot.n), {})[0]
+        return ev.output(node, c, None, {})[0]  # no joint locked, as Executor.joint_command passes
 
     return cycle
 

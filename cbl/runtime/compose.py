@@ -40,13 +40,14 @@ subordinates); ``cbl run --null-space`` sets the former.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from cbl.errors import RuntimeFailure
 from cbl.runtime import references as R
-from cbl.runtime.linalg import damped_pinv, norm, project_out
+from cbl.runtime.linalg import damped_solve, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 
 
@@ -72,6 +73,7 @@ class Evaluator:
 
     def __init__(self, settings):
         self.settings = settings
+        self._constant: dict = {}  # per-plan constants (the inverse of a constant Jacobian)
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -147,20 +149,32 @@ class Evaluator:
             y = shared
         elif p.inverse == "transpose":
             y = j.T @ grad
+        elif p.effector.impl.constant and (mask is None or not p.actuated):
+            y = self.constant_inverse(p, j) @ grad
         else:
             s = self.settings
-            y = damped_pinv(j, s.damping, s.singular_value_threshold) @ grad
-        if not np.all(np.isfinite(y)):
+            y = damped_solve(j, grad, s.damping, s.singular_value_threshold)
+        n = norm(y)
+        if not math.isfinite(n):  # |y| is NaN or infinite exactly when some entry is
             raise RuntimeFailure(f"controller {p.text} produced a non-finite gradient (objective "
                                  f"{p.ident})", p.span, code="non-finite",
                                  hint="a sensor returned NaN or a reference is degenerate")
-        n = norm(y)
         records[id(p)] = (p, Record(self._magnitude(p, cycle, e), n, n))
         if p.null_space == "direction":
             return y, self.direction_rows(p, cycle, mask, ref)
         if p.null_space == "gradient":
             return y, joint_space_gradient(y, j, grad, shared is None and p.inverse != "transpose")
         return y, j
+
+    def constant_inverse(self, p: PlanPrimitive, j: np.ndarray) -> np.ndarray:
+        """J^# of an effector whose Jacobian never changes (a joint selection), computed once:
+        J^T (J J^T + lambda^2 I)^-1 (eq. 3.9), the matrix form of :func:`damped_solve`."""
+        key = ("inverse", p.effector.text)
+        inv = self._constant.get(key)
+        if inv is None:
+            s = self.settings
+            inv = self._constant[key] = damped_solve(j, np.eye(j.shape[0]), s.damping, s.singular_value_threshold)
+        return inv
 
     def member_shares(self, p: PlanPrimitive, cycle, mask, ref: np.ndarray):
         """A force term on a virtual contact, mapped by the transpose, gives each physical

@@ -117,7 +117,8 @@ class Executor:
         step = np.zeros(robot.n)
         for _ in range(4):
             records.clear()
-            y, _ = self.evaluator.output(node, cycle, mask, records)
+            # No mask until a DOF is locked: J * 1 is J, so the first pass skips the products.
+            y, _ = self.evaluator.output(node, cycle, mask if (mask == 0).any() else None, records)
             step = y * dt
             biggest = float(np.max(np.abs(step))) if step.size else 0.0
             if biggest > s.max_joint_speed_rad_s * dt:

@@ -1,8 +1,10 @@
 """The linear algebra of eq. 3.5 and 3.30-3.31: damped pseudo-inverses and null-space projectors.
 
-Projectors come from a truncated SVD, N = I - V_r V_r^T over the right singular vectors whose
-singular values exceed the threshold, so they are exactly symmetric and idempotent; damping is
-used only where a command is computed (J^#), never in a projector.
+Projectors are N = I - V_r V_r^T over the right singular vectors of the rows whose singular
+values exceed the threshold, so they are exactly symmetric and idempotent; damping is used only
+where a command is computed (J^#), never in a projector. The control loop takes both from the
+small Gram matrix J J^T (a solve, an eigendecomposition: k x k for k rows, where an SVD of the
+k x 26 rows costs three times as much): :func:`damped_solve` and :func:`project_out`.
 """
 
 from __future__ import annotations
@@ -48,6 +50,23 @@ def damped_pinv(j: np.ndarray, damping: float, threshold: float) -> np.ndarray:
     return (vt.T * inv) @ u.T
 
 
+def damped_solve(j: np.ndarray, g: np.ndarray, damping: float, threshold: float) -> np.ndarray:
+    """J^# g = J^T (J J^T + lambda^2 I)^-1 g (eq. 3.9), the damped least-squares command.
+
+    With damping it is the SVD form of :func:`damped_pinv` without dropping singular values
+    under ``threshold`` (there they add at most threshold / lambda^2 of g, 0.025 at Settings'
+    defaults); without damping it is :func:`damped_pinv` itself.
+
+    >>> damped_solve(np.array([[2.0, 0.0]]), np.array([1.0]), 0.0, 1e-9).tolist()
+    [0.5, 0.0]
+    """
+    if damping <= 0 or j.size == 0:
+        return damped_pinv(j, damping, threshold) @ g
+    gram = j @ j.T
+    gram.flat[::gram.shape[0] + 1] += damping * damping
+    return j.T @ np.linalg.solve(gram, g)
+
+
 def row_space(rows: np.ndarray, threshold: float) -> np.ndarray:
     """Orthonormal basis (columns) of the row space of ``rows``."""
     if rows.size == 0:
@@ -66,11 +85,24 @@ def null_space_projector(rows: np.ndarray, n: int, threshold: float) -> np.ndarr
 
 
 def project_out(rows: np.ndarray, x: np.ndarray, threshold: float) -> np.ndarray:
-    """N(R) x without forming N: x minus its component in the row space of R."""
+    """N(R) x (eq. 3.31) without forming N: x minus its component in the row space of R.
+
+    The row space is that of :func:`row_space` (singular values over ``threshold`` times
+    max(1, the largest)), found from the eigendecomposition of R R^T: an eigenvalue w is a
+    squared singular value, and R^T u / sqrt(w) the right singular vector of its eigenvector u.
+
+    >>> project_out(np.array([[1.0, 0.0, 0.0]]), np.array([1.0, 2.0, 3.0]), 1e-9).tolist()
+    [0.0, 2.0, 3.0]
+    """
     if rows.size == 0:
         return x
-    v = row_space(rows, threshold)
-    return x - v @ (v.T @ x)
+    w, u = np.linalg.eigh(rows @ rows.T)
+    floor = threshold * max(1.0, math.sqrt(max(float(w[-1]), 0.0)))
+    keep = w > floor * floor
+    if not keep.any():
+        return x
+    u = u[:, keep]
+    return x - rows.T @ (u @ ((u.T @ (rows @ x)) / w[keep]))
 
 
 def skew(v: np.ndarray) -> np.ndarray:

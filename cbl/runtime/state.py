@@ -15,6 +15,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from cbl.robot.coupling import actuated_dofs, actuated_from_full, coupling_matrix
+from cbl.errors import SimulationError
 from cbl.robot.resources import CONTACTS
 from cbl.sim.loadcell import LoadCells
 
@@ -105,29 +106,39 @@ class Robot:
 
 
 class LazyReadings(Mapping):
-    """Load-cell readings by contact name. The six cells' raw wrenches and tip poses are taken
-    from the simulator when the cycle is sensed (two batched calls, so a cycle kept for later
-    still describes its own instant); the readings themselves (tip weight removed, contact
-    located, :meth:`cbl.sim.loadcell.LoadCells.read_all`) are worked out on first access,
-    since most controllers use no force. With force noise every reading is made at once, in
-    contact order, so the noise generator's draws do not depend on which cells are used."""
+    """Load-cell readings by contact name, fetched from the simulator on first use (most
+    controllers use no force): the six cells' raw wrenches and tip poses in two batched calls,
+    then each reading (tip weight removed, contact located,
+    :meth:`cbl.sim.loadcell.LoadCells.read_all`) when it is first asked for. A cycle describes
+    its own instant, so a first use after the world has stepped is refused. With force noise
+    every reading is made at sense time, in contact order, so the noise generator's draws do not
+    depend on which cells are used."""
 
     def __init__(self, cells: LoadCells):
-        w, pb = cells.world, cells.world.pb
-        idx = [cells._joints[c] for c in CONTACTS]  # noqa: SLF001 - the cells' own joints
         self._cells = cells
-        self._raw = dict(zip(CONTACTS, zip(
-            pb.getJointStates(w.robot_id, idx, physicsClientId=w.cid),
-            pb.getLinkStates(w.robot_id, idx, computeForwardKinematics=True, physicsClientId=w.cid))))
+        self._time_s = cells.world.time_s
+        self._raw: dict | None = None
         self._read: dict = {}
         if cells.noise_n > 0:
             for c in CONTACTS:
                 self[c]
 
+    def _fetch(self) -> dict:
+        w = self._cells.world
+        if w.time_s != self._time_s:
+            raise SimulationError(f"load cells of the cycle at {self._time_s:.3f} s read after the world "
+                                  f"stepped to {w.time_s:.3f} s")
+        pb = w.pb
+        idx = [self._cells._joints[c] for c in CONTACTS]  # noqa: SLF001 - the cells' own joints
+        self._raw = dict(zip(CONTACTS, zip(
+            pb.getJointStates(w.robot_id, idx, physicsClientId=w.cid),
+            pb.getLinkStates(w.robot_id, idx, computeForwardKinematics=True, physicsClientId=w.cid))))
+        return self._raw
+
     def __getitem__(self, contact: str):
         r = self._read.get(contact)
         if r is None:
-            state, link = self._raw[contact]
+            state, link = (self._raw or self._fetch())[contact]
             r = self._read[contact] = self._cells._reading(contact, state[2], link[4], link[5])  # noqa: SLF001
         return r
 

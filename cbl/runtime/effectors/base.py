@@ -25,6 +25,7 @@ class Effector(ABC):
     inverse: ClassVar[str] = "pinv"
     null_space: ClassVar[str] = "task"
     actuated: ClassVar[bool] = True  # columns are the actuated DOFs
+    constant: ClassVar[bool] = False  # the Jacobian never changes (its inverse is kept)
 
     def check(self, resources: tuple[BoundResource, ...], context) -> None:
         """Plan-time check; raise :class:`cbl.errors.RuntimeFailure` to refuse."""

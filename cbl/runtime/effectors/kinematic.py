@@ -37,12 +37,25 @@ class JointSelection(Effector):
     """tau_k(joints+): rows select the groups' actuated DOFs (eq. 3.26)."""
 
     kinds = frozenset({"joints"})
+    constant = True
 
     def jacobian(self, cycle, resources):
-        idx = dof_indices(cycle.robot, resources)
-        j = np.zeros((len(idx), cycle.robot.n))
+        return _selection(dof_indices(cycle.robot, resources), cycle.robot.n)
+
+
+def _selection(idx: np.ndarray, n: int) -> np.ndarray:
+    """The rows of the n x n identity at ``idx`` (read-only: the same array every cycle)."""
+    key = (idx.tobytes(), n)
+    j = _SELECTIONS.get(key)
+    if j is None:
+        j = np.zeros((len(idx), n))
         j[np.arange(len(idx)), idx] = 1.0
-        return j
+        j.setflags(write=False)
+        j = _SELECTIONS[key] = j
+    return j
+
+
+_SELECTIONS: dict[tuple[bytes, int], np.ndarray] = {}
 
 
 @implements("tau_p", "7.1")

@@ -3,6 +3,8 @@ head looks."""
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from cbl.robot.resources import ACTUATED_GROUPS, contact_frame
@@ -49,8 +51,17 @@ class Posture(Sensor):
 
 
 def dof_indices(robot, resources) -> np.ndarray:
-    """Indices into the actuated DOFs of the joint groups in ``resources``."""
-    return np.array([robot.dof_index[d] for r in resources for d in ACTUATED_GROUPS[r.name]])
+    """Indices into the actuated DOFs of the joint groups in ``resources`` (read-only: the same
+    array every cycle)."""
+    return _group_indices(tuple(r.name for r in resources), tuple(robot.dofs))
+
+
+@functools.cache
+def _group_indices(groups: tuple[str, ...], dofs: tuple[str, ...]) -> np.ndarray:
+    index = {d: i for i, d in enumerate(dofs)}
+    idx = np.array([index[d] for g in groups for d in ACTUATED_GROUPS[g]])
+    idx.setflags(write=False)
+    return idx
 
 
 # Head resources: the camera whose image they servo and the joints they turn. ``pan_tilt`` is
