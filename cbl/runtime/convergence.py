@@ -33,9 +33,11 @@ def window_slope(times: list[float], errors: list[float], since: float) -> float
     e = np.asarray(errors[i:], float)
     if t.size < 2:
         return float("inf")
-    t = t - t.mean()
+    # x.mean() is add.reduce(x) / x.size; written out, it skips numpy's mean wrapper (a cost per
+    # watched objective per cycle) and gives the same bits.
+    t = t - float(np.add.reduce(t)) / t.size
     den = float(t @ t)
-    return abs(float(t @ (e - e.mean())) / den) if den > 0 else float("inf")
+    return abs(float(t @ (e - float(np.add.reduce(e)) / e.size)) / den) if den > 0 else float("inf")
 
 
 @dataclass
