@@ -249,6 +249,8 @@ class Trace(Hooks):
     """The hooks of both programs: a :class:`Sample` after every control step, the phase named
     by the running step, and how each step ended."""
 
+    every_cycle = ("held",)  # each sample reads the hold objective's track
+
     def __init__(self, robot, instance: str, kappa: float, progress=None):
         self.robot, self.instance, self.kappa, self.progress = robot, instance, kappa, progress
         self.world = robot.world

@@ -89,6 +89,7 @@ class Executor:
         self.probes = [p for _, p in probes]
         self.tracks = [Track(p.ident, name, p.low_error, settings.tolerance(p.domain)) for name, p in probes]
         self.cycle_cost_s: list[float] = []
+        self.every_cycle: frozenset[str] = frozenset()  # idents a harness reads every cycle
         self._last_controller: tuple | None = None  # what the previous step ran (see run_step)
 
     def _blocked(self, node, cycle, mine) -> list[str]:
@@ -130,12 +131,17 @@ class Executor:
             mask[out] = 0.0
         return np.clip(targets + step, robot.lower, robot.upper) - targets
 
-    def observe(self, cycle, records: dict) -> None:
-        """Update every objective's track from this cycle's records (or a probe)."""
+    def observe(self, cycle, records: dict, idle: bool = True, watched: frozenset = frozenset(),
+                busy: bool = True) -> None:
+        """Update the objectives' tracks from this cycle's records (or a probe): with ``busy``
+        those the step runs or watches (``watched``: its ``until`` and ``while`` objectives),
+        with ``idle`` the others (see ``Settings.idle_objective_period_s``)."""
         by_ident = {p.ident: rec for p, rec in records.values()}
         probe_records: dict = {}
         settle = self.settings.settling_window_s
         for track, probe in zip(self.tracks, self.probes):
+            if not (idle if not track.running and track.ident not in watched else busy):
+                continue
             rec = by_ident.get(track.ident) if track.running else None
             if rec is not None:
                 track.update(cycle.time_s, rec.error, rec.gradient, settle)
@@ -187,6 +193,8 @@ class Executor:
                                time.perf_counter() - wall0, ending.message)
 
         self._last_controller = controller
+        watched = frozenset((until or []) + (holding or [])) | self.every_cycle
+        every = max(1, round(s.idle_objective_period_s / s.control_period_s))
         latched = robot.world.watchdog.fault
         if latched is not None:  # a blow-up in an earlier step: nothing here can run
             return StepOutcome(Status.PHYSICS_FAULT, False, 0, 0.0, 0.0, _fault_text(latched), latched)
@@ -196,13 +204,17 @@ class Executor:
             records: dict = {}
             ramp = min(1.0, (robot.time_s - t0 + s.control_period_s) / ramp_s) if ramp_s > 0 else 1.0
             dq = self.joint_command(node, cycle, records, ramp)
-            self.observe(cycle, records)
+            idle = cycles % every == 0
+            self.observe(cycle, records, idle, watched)
             self.cycle_cost_s.append(time.perf_counter() - c0)
             cycles += 1
+            # The end conditions read only running and watched objectives.
             ending = first_ending(conditions, Cycle(robot.time_s - t0, all(t.converged for t in mine)))
             if ending is None and interrupted is not None and interrupted():
                 ending = Ending(Status.INTERRUPTED, "interrupted (Ctrl-C)")
             if ending is not None:
+                if not idle:  # the idle objectives as the step leaves them
+                    self.observe(cycle, records, True, watched, busy=False)
                 return outcome(ending)
             robot.command(dq)
             try:

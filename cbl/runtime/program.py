@@ -63,7 +63,12 @@ class Hooks:
     """What a harness sees of a running program (:meth:`Program.run`); override what you need.
 
     Every method gets the step and the program's :class:`Executor` (its tracks: ``executor.objective(name)``).
+    An objective that a step neither runs nor watches is tracked every
+    ``Settings.idle_objective_period_s`` and on the step's last cycle; a harness that reads one
+    after every cycle names it in ``every_cycle``.
     """
+
+    every_cycle: tuple[str, ...] = ()  # objective names read in after_cycle
 
     def before_step(self, step: LoweredStep, executor: Executor) -> None:
         """Before ``step`` starts."""
@@ -163,6 +168,8 @@ class Program:
         with the result so far (status ``running``) after each step that is not the last one run,
         so a caller can store it before the next step starts."""
         executor = Executor(robot, self.settings, self.objectives)
+        if hooks is not None:
+            executor.every_cycle = frozenset(t.ident for name in hooks.every_cycle for t in executor.objective(name))
         self.executor = executor
         results: list[StepResult] = []
         wall0, sim0 = time.perf_counter(), robot.time_s

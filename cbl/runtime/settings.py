@@ -113,8 +113,13 @@ class Settings(_Model):
         inverse: ``auto`` (each effector's own default: damped pseudo-inverse for kinematic
             transforms, transpose for force and grasp transforms), ``transpose`` or ``pinv``.
         damping: lambda of the damped pseudo-inverse J^T (J J^T + lambda^2 I)^-1.
-        singular_value_threshold: singular values below this are dropped in pseudo-inverses
-            and null-space projectors.
+        singular_value_threshold: singular values below this (relative to the largest, when
+            that is over 1) span no null-space row; an undamped pseudo-inverse drops them too.
+        idle_objective_period_s: an objective that the running step neither runs nor watches
+            (``until``, ``while``) is tracked this often and on the step's last cycle, not
+            every cycle: its error and state bit are read at the step's end, and evaluating
+            it (a nested grasp reference, a stereo view) cost as much as the running
+            controller. 0 tracks it every cycle [s].
         null_space: ``auto`` (see :mod:`cbl.runtime.compose`), ``gradient`` (eq. 3.30-3.31)
             or ``task`` (null space of the superiors' effector Jacobians).
         max_joint_speed_rad_s: a joint command faster than this is scaled down as a whole.
@@ -144,6 +149,7 @@ class Settings(_Model):
     kappa_gf: float = Field(default=20.0, gt=0)
     contact_memory_s: float = Field(default=0.5, ge=0)
     contact_threshold_n: float = Field(default=0.25, ge=0)
+    idle_objective_period_s: float = Field(default=0.05, ge=0)
     potentials: dict[str, PotentialGains] = Field(default_factory=_potentials)
     output_tolerance: dict[str, Positive] = Field(default_factory=_tolerances)
     overrides: dict[str, Override] = Field(default_factory=dict)
