@@ -73,7 +73,8 @@ class Evaluator:
 
     def __init__(self, settings):
         self.settings = settings
-        self._constant: dict = {}  # per-plan constants (the inverse of a constant Jacobian)
+        self._constant: dict = {}  # per-plan constants: constant references, constant Jacobians' inverses
+        self._keep: list = []  # the nodes keyed by id() in _constant, kept alive
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -87,7 +88,12 @@ class Evaluator:
 
     def _ref(self, node, cycle, p, x, records):
         if isinstance(node, R.RefConst):
-            return np.asarray(node.value, float)
+            v = self._constant.get(id(node))
+            if v is None:  # the plan keeps its nodes, so id() names this one for the plan's life
+                v = self._constant[id(node)] = np.asarray(node.value, float)
+                v.setflags(write=False)
+                self._keep.append(node)
+            return v
         if isinstance(node, R.RefSensor):
             return node.sensor.read(cycle)
         if isinstance(node, R.RefController):  # eq. 3.29
@@ -261,20 +267,24 @@ class Evaluator:
 
     def subject_to(self, node: PlanSubjectTo, cycle, mask, records: dict):
         """eq. 3.30: y = g_1 + N(g_1^T) g_2 + N([g_1^T; g_2^T]) g_3 + ..., highest priority
-        first; rows are gradients or effector Jacobians by each superior's mode."""
+        first; rows are gradients or effector Jacobians by each superior's mode. Returns the
+        output and None: lowering flattens nested lists, so a subject-to list is never a term
+        whose rows another term is projected off."""
         thr = self.settings.singular_value_threshold
-        total, rows = None, []
+        last = len(node.terms) - 1
+        total = rows = None
         for i, term in enumerate(node.terms):
             y, blocked = self.output(term, cycle, mask, records)
-            if total is None:
-                total = np.zeros_like(y)
-            c = project_out(np.vstack(rows), y, thr) if rows else y
-            if i > 0 and isinstance(term, PlanPrimitive):
-                p, rec = records[id(term)]
-                rec.gradient = norm(c)
-            total = total + c
-            rows.append(blocked)
-        return total, np.vstack(rows)
+            if rows is None:
+                total = y + 0.0  # 0 + y, as a sum started from zeros (-0.0 becomes 0.0)
+            else:
+                c = project_out(rows, y, thr)
+                if isinstance(term, PlanPrimitive):
+                    records[id(term)][1].gradient = norm(c)
+                total = total + c
+            if i < last:
+                rows = blocked if rows is None else np.concatenate((rows, blocked))
+        return total, None
 
 
 def joint_space_gradient(y: np.ndarray, j: np.ndarray, grad: np.ndarray, inverted: bool) -> np.ndarray:
