@@ -1,24 +1,36 @@
 """Per-cycle cost of compiled controllers next to a fair hand-written numpy + Pinocchio loop of
-the same control law, in the same process (a benchmark, not a timed test).
+the same control law, and against the compiled controller of a base commit (a benchmark, not a
+timed test).
 
-    .venv/bin/python benchmarks/runtime_bench.py
+    .venv/bin/python benchmarks/runtime_bench.py [--rounds 3] [--base 0e6ec6d]
 
 The hand-written loop is what a person would write for one law: it reads the joint positions
 and runs the kinematics (no load cells: the law uses no force), keeps the finger coupling S as
 a constant, and maps gradients by a solve-based damped least squares J^T (J J^T + lambda^2 I)^-1
 and projects by solving against the superior rows. Both sides run the same law with the same
 gains, damping and targets, and every run checks that they give the same command (to 1e-9).
-Timings are medians of interleaved blocks (compiled, hand-written, compiled, ...), so a shared
-machine's load falls on both alike; the physics step is excluded. ``pi_sgx|(r1, r23)`` is not
-here: its law (shared member forces, direction null spaces, a nested reference) has no
-hand-written counterpart yet.
+
+Each round runs this script twice in a fresh process, once on this checkout and once on the base
+commit (a ``git worktree`` under the temp folder, on ``PYTHONPATH``); within a process the
+compiled and hand-written loops alternate in blocks, so a shared machine's load falls on both
+alike. Printed per controller: the medians of CPU time per cycle (``time.process_time``, which
+other processes' load inflates less than wall time) and of wall time, the compiled/hand-written
+ratio, and this checkout's speed-up over the base. The physics step is excluded.
+``pi_sgx|(r1, r23)`` is not here: its law (shared member forces, direction null spaces, a
+nested reference, contacts touching) has no hand-written counterpart yet.
 """
 
 from __future__ import annotations
 
+import argparse
+import json
 import os
 import statistics
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -35,6 +47,8 @@ REACH = "phi_p|tau_p(r1)^sigma_p(r1)([0.5, -0.3, 0.9])"
 CHAIN = ("phi_k|tau_k(right_arm)^sigma_k(right_arm) <| phi_p|tau_p(r2)^sigma_p(r2)([0.45, -0.3, 0.9]) "
          "<| phi_p|tau_p(r1)^sigma_p(r1)([0.5, -0.3, 0.9])")
 N = 2000
+ROOT = Path(__file__).resolve().parent.parent
+BASE = "0e6ec6d"  # the commit before the control-loop work of issue 12
 
 
 def compiled(robot, text, settings):
@@ -116,38 +130,98 @@ def hand_chain(robot, s):
     return cycle
 
 
-def per_cycle_us(fn, n: int) -> float:
-    t = time.perf_counter()
+def per_cycle_us(fn, n: int) -> tuple[float, float]:
+    """CPU and wall time of one call of ``fn`` [us], over ``n`` calls."""
+    c, t = time.process_time(), time.perf_counter()
     for _ in range(n):
         fn()
-    return (time.perf_counter() - t) / n * 1e6
+    return (time.process_time() - c) / n * 1e6, (time.perf_counter() - t) / n * 1e6
 
 
-def compare(a_fn, b_fn, blocks: int = 7, n: int = N // 7) -> tuple[float, float]:
-    """Median per-cycle cost [us] of each, over interleaved blocks."""
+def compare(a_fn, b_fn, blocks: int = 7, n: int = N // 7) -> dict[str, list[tuple[float, float]]]:
+    """Per-cycle (CPU, wall) [us] of each, per interleaved block."""
     for _ in range(50):
         a_fn(), b_fn()
-    a, b = [], []
+    out: dict[str, list[tuple[float, float]]] = {"compiled": [], "hand": []}
     for _ in range(blocks):
-        a.append(per_cycle_us(a_fn, n))
-        b.append(per_cycle_us(b_fn, n))
-    return statistics.median(a), statistics.median(b)
+        out["compiled"].append(per_cycle_us(a_fn, n))
+        out["hand"].append(per_cycle_us(b_fn, n))
+    return out
 
 
-def main() -> None:
+CONTROLLERS = (("reach", REACH, hand_reach), ("three-level chain", CHAIN, hand_chain))
+
+
+def measure() -> dict:
+    """One process's blocks for every controller, with its commands."""
     s = Settings()
     sw = SceneWorld(Scene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready"}}))
     robot = Robot(sw, s)
-    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; medians of interleaved blocks")
-    for name, text, hand in (("reach", REACH, hand_reach), ("three-level chain", CHAIN, hand_chain)):
+    out = {}
+    for name, text, hand in CONTROLLERS:
         comp, fair = compiled(robot, text, s), hand(robot, s)
-        diff = float(np.max(np.abs(comp() - fair())))
+        command = comp()
+        diff = float(np.max(np.abs(command - fair())))
         if diff > 1e-9:
             raise SystemExit(f"{name}: compiled and hand-written commands differ by {diff:.3g}")
-        a, b = compare(comp, fair)
-        print(f"{name:18s} compiled {a:7.1f} us/cycle   hand-written {b:7.1f} us/cycle   ratio {a / b:.2f}"
-              f"   (same command: max |difference| {diff:.1e} rad/s)")
+        out[name] = {"blocks": compare(comp, fair), "diff": diff, "command": command.tolist()}
     sw.close()
+    return out
+
+
+def base_tree(commit: str) -> Path:
+    """A worktree of ``commit`` under the system's temp folder (made once)."""
+    path = Path(tempfile.gettempdir()) / f"cbl-bench-{commit}"
+    if not path.exists():
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(path), commit],
+                       check=True, capture_output=True)
+    return path
+
+
+def run_child(tree: Path) -> dict:
+    env = dict(os.environ, PYTHONPATH=str(tree))
+    proc = subprocess.run([sys.executable, str(Path(__file__).resolve()), "--child"], cwd=tree, env=env,
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise SystemExit(f"{tree}: exit {proc.returncode}\n{proc.stderr[-2000:]}")
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rounds", type=int, default=3, help="processes per side (default %(default)s)")
+    ap.add_argument("--base", default=BASE, help="base commit (default %(default)s)")
+    ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
+    a = ap.parse_args()
+    if a.child:
+        print(json.dumps(measure()))
+        return
+    sides = {"base": base_tree(a.base), "this": ROOT}
+    runs: dict[str, list[dict]] = {k: [] for k in sides}
+    for _ in range(a.rounds):
+        for side, tree in sides.items():
+            runs[side].append(run_child(tree))
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; {a.rounds} processes per side, "
+          f"medians of {7 * a.rounds} interleaved blocks of {N // 7} cycles; base {a.base}")
+    print(f"{'':18s} {'compiled':>17s} {'hand-written':>17s} {'ratio':>11s} {'base compiled':>17s} "
+          f"{'base ratio':>11s} {'speed-up':>11s}")
+    print(f"{'us/cycle':18s} {'CPU':>8s} {'wall':>8s} {'CPU':>8s} {'wall':>8s} {'CPU':>5s} {'wall':>5s} "
+          f"{'CPU':>8s} {'wall':>8s} {'CPU':>5s} {'wall':>5s} {'CPU':>5s} {'wall':>5s}")
+    for name, _, _ in CONTROLLERS:
+        med = {}
+        for side in sides:
+            for who in ("compiled", "hand"):
+                blocks = [b for r in runs[side] for b in r[name]["blocks"][who]]
+                med[side, who] = tuple(statistics.median(b[i] for b in blocks) for i in (0, 1))
+        (tc, tw), (hc, hw) = med["this", "compiled"], med["this", "hand"]
+        (bc, bw), (bhc, bhw) = med["base", "compiled"], med["base", "hand"]
+        diff = max(r[name]["diff"] for side in sides for r in runs[side])
+        drift = float(np.max(np.abs(np.array(runs["this"][0][name]["command"])
+                                    - np.array(runs["base"][0][name]["command"]))))
+        print(f"{name:18s} {tc:8.1f} {tw:8.1f} {hc:8.1f} {hw:8.1f} {tc / hc:5.2f} {tw / hw:5.2f} "
+              f"{bc:8.1f} {bw:8.1f} {bc / bhc:5.2f} {bw / bhw:5.2f} {bc / tc:4.2f}x {bw / tw:4.2f}x")
+        print(f"{'':18s} same command as the hand-written loop to {diff:.1e} rad/s; "
+              f"as the base's compiled controller to {drift:.1e} rad/s")
 
 
 if __name__ == "__main__":

@@ -46,8 +46,15 @@ class BoundSensor:
     kind: str
     text: str
 
+    def __post_init__(self):
+        object.__setattr__(self, "_key", ("sensor", self.text))
+
     def read(self, cycle) -> np.ndarray:
-        return _once_per_cycle(cycle, ("sensor", self.text), lambda: self.impl.read(cycle, self.resources))
+        """The value this cycle, read at most once per cycle (terms share sensors)."""
+        value = cycle.cache.get(self._key)
+        if value is None:
+            value = cycle.cache[self._key] = np.asarray(self.impl.read(cycle, self.resources), float)
+        return value
 
 
 @dataclass(frozen=True, eq=False)
@@ -60,16 +67,15 @@ class BoundEffector:
     output_kind: str
     text: str
 
+    def __post_init__(self):
+        object.__setattr__(self, "_key", ("effector", self.text))
+
     def jacobian(self, cycle) -> np.ndarray:
-        return _once_per_cycle(cycle, ("effector", self.text), lambda: self.impl.jacobian(cycle, self.resources))
-
-
-def _once_per_cycle(cycle, key, compute) -> np.ndarray:
-    """A transform's value, computed at most once per control cycle (terms share transforms)."""
-    value = cycle.cache.get(key)
-    if value is None:
-        value = cycle.cache[key] = np.asarray(compute(), float)
-    return value
+        """The Jacobian this cycle, computed at most once per cycle (terms share effectors)."""
+        value = cycle.cache.get(self._key)
+        if value is None:
+            value = cycle.cache[self._key] = np.asarray(self.impl.jacobian(cycle, self.resources), float)
+        return value
 
 
 @dataclass(frozen=True, eq=False)

@@ -10,6 +10,7 @@ from a cycle may be cached in ``cycle.cache`` under a key of the caller's choosi
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 
 import numpy as np
@@ -74,7 +75,7 @@ class Robot:
     def coupling(self) -> np.ndarray:
         """S (34 x 26) for the current clutch states, recomputed only when a clutch changes."""
         clutches = self.servo.clutches()
-        key = tuple((d, c.broken) for d, c in sorted(clutches.items()))
+        key = tuple(c.broken for c in clutches.values())  # the servo's fixed finger order
         if key != self._clutch_key:
             self._s = coupling_matrix(self.kin.joint_names, clutches, self.dofs, self.params)
             self._clutch_key = key
@@ -164,17 +165,22 @@ class Cycle:
     def __init__(self, robot: Robot, q: np.ndarray, readings: dict, time_s: float):
         self.robot = robot
         self.q = q
-        self.q_act = robot._readout @ q
         self.readings = readings
         self.time_s = time_s
         self.cache: dict = {}
+
+    @functools.cached_property
+    def q_act(self) -> np.ndarray:
+        return self.robot._readout @ self.q  # noqa: SLF001 - the robot's own readout
 
     @property
     def world(self):
         return self.robot.world
 
     def _fid(self, frame: str) -> int:
-        fids = self.robot.__dict__.setdefault("_fids", {})
+        fids = self.robot.__dict__.get("_fids")
+        if fids is None:
+            fids = self.robot._fids = {}
         fid = fids.get(frame)
         if fid is None:
             fid = fids[frame] = self.robot.kin.model.getFrameId(frame)
