@@ -96,15 +96,13 @@ def project_out(rows: np.ndarray, x: np.ndarray, threshold: float) -> np.ndarray
     """
     if rows.size == 0:
         return x
-    w, u = np.linalg.eigh(rows @ rows.T)  # ascending
-    top = float(w[-1])
-    floor = threshold * max(1.0, math.sqrt(top)) if top > 0 else threshold
-    if top <= floor * floor:
+    w, u = np.linalg.eigh(rows @ rows.T)
+    floor = threshold * max(1.0, math.sqrt(max(float(w[-1]), 0.0)))
+    keep = w > floor * floor
+    if not keep.any():
         return x
-    if float(w[0]) <= floor * floor:
-        keep = w > floor * floor
-        u, w = u[:, keep], w[keep]
-    return x - rows.T @ (u @ ((u.T @ (rows @ x)) / w))
+    u = u[:, keep]
+    return x - rows.T @ (u @ ((u.T @ (rows @ x)) / w[keep]))
 
 
 def skew(v: np.ndarray) -> np.ndarray:
