@@ -37,8 +37,12 @@ import numpy as np
 from cbl.compiler.api import check_source
 from cbl.robot.resources import ACTUATED_GROUPS, contact_frame
 from cbl.runtime.compose import Evaluator
+from cbl.runtime.execute import Executor
+from cbl.runtime.linalg import skew, tangent_basis
 from cbl.runtime.plan import PlanContext, lower
-from cbl.runtime.settings import Settings
+from cbl.runtime.preflight import preflight
+from cbl.runtime.program import Program
+from cbl.runtime.settings import Settings, load_settings
 from cbl.runtime.state import Robot
 from cbl.sim.scene_world import SceneWorld
 from cbl.world.scene import Scene
@@ -130,6 +134,116 @@ def hand_chain(robot, s):
     return cycle
 
 
+def grasp_state():
+    """The sliding grasp (``programs/sliding_grasp.cbl``, its settings) run to its end, where
+    its last step's ``pi_sgx|(r1, r23)`` has all three fingertips on the towel roll (at the
+    step's start r2 is still off it); the world is then left as it is (no physics step), so
+    every cycle sees the same contact state."""
+    path = Path.cwd() / "programs" / "sliding_grasp.cbl"
+    check = check_source(path.read_text(), str(path))
+    pre = preflight(check, str(path), None, default_robot="dexter")
+    settings = load_settings(path.with_suffix(".settings.json"))
+    program = Program(check, settings, pre.scene)
+    sw = SceneWorld(pre.scene, seed=0)
+    robot = Robot(sw, settings)
+    executor = Executor(robot, settings, program.objectives)
+    for ls in program.steps:
+        ls.run(executor)
+    readings = robot.sense().readings
+    if any(readings[c].estimate is None for c in ("r1", "r2", "r3")):
+        raise SystemExit("pi_sgx: a fingertip is off the roll at the end of the sliding grasp")
+    return sw, robot, settings, program.steps[-1].plan
+
+
+def compiled_plan(robot, plan, settings):
+    ev = Evaluator(settings)
+
+    def cycle():
+        return ev.output(plan, robot.sense(), None, {})[0]
+
+    return cycle
+
+
+def gains(plan) -> dict[str, float]:
+    """The gain of each potential in the lowered pi_sgx (the hand-written loop's constants)."""
+    found: dict[str, float] = {}
+
+    def walk(node):
+        for t in getattr(node, "terms", ()):
+            walk(t)
+        if hasattr(node, "gain"):
+            found.setdefault(node.potential.name, node.gain)
+            if node.reference is not None and hasattr(node.reference, "node"):
+                walk(node.reference.node)
+            for a in getattr(node.reference, "args", ()):
+                walk(a)
+
+    walk(plan)
+    return found
+
+
+def hand_sgx(robot, s, plan):
+    """pi_sgx|(r1, r23) = pi_s|(r1, r23)(pi_gx|(r1, r23)^(r1, r23)) (eq. 4.31) written out: the
+    load cells of r1, r2, r3 and the kinematics; r23 the average of r2 and r3 (eq. 4.32)."""
+    sense = HandSense(robot)
+    kin, world, cells = robot.kin, robot.world, robot.cells
+    pb, cid = world.pb, world.cid
+    tips = ("r1", "r2", "r3")
+    joints = [cells._joints[c] for c in tips]  # noqa: SLF001 - the load cells' joints
+    fids = [kin.model.getFrameId(contact_frame(c)) for c in tips]
+    k = gains(plan)
+    g_p, g_f, g_fr, g_mr = k["phi_p"], k["phi_f"], k["phi_fr"], k["phi_mr"]
+    stiff = robot.stiffness
+    kappa_f, horizon, damping = 1.0, s.nested_horizon_s, s.damping
+
+    def unit(v):
+        n = float(np.linalg.norm(v))
+        return v / n if n > 1e-9 else v
+
+    def cycle():
+        sense()
+        states = pb.getJointStates(world.robot_id, joints, physicsClientId=cid)
+        links = pb.getLinkStates(world.robot_id, joints, computeForwardKinematics=True, physicsClientId=cid)
+        rd = [cells._reading(c, st[2], ln[4], ln[5]) for c, st, ln in zip(tips, states, links)]  # noqa: SLF001
+        est = [r.estimate for r in rd]
+        # Contact points, normals, forces of the two virtual fingers r1 and r23 (all touching).
+        pts = [e.point_world for e in est]
+        nrm = [np.asarray(e.normal_world, float) for e in est]
+        force = [-(r.rotation @ r.force_n) for r in rd]
+        p1, p23 = pts[0], (0.5 * pts[1] + 0.5 * pts[2]) / 1.0
+        n1, n23 = nrm[0] / 1.0, unit((0.5 * nrm[1] + 0.5 * nrm[2]) / 1.0)
+        # pi_gx: phi_fr|tau_frx (highest) then phi_mr|tau_mrx, by the transpose (eq. 4.27-4.30).
+        t1, t23 = tangent_basis(unit(n1)), tangent_basis(unit(n23))
+        p1t, p23t = t1 @ t1.T, t23 @ t23.T
+        e_fr = -(n1 + n23)
+        y_fr = np.concatenate([-p1t.T @ (g_fr * e_fr), -p23t.T @ (g_fr * e_fr)])
+        c = (p1 + p23) / 2
+        e_mr = -(np.cross(p1 - c, n1) + np.cross(p23 - c, n23))
+        j_mr = np.hstack([-skew(unit(n1)) @ p1t, -skew(unit(n23)) @ p23t])
+        y_gx = y_fr + project(y_fr[None, :], j_mr.T @ (g_mr * e_mr))
+        # pi_s: phi_f|tau_f (highest, forces kappa_f sigma_n shared by the members) then phi_p.
+        J = [kin_jacobian(sense, f) for f in fids]
+        ref1, ref23 = kappa_f * n1, kappa_f * n23
+        y = (J[0] / stiff).T @ (g_f * (ref1 - force[0]))
+        rows = [unit(ref1) @ J[0]]
+        size = float(np.linalg.norm(ref23))
+        for m in (1, 2):  # each member pushes the virtual finger's force along its own normal
+            push = np.sign(float(ref23 @ n23)) * size * nrm[m]
+            y = y + (J[m] / stiff).T @ (g_f * (0.5 * push - force[m]))
+            rows.append(unit(push) @ J[m])
+        x = np.concatenate([kin.data.oMf[fids[0]].translation, 0.5 * kin.data.oMf[fids[1]].translation
+                            + 0.5 * kin.data.oMf[fids[2]].translation])
+        e_p = (x + horizon * y_gx) - x
+        j_p = np.vstack([J[0], 0.5 * J[1] + 0.5 * J[2]])
+        return y + project(np.vstack(rows), dls(j_p, g_p * e_p, damping))
+
+    return cycle
+
+
+def kin_jacobian(sense: HandSense, fid: int) -> np.ndarray:
+    return sense.jacobian(fid)
+
+
 def per_cycle_us(fn, n: int) -> tuple[float, float]:
     """CPU and wall time of one call of ``fn`` [us], over ``n`` calls."""
     c, t = time.process_time(), time.perf_counter()
@@ -150,6 +264,7 @@ def compare(a_fn, b_fn, blocks: int = 7, n: int = N // 7) -> dict[str, list[tupl
 
 
 CONTROLLERS = (("reach", REACH, hand_reach), ("three-level chain", CHAIN, hand_chain))
+SGX = "pi_sgx|(r1, r23)"
 
 
 def measure() -> dict:
@@ -158,13 +273,19 @@ def measure() -> dict:
     sw = SceneWorld(Scene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready"}}))
     robot = Robot(sw, s)
     out = {}
-    for name, text, hand in CONTROLLERS:
-        comp, fair = compiled(robot, text, s), hand(robot, s)
+
+    def run(name, comp, fair):
         command = comp()
         diff = float(np.max(np.abs(command - fair())))
         if diff > 1e-9:
             raise SystemExit(f"{name}: compiled and hand-written commands differ by {diff:.3g}")
         out[name] = {"blocks": compare(comp, fair), "diff": diff, "command": command.tolist()}
+
+    for name, text, hand in CONTROLLERS:
+        run(name, compiled(robot, text, s), hand(robot, s))
+    sw.close()
+    sw, robot, s, plan = grasp_state()
+    run(SGX, compiled_plan(robot, plan, s), hand_sgx(robot, s, plan))
     sw.close()
     return out
 
@@ -207,7 +328,7 @@ def main() -> None:
           f"{'base ratio':>11s} {'speed-up':>11s}")
     print(f"{'us/cycle':18s} {'CPU':>8s} {'wall':>8s} {'CPU':>8s} {'wall':>8s} {'CPU':>5s} {'wall':>5s} "
           f"{'CPU':>8s} {'wall':>8s} {'CPU':>5s} {'wall':>5s} {'CPU':>5s} {'wall':>5s}")
-    for name, _, _ in CONTROLLERS:
+    for name in [c[0] for c in CONTROLLERS] + [SGX]:
         med = {}
         for side in sides:
             for who in ("compiled", "hand"):

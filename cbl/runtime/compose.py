@@ -147,10 +147,12 @@ class Evaluator:
         ref = self.reference(p, cycle, x, records)
         e = p.potential.difference(ref, x)
         grad = p.potential.gradient(e, p.gain)
-        j = p.effector.jacobian(cycle)
-        if mask is not None and p.actuated:
-            j = j * mask
         shared = self.member_shares(p, cycle, mask, ref)
+        j = None  # a force shared among members, in the direction null space, needs no J
+        if shared is None or p.null_space == "task":
+            j = p.effector.jacobian(cycle)
+            if mask is not None and p.actuated:
+                j = j * mask
         if shared is not None:
             y = shared
         elif p.inverse == "transpose":
@@ -224,11 +226,11 @@ class Evaluator:
 
         if len(r.leaves) == 1 or item.size != 3:
             return item
-        size = float(np.linalg.norm(item))
+        size = norm(item)
         virtual = touching_average(cycle, r)[1]
         own = remembered_normal(cycle, name)
-        if size < 1e-9 or float(np.linalg.norm(own)) < 1e-9 or float(np.linalg.norm(virtual)) < 1e-9 \
-                or abs(float(item @ virtual)) < 0.99 * size * float(np.linalg.norm(virtual)):
+        if size < 1e-9 or norm(own) < 1e-9 or norm(virtual) < 1e-9 \
+                or abs(float(item @ virtual)) < 0.99 * size * norm(virtual):
             return item
         return np.sign(float(item @ virtual)) * size * own
 
@@ -248,11 +250,11 @@ class Evaluator:
         items = np.asarray(ref, float).reshape(-1, 3)
         rows = []
         for r, u, leaves in zip(eff.resources, items, blocks):
-            n = float(np.linalg.norm(u))
+            n = norm(u)
             if n > 1e-9:
                 for (name, _), j in zip(r.leaves, leaves):
                     v = self.member_item(cycle, r, name, u) if len(r.leaves) > 1 else u
-                    u_l = v / max(float(np.linalg.norm(v)), 1e-12)
+                    u_l = v / max(norm(v), 1e-12)
                     j = np.asarray(j, float)
                     if mask is not None and p.actuated:
                         j = j * mask
