@@ -337,12 +337,11 @@ def main() -> None:
         (tc, tw), (hc, hw) = med["this", "compiled"], med["this", "hand"]
         (bc, bw), (bhc, bhw) = med["base", "compiled"], med["base", "hand"]
         diff = max(r[name]["diff"] for side in sides for r in runs[side])
-        drift = float(np.max(np.abs(np.array(runs["this"][0][name]["command"])
-                                    - np.array(runs["base"][0][name]["command"]))))
+        base = "" if name == SGX else (  # each side's own end state of the sliding grasp: not comparable
+            "; as the base's compiled controller to " + f"{float(np.max(np.abs(np.array(runs['this'][0][name]['command']) - np.array(runs['base'][0][name]['command'])))):.1e} rad/s")
         print(f"{name:18s} {tc:8.1f} {tw:8.1f} {hc:8.1f} {hw:8.1f} {tc / hc:5.2f} {tw / hw:5.2f} "
               f"{bc:8.1f} {bw:8.1f} {bc / bhc:5.2f} {bw / bhw:5.2f} {bc / tc:4.2f}x {bw / tw:4.2f}x")
-        print(f"{'':18s} same command as the hand-written loop to {diff:.1e} rad/s; "
-              f"as the base's compiled controller to {drift:.1e} rad/s")
+        print(f"{'':18s} same command as the hand-written loop to {diff:.1e} rad/s{base}")
 
 
 if __name__ == "__main__":

@@ -79,7 +79,14 @@ class Evaluator:
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
         if p.reference is None:
-            return np.asarray(p.neutral, float) if p.neutral is not None else np.zeros_like(x)
+            if p.neutral is None:
+                return np.zeros_like(x)
+            v = self._constant.get(id(p))
+            if v is None:  # the middle of the joint ranges, the same every cycle
+                v = self._constant[id(p)] = np.asarray(p.neutral, float)
+                v.setflags(write=False)
+                self._keep.append(p)
+            return v
         v = self._ref(p.reference, cycle, p, x, records)
         if isinstance(v, (R.Candidates, R.Flat)):
             v = v.nearest(x, p.potential.difference)  # eq. 3.5: nearest member of the set

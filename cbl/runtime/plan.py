@@ -71,7 +71,14 @@ class BoundEffector:
         object.__setattr__(self, "_key", ("effector", self.text))
 
     def jacobian(self, cycle) -> np.ndarray:
-        """The Jacobian this cycle, computed at most once per cycle (terms share effectors)."""
+        """The Jacobian this cycle, computed at most once per cycle (terms share effectors), or
+        once for good if the effector's is constant."""
+        if self.impl.constant:
+            value = self.__dict__.get("_constant")
+            if value is None:
+                value = np.asarray(self.impl.jacobian(cycle, self.resources), float)
+                object.__setattr__(self, "_constant", value)
+            return value
         value = cycle.cache.get(self._key)
         if value is None:
             value = cycle.cache[self._key] = np.asarray(self.impl.jacobian(cycle, self.resources), float)

@@ -61,4 +61,6 @@ class EachSensor(Sensor):
         return sum(w * self.leaf(cycle, name) for name, w in r.leaves)
 
     def read(self, cycle, resources):
+        if len(resources) == 1:
+            return np.array(self.item(cycle, resources[0]), float)  # a copy, as concatenate makes
         return np.concatenate([self.item(cycle, r) for r in resources])
