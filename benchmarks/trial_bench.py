@@ -4,8 +4,9 @@ commit, measured A/B interleaved in the same run (a benchmark, not a timed test)
     .venv/bin/python benchmarks/trial_bench.py grasp --rounds 3 --trials 2
     .venv/bin/python benchmarks/trial_bench.py vision --rounds 3
 
-The base commit is checked out once with ``git worktree`` (default ``167fea0``, the commit before
-the speed work) and run with this venv's packages on ``PYTHONPATH``. Each round runs the base,
+The base commit is checked out once with ``git worktree`` (default ``0e6ec6d``, the commit before
+the control-loop work; ``--base 167fea0`` for the one before the servo, load-cell and vision work)
+and run with this venv's packages on ``PYTHONPATH``. Each round runs the base,
 then this checkout, so a shared machine's load falls on both alike. Printed: the median wall
 time per trial of each side (read from the commands' own per-trial lines), the median CPU time
 per trial (user + sys of the child, which load inflates less), the speed-ups, and whether the
@@ -25,7 +26,7 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-BASE = "167fea0"
+BASE = "0e6ec6d"  # the commit before the control-loop work
 GRASP = ["experiment", "grasp", "--object", "towel_roll", "--contacts", "2", "--max-tilt-deg", "60"]
 WALL = {"grasp": re.compile(r", ([0-9.]+) s wall$"), "vision": re.compile(r" \[([0-9.]+) s wall\]$")}
 TRIAL = {"grasp": re.compile(r"^trial \d+/\d+:"), "vision": re.compile(r"^\[\d+/\d+\]")}
