@@ -1,7 +1,9 @@
 """Convergence and state (section 3.4.2).
 
-Every objective (phi, sigma) with its reference is tracked every cycle, running or not: its
-error |e| and a gradient magnitude. While a running controller contains the objective, the
+Every objective (phi, sigma) with its reference is tracked, running or not: its error |e| and
+a gradient magnitude, every cycle while the step runs or watches it, else every
+``Settings.idle_objective_period_s`` and on the step's last cycle
+(:mod:`cbl.runtime.execute`). While a running controller contains the objective, the
 gradient is what the objective contributes to the controller's output (its projected gradient,
 eq. 3.30); otherwise, since "to determine controller convergence, it is not necessary to know
 the effector transform", it is the rate of change of the error |d|e|/dt|, compared with

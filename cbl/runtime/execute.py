@@ -8,7 +8,9 @@ Each control cycle (``Settings.control_period_s``):
 3. joint limits: a DOF the displacement would push past its limit is locked (its column removed
    from every Jacobian) and the plan is evaluated again, so the other DOFs make up for it;
    whatever remains is clipped, so a command never leaves the limits;
-4. update every objective's track (state bits cover objectives no longer running, eq. 3.39);
+4. update the tracks of the objectives the step runs or watches (``until``, ``while``); those of
+   the others (state bits cover objectives no longer running, eq. 3.39) every
+   ``Settings.idle_objective_period_s`` and on the step's last cycle;
 5. stop when one of the step's end conditions (:mod:`cbl.runtime.endings`, one per clause,
    checked in order) ends it, else command and step.
 
@@ -58,6 +60,12 @@ def plan_primitives(node) -> list[PlanPrimitive]:
 
     walk(node)
     return out
+
+
+def idle_every(settings) -> int:
+    """Control cycles from one update of the idle objectives (neither run nor watched by the
+    step) to the next, ``Settings.idle_objective_period_s`` in cycles; 1 is every cycle."""
+    return max(1, round(settings.idle_objective_period_s / settings.control_period_s))
 
 
 @dataclass
@@ -140,7 +148,8 @@ class Executor:
         probe_records: dict = {}
         settle = self.settings.settling_window_s
         for track, probe in zip(self.tracks, self.probes):
-            if not (idle if not track.running and track.ident not in watched else busy):
+            is_idle = not track.running and track.ident not in watched
+            if not (idle if is_idle else busy):
                 continue
             rec = by_ident.get(track.ident) if track.running else None
             if rec is not None:
@@ -194,7 +203,7 @@ class Executor:
 
         self._last_controller = controller
         watched = frozenset((until or []) + (holding or [])) | self.every_cycle
-        every = max(1, round(s.idle_objective_period_s / s.control_period_s))
+        every = idle_every(s)
         latched = robot.world.watchdog.fault
         if latched is not None:  # a blow-up in an earlier step: nothing here can run
             return StepOutcome(Status.PHYSICS_FAULT, False, 0, 0.0, 0.0, _fault_text(latched), latched)

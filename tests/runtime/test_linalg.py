@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cbl.runtime.linalg import damped_pinv, null_space_projector, project_out
+from cbl.runtime.linalg import damped_pinv, damped_solve, null_space_projector, project_out, row_space
 
 
 def compose(gradients: list[np.ndarray], threshold: float = 1e-9) -> np.ndarray:
@@ -62,3 +62,30 @@ def test_damped_pinv_approaches_the_pseudo_inverse_and_stays_bounded_at_singular
     assert np.allclose(damped_pinv(j, 0.0, 1e-12), np.linalg.pinv(j))
     singular = np.array([[1.0, 0.0], [0.0, 1e-8]])
     assert np.abs(damped_pinv(singular, 0.02, 1e-12)).max() < 30
+
+
+def test_damped_solve_is_the_damped_pseudo_inverse_applied():
+    """J^T (J J^T + lambda^2 I)^-1 g equals the SVD form V diag(s / (s^2 + lambda^2)) U^T g when no
+    singular value is under the threshold, and is that form itself without damping."""
+    rng = np.random.default_rng(13)
+    for _ in range(50):
+        k, n = int(rng.integers(1, 10)), int(rng.integers(10, 27))
+        j, g = rng.normal(size=(k, n)), rng.normal(size=k)
+        assert np.allclose(damped_solve(j, g, 0.02, 1e-12), damped_pinv(j, 0.02, 1e-12) @ g, atol=1e-12)
+        assert np.allclose(damped_solve(j, g, 0.0, 1e-9), np.linalg.pinv(j) @ g, atol=1e-9)
+
+
+def test_project_out_removes_the_row_space_that_the_svd_keeps():
+    """project_out (eigenvalues of R R^T) equals x - V V^T x over the SVD's row space, also for
+    rows that are dependent, zero or under the threshold."""
+    rng = np.random.default_rng(17)
+    for i in range(60):
+        k, n = int(rng.integers(1, 7)), 26
+        rows = rng.normal(size=(k, n))
+        if i % 3 == 1 and k > 1:
+            rows[-1] = rows[0] * 2.0  # dependent rows
+        if i % 3 == 2:
+            rows[0] = 1e-7 * rng.normal(size=n) if k == 1 else 0.0  # under the threshold / zero
+        x = rng.normal(size=n)
+        v = row_space(rows, 1e-5)
+        assert np.allclose(project_out(rows, x, 1e-5), x - v @ (v.T @ x), atol=1e-9)
