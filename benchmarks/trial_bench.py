@@ -28,8 +28,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 BASE = "0e6ec6d"  # the commit before the control-loop work
 GRASP = ["experiment", "grasp", "--object", "towel_roll", "--contacts", "2", "--max-tilt-deg", "60"]
-WALL = {"grasp": re.compile(r", ([0-9.]+) s wall$"), "vision": re.compile(r" \[([0-9.]+) s wall\]$")}
-TRIAL = {"grasp": re.compile(r"^trial \d+/\d+:"), "vision": re.compile(r"^\[\d+/\d+\]")}
+# The runner's line per finished trial (output not a terminal), e.g. "[3/30] trial 2: ..., 4.1 s
+# wall (13s elapsed, ETA 1m30s)" and "[1/10] trial 0000, roll at ...: ... [11 s wall] (11s elapsed)".
+WALL = {"grasp": re.compile(r", ([0-9.]+) s wall( \(.*\))?$"), "vision": re.compile(r" \[([0-9.]+) s wall\]( \(.*\))?$")}
+TRIAL = {"grasp": re.compile(r"^\[\d+/\d+\] trial \d+:"), "vision": re.compile(r"^\[\d+/\d+\] trial ")}
 
 
 def base_tree(commit: str) -> Path:
@@ -51,6 +53,8 @@ def run_once(tree: Path, kind: str, args: list[str], out: Path) -> tuple[list[fl
     if proc.returncode != 0:
         raise SystemExit(f"{tree}: exit {proc.returncode}\n{proc.stderr[-2000:]}")
     lines = [ln.strip() for ln in (proc.stdout + proc.stderr).splitlines() if TRIAL[kind].match(ln.strip())]
+    if not lines:
+        raise SystemExit(f"{tree}: no per-trial lines in the output\n{(proc.stdout + proc.stderr)[-2000:]}")
     walls = [float(WALL[kind].search(ln).group(1)) for ln in lines]
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return walls, cpu, [WALL[kind].sub("", ln) for ln in lines]
