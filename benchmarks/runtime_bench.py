@@ -5,8 +5,8 @@ timed test).
     .venv/bin/python benchmarks/runtime_bench.py [--rounds 3] [--base 0e6ec6d]
 
 The hand-written loop is what a person would write for one law: it reads the joint positions
-and runs the kinematics (no load cells: the law uses no force), keeps the finger coupling S as
-a constant, and maps gradients by a solve-based damped least squares J^T (J J^T + lambda^2 I)^-1
+and runs the kinematics (and only the load cells the law uses: none for the reach and the
+chain), keeps the finger coupling S as a constant, and maps gradients by a solve-based damped least squares J^T (J J^T + lambda^2 I)^-1
 and projects by solving against the superior rows. Both sides run the same law with the same
 gains, damping and targets, and every run checks that they give the same command (to 1e-9).
 
@@ -16,8 +16,9 @@ compiled and hand-written loops alternate in blocks, so a shared machine's load 
 alike. Printed per controller: the medians of CPU time per cycle (``time.process_time``, which
 other processes' load inflates less than wall time) and of wall time, the compiled/hand-written
 ratio, and this checkout's speed-up over the base. The physics step is excluded.
-``pi_sgx|(r1, r23)`` is not here: its law (shared member forces, direction null spaces, a
-nested reference, contacts touching) has no hand-written counterpart yet.
+``pi_sgx|(r1, r23)`` (eq. 4.31: shared member forces, direction null spaces, a nested grasp
+reference) runs on the sliding grasp's final contact state, its hand-written loop reading the
+three load cells it uses.
 """
 
 from __future__ import annotations
@@ -210,8 +211,8 @@ def hand_sgx(robot, s, plan):
         pts = [e.point_world for e in est]
         nrm = [np.asarray(e.normal_world, float) for e in est]
         force = [-(r.rotation @ r.force_n) for r in rd]
-        p1, p23 = pts[0], (0.5 * pts[1] + 0.5 * pts[2]) / 1.0
-        n1, n23 = nrm[0] / 1.0, unit((0.5 * nrm[1] + 0.5 * nrm[2]) / 1.0)
+        p1, p23 = pts[0], 0.5 * pts[1] + 0.5 * pts[2]
+        n1, n23 = nrm[0], unit(0.5 * nrm[1] + 0.5 * nrm[2])
         # pi_gx: phi_fr|tau_frx (highest) then phi_mr|tau_mrx, by the transpose (eq. 4.27-4.30).
         t1, t23 = tangent_basis(unit(n1)), tangent_basis(unit(n23))
         p1t, p23t = t1 @ t1.T, t23 @ t23.T
@@ -222,7 +223,7 @@ def hand_sgx(robot, s, plan):
         j_mr = np.hstack([-skew(unit(n1)) @ p1t, -skew(unit(n23)) @ p23t])
         y_gx = y_fr + project(y_fr[None, :], j_mr.T @ (g_mr * e_mr))
         # pi_s: phi_f|tau_f (highest, forces kappa_f sigma_n shared by the members) then phi_p.
-        J = [kin_jacobian(sense, f) for f in fids]
+        J = [sense.jacobian(f) for f in fids]
         ref1, ref23 = kappa_f * n1, kappa_f * n23
         y = (J[0] / stiff).T @ (g_f * (ref1 - force[0]))
         rows = [unit(ref1) @ J[0]]
@@ -238,10 +239,6 @@ def hand_sgx(robot, s, plan):
         return y + project(np.vstack(rows), dls(j_p, g_p * e_p, damping))
 
     return cycle
-
-
-def kin_jacobian(sense: HandSense, fid: int) -> np.ndarray:
-    return sense.jacobian(fid)
 
 
 def per_cycle_us(fn, n: int) -> tuple[float, float]:
@@ -337,8 +334,10 @@ def main() -> None:
         (tc, tw), (hc, hw) = med["this", "compiled"], med["this", "hand"]
         (bc, bw), (bhc, bhw) = med["base", "compiled"], med["base", "hand"]
         diff = max(r[name]["diff"] for side in sides for r in runs[side])
-        base = "" if name == SGX else (  # each side's own end state of the sliding grasp: not comparable
-            "; as the base's compiled controller to " + f"{float(np.max(np.abs(np.array(runs['this'][0][name]['command']) - np.array(runs['base'][0][name]['command'])))):.1e} rad/s")
+        base = ""
+        if name != SGX:  # pi_sgx runs on each side's own end state of the sliding grasp
+            this_cmd, base_cmd = (np.array(runs[side][0][name]["command"]) for side in ("this", "base"))
+            base = f"; as the base's compiled controller to {float(np.max(np.abs(this_cmd - base_cmd))):.1e} rad/s"
         print(f"{name:18s} {tc:8.1f} {tw:8.1f} {hc:8.1f} {hw:8.1f} {tc / hc:5.2f} {tw / hw:5.2f} "
               f"{bc:8.1f} {bw:8.1f} {bc / bhc:5.2f} {bw / bhw:5.2f} {bc / tc:4.2f}x {bw / tw:4.2f}x")
         print(f"{'':18s} same command as the hand-written loop to {diff:.1e} rad/s{base}")
