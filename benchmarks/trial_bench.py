@@ -4,8 +4,9 @@ commit, measured A/B interleaved in the same run (a benchmark, not a timed test)
     .venv/bin/python benchmarks/trial_bench.py grasp --rounds 3 --trials 2
     .venv/bin/python benchmarks/trial_bench.py vision --rounds 3
 
-The base commit is checked out once with ``git worktree`` (default ``167fea0``, the commit before
-the speed work) and run with this venv's packages on ``PYTHONPATH``. Each round runs the base,
+The base commit is checked out once with ``git worktree`` (default ``0e6ec6d``, the commit before
+the control-loop work; ``--base 167fea0`` for the one before the servo, load-cell and vision work)
+and run with this venv's packages on ``PYTHONPATH``. Each round runs the base,
 then this checkout, so a shared machine's load falls on both alike. Printed: the median wall
 time per trial of each side (read from the commands' own per-trial lines), the median CPU time
 per trial (user + sys of the child, which load inflates less), the speed-ups, and whether the
@@ -25,10 +26,12 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-BASE = "167fea0"
+BASE = "0e6ec6d"  # the commit before the control-loop work
 GRASP = ["experiment", "grasp", "--object", "towel_roll", "--contacts", "2", "--max-tilt-deg", "60"]
-WALL = {"grasp": re.compile(r", ([0-9.]+) s wall$"), "vision": re.compile(r" \[([0-9.]+) s wall\]$")}
-TRIAL = {"grasp": re.compile(r"^trial \d+/\d+:"), "vision": re.compile(r"^\[\d+/\d+\]")}
+# The runner's line per finished trial (output not a terminal), e.g. "[3/30] trial 2: ..., 4.1 s
+# wall (13s elapsed, ETA 1m30s)" and "[1/10] trial 0000, roll at ...: ... [11 s wall] (11s elapsed)".
+WALL = {"grasp": re.compile(r", ([0-9.]+) s wall( \(.*\))?$"), "vision": re.compile(r" \[([0-9.]+) s wall\]( \(.*\))?$")}
+TRIAL = {"grasp": re.compile(r"^\[\d+/\d+\] trial \d+:"), "vision": re.compile(r"^\[\d+/\d+\] trial ")}
 
 
 def base_tree(commit: str) -> Path:
@@ -50,6 +53,8 @@ def run_once(tree: Path, kind: str, args: list[str], out: Path) -> tuple[list[fl
     if proc.returncode != 0:
         raise SystemExit(f"{tree}: exit {proc.returncode}\n{proc.stderr[-2000:]}")
     lines = [ln.strip() for ln in (proc.stdout + proc.stderr).splitlines() if TRIAL[kind].match(ln.strip())]
+    if not lines:
+        raise SystemExit(f"{tree}: no per-trial lines in the output\n{(proc.stdout + proc.stderr)[-2000:]}")
     walls = [float(WALL[kind].search(ln).group(1)) for ln in lines]
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     return walls, cpu, [WALL[kind].sub("", ln) for ln in lines]

@@ -40,13 +40,14 @@ subordinates); ``cbl run --null-space`` sets the former.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from cbl.errors import RuntimeFailure
 from cbl.runtime import references as R
-from cbl.runtime.linalg import damped_pinv, norm, project_out
+from cbl.runtime.linalg import damped_solve, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 from cbl.runtime.sensors.contact import remembered_normal, touching_average
 
@@ -73,11 +74,20 @@ class Evaluator:
 
     def __init__(self, settings):
         self.settings = settings
+        self._constant: dict = {}  # per-plan constants: constant references, constant Jacobians' inverses
+        self._keep: list = []  # the nodes keyed by id() in _constant, kept alive
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
         if p.reference is None:
-            return np.asarray(p.neutral, float) if p.neutral is not None else np.zeros_like(x)
+            if p.neutral is None:
+                return np.zeros_like(x)
+            v = self._constant.get(id(p))
+            if v is None:  # the middle of the joint ranges, the same every cycle
+                v = self._constant[id(p)] = np.asarray(p.neutral, float)
+                v.setflags(write=False)
+                self._keep.append(p)
+            return v
         v = self._ref(p.reference, cycle, p, x, records)
         if isinstance(v, (R.Candidates, R.Flat)):
             v = v.nearest(x, p.potential.difference)  # eq. 3.5: nearest member of the set
@@ -86,7 +96,12 @@ class Evaluator:
 
     def _ref(self, node, cycle, p, x, records):
         if isinstance(node, R.RefConst):
-            return np.asarray(node.value, float)
+            v = self._constant.get(id(node))
+            if v is None:  # the plan keeps its nodes, so id() names this one for the plan's life
+                v = self._constant[id(node)] = np.asarray(node.value, float)
+                v.setflags(write=False)
+                self._keep.append(node)
+            return v
         if isinstance(node, R.RefSensor):
             return node.sensor.read(cycle)
         if isinstance(node, R.RefController):  # eq. 3.29
@@ -140,28 +155,42 @@ class Evaluator:
         ref = self.reference(p, cycle, x, records)
         e = p.potential.difference(ref, x)
         grad = p.potential.gradient(e, p.gain)
-        j = p.effector.jacobian(cycle)
-        if mask is not None and p.actuated:
-            j = j * mask
         shared = self.member_shares(p, cycle, mask, ref)
+        j = None  # a force shared among members, in the direction null space, needs no J
+        if shared is None or p.null_space == "task":
+            j = p.effector.jacobian(cycle)
+            if mask is not None and p.actuated:
+                j = j * mask
         if shared is not None:
             y = shared
         elif p.inverse == "transpose":
             y = j.T @ grad
+        elif p.effector.impl.constant and (mask is None or not p.actuated):
+            y = self.constant_inverse(p, j) @ grad
         else:
             s = self.settings
-            y = damped_pinv(j, s.damping, s.singular_value_threshold) @ grad
-        if not np.all(np.isfinite(y)):
+            y = damped_solve(j, grad, s.damping, s.singular_value_threshold)
+        n = norm(y)
+        if not math.isfinite(n):  # |y| is NaN or infinite exactly when some entry is
             raise RuntimeFailure(f"controller {p.text} produced a non-finite gradient (objective "
                                  f"{p.ident})", p.span, code="non-finite",
                                  hint="a sensor returned NaN or a reference is degenerate")
-        n = norm(y)
         records[id(p)] = (p, Record(self._magnitude(p, cycle, e), n, n))
         if p.null_space == "direction":
             return y, self.direction_rows(p, cycle, mask, ref)
         if p.null_space == "gradient":
             return y, joint_space_gradient(y, j, grad, shared is None and p.inverse != "transpose")
         return y, j
+
+    def constant_inverse(self, p: PlanPrimitive, j: np.ndarray) -> np.ndarray:
+        """J^# of an effector whose Jacobian never changes (a joint selection), computed once:
+        J^T (J J^T + lambda^2 I)^-1 (eq. 3.9), the matrix form of :func:`damped_solve`."""
+        key = ("inverse", p.effector.text)
+        inv = self._constant.get(key)
+        if inv is None:
+            s = self.settings
+            inv = self._constant[key] = damped_solve(j, np.eye(j.shape[0]), s.damping, s.singular_value_threshold)
+        return inv
 
     def member_shares(self, p: PlanPrimitive, cycle, mask, ref: np.ndarray):
         """A force term on a virtual contact, mapped by the transpose, gives each physical
@@ -202,11 +231,11 @@ class Evaluator:
         contact, and once off the surface it was pushed along r2's normal, past the roll."""
         if len(r.leaves) == 1 or item.size != 3:
             return item
-        size = float(np.linalg.norm(item))
+        size = norm(item)
         virtual = touching_average(cycle, r)[1]
         own = remembered_normal(cycle, name)
-        if size < 1e-9 or float(np.linalg.norm(own)) < 1e-9 or float(np.linalg.norm(virtual)) < 1e-9 \
-                or abs(float(item @ virtual)) < 0.99 * size * float(np.linalg.norm(virtual)):
+        if size < 1e-9 or norm(own) < 1e-9 or norm(virtual) < 1e-9 \
+                or abs(float(item @ virtual)) < 0.99 * size * norm(virtual):
             return item
         return np.sign(float(item @ virtual)) * size * own
 
@@ -226,11 +255,11 @@ class Evaluator:
         items = np.asarray(ref, float).reshape(-1, 3)
         rows = []
         for r, u, leaves in zip(eff.resources, items, blocks):
-            n = float(np.linalg.norm(u))
+            n = norm(u)
             if n > 1e-9:
                 for (name, _), j in zip(r.leaves, leaves):
                     v = self.member_item(cycle, r, name, u) if len(r.leaves) > 1 else u
-                    u_l = v / max(float(np.linalg.norm(v)), 1e-12)
+                    u_l = v / max(norm(v), 1e-12)
                     j = np.asarray(j, float)
                     if mask is not None and p.actuated:
                         j = j * mask
@@ -245,20 +274,24 @@ class Evaluator:
 
     def subject_to(self, node: PlanSubjectTo, cycle, mask, records: dict):
         """eq. 3.30: y = g_1 + N(g_1^T) g_2 + N([g_1^T; g_2^T]) g_3 + ..., highest priority
-        first; rows are gradients or effector Jacobians by each superior's mode."""
+        first; rows are gradients or effector Jacobians by each superior's mode. Returns the
+        output and None: lowering flattens nested lists, so a subject-to list is never a term
+        whose rows another term is projected off."""
         thr = self.settings.singular_value_threshold
-        total, rows = None, []
+        last = len(node.terms) - 1
+        total = rows = None
         for i, term in enumerate(node.terms):
             y, blocked = self.output(term, cycle, mask, records)
-            if total is None:
-                total = np.zeros_like(y)
-            c = project_out(np.vstack(rows), y, thr) if rows else y
-            if i > 0 and isinstance(term, PlanPrimitive):
-                p, rec = records[id(term)]
-                rec.gradient = norm(c)
-            total = total + c
-            rows.append(blocked)
-        return total, np.vstack(rows)
+            if rows is None:
+                total = y + 0.0  # 0 + y, as a sum started from zeros (-0.0 becomes 0.0)
+            else:
+                c = project_out(rows, y, thr)
+                if isinstance(term, PlanPrimitive):
+                    records[id(term)][1].gradient = norm(c)
+                total = total + c
+            if i < last:
+                rows = blocked if rows is None else np.concatenate((rows, blocked))
+        return total, None
 
 
 def joint_space_gradient(y: np.ndarray, j: np.ndarray, grad: np.ndarray, inverted: bool) -> np.ndarray:

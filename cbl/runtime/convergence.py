@@ -1,7 +1,9 @@
 """Convergence and state (section 3.4.2).
 
-Every objective (phi, sigma) with its reference is tracked every cycle, running or not: its
-error |e| and a gradient magnitude. While a running controller contains the objective, the
+Every objective (phi, sigma) with its reference is tracked, running or not: its error |e| and
+a gradient magnitude, every cycle while the step runs or watches it, else every
+``Settings.idle_objective_period_s`` and on the step's last cycle
+(:mod:`cbl.runtime.execute`). While a running controller contains the objective, the
 gradient is what the objective contributes to the controller's output (its projected gradient,
 eq. 3.30); otherwise, since "to determine controller convergence, it is not necessary to know
 the effector transform", it is the rate of change of the error |d|e|/dt|, compared with
@@ -33,9 +35,11 @@ def window_slope(times: list[float], errors: list[float], since: float) -> float
     e = np.asarray(errors[i:], float)
     if t.size < 2:
         return float("inf")
-    t = t - t.mean()
+    # x.mean() is add.reduce(x) / x.size; written out, it skips numpy's mean wrapper (a cost per
+    # watched objective per cycle) and gives the same bits.
+    t = t - float(np.add.reduce(t)) / t.size
     den = float(t @ t)
-    return abs(float(t @ (e - e.mean())) / den) if den > 0 else float("inf")
+    return abs(float(t @ (e - float(np.add.reduce(e)) / e.size)) / den) if den > 0 else float("inf")
 
 
 @dataclass

@@ -8,7 +8,9 @@ Each control cycle (``Settings.control_period_s``):
 3. joint limits: a DOF the displacement would push past its limit is locked (its column removed
    from every Jacobian) and the plan is evaluated again, so the other DOFs make up for it;
    whatever remains is clipped, so a command never leaves the limits;
-4. update every objective's track (state bits cover objectives no longer running, eq. 3.39);
+4. update the tracks of the objectives the step runs or watches (``until``, ``while``); those of
+   the others (state bits cover objectives no longer running, eq. 3.39) every
+   ``Settings.idle_objective_period_s`` and on the step's last cycle;
 5. stop when one of the step's end conditions (:mod:`cbl.runtime.endings`, one per clause,
    checked in order) ends it, else command and step.
 
@@ -60,6 +62,12 @@ def plan_primitives(node) -> list[PlanPrimitive]:
     return out
 
 
+def idle_every(settings) -> int:
+    """Control cycles from one update of the idle objectives (neither run nor watched by the
+    step) to the next, ``Settings.idle_objective_period_s`` in cycles; 1 is every cycle."""
+    return max(1, round(settings.idle_objective_period_s / settings.control_period_s))
+
+
 @dataclass
 class StepOutcome:
     """How a step ended."""
@@ -89,6 +97,7 @@ class Executor:
         self.probes = [p for _, p in probes]
         self.tracks = [Track(p.ident, name, p.low_error, settings.tolerance(p.domain)) for name, p in probes]
         self.cycle_cost_s: list[float] = []
+        self.every_cycle: frozenset[str] = frozenset()  # idents a harness reads every cycle
         self._last_controller: tuple | None = None  # what the previous step ran (see run_step)
 
     def _blocked(self, node, cycle, mine) -> list[str]:
@@ -117,7 +126,8 @@ class Executor:
         step = np.zeros(robot.n)
         for _ in range(4):
             records.clear()
-            y, _ = self.evaluator.output(node, cycle, mask, records)
+            # No mask until a DOF is locked: J * 1 is J, so the first pass skips the products.
+            y, _ = self.evaluator.output(node, cycle, mask if (mask == 0).any() else None, records)
             step = y * dt
             biggest = float(np.max(np.abs(step))) if step.size else 0.0
             if biggest > s.max_joint_speed_rad_s * dt:
@@ -129,12 +139,18 @@ class Executor:
             mask[out] = 0.0
         return np.clip(targets + step, robot.lower, robot.upper) - targets
 
-    def observe(self, cycle, records: dict) -> None:
-        """Update every objective's track from this cycle's records (or a probe)."""
+    def observe(self, cycle, records: dict, idle: bool = True, watched: frozenset = frozenset(),
+                busy: bool = True) -> None:
+        """Update the objectives' tracks from this cycle's records (or a probe): with ``busy``
+        those the step runs or watches (``watched``: its ``until`` and ``while`` objectives),
+        with ``idle`` the others (see ``Settings.idle_objective_period_s``)."""
         by_ident = {p.ident: rec for p, rec in records.values()}
         probe_records: dict = {}
         settle = self.settings.settling_window_s
         for track, probe in zip(self.tracks, self.probes):
+            is_idle = not track.running and track.ident not in watched
+            if not (idle if is_idle else busy):
+                continue
             rec = by_ident.get(track.ident) if track.running else None
             if rec is not None:
                 track.update(cycle.time_s, rec.error, rec.gradient, settle)
@@ -186,6 +202,8 @@ class Executor:
                                time.perf_counter() - wall0, ending.message)
 
         self._last_controller = controller
+        watched = frozenset((until or []) + (holding or [])) | self.every_cycle
+        every = idle_every(s)
         latched = robot.world.watchdog.fault
         if latched is not None:  # a blow-up in an earlier step: nothing here can run
             return StepOutcome(Status.PHYSICS_FAULT, False, 0, 0.0, 0.0, _fault_text(latched), latched)
@@ -195,13 +213,17 @@ class Executor:
             records: dict = {}
             ramp = min(1.0, (robot.time_s - t0 + s.control_period_s) / ramp_s) if ramp_s > 0 else 1.0
             dq = self.joint_command(node, cycle, records, ramp)
-            self.observe(cycle, records)
+            idle = cycles % every == 0
+            self.observe(cycle, records, idle, watched)
             self.cycle_cost_s.append(time.perf_counter() - c0)
             cycles += 1
+            # The end conditions read only running and watched objectives.
             ending = first_ending(conditions, Cycle(robot.time_s - t0, all(t.converged for t in mine)))
             if ending is None and interrupted is not None and interrupted():
                 ending = Ending(Status.INTERRUPTED, "interrupted (Ctrl-C)")
             if ending is not None:
+                if not idle:  # the idle objectives as the step leaves them
+                    self.observe(cycle, records, True, watched, busy=False)
                 return outcome(ending)
             robot.command(dq)
             try:

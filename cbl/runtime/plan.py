@@ -52,10 +52,16 @@ class BoundSensor:
     text: str
     inputs: tuple["BoundSensor", ...] = ()  # the argument sensors of a sensor over sensors (eq. 7.2)
 
+    def __post_init__(self):
+        object.__setattr__(self, "_key", ("sensor", self.text))
+
     def read(self, cycle) -> np.ndarray:
-        if self.inputs:
-            return _once_per_cycle(cycle, ("sensor", self.text), lambda: self.impl.combine(cycle, self.inputs))
-        return _once_per_cycle(cycle, ("sensor", self.text), lambda: self.impl.read(cycle, self.resources))
+        """The value this cycle, read at most once per cycle (terms share sensors)."""
+        value = cycle.cache.get(self._key)
+        if value is None:
+            raw = self.impl.combine(cycle, self.inputs) if self.inputs else self.impl.read(cycle, self.resources)
+            value = cycle.cache[self._key] = np.asarray(raw, float)
+        return value
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,16 +74,22 @@ class BoundEffector:
     output_kind: str
     text: str
 
+    def __post_init__(self):
+        object.__setattr__(self, "_key", ("effector", self.text))
+
     def jacobian(self, cycle) -> np.ndarray:
-        return _once_per_cycle(cycle, ("effector", self.text), lambda: self.impl.jacobian(cycle, self.resources))
-
-
-def _once_per_cycle(cycle, key, compute) -> np.ndarray:
-    """A transform's value, computed at most once per control cycle (terms share transforms)."""
-    value = cycle.cache.get(key)
-    if value is None:
-        value = cycle.cache[key] = np.asarray(compute(), float)
-    return value
+        """The Jacobian this cycle, computed at most once per cycle (terms share effectors), or
+        once for good if the effector's is constant."""
+        if self.impl.constant:
+            value = self.__dict__.get("_constant")
+            if value is None:
+                value = np.asarray(self.impl.jacobian(cycle, self.resources), float)
+                object.__setattr__(self, "_constant", value)
+            return value
+        value = cycle.cache.get(self._key)
+        if value is None:
+            value = cycle.cache[self._key] = np.asarray(self.impl.jacobian(cycle, self.resources), float)
+        return value
 
 
 @dataclass(frozen=True, eq=False)
