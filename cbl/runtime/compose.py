@@ -48,6 +48,7 @@ from cbl.errors import RuntimeFailure
 from cbl.runtime import references as R
 from cbl.runtime.linalg import damped_pinv, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
+from cbl.runtime.sensors.residual import touching_average
 
 
 @dataclass
@@ -72,6 +73,7 @@ class Evaluator:
 
     def __init__(self, settings):
         self.settings = settings
+        self._held: dict[int, tuple[float, dict]] = {}  # see held_unit
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -93,7 +95,8 @@ class Evaluator:
             return p.potential.retract(x, self.settings.nested_horizon_s * y)
         if isinstance(node, R.RefOp):
             floor = R.unit_floor(node.args[0], self.settings) if node.op == "unit" else 1e-12
-            return R.apply_op(node.op, [self._ref(a, cycle, p, x, records) for a in node.args], floor)
+            v = R.apply_op(node.op, [self._ref(a, cycle, p, x, records) for a in node.args], floor)
+            return self.held_unit(p, node, cycle, v) if floor > 1e-12 and isinstance(v, np.ndarray) else v
         if isinstance(node, R.RefSet):
             members: list[np.ndarray] = []
             for m in node.members:
@@ -236,8 +239,42 @@ class Evaluator:
                     j = np.asarray(j, float)
                     if mask is not None and p.actuated:
                         j = j * mask
-                    rows.append(u_l @ j)
+                    rows.append(j if id(p) in self._held else u_l @ j)
         return np.vstack(rows) if rows else np.zeros((1, cycle.robot.n))
+
+    def held_unit(self, p: PlanPrimitive, node: R.RefOp, cycle, v: np.ndarray) -> np.ndarray:
+        """``unit(sigma_f(M))`` (eq. 5.13's guarded move) for a term that runs on: an item whose
+        load cell reads under the contact threshold takes the located contact normal it last had
+        above it, since the term started; none if it has not touched.
+
+        A tip that strikes a surface bounces off, and its load cell then reads nothing. With no
+        direction the force term asked for no force and its direction row
+        (:meth:`direction_rows`) vanished, so the position term drove the tip back in at full
+        speed and it chattered against the surface (measured on the table from 5 cm above, aimed
+        25 cm below: 33 N impacts, then one tip at 0.3-10 N, median 7 N, for 2 s against
+        kappa_gm = 0.5 N). With the direction kept, the position term never again pushes a tip
+        that has touched along its normal, and the force term brings it back to kappa_gm. The
+        located normal, not the force's direction, is kept: in the millisecond a tip leaves the
+        surface its load cell reads its own rebound (measured: directions up to 70 deg off the
+        table's normal, some pointing away from it)."""
+        t = cycle.time_s
+        seen, held = self._held.get(id(p), (None, {}))
+        if seen is None or t < seen or t - seen > 1.5 * self.settings.control_period_s:
+            held = {}  # a new step, or the term resumed after a break
+        self._held[id(p)] = (t, held)
+        resources = node.args[0].sensor.resources
+        items = np.asarray(v, float).reshape(-1, 3).copy()
+        if len(items) != len(resources):
+            return v
+        for i, (u, r) in enumerate(zip(items, resources)):
+            if float(np.linalg.norm(u)) > 0.0:
+                n = touching_average(cycle, r)[1]
+                size = float(np.linalg.norm(n))
+                if size > 1e-9:
+                    held[i] = n / size
+            elif i in held:
+                items[i] = held[i]
+        return items.reshape(-1)
 
     def output(self, node, cycle, mask, records: dict):
         """The node's output in its output space, and the rows it blocks for subordinates."""
