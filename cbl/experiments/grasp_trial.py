@@ -65,6 +65,9 @@ class TrialOutcome(BaseModel):
     force_error_trace_n: list[float] = []
     # the physics watchdog's largest values over the trial (cbl.sim.watchdog: speed_m_s, penetration_m, ...)
     watchdog_peaks: dict[str, float] = {}
+    # how far the object moved during each step of the program, in program order (the reaches,
+    # the guarded move, the sliding grasp) [m]
+    step_moved_m: list[float] = []
 
 
 def _value(x: float) -> float | None:
@@ -158,14 +161,20 @@ class Measure(Hooks):
     force-term track; every step runs (the reaches and the guarded move end on their time
     limits or a stall; the sliding grasp is judged after the program)."""
 
-    def __init__(self, robot, contacts: int):
-        self.robot, self.contacts = robot, contacts
+    def __init__(self, robot, contacts: int, object_id: str):
+        self.robot, self.contacts, self.object_id = robot, contacts, object_id
+        self.step_moved: list[float] = []
+        self._at_start = None
         self.before: float | None = None
         self.reached = self.touched = self.converged = False
         self.status = "not-run"
         self.force_track = None
 
+    def _object_position(self) -> np.ndarray:
+        return self.robot.world.object_pose(self.object_id)[0]
+
     def before_step(self, step, executor) -> None:
+        self._at_start = self._object_position()
         if step.name == "pi_gm":  # the reach to the start pose has ended
             c = self.robot.sense()
             self.before = contact_line_orientation([c.frame_position(contact_frame(n)) for n in NAMES], self.contacts,
@@ -174,6 +183,7 @@ class Measure(Hooks):
 
     def after_step(self, step, outcome, executor) -> None:
         self.status = str(outcome.status)
+        self.step_moved.append(float(np.linalg.norm(self._object_position() - self._at_start)))
         if step.name == "pi_gm":
             c = self.robot.sense()
             self.touched = sum(c.readings[n].in_contact for n in NAMES) >= self.contacts
@@ -196,7 +206,7 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
     name = f"grasp_trial_{contacts}" + ("_via" if via else "")
     prog = program(name, values, robot.settings, scene)
     t0 = robot.time_s
-    m = Measure(robot, contacts)
+    m = Measure(robot, contacts, object_id)
     prog.run(robot, hooks=m)
     grasped = prog.executor.objective("grasped")
     c = robot.sense()
@@ -216,4 +226,5 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
         wall_s=time.perf_counter() - wall0, simulated_s=robot.time_s - t0,
         force_residual_trace=[float(e) for e in grasped[0].errors],
         moment_residual_trace=[float(e) for e in grasped[1].errors],
-        force_error_trace_n=[float(e) for e in m.force_track.errors] if m.force_track else [])
+        force_error_trace_n=[float(e) for e in m.force_track.errors] if m.force_track else [],
+        step_moved_m=m.step_moved)

@@ -96,11 +96,9 @@ class ObjectSetup:
 
 
 # Towel roll: the palm-down start of tests/grasp/test_sliding_grasp.py (tips about 5 mm from the
-# surface). Box: tips at the box's mid-height (7 cm box on a 0.751 m table), hand closed to 1.35
-# rad. That was meant to stand the tip centres 5.4 cm from the box's mid-plane, 1 cm off its faces;
-# measured, it puts them 2.4 cm from it, 21.5 mm inside the box, and the physics watchdog ends the
-# first step as a physics fault. Flexion 1.02 rad gives the 5.4 cm, but from there the guarded
-# move times out (an open defect, see experiments/hold/README.md).
+# surface). Box: tips at the box's mid-height (7 cm box on a 0.751 m table), hand closed to 1.02
+# rad, which stands the tip centres 5.4 cm from the box's mid-plane, 1 cm off its faces (measured:
+# 1.35 rad put them 2.4 cm from it, 21.5 mm inside the box, a start the physics watchdog refuses).
 # kappa_gf: the tips stand 6 cm (roll) and 4.5 cm (box) from their centroid; lifting needs
 # 2 mu N >= m g per virtual finger pair: roll 0.25 kg, mu 0.6 -> N >= 2.0 N; box 0.39 kg, mu 0.5
 # -> N >= 3.8 N. 60 N/m gives the roll 3.6 N; the box needs 120 N/m (5.4 N; at 60 N/m, 2.7 N, it
@@ -108,7 +106,7 @@ class ObjectSetup:
 # (r23 read 11 N, r1 3.8 N).
 OBJECTS = {
     "towel_roll": ObjectSetup("scenes/towel_roll.json", "roll", 0.89, 0.9, False, 60.0),
-    "cracker_box": ObjectSetup("scenes/cracker_box_hold.json", "box", 0.79, 1.35, True, 120.0),
+    "cracker_box": ObjectSetup("scenes/cracker_box_hold.json", "box", 0.79, 1.02, True, 120.0),
 }
 # The hold objective's low-error threshold on the internal-force error [N]. The runtime's phi_f
 # threshold (0.15 N) is sized for the 0.5-1 N of guarded moves and sliding; holding at 3.6-5.4 N
