@@ -45,7 +45,8 @@ class TrialOutcome(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     index: int
-    tilt_rad: float
+    tilt_rad: float  # the start's tilt
+    drawn_tilt_rad: float | None = None  # the drawn tilt, when the arm could not reach it (reachable_tilt)
     azimuth_rad: float
     orientation_before_rad: float
     orientation_after_rad: float
@@ -76,13 +77,17 @@ def _value(x: float) -> float | None:
 
 def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> StartPose:
     """The start pose with the hand opened so that every fingertip centre stays ``clearance_m``
-    from the object's axis horizontally: a tilted contact line brings the tips cos(tilt) closer
-    (measured: at 0.77 rad tilt the flexion-0.9 hand put the tips 4.7 cm from the axis, inside
-    the roll's 5 cm radius, and the reach down knocked it)."""
+    from the object's axis horizontally, the pose's offset from the axis included: a tilted
+    contact line brings the tips cos(tilt) closer (measured: at 0.77 rad tilt the flexion-0.9
+    hand put the tips 4.7 cm from the axis, inside the roll's 5 cm radius, and the reach down
+    knocked it), and the drawn offset of up to 1.4 cm brings one side closer still (measured,
+    seed 5150 trial 5: a tip centre 5.8 cm from the axis, 1.8 mm inside the roll's rim at the
+    start pose)."""
+    offset = np.asarray(pose.offset_m, float)
 
     def horizontal(f):
         offsets = tip_offsets(kin, params, dataclasses.replace(pose, flexion_rad=f))
-        return min(float(np.linalg.norm(d[:2])) for d in offsets)
+        return min(float(np.linalg.norm(offset + d[:2])) for d in offsets)
 
     lo, hi = 0.0, pose.flexion_rad  # smaller flexion opens the hand
     if horizontal(hi) >= clearance_m:
@@ -93,6 +98,29 @@ def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> S
     return dataclasses.replace(pose, flexion_rad=lo)
 
 
+def reachable_tilt(kin, params, pose: StartPose, axis_point, solve_m: float = 1e-3) -> StartPose:
+    """The start pose, or, if the arm cannot reach it, the reachable pose nearest to it on the
+    way to the untilted one (the tilt bisected toward 0, the hand re-opened for each tilt).
+
+    The solver clips the arm at its joint limits and returns what it reached: for three of the
+    first 25 palm-down starts of seed 5150 (tilts -0.78 to -0.93 rad) it stopped 0.11-0.37 m + rad
+    from the pose, with a fingertip 4 cm from the roll's axis, inside it, and the reach to that
+    "start" drove the tip into the roll and knocked it off the table (trial 2: 0.88 m). Random
+    restarts of the solver found no better solution, so the start is not reachable."""
+
+    def solves(p: StartPose) -> bool:
+        p = open_for_tilt(kin, params, p)
+        return solve_start(kin, params, p, axis_point)[1] < solve_m
+
+    if solves(pose) or pose.approach == "side":
+        return pose
+    lo, hi = 0.0, pose.tilt_rad  # lo solves (the untilted pose), hi does not
+    for _ in range(12):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if solves(dataclasses.replace(pose, tilt_rad=mid)) else (lo, mid)
+    return dataclasses.replace(pose, tilt_rad=lo)
+
+
 def clear_of_table(kin, params, pose: StartPose, clearance_m: float = 0.008) -> StartPose:
     """The start pose raised just enough that the lowest fingertip stays ``clearance_m`` above the
     table (a side approach tilted 55 deg puts the low tip 9 cm under the centroid)."""
@@ -101,12 +129,14 @@ def clear_of_table(kin, params, pose: StartPose, clearance_m: float = 0.008) -> 
     return pose if low >= floor else dataclasses.replace(pose, height_m=pose.height_m + floor - low)
 
 
-def trial_values(kin, params, pose: StartPose, axis_point, radius_m: float = 0.05) -> tuple[bool, dict]:
-    """Whether the trial reaches via the untilted pose, and the values of its program's
+def trial_values(kin, params, pose: StartPose, axis_point,
+                 radius_m: float = 0.05) -> tuple[bool, dict, StartPose]:
+    """Whether the trial reaches via the untilted pose, the values of its program's
     constants (``programs/grasp_trial_*.cbl``): the
     reach targets (via the untilted drawn-back pose for side starts tilted under
-    VIA_BELOW_TILT_RAD), the open hand and the guarded-move targets."""
-    pose = open_for_tilt(kin, params, pose)
+    VIA_BELOW_TILT_RAD), the open hand and the guarded-move targets, and the start pose used
+    (:func:`reachable_tilt`)."""
+    pose = open_for_tilt(kin, params, reachable_tilt(kin, params, pose, axis_point))
     if pose.approach == "side":
         # Drawn back along the approach axis, then in: the open fingers pass beside the object.
         pose = clear_of_table(kin, params, pose)
@@ -152,7 +182,7 @@ def trial_values(kin, params, pose: StartPose, axis_point, radius_m: float = 0.0
         # hand through the roll.
         q_via, _ = solve_start(kin, params, dataclasses.replace(pose, tilt_rad=0.0), axis_point, back_m=BACK_M)
         values.update(points("via", reach, tips(q_via)[::-1]))
-    return via, values
+    return via, values, pose
 
 
 class Measure(Hooks):
@@ -202,7 +232,7 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
     scene_world.reset()
     robot.servo.hold_current()
     axis_point, _ = scene_world.world.object_pose(object_id)
-    via, values = trial_values(robot.kin, robot.params, pose, axis_point, radius_m)
+    via, values, used = trial_values(robot.kin, robot.params, pose, axis_point, radius_m)
     name = f"grasp_trial_{contacts}" + ("_via" if via else "")
     prog = program(name, values, robot.settings, scene)
     t0 = robot.time_s
@@ -218,7 +248,8 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
                                      [c.readings[n].in_contact for n in NAMES])
     moved = float(np.linalg.norm(scene_world.world.object_pose(object_id)[0] - axis_point))
     return TrialOutcome(
-        index=index, tilt_rad=pose.tilt_rad, azimuth_rad=pose.azimuth_rad,
+        index=index, tilt_rad=used.tilt_rad, azimuth_rad=pose.azimuth_rad,
+        drawn_tilt_rad=pose.tilt_rad if used.tilt_rad != pose.tilt_rad else None,
         orientation_before_rad=m.before if m.before is not None else float("nan"),
         orientation_after_rad=after, reached=m.reached, touched=m.touched, converged=converged, status=m.status,
         force_residual=_value(grasped[0].error), moment_residual_nm=_value(grasped[1].error),
