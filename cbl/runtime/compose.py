@@ -14,7 +14,10 @@ every term above it. Each superior contributes, by its ``null_space`` mode:
   tangent plane, whatever the force error is. The gradient row alone (eq. 4.23 read literally)
   vanishes when the force error does, so a position term subject to it pushes straight into
   the surface until the force error is large enough to cancel it (measured: 30 N on the table
-  for a 0.5 N guarded move).
+  for a 0.5 N guarded move). A guarded force term (eq. 5.13, ``kappa_gm * unit(sigma_f(M))``)
+  blocks more: each fingertip that has touched stops, its whole position Jacobian blocked, and
+  keeps its force direction after a bounce (:meth:`Evaluator.held_unit`,
+  :meth:`Evaluator.direction_rows`).
 
 Default (``Settings.null_space = "auto"``) is the superior effector's own choice:
 
@@ -73,7 +76,8 @@ class Evaluator:
 
     def __init__(self, settings):
         self.settings = settings
-        self._held: dict[int, tuple[float, dict]] = {}  # see held_unit
+        # guarded force terms: id -> (last cycle's time, item -> held unit normal); see held_unit
+        self._held: dict[int, tuple[float, dict]] = {}
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -222,13 +226,22 @@ class Evaluator:
         A virtual contact's members each get the row: blocking only its average (eq. 4.34)
         leaves the subordinate free to open one member while closing the other, so a member
         that lost contact drifts away from the surface (measured: F2 opened 4 cm while F1 kept
-        r23's average on the towel roll)."""
+        r23's average on the towel roll).
+
+        A guarded force term (:meth:`held_unit`) blocks the member's whole position Jacobian
+        instead: the guarded move stops a tip that has touched (eq. 5.13), the force term alone
+        moving it along its normal. Blocking only the normal still let the position term, aimed
+        far inside the surface, press the tips (measured, palm down on the table aimed 25 cm
+        below it, the normal kept after bounces: one tip at 0.3-6 N, median 0.5 N, 95th
+        percentile 3.1 N, over 2 s; with the whole Jacobian blocked, at most 2.0 N from 100 ms
+        after first contact and 0.6-0.9 N at the end)."""
         eff = p.effector
         blocks = eff.impl.member_jacobians(cycle, eff.resources)
         if blocks is None:
             kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
             blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
         items = np.asarray(ref, float).reshape(-1, 3)
+        guarded = id(p) in self._held  # held_unit has evaluated this term's reference
         rows = []
         for r, u, leaves in zip(eff.resources, items, blocks):
             n = float(np.linalg.norm(u))
@@ -239,7 +252,7 @@ class Evaluator:
                     j = np.asarray(j, float)
                     if mask is not None and p.actuated:
                         j = j * mask
-                    rows.append(j if id(p) in self._held else u_l @ j)
+                    rows.append(j if guarded else u_l @ j)
         return np.vstack(rows) if rows else np.zeros((1, cycle.robot.n))
 
     def held_unit(self, p: PlanPrimitive, node: R.RefOp, cycle, v: np.ndarray) -> np.ndarray:

@@ -1,0 +1,76 @@
+"""The guarded move (eq. 5.13) on the simulated table: the position term aimed 25 cm below the
+table top must not press the fingertips past kappa_gm once they have touched."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pybullet")
+
+from cbl.compiler.bind import bind, load_template  # noqa: E402
+from cbl.experiments.start_pose import StartPose, grasp_params, solve_start  # noqa: E402
+from cbl.experiments.templates import points  # noqa: E402
+from cbl.robot.resources import contact_frame  # noqa: E402
+from cbl.runtime.execute import Executor  # noqa: E402
+from cbl.runtime.program import Program  # noqa: E402
+from cbl.runtime.state import Robot  # noqa: E402
+from cbl.sim.scene_world import SceneWorld  # noqa: E402
+from cbl.world.scene import load_scene  # noqa: E402
+
+NAMES = ("r1", "r2", "r3")
+KAPPA_GM_N = 0.5  # the prelude's kappa_gm
+PROGRAM = Path(__file__).with_name("data") / "guarded_table.cbl"
+
+
+@pytest.fixture(scope="module")
+def pressed():
+    """Run the guarded move with the runtime's default settings; return per-cycle simulated
+    time and each tip's load-cell force magnitude [s, N]."""
+    scene = load_scene("scenes/empty.json")
+    sw = SceneWorld(scene, grasp_params())
+    try:
+        robot = Robot(sw)
+        top = robot.params.layout.table_top_z_m
+        centre = np.array([0.5, -0.15, 0.0])
+        q, err = solve_start(robot.kin, robot.params, StartPose(0.0, 0.0, (0.0, 0.0), top + 0.05), centre)
+        assert err < 1e-4
+        sw.world.set_joint_positions({n: float(q[robot.kin.index(n)]) for n in sw.world.movable_joints})
+        sw.servo.hold_current()
+        sw.world.step(100)
+        tips = [robot.kin.frame_pose(q, contact_frame(n)).position for n in NAMES]
+        below = [t - np.array([0.0, 0.0, 0.30]) for t in tips]  # 25 cm under the table top
+        program = Program(bind(load_template(PROGRAM), points("gm", NAMES, below)), robot.settings, scene)
+        ex = Executor(robot, program.settings, program.objectives)
+        log = []
+
+        def record():
+            c = robot.sense()
+            log.append([robot.time_s] + [float(np.linalg.norm(c.readings[n].force_n)) for n in NAMES])
+
+        (step,) = program.steps
+        outcome = ex.run_step(step.plan, None, step.timeout_s, on_cycle=record)
+        return np.array(log), str(outcome.status)
+    finally:
+        sw.close()
+
+
+@pytest.mark.sim
+def test_guarded_move_holds_each_touching_tip_near_kappa_gm(pressed):
+    """Every tip strikes the table; from 100 ms after its first contact its force stays under
+    5 kappa_gm, its median under 2 kappa_gm, and over the last second every tip presses at most
+    2 kappa_gm, with at least one tip still on the table."""
+    log, status = pressed
+    assert status != "physics-fault"
+    t = log[:, 0]
+    for k in range(len(NAMES)):
+        f = log[:, k + 1]
+        touched = np.nonzero(f > 0.25)[0]
+        assert len(touched), f"{NAMES[k]} never touched the table"
+        after = f[t >= t[touched[0]] + 0.1]
+        assert after.max() <= 5 * KAPPA_GM_N and np.median(after) <= 2 * KAPPA_GM_N
+    last = log[t >= t[-1] - 1.0, 1:]
+    assert last.max() <= 2 * KAPPA_GM_N
+    assert (last[-1] > 0.25).any()
