@@ -58,9 +58,14 @@ STALL_WINDOW_S = 8.0
 # seed 0 26 -> 28/30, seed 1 26 -> 27/30; at 1.5 seed 0 failed 3 of the first 28 trials. Three
 # fingers keep 0.5: with 1.0 Experiment 2 converged 11/30 (15/30 at 0.5).
 MOMENT_RESIDUAL_GAIN = 1.0
-# Spread of F1 and F2 for three contacts: at flexion 0.9 the tips sit 126, 126 and 108 deg apart
-# around their centroid (spread 0: F1 and F2 side by side, 2.5 cm apart, opposing F3).
-THREE_FINGER_SPREAD_RAD = 0.5
+# Spread of F1 and F2 for three contacts (spread 0: F1 and F2 side by side, 2.5 cm apart, opposing
+# F3). At 0.7 and flexion 0.9 the tips sit 120 deg apart around their centroid, so the unit normals
+# of a hand centred on the roll sum to zero, the good three-finger grasp's force residual (eq. 4.11,
+# low under 0.2). At 0.5 they sat 126, 126 and 108 deg apart and the normals alone summed to
+# 0.18: good starts (|tilt| < 0.3) stalled at force residuals 0.29-0.39 (seed 5150); measured on
+# seed 5150 trial 13 (tilt -0.04), the grasp converged at force residual 0.14 with spread 0.5 and
+# 0.06 with 0.7.
+THREE_FINGER_SPREAD_RAD = 0.7
 
 
 class GraspExperiment(BaseModel):
