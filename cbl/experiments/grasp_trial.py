@@ -45,7 +45,8 @@ class TrialOutcome(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     index: int
-    tilt_rad: float
+    tilt_rad: float  # the start's tilt
+    drawn_tilt_rad: float | None = None  # the drawn tilt, when the arm could not reach it (reachable_tilt)
     azimuth_rad: float
     orientation_before_rad: float
     orientation_after_rad: float
@@ -65,6 +66,9 @@ class TrialOutcome(BaseModel):
     force_error_trace_n: list[float] = []
     # the physics watchdog's largest values over the trial (cbl.sim.watchdog: speed_m_s, penetration_m, ...)
     watchdog_peaks: dict[str, float] = {}
+    # how far the object moved during each step of the program, in program order (the reaches,
+    # the guarded move, the sliding grasp) [m]
+    step_moved_m: list[float] = []
 
 
 def _value(x: float) -> float | None:
@@ -73,13 +77,17 @@ def _value(x: float) -> float | None:
 
 def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> StartPose:
     """The start pose with the hand opened so that every fingertip centre stays ``clearance_m``
-    from the object's axis horizontally: a tilted contact line brings the tips cos(tilt) closer
-    (measured: at 0.77 rad tilt the flexion-0.9 hand put the tips 4.7 cm from the axis, inside
-    the roll's 5 cm radius, and the reach down knocked it)."""
+    from the object's axis horizontally, the pose's offset from the axis included: a tilted
+    contact line brings the tips cos(tilt) closer (measured: at 0.77 rad tilt the flexion-0.9
+    hand put the tips 4.7 cm from the axis, inside the roll's 5 cm radius, and the reach down
+    knocked it), and the drawn offset of up to 1.4 cm brings one side closer still (measured,
+    seed 5150 trial 5: a tip centre 5.8 cm from the axis, 1.8 mm inside the roll's rim at the
+    start pose)."""
+    offset = np.asarray(pose.offset_m, float)
 
     def horizontal(f):
         offsets = tip_offsets(kin, params, dataclasses.replace(pose, flexion_rad=f))
-        return min(float(np.linalg.norm(d[:2])) for d in offsets)
+        return min(float(np.linalg.norm(offset + d[:2])) for d in offsets)
 
     lo, hi = 0.0, pose.flexion_rad  # smaller flexion opens the hand
     if horizontal(hi) >= clearance_m:
@@ -90,6 +98,29 @@ def open_for_tilt(kin, params, pose: StartPose, clearance_m: float = 0.065) -> S
     return dataclasses.replace(pose, flexion_rad=lo)
 
 
+def reachable_tilt(kin, params, pose: StartPose, axis_point, solve_m: float = 1e-3) -> StartPose:
+    """The start pose, or, if the arm cannot reach it, the reachable pose nearest to it on the
+    way to the untilted one (the tilt bisected toward 0, the hand re-opened for each tilt).
+
+    The solver clips the arm at its joint limits and returns what it reached: for three of the
+    first 25 palm-down starts of seed 5150 (tilts -0.78 to -0.93 rad) it stopped 0.11-0.37 m + rad
+    from the pose, with a fingertip 4 cm from the roll's axis, inside it, and the reach to that
+    "start" drove the tip into the roll and knocked it off the table (trial 2: 0.88 m). Random
+    restarts of the solver found no better solution, so the start is not reachable."""
+
+    def solves(p: StartPose) -> bool:
+        p = open_for_tilt(kin, params, p)
+        return solve_start(kin, params, p, axis_point)[1] < solve_m
+
+    if solves(pose) or pose.approach == "side":
+        return pose
+    lo, hi = 0.0, pose.tilt_rad  # lo solves (the untilted pose), hi does not
+    for _ in range(12):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if solves(dataclasses.replace(pose, tilt_rad=mid)) else (lo, mid)
+    return dataclasses.replace(pose, tilt_rad=lo)
+
+
 def clear_of_table(kin, params, pose: StartPose, clearance_m: float = 0.008) -> StartPose:
     """The start pose raised just enough that the lowest fingertip stays ``clearance_m`` above the
     table (a side approach tilted 55 deg puts the low tip 9 cm under the centroid)."""
@@ -98,12 +129,14 @@ def clear_of_table(kin, params, pose: StartPose, clearance_m: float = 0.008) -> 
     return pose if low >= floor else dataclasses.replace(pose, height_m=pose.height_m + floor - low)
 
 
-def trial_values(kin, params, pose: StartPose, axis_point, radius_m: float = 0.05) -> tuple[bool, dict]:
-    """Whether the trial reaches via the untilted pose, and the values of its program's
+def trial_values(kin, params, pose: StartPose, axis_point,
+                 radius_m: float = 0.05) -> tuple[bool, dict, StartPose]:
+    """Whether the trial reaches via the untilted pose, the values of its program's
     constants (``programs/grasp_trial.cbl``): the
     reach targets (via the untilted drawn-back pose for side starts tilted under
-    VIA_BELOW_TILT_RAD), the open hand and the guarded-move targets."""
-    pose = open_for_tilt(kin, params, pose)
+    VIA_BELOW_TILT_RAD), the open hand and the guarded-move targets, and the start pose used
+    (:func:`reachable_tilt`)."""
+    pose = open_for_tilt(kin, params, reachable_tilt(kin, params, pose, axis_point))
     if pose.approach == "side":
         # Drawn back along the approach axis, then in: the open fingers pass beside the object.
         pose = clear_of_table(kin, params, pose)
@@ -149,7 +182,7 @@ def trial_values(kin, params, pose: StartPose, axis_point, radius_m: float = 0.0
         # hand through the roll.
         q_via, _ = solve_start(kin, params, dataclasses.replace(pose, tilt_rad=0.0), axis_point, back_m=BACK_M)
         values.update(points("via", reach, tips(q_via)[::-1]))
-    return via, values
+    return via, values, pose
 
 
 class Measure(Hooks):
@@ -158,14 +191,20 @@ class Measure(Hooks):
     force-term track; every step runs (the reaches and the guarded move end on their time
     limits or a stall; the sliding grasp is judged after the program)."""
 
-    def __init__(self, robot, contacts: int):
-        self.robot, self.contacts = robot, contacts
+    def __init__(self, robot, contacts: int, object_id: str):
+        self.robot, self.contacts, self.object_id = robot, contacts, object_id
+        self.step_moved: list[float] = []
+        self._at_start = None
         self.before: float | None = None
         self.reached = self.touched = self.converged = False
         self.status = "not-run"
         self.force_track = None
 
+    def _object_position(self) -> np.ndarray:
+        return self.robot.world.object_pose(self.object_id)[0]
+
     def before_step(self, step, executor) -> None:
+        self._at_start = self._object_position()
         if step.name == "pi_gm":  # the reach to the start pose has ended
             c = self.robot.sense()
             self.before = contact_line_orientation([c.frame_position(contact_frame(n)) for n in NAMES], self.contacts,
@@ -174,6 +213,7 @@ class Measure(Hooks):
 
     def after_step(self, step, outcome, executor) -> None:
         self.status = str(outcome.status)
+        self.step_moved.append(float(np.linalg.norm(self._object_position() - self._at_start)))
         if step.name == "pi_gm":
             c = self.robot.sense()
             self.touched = sum(c.readings[n].in_contact for n in NAMES) >= self.contacts
@@ -192,11 +232,11 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
     scene_world.reset()
     robot.servo.hold_current()
     axis_point, _ = scene_world.world.object_pose(object_id)
-    via, values = trial_values(robot.kin, robot.params, pose, axis_point, radius_m)
+    via, values, used = trial_values(robot.kin, robot.params, pose, axis_point, radius_m)
     values["fingers"] = ("r1", "r23") if contacts == 2 else ("r1", "r2", "r3")
     prog = program("grasp_trial", values, robot.settings, scene, without=() if via else ("pi_via",))
     t0 = robot.time_s
-    m = Measure(robot, contacts)
+    m = Measure(robot, contacts, object_id)
     prog.run(robot, hooks=m)
     grasped = prog.executor.objective("grasped")
     c = robot.sense()
@@ -208,7 +248,8 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
                                      [c.readings[n].in_contact for n in NAMES])
     moved = float(np.linalg.norm(scene_world.world.object_pose(object_id)[0] - axis_point))
     return TrialOutcome(
-        index=index, tilt_rad=pose.tilt_rad, azimuth_rad=pose.azimuth_rad,
+        index=index, tilt_rad=used.tilt_rad, azimuth_rad=pose.azimuth_rad,
+        drawn_tilt_rad=pose.tilt_rad if used.tilt_rad != pose.tilt_rad else None,
         orientation_before_rad=m.before if m.before is not None else float("nan"),
         orientation_after_rad=after, reached=m.reached, touched=m.touched, converged=converged, status=m.status,
         force_residual=_value(grasped[0].error), moment_residual_nm=_value(grasped[1].error),
@@ -216,4 +257,5 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
         wall_s=time.perf_counter() - wall0, simulated_s=robot.time_s - t0,
         force_residual_trace=[float(e) for e in grasped[0].errors],
         moment_residual_trace=[float(e) for e in grasped[1].errors],
-        force_error_trace_n=[float(e) for e in m.force_track.errors] if m.force_track else [])
+        force_error_trace_n=[float(e) for e in m.force_track.errors] if m.force_track else [],
+        step_moved_m=m.step_moved)

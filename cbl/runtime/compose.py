@@ -14,7 +14,10 @@ every term above it. Each superior contributes, by its ``null_space`` mode:
   tangent plane, whatever the force error is. The gradient row alone (eq. 4.23 read literally)
   vanishes when the force error does, so a position term subject to it pushes straight into
   the surface until the force error is large enough to cancel it (measured: 30 N on the table
-  for a 0.5 N guarded move).
+  for a 0.5 N guarded move). A guarded force term (eq. 5.13, ``kappa_gm * unit(sigma_f(M))``)
+  blocks more: each fingertip that has touched stops, its whole position Jacobian blocked, and
+  keeps its force direction after a bounce (:meth:`Evaluator.held_unit`,
+  :meth:`Evaluator.direction_rows`).
 
 Default (``Settings.null_space = "auto"``) is the superior effector's own choice:
 
@@ -76,6 +79,8 @@ class Evaluator:
         self.settings = settings
         self._constant: dict = {}  # per-plan constants: constant references, constant Jacobians' inverses
         self._keep: list = []  # the nodes keyed by id() in _constant, kept alive
+        # guarded force terms: id -> (last cycle's time, item -> held unit normal); see held_unit
+        self._held: dict[int, tuple[float, dict]] = {}
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -109,7 +114,8 @@ class Evaluator:
             return p.potential.retract(x, self.settings.nested_horizon_s * y)
         if isinstance(node, R.RefOp):
             floor = R.unit_floor(node.args[0], self.settings) if node.op == "unit" else 1e-12
-            return R.apply_op(node.op, [self._ref(a, cycle, p, x, records) for a in node.args], floor)
+            v = R.apply_op(node.op, [self._ref(a, cycle, p, x, records) for a in node.args], floor)
+            return self.held_unit(p, node, cycle, v) if floor > 1e-12 and isinstance(v, np.ndarray) else v
         if isinstance(node, R.RefSet):
             members: list[np.ndarray] = []
             for m in node.members:
@@ -246,13 +252,22 @@ class Evaluator:
         A virtual contact's members each get the row: blocking only its average (eq. 4.34)
         leaves the subordinate free to open one member while closing the other, so a member
         that lost contact drifts away from the surface (measured: F2 opened 4 cm while F1 kept
-        r23's average on the towel roll)."""
+        r23's average on the towel roll).
+
+        A guarded force term (:meth:`held_unit`) blocks the member's whole position Jacobian
+        instead: the guarded move stops a tip that has touched (eq. 5.13), the force term alone
+        moving it along its normal. Blocking only the normal still let the position term, aimed
+        far inside the surface, press the tips (measured, palm down on the table aimed 25 cm
+        below it, the normal kept after bounces: one tip at 0.3-6 N, median 0.5 N, 95th
+        percentile 3.1 N, over 2 s; with the whole Jacobian blocked, at most 2.0 N from 100 ms
+        after first contact and 0.6-0.9 N at the end)."""
         eff = p.effector
         blocks = eff.impl.member_jacobians(cycle, eff.resources)
         if blocks is None:
             kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
             blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
         items = np.asarray(ref, float).reshape(-1, 3)
+        guarded = id(p) in self._held  # held_unit has evaluated this term's reference
         rows = []
         for r, u, leaves in zip(eff.resources, items, blocks):
             n = norm(u)
@@ -263,8 +278,42 @@ class Evaluator:
                     j = np.asarray(j, float)
                     if mask is not None and p.actuated:
                         j = j * mask
-                    rows.append(u_l @ j)
+                    rows.append(j if guarded else u_l @ j)
         return np.vstack(rows) if rows else np.zeros((1, cycle.robot.n))
+
+    def held_unit(self, p: PlanPrimitive, node: R.RefOp, cycle, v: np.ndarray) -> np.ndarray:
+        """``unit(sigma_f(M))`` (eq. 5.13's guarded move) for a term that runs on: an item whose
+        load cell reads under the contact threshold takes the located contact normal it last had
+        above it, since the term started; none if it has not touched.
+
+        A tip that strikes a surface bounces off, and its load cell then reads nothing. With no
+        direction the force term asked for no force and its direction row
+        (:meth:`direction_rows`) vanished, so the position term drove the tip back in at full
+        speed and it chattered against the surface (measured on the table from 5 cm above, aimed
+        25 cm below: 33 N impacts, then one tip at 0.3-10 N, median 7 N, for 2 s against
+        kappa_gm = 0.5 N). With the direction kept, the position term never again pushes a tip
+        that has touched along its normal, and the force term brings it back to kappa_gm. The
+        located normal, not the force's direction, is kept: in the millisecond a tip leaves the
+        surface its load cell reads its own rebound (measured: directions up to 70 deg off the
+        table's normal, some pointing away from it)."""
+        t = cycle.time_s
+        seen, held = self._held.get(id(p), (None, {}))
+        if seen is None or t < seen or t - seen > 1.5 * self.settings.control_period_s:
+            held = {}  # a new step, or the term resumed after a break
+        self._held[id(p)] = (t, held)
+        resources = node.args[0].sensor.resources
+        items = np.asarray(v, float).reshape(-1, 3).copy()
+        if len(items) != len(resources):
+            return v
+        for i, (u, r) in enumerate(zip(items, resources)):
+            if float(np.linalg.norm(u)) > 0.0:
+                n = touching_average(cycle, r)[1]
+                size = float(np.linalg.norm(n))
+                if size > 1e-9:
+                    held[i] = n / size
+            elif i in held:
+                items[i] = held[i]
+        return items.reshape(-1)
 
     def output(self, node, cycle, mask, records: dict):
         """The node's output in its output space, and the rows it blocks for subordinates."""
