@@ -32,6 +32,8 @@ class transport = phi_p|tau_p(A*)^sigma_p(A*)(_) <| pi_gf|A*
 objective tracked = phi_p^sigma_p(pan_tilt)(sigma_cent2(cam_l))
 objective opposed3 = phi_fr^sigma_fr(r1, r2, r3)
 objective grasped3 = phi_fr^sigma_fr(r1, r2, r3) & phi_mr^sigma_mr(r1, r2, r3)
+objective opposed2 = phi_fr^sigma_fr(r1, r23)
+objective grasped2 = phi_fr^sigma_fr(r1, r23) & phi_mr^sigma_mr(r1, r23)
 
 # S_lrg (eq. 7.25): localize, reach, grasp. pi'_lrg is eq. 7.22, T' the default of eq. 7.24.
 schema S_lrg {
@@ -41,7 +43,9 @@ schema S_lrg {
     # Read once the track has converged (section 7.2.3); a difference of 5 cm counts as 1.
     context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
     context major = sigma_maj3(cam_l, cam_r) scale 0.05
-    # The grasp's outcome is 1 / (1 + e / e0) of its moment residual e [N m] at convergence.
+    # The grasp's outcome is 1 / (1 + e / e0) of its moment residual e [N m]; the robot process
+    # (cbl/experiments/lrg_process.py) says which: by default the residual where the close left
+    # the contacts, as the grasp controller meets them (Fig. 7.3's figure).
     graded grasp 0.002
     track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
     # The reach of section 7.3: orientation theta about the major axis, position kappa along it.
@@ -55,6 +59,29 @@ schema S_lrg {
         sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
         <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
         until opposed3 timeout 6 then pi_sgx|(r1, r2, r3) until grasped3 timeout 20
+}
+
+# S_lrg2: S_lrg with two contacts, r1 against r23 (the opposition of programs/localize_reach_grasp.cbl),
+# the variant section 7.3 is run with when three-contact grasps cannot succeed in the simulation.
+# theta turns the line r1-r23 about the major axis (eq. 7.9): pi / 2 is perpendicular to it.
+schema S_lrg2 {
+    classes track, reach, grasp  # R_lrg in bit order (eq. 7.21): track is bit 0
+    policy 000 -> track, 001 -> reach, 011 -> grasp
+    absorbing 111
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
+    context major = sigma_maj3(cam_l, cam_r) scale 0.05
+    graded grasp 0.002
+    track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
+    reach <- rmaj2_pmaj: pi_rmaj2|(r1, r23)(theta)
+        <| pi_pmaj|({r1, r23})(kappa)
+        <| pi_open|right_hand
+        until converged timeout 10 with theta in [0, pi / 2], kappa in [0, 1]
+    grasp <- close_slide2:
+        pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r1)),
+        sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r2)),
+        sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
+        <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+        until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
 }
 
 # S_lrght (eq. 7.26): localize, reach, grasp, hold and transport. pi'_lrght is eq. 7.23; the same

@@ -9,15 +9,19 @@ again from the JSON.
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 from pathlib import Path
 
 from cbl.errors import UsageError
 from cbl.experiments.lrg_learning import RESULTS_FILE, draw_figures, load_results, run_learning, run_sweep, summary
+from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.experiments.lrg_process import SimRunner
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
 
 SCHEMA_FILE = "schemas/localize_reach_grasp.cbl"
+# The schema of each opposition: r1, r2, r3 (section 7.3) or r1 against r23.
+SCHEMA_OF_CONTACTS = {3: "S_lrg", 2: "S_lrg2"}
 
 
 def add_parser(sub) -> None:
@@ -30,7 +34,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--trials", type=int, default=26, help="trials per experiment (default 26)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", metavar="DIR", help="output folder (default runs/lrg_learning)")
-    p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE", help="the file declaring S_lrg")
+    p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE", help="the file declaring S_lrg and S_lrg2")
+    p.add_argument("--contacts", type=int, default=3, choices=(2, 3),
+                   help="three contacts r1, r2, r3 (S_lrg, section 7.3; default) or r1 against r23 (S_lrg2)")
+    p.add_argument("--grade", default="initial", choices=("initial", "final"),
+                   help="the grasp's moment residual the learner is graded by: where the close left the "
+                        "contacts (default) or at the slide's end")
     p.add_argument("--random", action="store_true", help="also run the random-instantiation baseline")
     p.add_argument("--flat", action="store_true", help="also run the flat SARSA(lambda) learner")
     p.add_argument("--no-schema", action="store_true", help="skip the schema learner (baselines only)")
@@ -40,6 +49,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--cells", type=int, nargs="+", metavar="K",
                    help="run only these sweep cells (numbered theta-major from 0; default all)")
     p.add_argument("--redraw", action="store_true", help="only draw the figures again from --out's JSON")
+    add_sweep_arguments(p)
 
 
 def _say(line: str) -> None:
@@ -61,20 +71,22 @@ def run(args) -> int:
         if min(args.grid) < 2:
             raise UsageError(f"--grid needs at least 2 values per parameter, got {args.grid[0]} {args.grid[1]}")
         try:
-            schema = load_schema(args.schema, "S_lrg")
+            schema = load_schema(args.schema, SCHEMA_OF_CONTACTS[args.contacts])
         except SchemaSourceError as exc:
             raise UsageError(str(exc)) from None
-        runner = lambda: SimRunner(seed=args.seed)  # noqa: E731
+        runner = functools.partial(SimRunner, seed=args.seed)
+        common = dict(seed=args.seed, contacts=args.contacts, grade=args.grade, resume=args.resume,
+                      backend=sweep_backend(args), progress=_say)
         if args.sweep:
             results = run_sweep(schema, runner, out, n_theta=args.grid[0], n_kappa=args.grid[1],
-                                per_cell=args.per_cell, seed=args.seed, cells=args.cells, progress=_say)
+                                per_cell=args.per_cell, cells=args.cells, **common)
         else:
             modes = ([] if args.no_schema else ["schema"]) + (["random"] if args.random else []) + \
                 (["flat"] if args.flat else [])
             if not modes:
                 raise UsageError("--no-schema without --random or --flat runs nothing")
             results = run_learning(schema, runner, out, experiments=args.experiments, trials=args.trials,
-                                   seed=args.seed, modes=modes, progress=_say)
+                                   modes=modes, **common)
     files = draw_figures(results, out)
     print(summary(results))
     print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")

@@ -3,7 +3,8 @@
 The roll stands at about the same place (:func:`cbl.experiments.lrg_process.roll_position`,
 jittered up to 2 cm), vision only, the right hand's three contacts; the reach instantiations are
 ``pi_rmaj3(theta) <| pi_pmaj(kappa)``, theta in [0, pi/2], kappa in [0, 1] (S_lrg of
-``schemas/localize_reach_grasp.cbl``). Three ways to choose the reach, the same trial budget:
+``schemas/localize_reach_grasp.cbl``); with ``contacts`` 2 the schema is S_lrg2, r1 against r23
+and ``pi_rmaj2(theta) <| pi_pmaj(kappa)``. Three ways to choose the reach, the same trial budget:
 
 - ``schema``: the schema learner of Table 6.2, greedy (:class:`cbl.learning.learner.SchemaLearner`);
 - ``random``: the same learner choosing uniformly from g^{-1}(a') (no learning in the choice);
@@ -12,24 +13,33 @@ jittered up to 2 cm), vision only, the right hand's three contacts; the reach in
 
 And the floor: a sweep of the reach parameters over a grid, no learning (:func:`run_sweep`).
 
-Every trial gives one :class:`LrgRecord`; ``lrg_learning.json`` in the output folder holds them all
-and is rewritten (atomically) after every trial, so a killed run keeps what it measured. The
-figures are drawn from that file (:func:`draw_figures`) and can be redrawn from it.
+The work items (one learning experiment, or one sweep trial: :class:`LrgTrials`) run on a backend
+of the parallel runner (:mod:`cbl.experiments.backend`); every item carries its seeds, so the
+records are the same for any number of workers. Every trial gives one :class:`LrgRecord`: a
+learning experiment writes its own to ``MODE/expK/lrg_records.json`` as each trial ends, and
+``lrg_learning.json`` in the output folder gathers them all, rewritten (atomically) as items
+finish, so a killed run keeps what it measured. The figures are drawn from that file
+(:func:`draw_figures`) and can be redrawn from it.
 """
 
 from __future__ import annotations
 
 import io
 import math
+import sys
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import ClassVar, Literal, NamedTuple
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
-from cbl.experiments.lrg_process import RobotProcess, Runner
+from cbl.errors import UsageError
+from cbl.experiments.backend import Backend, InProcess
+from cbl.experiments.lrg_process import Grade, RobotProcess, Runner
+from cbl.experiments.work import Trials, WorkItem
 from cbl.fileio import write_atomic
 from cbl.learning.flat import FlatConfig, FlatSarsaLearner
 from cbl.learning.instantiation import Action
@@ -39,8 +49,10 @@ from cbl.learning.schema import AbstractSchema
 
 SCHEMA_VERSION = 1
 RESULTS_FILE = "lrg_learning.json"
+RECORDS_FILE = "lrg_records.json"
 REACH = "reach"
 Mode = Literal["schema", "random", "flat", "sweep"]
+MODES = ("schema", "random", "flat", "sweep")
 
 
 class LrgRecord(BaseModel):
@@ -92,6 +104,8 @@ class LrgResults(BaseModel):
     seed: int
     experiments: int
     trials: int
+    contacts: int = 3
+    grade: Literal["initial", "final"] = "initial"
     records: list[LrgRecord] = []
 
     def of(self, mode: str) -> list[LrgRecord]:
@@ -109,6 +123,7 @@ def _measured(process: RobotProcess, mode: str, experiment: int, trial: int, **f
 
 
 def _save(out: Path, results: LrgResults) -> None:
+    results.records.sort(key=lambda r: (MODES.index(r.mode) if r.mode in MODES else len(MODES), r.experiment, r.trial))
     write_atomic(out / RESULTS_FILE, results.model_dump_json(indent=1) + "\n")
 
 
@@ -117,68 +132,199 @@ def load_results(out: Path) -> LrgResults:
     return LrgResults.model_validate_json((Path(out) / RESULTS_FILE).read_text(encoding="utf-8"))
 
 
-def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, experiments: int,
-                 trials: int, seed: int, modes: Sequence[str] = ("schema",),
-                 progress: Callable[[str], None] = lambda _: None) -> LrgResults:
-    """``experiments`` x ``trials`` of each mode; each experiment's learner starts afresh
-    (seeded from seed and the experiment), its experience in ``out/MODE/expK``. A folder with
-    results already continues: a learner resumes from its experience file, and trials already
-    recorded are not run again."""
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    results = load_results(out) if (out / RESULTS_FILE).exists() else \
-        LrgResults(seed=seed, experiments=experiments, trials=trials)
-    done = {(r.mode, r.experiment, r.trial) for r in results.records}
-    process = RobotProcess(schema, make_runner())
-    try:
-        for mode in modes:
-            for e in range(experiments):
-                if mode == "flat":
-                    _flat(schema, process, results, done, out, e, trials, seed, progress)
-                    continue
-                folder = out / mode / f"exp{e}"
-                config = LearnerConfig(seed=seed, experiment=e, explore="greedy" if mode == "schema" else "random")
-                learner = SchemaLearner.resume(folder, schema, config) if (folder / "learner.json").exists() \
-                    else SchemaLearner(schema, config, folder)
-                while len(learner.records) < trials:
-                    rec = learner.run_trial(process)
-                    if (mode, e, rec.trial) in done:
-                        continue
-                    reach = next((a for a in rec.actions if a.cls == REACH), None)
-                    grasp = next((a for a in rec.actions if a.cls in schema.graded), None)
-                    r = _measured(process, mode, e, rec.trial, instantiation=reach.key if reach else None,
-                                  parameters=reach.parameters if reach else {}, context=rec.context,
-                                  states=rec.states, grasped=rec.reached_absorbing,
-                                  outcome=grasp.outcome if grasp else 0.0,
-                                  physics_fault=rec.physics_fault is not None, wall_s=rec.wall_s)
-                    results.records.append(r)
-                    _save(out, results)
-                    progress(_line(r))
-    finally:
-        process.close()
+class LrgItem(NamedTuple):
+    """One work item: a learning experiment of ``trials`` trials (``mode`` schema, random, flat),
+    or one sweep trial (``mode`` sweep, ``experiment`` the cell, ``trial`` its repeat)."""
+
+    mode: str
+    experiment: int
+    trial: int = 0
+    trials: int = 0
+    theta: float | None = None
+    kappa: float | None = None
+
+
+class _ExperimentRecords(BaseModel):
+    """``MODE/expK/lrg_records.json``: the records of one learning experiment so far."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    schema_version: int = SCHEMA_VERSION
+    records: list[LrgRecord] = []
+
+
+@dataclass(frozen=True)
+class LrgTrials(Trials):
+    """Experiment 7.3's work items for the parallel runner (:mod:`cbl.experiments.backend`).
+
+    Attributes:
+        schema_json: the action schema (:class:`AbstractSchema` as JSON: hashable and picklable).
+        make_runner: builds the :class:`Runner` of a process (module-level, so it pickles).
+        out: the run folder; a learning experiment keeps its experience and records under
+            ``out/MODE/expK``.
+        seed: the series' seed (the learners are seeded from it and their experiment).
+        grade: what grades the grasp (:class:`RobotProcess`).
+        say: print each trial's line on stderr as it ends (workers share the terminal).
+    """
+
+    kind: ClassVar[str] = "lrg-learning"
+    result_type: ClassVar[type] = list[LrgRecord]
+    schema_json: str
+    make_runner: Callable[[], Runner]
+    out: str
+    seed: int
+    grade: Grade = "initial"
+    say: bool = False
+
+    def setup(self) -> AbstractSchema:
+        return AbstractSchema.model_validate_json(self.schema_json)
+
+    def run(self, item: WorkItem[LrgItem], schema: AbstractSchema) -> list[LrgRecord]:
+        p = item.params
+        process = RobotProcess(schema, self.make_runner(), self.grade)
+        progress = (lambda line: print(line, file=sys.stderr, flush=True)) if self.say else (lambda _: None)
+        try:
+            if p.mode == "sweep":
+                return [_sweep_trial(schema, process, p)]
+            return _experiment(schema, process, p, Path(self.out), self.seed, progress)
+        finally:
+            process.close()
+
+    def describe(self, item, result: list[LrgRecord]) -> str:
+        return _line(result[-1]) if result else f"{item.id}: no trials"
+
+
+def _results(out: Path, seed: int, experiments: int, trials: int, contacts: int, grade: str,
+             resume: bool) -> LrgResults:
+    """The folder's results so far (with every learning experiment's own records merged), or
+    new ones; a folder made with other settings is refused."""
+    if not (out / RESULTS_FILE).exists():
+        return LrgResults(seed=seed, experiments=experiments, trials=trials, contacts=contacts, grade=grade)
+    results = load_results(out)
+    if not resume:
+        raise UsageError(f"{out} holds results ({len(results.records)} trials): --resume continues them, "
+                         f"or choose another --out")
+    stored = {"seed": results.seed, "contacts": results.contacts, "grade": results.grade}
+    asked = {"seed": seed, "contacts": contacts, "grade": grade}
+    diff = [f"{k} {stored[k]} there, {asked[k]} here" for k in stored if stored[k] != asked[k]]
+    if diff:
+        raise UsageError(f"{out}: cannot resume: it was made with other settings ({'; '.join(diff)})")
+    _merge(results, _folder_records(out))
+    results.experiments, results.trials = max(results.experiments, experiments), max(results.trials, trials)
     return results
 
 
-def _flat(schema, process, results, done, out, e, trials, seed, progress) -> None:
+def _folder_records(out: Path) -> list[LrgRecord]:
+    return [r for f in sorted(out.glob("*/exp*/" + RECORDS_FILE))
+            for r in _ExperimentRecords.model_validate_json(f.read_text(encoding="utf-8")).records]
+
+
+def _merge(results: LrgResults, records: Sequence[LrgRecord]) -> None:
+    have = {(r.mode, r.experiment, r.trial): k for k, r in enumerate(results.records)}
+    for r in records:
+        k = have.get((r.mode, r.experiment, r.trial))
+        if k is None:
+            have[(r.mode, r.experiment, r.trial)] = len(results.records)
+            results.records.append(r)
+        else:
+            results.records[k] = r
+
+
+def _silent(_: str) -> None:
+    pass
+
+
+def _run_items(trials: LrgTrials, items: list[WorkItem], results: LrgResults, out: Path, backend: Backend | None,
+               progress: Callable[[str], None]) -> LrgResults:
+    try:
+        for _, records in (backend or InProcess()).map(trials, items):
+            _merge(results, records)
+            _save(out, results)
+            if not trials.say:
+                for r in records:
+                    progress(_line(r))
+    finally:
+        _merge(results, _folder_records(out))   # what a stopped experiment recorded
+        _save(out, results)
+    return results
+
+
+def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, experiments: int,
+                 trials: int, seed: int, modes: Sequence[str] = ("schema",), contacts: int = 3,
+                 grade: Grade = "initial", resume: bool = False, backend: Backend | None = None,
+                 progress: Callable[[str], None] = _silent) -> LrgResults:
+    """``experiments`` x ``trials`` of each mode, one work item per (mode, experiment), run by
+    ``backend`` (default: in this process); each experiment's learner starts afresh (seeded
+    from seed and the experiment), its experience and records in ``out/MODE/expK``.
+
+    With ``resume`` a folder with results continues: a schema or random learner resumes from its
+    experience file (the same results as a run never stopped), a flat learner, whose table is
+    not saved, runs its experiment again from its first trial; finished experiments are not run
+    again. ``contacts`` (2 or 3: which schema ``schema`` is) is stored with the results.
+    """
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    results = _results(out, seed, experiments, trials, contacts, grade, resume)
+    counts: dict[tuple[str, int], int] = {}
+    for r in results.records:
+        counts[(r.mode, r.experiment)] = counts.get((r.mode, r.experiment), 0) + 1
+    items = [WorkItem(f"{mode}-{e}", seed, LrgItem(mode, e, trials=trials)) for mode in modes
+             for e in range(experiments) if counts.get((mode, e), 0) < trials]
+    # each trial's line is printed where it runs (an experiment's trials end long before it does)
+    lrg = LrgTrials(schema.model_dump_json(), make_runner, str(out), seed, grade, say=progress is not _silent)
+    return _run_items(lrg, items, results, out, backend, progress)
+
+
+def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: Path, seed: int,
+                progress: Callable[[str], None]) -> list[LrgRecord]:
+    """One learning experiment's trials in order, each recorded in ``out/MODE/expK`` as it ends."""
+    folder = out / p.mode / f"exp{p.experiment}"
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / RECORDS_FILE
+    kept = _ExperimentRecords.model_validate_json(path.read_text(encoding="utf-8")) \
+        if path.exists() and p.mode != "flat" else _ExperimentRecords()
+    done = {r.trial for r in kept.records}
+
+    def keep(r: LrgRecord) -> None:
+        kept.records.append(r)
+        write_atomic(path, kept.model_dump_json(indent=1) + "\n")
+        progress(_line(r))
+
+    if p.mode == "flat":
+        _flat(schema, process, keep, p.experiment, p.trials, seed)
+        return kept.records
+    config = LearnerConfig(seed=seed, experiment=p.experiment, explore="greedy" if p.mode == "schema" else "random")
+    learner = SchemaLearner.resume(folder, schema, config) if (folder / "learner.json").exists() \
+        else SchemaLearner(schema, config, folder)
+    while len(learner.records) < p.trials:
+        rec = learner.run_trial(process)
+        if rec.trial in done:
+            continue
+        reach = next((a for a in rec.actions if a.cls == REACH), None)
+        grasp = next((a for a in rec.actions if a.cls in schema.graded), None)
+        keep(_measured(process, p.mode, p.experiment, rec.trial, instantiation=reach.key if reach else None,
+                       parameters=reach.parameters if reach else {}, context=rec.context,
+                       states=rec.states, grasped=rec.reached_absorbing,
+                       outcome=grasp.outcome if grasp else 0.0,
+                       physics_fault=rec.physics_fault is not None, wall_s=rec.wall_s))
+    return kept.records
+
+
+def _flat(schema, process, keep, e, trials, seed) -> None:
     """The flat learner's episodes for experiment ``e`` (its table is not saved: a resumed flat
-    run starts its table afresh, so run it to its end in one go)."""
+    experiment runs again from its first episode)."""
     learner = FlatSarsaLearner(schema, FlatConfig(seed=seed, experiment=e))
     graded = next(iter(schema.graded))
     while len(learner.episodes) < trials:
         t0 = time.perf_counter()
         ep = learner.run_episode(process)
         t = len(learner.episodes) - 1
-        if ("flat", e, t) in done:
-            continue
         reach = next((a for a in ep.actions if a.cls == REACH), None)
         grasp_bit = 1 << schema.classes.index(graded)
-        r = _measured(process, "flat", e, t, instantiation=reach.key if reach else None,
-                      parameters=reach.parameters(schema.template(REACH, reach.key)) if reach else {},
-                      states=[schema.bits(s) for s in ep.states], grasped=bool(ep.states[-1] & grasp_bit),
-                      outcome=ep.outcome, physics_fault=ep.fault, wall_s=time.perf_counter() - t0)
-        results.records.append(r)
-        _save(out, results)
-        progress(_line(r))
+        keep(_measured(process, "flat", e, t, instantiation=reach.key if reach else None,
+                       parameters=reach.parameters(schema.template(REACH, reach.key)) if reach else {},
+                       states=[schema.bits(s) for s in ep.states], grasped=bool(ep.states[-1] & grasp_bit),
+                       outcome=ep.outcome, physics_fault=ep.fault, wall_s=time.perf_counter() - t0))
 
 
 def sweep_grid(schema: AbstractSchema, n_theta: int, n_kappa: int) -> list[tuple[float, float]]:
@@ -190,52 +336,50 @@ def sweep_grid(schema: AbstractSchema, n_theta: int, n_kappa: int) -> list[tuple
 
 
 def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, n_theta: int, n_kappa: int,
-              per_cell: int, seed: int, cells: Sequence[int] | None = None,
-              progress: Callable[[str], None] = lambda _: None) -> LrgResults:
+              per_cell: int, seed: int, cells: Sequence[int] | None = None, contacts: int = 3,
+              grade: Grade = "initial", resume: bool = False, backend: Backend | None = None,
+              progress: Callable[[str], None] = _silent) -> LrgResults:
     """The floor: every grid cell's reach (or only the cells numbered in ``cells``, theta-major
-    from 0, in that order), then the grasp, ``per_cell`` times; no learning. A cell trial is "experiment" cell
-    index, "trial" its repeat; the roll's jitter is seeded from them."""
+    from 0, in that order), then the grasp, ``per_cell`` times; no learning. A cell trial is
+    "experiment" cell index, "trial" its repeat; the roll's jitter is seeded from them. Each
+    trial is a work item for ``backend``: every cell's first repeat is queued before any
+    second one, so a stopped sweep has covered the grid as evenly as it could."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    results = load_results(out) if (out / RESULTS_FILE).exists() else \
-        LrgResults(seed=seed, experiments=n_theta * n_kappa, trials=per_cell)
+    results = _results(out, seed, n_theta * n_kappa, per_cell, contacts, grade, resume)
     done = {(r.mode, r.experiment, r.trial) for r in results.records}
-    process = RobotProcess(schema, make_runner())
+    grid = sweep_grid(schema, n_theta, n_kappa)
+    order = list(range(len(grid)) if cells is None else cells)
+    items = [WorkItem(f"sweep-{cell}-{rep}", seed, LrgItem("sweep", cell, rep, theta=grid[cell][0], kappa=grid[cell][1]))
+             for rep in range(per_cell) for cell in order if ("sweep", cell, rep) not in done]
+    lrg = LrgTrials(schema.model_dump_json(), make_runner, str(out), seed, grade)
+    return _run_items(lrg, items, results, out, backend, progress)
+
+
+def _sweep_trial(schema: AbstractSchema, process: RobotProcess, p: LrgItem) -> LrgRecord:
+    """One sweep trial: the schema's chain with the reach at (theta, kappa), no learning."""
     reach = schema.instantiations[REACH][0]
     chain = [(cls, schema.instantiations[cls][0]) for cls in (schema.policy[schema.bits(s)] for s in schema.chain()
-                                                                if not schema.is_absorbing(s))]
-    try:
-        grid = sweep_grid(schema, n_theta, n_kappa)
-        for cell in (range(len(grid)) if cells is None else cells):   # in the order given
-            theta, kappa = grid[cell]
-            for rep in range(per_cell):
-                if ("sweep", cell, rep) in done:
-                    continue
-                t0 = time.perf_counter()
-                state, states, fault = process.start(cell, rep).state, [], False
-                states.append(schema.bits(state))
-                outcome = 0.0
-                for cls, template in chain:
-                    values = (theta, kappa) if template.key == reach.key else ()
-                    res = process.execute(Action(cls, template.key, values))
-                    states.append(schema.bits(res.state))
-                    if res.fault is not None:
-                        fault = True
-                        break
-                    if cls in schema.graded and res.error is not None:
-                        outcome = graded_outcome(res.error, schema.graded[cls])
-                    if not res.state & (1 << schema.classes.index(cls)):
-                        break
-                r = _measured(process, "sweep", cell, rep, instantiation=reach.key,
-                              parameters={"theta": theta, "kappa": kappa}, states=states,
-                              grasped=schema.is_absorbing(res.state) and not fault, outcome=outcome,
-                              physics_fault=fault, wall_s=time.perf_counter() - t0)
-                results.records.append(r)
-                _save(out, results)
-                progress(_line(r))
-    finally:
-        process.close()
-    return results
+                                                            if not schema.is_absorbing(s))]
+    t0 = time.perf_counter()
+    state, fault, outcome = process.start(p.experiment, p.trial).state, False, 0.0
+    states = [schema.bits(state)]
+    res = None
+    for cls, template in chain:
+        values = (p.theta, p.kappa) if template.key == reach.key else ()
+        res = process.execute(Action(cls, template.key, values))
+        states.append(schema.bits(res.state))
+        if res.fault is not None:
+            fault = True
+            break
+        if cls in schema.graded and res.error is not None:
+            outcome = graded_outcome(res.error, schema.graded[cls])
+        if not res.state & (1 << schema.classes.index(cls)):
+            break
+    return _measured(process, "sweep", p.experiment, p.trial, instantiation=reach.key,
+                     parameters={"theta": p.theta, "kappa": p.kappa}, states=states,
+                     grasped=res is not None and schema.is_absorbing(res.state) and not fault, outcome=outcome,
+                     physics_fault=fault, wall_s=time.perf_counter() - t0)
 
 
 def _line(r: LrgRecord) -> str:

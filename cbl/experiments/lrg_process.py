@@ -16,7 +16,15 @@ What the learner is told, read from the run's steps and objectives:
   kept, as T' (eq. 7.24) requires of a successful transition;
 - the context (section 7.2.3): the schema's context sensors (``sigma_cent3(cam_l, cam_r)``,
   ``sigma_maj3(cam_l, cam_r)``) read once the first action has converged;
-- the grasp's error at convergence: the moment residual (``grasped3[2]``) at the end of the slide;
+- the grasp's graded error (section 7.2.3): by default (``grade="initial"``) the moment residual
+  (``grasped3[2]``, ``grasped2[2]``) on the slide's first cycle, i.e. where the close left the
+  contacts; with ``grade="final"`` the residual at the slide's end. The thesis grades "the
+  controller error at grasp convergence" and judges the learning by the initial residual (Fig.
+  7.3): on Dexter a good reach gave both a low one. The simulated sliding grasp ends at about
+  0.005 N m whatever the reach (or stalls a little above it from the best reaches, whose
+  initial residual is 0.001), so its final residual does not rank reaches and the learner would
+  learn away from the sweep's best cell: the initial residual is the reach's quality as the grasp
+  controller meets it;
 - a physics fault (a step with status ``physics-fault``, or :class:`cbl.errors.PhysicsFault`
   raised) is reported as the action's fault, which keeps the trial out of experience.
 
@@ -35,7 +43,7 @@ import math
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import NamedTuple, Protocol
+from typing import Literal, NamedTuple, Protocol
 
 import numpy as np
 
@@ -48,26 +56,51 @@ from cbl.learning.errors import LearningError
 from cbl.learning.instantiation import Action
 from cbl.learning.process import ActionResult, TrialStart
 from cbl.learning.schema import AbstractSchema
+from cbl.robot.resources import contacts_of
 from cbl.runtime.endings import Status
 from cbl.runtime.program import Hooks
 from cbl.runtime.sensors.vision import vision_of
 from cbl.runtime.state import Robot
 from cbl.sim.scene_world import SceneWorld
 
-# The template that runs each instantiation key of S_lrg (schemas/localize_reach_grasp.cbl); an
-# unnamed instantiation's key is its canonical text.
+# The template that runs each instantiation key of S_lrg and S_lrg2 (schemas/localize_reach_grasp.cbl);
+# an unnamed instantiation's key is its canonical text.
 TRACK_KEY = "pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5"
-TEMPLATES = {TRACK_KEY: "lrg_track", "rmaj3_pmaj": "lrg_reach3", "close_slide": "lrg_grasp3"}
-# The grasp macro's close (judged by the slide after it, as the grasp trials of section 4.5 are)
-# and the graded grasp's objective: the slide's step and its moment-residual term.
-CLOSE_STEP = "opposed3"
-GRASP_STEP = "grasped3"
-MOMENT_TERM = "grasped3[2]"
-FORCE_TERM = "grasped3[1]"
+TEMPLATES = {TRACK_KEY: "lrg_track", "rmaj3_pmaj": "lrg_reach3", "close_slide": "lrg_grasp3",
+             "rmaj2_pmaj": "lrg_reach2", "close_slide2": "lrg_grasp2"}
+
+
+class Opposition(NamedTuple):
+    """A grasp template's contacts and step names: the close (judged by the slide after it, as
+    the grasp trials of section 4.5 are) and the slide, whose objective grades the grasp.
+
+    Attributes:
+        close_step, grasp_step: the steps' names (their objectives).
+        contacts: the grasp's contacts in order (``r23``: the virtual contact of r2 and r3, eq. 4.32).
+    """
+
+    close_step: str
+    grasp_step: str
+    contacts: tuple[str, ...]
+
+    @property
+    def moment_term(self) -> str:
+        return f"{self.grasp_step}[2]"
+
+    @property
+    def force_term(self) -> str:
+        return f"{self.grasp_step}[1]"
+
+
+GRASPS = {"lrg_grasp3": Opposition("opposed3", "grasped3", ("r1", "r2", "r3")),
+          "lrg_grasp2": Opposition("opposed2", "grasped2", ("r1", "r23"))}
+CLOSE_STEP, GRASP_STEP = GRASPS["lrg_grasp3"].close_step, GRASPS["lrg_grasp3"].grasp_step
+MOMENT_TERM, FORCE_TERM = GRASPS["lrg_grasp3"].moment_term, GRASPS["lrg_grasp3"].force_term
+# What grades the grasp (the error the outcome 1 / (1 + e / e0) reads, see RobotProcess).
+Grade = Literal["initial", "final"]
 # Where the roll stands [m] (section 7.3: "at about the same place"), jittered up to JITTER_M.
 ROLL_XY = (0.53, -0.07)
 JITTER_M = 0.02
-CONTACTS = ("r1", "r2", "r3")
 _FAULT = re.compile(r"physics fault: (\S+) (\S+) (\S+) over the bound (\S+)")
 
 
@@ -89,7 +122,7 @@ class RunReport(NamedTuple):
         steps: the steps that ran, in order.
         first_errors: objective name -> error on the first control cycle of the grasp step (empty
             when it did not run).
-        tips_m: fingertip positions of r1, r2, r3 at the start of the close, i.e. where the reach
+        tips_m: positions of the grasp's contacts at the start of the close, i.e. where the reach
             left them (None: it did not run).
         axis: the roll's true axis at that moment (judging only).
         fault: a physics fault that ended the run.
@@ -138,10 +171,12 @@ def roll_position(seed: int, experiment: int, trial: int, centre=ROLL_XY) -> tup
     return centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)
 
 
-def plane_angle_deg(tips_m, axis) -> float:
-    """Angle [deg] in [0, 90] between the contacts' plane and ``axis`` (Fig. 7.4): 90 when the plane
-    is perpendicular to the axis (level contacts around a standing roll)."""
-    return 90.0 - math.degrees(opposition_angle(tips_m, axis))
+def opposition_deg(tips_m, axis) -> float:
+    """Angle [deg] in [0, 90] of the opposition to ``axis`` (Fig. 7.4), 90 when it is perpendicular
+    to the axis (level contacts around a standing roll): for three contacts the angle between
+    their plane and the axis, for two the angle between the line through them and the axis."""
+    a = math.degrees(opposition_angle(tips_m, axis))
+    return 90.0 - a if len(tips_m) == 3 else a
 
 
 def _none(x: float) -> float | None:
@@ -154,14 +189,18 @@ class RobotProcess:
     Args:
         schema: the action schema (its classes, context sensors and instantiation keys).
         runner: what runs the templates (:class:`SimRunner` for the simulated Dexter).
+        grade: the grasp's error the learner is told: the moment residual on the slide's first
+            cycle (``initial``) or at its end (``final``).
     """
 
-    def __init__(self, schema: AbstractSchema, runner: Runner):
+    def __init__(self, schema: AbstractSchema, runner: Runner, grade: Grade = "initial"):
         unknown = sorted({t.key for ts in schema.instantiations.values() for t in ts} - set(TEMPLATES))
         if unknown:
             raise LearningError(f"schema {schema.name}: no robot template runs the instantiation(s) "
                                 f"{', '.join(unknown)} (the robot runs {', '.join(TEMPLATES)})")
-        self.schema, self.runner = schema, runner
+        if grade not in ("initial", "final"):
+            raise LearningError(f"grade {grade!r}: the grasp is graded by its initial or final moment residual")
+        self.schema, self.runner, self.grade = schema, runner, grade
         self.state = 0
         self.context_read = False
         self.measures: dict[tuple[int, int], TrialMeasures] = {}
@@ -182,24 +221,25 @@ class RobotProcess:
         """Run ``action``'s template with its values bound; the next state, error, context, fault."""
         template = self.schema.template(action.cls, action.key)
         report = self.runner.run(TEMPLATES[action.key], action.parameters(template))
+        opp = GRASPS.get(TEMPLATES[action.key])
         m = self._current
         m.steps.extend(s._asdict() for s in report.steps)
         fault = report.fault or next((_fault_of(s) for s in report.steps if s.status == Status.PHYSICS_FAULT.value),
                                      None)
         done = bool(report.steps) and report.steps[-1].converged and \
-            all(s.converged for s in report.steps if s.name != CLOSE_STEP)
+            all(s.converged for s in report.steps if opp is None or s.name != opp.close_step)
         if done and fault is None:
             self.state |= 1 << self.schema.classes.index(action.cls)
         error = context = None
-        if action.cls in self.schema.graded:
-            grasp = next((s for s in report.steps if s.name == GRASP_STEP), None)
+        if action.cls in self.schema.graded and opp is not None:
+            grasp = next((s for s in report.steps if s.name == opp.grasp_step), None)
             if grasp is not None:
-                error = _none(grasp.errors.get(MOMENT_TERM))
-                m.final_moment_residual_nm = error
-                m.final_force_residual = _none(grasp.errors.get(FORCE_TERM))
-                m.initial_moment_residual_nm = _none(report.first_errors.get(MOMENT_TERM))
+                m.final_moment_residual_nm = _none(grasp.errors.get(opp.moment_term))
+                m.final_force_residual = _none(grasp.errors.get(opp.force_term))
+                m.initial_moment_residual_nm = _none(report.first_errors.get(opp.moment_term))
+                error = m.initial_moment_residual_nm if self.grade == "initial" else m.final_moment_residual_nm
             if report.tips_m is not None and report.axis is not None:
-                m.angle_deg = plane_angle_deg(report.tips_m, report.axis)
+                m.angle_deg = opposition_deg(report.tips_m, report.axis)
         if done and fault is None and not self.context_read:
             context = tuple(v for f in self.schema.context for v in self.runner.read(f.sensor))
             self.context_read = True
@@ -210,6 +250,12 @@ class RobotProcess:
         if self._open:
             self.runner.end()
             self._open = False
+
+
+def contact_points(world, contacts) -> np.ndarray:
+    """(k, 3) world positions [m] of ``contacts``' fingertips; a virtual contact ``r23`` is the
+    midpoint of r2 and r3 (eq. 4.32)."""
+    return np.array([np.mean(fingertips(world, contacts_of(c)), axis=0) for c in contacts])
 
 
 def _fault_of(step: StepReport) -> PhysicsFault:
@@ -225,20 +271,20 @@ class _Watch(Hooks):
     and the roll's axis are when the close starts, every step's report; the slide runs after the
     close however the close ended."""
 
-    def __init__(self, robot: Robot):
-        self.robot = robot
+    def __init__(self, robot: Robot, opposition: Opposition | None):
+        self.robot, self.opp = robot, opposition
         self.first: dict[str, float | None] = {}
         self.tips = self.axis = None
         self.reports: list[StepReport] = []
 
     def before_step(self, step, executor) -> None:
-        if step.name == CLOSE_STEP:
-            self.tips = tuple(map(tuple, fingertips(self.robot.world, CONTACTS)))
+        if self.opp is not None and step.name == self.opp.close_step:
+            self.tips = tuple(map(tuple, contact_points(self.robot.world, self.opp.contacts)))
             self.axis = tuple(object_truth(self.robot.world, "roll")[1])
 
     def after_cycle(self, step, executor) -> None:
-        if step.name == GRASP_STEP and not self.first:
-            self.first = {t.name: _none(t.error) for t in executor.objective(GRASP_STEP)}
+        if self.opp is not None and step.name == self.opp.grasp_step and not self.first:
+            self.first = {t.name: _none(t.error) for t in executor.objective(step.name)}
 
     def after_step(self, step, outcome, executor) -> None:
         errors = {t.name: _none(t.error) for t in executor.tracks}
@@ -246,7 +292,7 @@ class _Watch(Hooks):
                                        outcome.message))
 
     def go_on(self, step, outcome) -> bool:
-        return step.name == CLOSE_STEP and outcome.status != Status.PHYSICS_FAULT
+        return self.opp is not None and step.name == self.opp.close_step and outcome.status != Status.PHYSICS_FAULT
 
 
 class SimRunner:
@@ -274,7 +320,7 @@ class SimRunner:
 
     def run(self, template: str, values: Mapping[str, float]) -> RunReport:
         prog = program(template, values, self.robot.settings, self.scene)
-        watch = _Watch(self.robot)
+        watch = _Watch(self.robot, GRASPS.get(template))
         try:
             result = prog.run(self.robot, hooks=watch)
         except RuntimeFailure as exc:   # no blob, a sensor that cannot be read: the action failed

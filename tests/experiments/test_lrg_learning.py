@@ -7,10 +7,12 @@ import math
 import pytest
 
 from cbl.cli.main import main
+from cbl.errors import UsageError
+from cbl.experiments.backend import ProcessPool
 from cbl.experiments.lrg_learning import (RESULTS_FILE, draw_figures, load_results, run_learning, run_sweep,
                                           sweep_cells, sweep_grid, summary)
 from cbl.learning.from_cbl import load_schema
-from tests.learning.test_robot_process import FakeRunner
+from tests.learning.test_robot_process import FakeRunner, initial_residual
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
@@ -37,16 +39,50 @@ def test_every_mode_records_every_trial_with_its_measures(run):
         assert sorted((r.experiment, r.trial) for r in results.of(mode)) == [(e, t) for e in range(2) for t in range(8)]
     r = next(r for r in results.of("schema") if r.grasped)
     assert set(r.parameters) == {"theta", "kappa"} and len(r.context) == 6
-    assert r.initial_moment_residual_nm == pytest.approx(3 * (0.001 + 0.01 * r.parameters["theta"]))
+    assert r.initial_moment_residual_nm == pytest.approx(initial_residual(r.parameters["theta"]))
     assert r.angle_deg == pytest.approx(90.0) and r.states == ["000", "001", "011", "111"]
 
 
 def test_a_finished_run_is_not_run_again(run, schema):
-    """Calling the experiment again on its folder runs nothing: every (mode, experiment, trial) is there."""
+    """Resuming a finished run runs nothing: every (mode, experiment, trial) is there."""
     out, results = run
     runner = FakeRunner()
-    again = run_learning(schema, lambda: runner, out, experiments=2, trials=8, seed=0, modes=("schema", "random"))
+    again = run_learning(schema, lambda: runner, out, experiments=2, trials=8, seed=0, modes=("schema", "random"),
+                         resume=True)
     assert runner.runs == [] and len(again.records) == len(results.records)
+
+
+def test_a_folder_with_results_needs_resume_and_the_same_settings(run, schema):
+    """Without --resume a folder with results is refused; a resume with another seed or grade is too."""
+    out, _ = run
+    with pytest.raises(UsageError, match="--resume"):
+        run_learning(schema, FakeRunner, out, experiments=2, trials=8, seed=0)
+    with pytest.raises(UsageError, match="seed 0 there, 1 here"):
+        run_learning(schema, FakeRunner, out, experiments=2, trials=8, seed=1, resume=True)
+    with pytest.raises(UsageError, match="grade initial there, final here"):
+        run_learning(schema, FakeRunner, out, experiments=2, trials=8, seed=0, grade="final", resume=True)
+
+
+def test_a_stopped_experiment_resumes_to_the_uninterrupted_result(schema, tmp_path):
+    """An experiment stopped after 5 of 8 trials and resumed records the same trials as one run
+    in one go (its records and experience are in MODE/expK)."""
+    whole = run_learning(schema, FakeRunner, tmp_path / "whole", experiments=1, trials=8, seed=4)
+    run_learning(schema, FakeRunner, tmp_path / "part", experiments=1, trials=5, seed=4)
+    resumed = run_learning(schema, FakeRunner, tmp_path / "part", experiments=1, trials=8, seed=4, resume=True)
+    strip = lambda rs: [r.model_dump(exclude={"wall_s"}) for r in rs]  # noqa: E731
+    assert strip(resumed.records) == strip(whole.records) and len(whole.records) == 8
+
+
+def test_two_workers_give_the_same_records_as_one(schema, tmp_path):
+    """Experiments and sweep trials run on a pool of two processes give the records of a run in
+    this process (apart from wall time), in the same order."""
+    strip = lambda rs: [r.model_dump(exclude={"wall_s"}) for r in rs]  # noqa: E731
+    one = run_learning(schema, FakeRunner, tmp_path / "a", experiments=2, trials=4, seed=2)
+    two = run_learning(schema, FakeRunner, tmp_path / "b", experiments=2, trials=4, seed=2, backend=ProcessPool(2))
+    assert strip(one.records) == strip(two.records)
+    one = run_sweep(schema, FakeRunner, tmp_path / "c", n_theta=2, n_kappa=2, per_cell=1, seed=2)
+    two = run_sweep(schema, FakeRunner, tmp_path / "d", n_theta=2, n_kappa=2, per_cell=1, seed=2, backend=ProcessPool(2))
+    assert strip(one.records) == strip(two.records) and len(one.records) == 4
 
 
 def test_figures_are_drawn_and_redrawn_from_the_json(run, capsys):
@@ -62,12 +98,12 @@ def test_figures_are_drawn_and_redrawn_from_the_json(run, capsys):
 
 
 def test_the_sweep_runs_the_cells_asked_for_and_finds_the_fake_floor(schema, tmp_path):
-    """A 7 x 5 sweep of three cells runs them in the given order, and its best cell is theta 0, where
-    the fake's residual is lowest."""
+    """A 7 x 5 sweep of three cells runs just those, and its best cell is theta 0, where the fake's
+    residual is lowest."""
     grid = sweep_grid(schema, 7, 5)
     assert len(grid) == 35 and grid[0] == (0.0, 0.0) and grid[-1] == pytest.approx((math.pi / 2, 1.0))
     results = run_sweep(schema, FakeRunner, tmp_path, n_theta=7, n_kappa=5, per_cell=2, seed=0, cells=[32, 2, 17])
-    assert [r.experiment for r in results.records] == [32, 32, 2, 2, 17, 17]
+    assert sorted((r.experiment, r.trial) for r in results.records) == [(c, t) for c in (2, 17, 32) for t in (0, 1)]
     cells = sweep_cells(results.records)
     best = min(cells, key=lambda c: c["median_initial_moment_residual_nm"])
     assert best["theta"] == 0.0 and best["grasped"] == 2

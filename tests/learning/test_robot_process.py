@@ -6,8 +6,8 @@ import math
 
 import pytest
 
-from cbl.experiments.lrg_process import (GRASP_STEP, MOMENT_TERM, FORCE_TERM, TEMPLATES, RobotProcess, RunReport,
-                                         StepReport, plane_angle_deg, roll_position)
+from cbl.experiments.lrg_process import (GRASP_STEP, GRASPS, TEMPLATES, RobotProcess, RunReport, StepReport,
+                                         opposition_deg, roll_position)
 from cbl.experiments.templates import program, template
 from cbl.learning.errors import LearningError
 from cbl.learning.from_cbl import load_schema
@@ -17,13 +17,27 @@ from cbl.runtime.program import Program
 SCHEMA = "schemas/localize_reach_grasp.cbl"
 
 
-class FakeRunner:
-    """Answers each template with a canned report; the grasp's moment residual grows with theta."""
+def initial_residual(theta):
+    """The fake's moment residual where the close leaves the contacts [N m]: lowest at theta 0."""
+    return 0.003 + 0.03 * theta
 
-    def __init__(self, fault_on=None, reach_fails=False):
+
+def final_residual(theta):
+    """The fake's moment residual at the slide's end [N m]: nearly flat and lowest at theta pi/2,
+    as the simulated sliding grasp's is (it does not rank the reaches as the initial one does)."""
+    return 0.006 - 0.002 * theta
+
+
+class FakeRunner:
+    """Answers each template with a canned report of the S_lrg (3 contacts) or S_lrg2 (2)
+    templates; the initial moment residual grows with theta, the final one falls a little."""
+
+    def __init__(self, fault_on=None, reach_fails=False, contacts=3):
         self.runs, self.fault_on, self.reach_fails, self.open = [], fault_on, reach_fails, False
         self.roll_xy_m = (0.53, -0.07)
         self.theta = None
+        self.reach, self.grasp = f"lrg_reach{contacts}", f"lrg_grasp{contacts}"
+        self.opp = GRASPS[self.grasp]
 
     def begin(self, experiment, trial):
         assert not self.open
@@ -40,20 +54,23 @@ class FakeRunner:
         if name == self.fault_on:
             return RunReport((StepReport(None, "physics-fault", False, False, {},
                                          "physics fault: towel_roll speed 12.5 over the bound 5"),))
-        if name == "lrg_reach3":
+        opp = self.opp
+        if name == self.reach:
             self.theta = values["theta"]
             ok = not self.reach_fails
             return RunReport(tuple(StepReport("converged", "converged" if ok else "timeout", ok, ok, {})
                                    for _ in range(3)))
-        if name == "lrg_grasp3" and self.theta is None:   # no reach before: the fingers close on air
-            return RunReport((StepReport("opposed3", "timeout", False, False, {}),
-                              StepReport(GRASP_STEP, "timeout", False, False, {FORCE_TERM: 0.9, MOMENT_TERM: 0.05})))
-        if name == "lrg_grasp3":
-            e = 0.001 + 0.01 * self.theta
-            return RunReport((StepReport("opposed3", "timeout", False, False, {}),
-                              StepReport(GRASP_STEP, "objective-holds", True, True, {FORCE_TERM: 0.02, MOMENT_TERM: e})),
-                             first_errors={MOMENT_TERM: 3 * e},
-                             tips_m=((0.05, 0, 1), (-0.05, 0.02, 1), (-0.05, -0.02, 1)), axis=(0, 0, 1))
+        if name == self.grasp and self.theta is None:   # no reach before: the fingers close on air
+            return RunReport((StepReport(opp.close_step, "timeout", False, False, {}),
+                              StepReport(opp.grasp_step, "timeout", False, False,
+                                         {opp.force_term: 0.9, opp.moment_term: 0.05})))
+        if name == self.grasp:
+            tips = ((0.05, 0, 1), (-0.05, 0.02, 1), (-0.05, -0.02, 1)) if len(opp.contacts) == 3 else \
+                ((0.05, 0, 1), (-0.05, 0, 1))
+            return RunReport((StepReport(opp.close_step, "timeout", False, False, {}),
+                              StepReport(opp.grasp_step, "objective-holds", True, True,
+                                         {opp.force_term: 0.02, opp.moment_term: final_residual(self.theta)})),
+                             first_errors={opp.moment_term: initial_residual(self.theta)}, tips_m=tips, axis=(0, 0, 1))
         return RunReport((StepReport("tracked", "objective-holds", True, True, {}),))
 
 
@@ -62,22 +79,33 @@ def schema():
     return load_schema(SCHEMA, "S_lrg")
 
 
-def test_a_trial_sets_each_bit_reads_the_context_and_grades_the_grasp(schema):
-    """A full trial reaches 111, reads the six context numbers after the track, and the grasp's
-    error is the slide's moment residual; the initial residual and the plane angle are measured."""
-    runner = FakeRunner()
+@pytest.mark.parametrize("contacts, name", [(3, "S_lrg"), (2, "S_lrg2")])
+def test_a_trial_sets_each_bit_reads_the_context_and_grades_the_grasp(contacts, name):
+    """A full trial of S_lrg (3 contacts) or S_lrg2 (2) reaches 111, reads the six context numbers
+    after the track, and the grasp's error is its initial moment residual; the final residuals and
+    the opposition's angle are measured."""
+    schema = load_schema(SCHEMA, name)
+    runner = FakeRunner(contacts=contacts)
     process = RobotProcess(schema, runner)
     learner = SchemaLearner(schema, LearnerConfig(seed=3))
     rec = learner.run_trial(process)
     assert rec.states == ["000", "001", "011", "111"] and rec.reached_absorbing
     assert rec.context == [0.53, -0.07, 0.97, 0.0, 0.0, 0.12]
     theta = rec.actions[1].parameters["theta"]
-    assert [r[0] for r in runner.runs] == ["lrg_track", "lrg_reach3", "lrg_grasp3"]
+    assert [r[0] for r in runner.runs] == ["lrg_track", f"lrg_reach{contacts}", f"lrg_grasp{contacts}"]
     assert runner.runs[1][1] == rec.actions[1].parameters
-    assert rec.actions[2].error == pytest.approx(0.001 + 0.01 * theta)
+    assert rec.actions[2].error == pytest.approx(initial_residual(theta))
     m = process.measures[(0, 0)]
-    assert m.initial_moment_residual_nm == pytest.approx(3 * (0.001 + 0.01 * theta))
+    assert m.initial_moment_residual_nm == pytest.approx(initial_residual(theta))
+    assert m.final_moment_residual_nm == pytest.approx(final_residual(theta))
     assert m.final_force_residual == 0.02 and m.angle_deg == pytest.approx(90.0)
+
+
+def test_the_final_grade_reports_the_slides_end(schema):
+    """With grade "final" the grasp's error is the moment residual at the slide's end."""
+    learner = SchemaLearner(schema, LearnerConfig(seed=3))
+    rec = learner.run_trial(RobotProcess(schema, FakeRunner(), grade="final"))
+    assert rec.actions[2].error == pytest.approx(final_residual(rec.actions[1].parameters["theta"]))
 
 
 def test_a_failed_reach_ends_the_trial_without_its_bit(schema):
@@ -97,13 +125,23 @@ def test_a_physics_fault_is_reported_and_kept_out_of_experience(schema):
     assert learner.estimator.count == 0
 
 
-def test_the_learner_moves_toward_the_low_residual_orientation(schema):
-    """With the fake's residual rising with theta, 20 greedy trials end choosing a smaller theta
-    than the first uniform draws' mean (pi/4)."""
-    learner = SchemaLearner(schema, LearnerConfig(seed=1))
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_the_learner_learns_the_reach_with_the_lowest_initial_residual(schema, seed):
+    """Graded by the initial moment residual (the default), 20 greedy trials end choosing theta
+    near 0, where the fake's initial residual is lowest, although its final residual is lowest at
+    pi/2: the last five choices' mean is under 0.35 rad."""
+    learner = SchemaLearner(schema, LearnerConfig(seed=seed))
     learner.run(RobotProcess(schema, FakeRunner()), 20)
     late = [r.actions[1].parameters["theta"] for r in learner.records[-5:]]
-    assert sum(late) / len(late) < math.pi / 4 - 0.2
+    assert sum(late) / len(late) < 0.35
+
+
+def test_graded_by_the_final_residual_the_learner_goes_the_other_way(schema):
+    """Graded by the final residual the same learner ends above pi/4: the map the default avoids."""
+    learner = SchemaLearner(schema, LearnerConfig(seed=1))
+    learner.run(RobotProcess(schema, FakeRunner(), grade="final"), 20)
+    late = [r.actions[1].parameters["theta"] for r in learner.records[-5:]]
+    assert sum(late) / len(late) > math.pi / 4
 
 
 def test_templates_bind_the_schema_parameters():
@@ -113,6 +151,7 @@ def test_templates_bind_the_schema_parameters():
     prog = program("lrg_reach3", {"theta": 0.3, "kappa": 0.7}, None, None)
     assert prog.check.constants["theta"][0] == (0.3,) and prog.check.constants["kappa"][0] == (0.7,)
     assert [s.name for s in Program(template("lrg_grasp3")).steps] == ["opposed3", GRASP_STEP]
+    assert [s.name for s in Program(template("lrg_grasp2")).steps] == ["opposed2", "grasped2"]
 
 
 def test_an_instantiation_without_a_template_is_refused(schema):
@@ -130,7 +169,10 @@ def test_roll_positions_are_seeded_and_within_the_jitter():
     assert roll_position(0, 1, 2) == roll_position(0, 1, 2) != roll_position(1, 1, 2)
 
 
-def test_plane_angle_of_tilted_contacts():
-    """Contacts in a plane containing the axis are at 0 degrees to it; a level plane is at 90."""
-    assert plane_angle_deg(((0, 0, 0), (0, 1, 0), (0, 0, 1)), (0, 0, 1)) == pytest.approx(0.0)
-    assert plane_angle_deg(((0, 0, 0), (1, 0, 0), (0, 1, 0)), (0, 0, 1)) == pytest.approx(90.0)
+def test_opposition_angle_of_tilted_contacts():
+    """Three contacts in a plane containing the axis are at 0 degrees to it, a level plane at 90;
+    two contacts on a level line are at 90, on a line along the axis at 0."""
+    assert opposition_deg(((0, 0, 0), (0, 1, 0), (0, 0, 1)), (0, 0, 1)) == pytest.approx(0.0)
+    assert opposition_deg(((0, 0, 0), (1, 0, 0), (0, 1, 0)), (0, 0, 1)) == pytest.approx(90.0)
+    assert opposition_deg(((0, 0, 0), (1, 0, 0)), (0, 0, 1)) == pytest.approx(90.0)
+    assert opposition_deg(((0, 0, 0), (0, 0, 1)), (0, 0, 1)) == pytest.approx(0.0)
