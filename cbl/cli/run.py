@@ -50,6 +50,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="null space every subject-to composition uses (default: auto, per effector)")
     p.add_argument("--inverse", choices=("auto", "transpose", "pinv"),
                    help="how every effector maps gradients (default: auto, per effector)")
+    p.add_argument("--schema", metavar="[FILE:]NAME",
+                   help="compute this action schema's abstract state f(s) every cycle (eq. 6.22): a schema "
+                        "the program declares, or one of FILE")
 
 
 def run(args) -> int:
@@ -78,7 +81,7 @@ def run(args) -> int:
     try:
         from cbl.runtime.program import Program
 
-        program = Program(check, settings, pre.scene)
+        program = Program(check, settings, pre.scene, schema=_schema_of_run(args.schema, check))
     except RuntimeFailure as exc:
         say(failure_diagnostic_text(exc, sources))
         return 1
@@ -219,6 +222,28 @@ def render_diagnostic(d, sources: dict[str, str]) -> str:
     if d.span.line > 0:
         return render(d, sources)
     return f"{d.span.file}: {d.severity}[{d.code}]: {d.message}" + (f"\n  help: {d.hint}" if d.hint else "")
+
+
+def _schema_of_run(spec: str | None, check):
+    """The schema ``--schema [FILE:]NAME`` names, with the class patterns of its file."""
+    from cbl.compiler.api import check_file
+    from cbl.runtime.abstract_state import SchemaOfRun
+
+    if spec is None:
+        return None
+    path, _, name = spec.rpartition(":")
+    source = check
+    if path:
+        if not Path(path).is_file():
+            raise UsageError(f"--schema {spec}: no file {path}")
+        source = check_file(path)
+        if any(d.is_error for d in source.diagnostics):
+            raise UsageError(f"--schema {spec}: {path} has errors (cbl check {path} shows them)")
+    where = path or "the program"
+    if name not in source.schemas:
+        known = ", ".join(sorted(source.schemas)) or "none"
+        raise UsageError(f"--schema {spec}: {where} declares no schema {name} (its schemas: {known})")
+    return SchemaOfRun(source.schemas[name], source.classes)
 
 
 def _settings(args):

@@ -9,6 +9,10 @@ already, in order of appearance.
 A step is named by the objective it runs ``until`` (``run pi_sgx|(r1, r23) until grasped`` is
 the step ``grasped``), else by the defined controller it runs (``run pi_gm|(r1, r2, r3)(x)`` is
 ``pi_gm``); :meth:`Program.step` finds a step by that name, so a harness never counts steps.
+
+Given a schema (:class:`cbl.runtime.abstract_state.SchemaOfRun`), a run also computes the
+schema's abstract state f(s) (eq. 6.22) after every control cycle from the same tracks, and the
+result records it per step and each time it changes.
 """
 
 from __future__ import annotations
@@ -22,13 +26,14 @@ from pathlib import Path
 from cbl.compiler import ast
 from cbl.compiler.format import fmt
 from cbl.errors import PhysicsFault, RuntimeFailure
+from cbl.runtime.abstract_state import AbstractState, SchemaOfRun
 from cbl.runtime.convergence import state_bits
 from cbl.runtime.endings import Status
 from cbl.runtime.execute import Executor, StepOutcome, plan_primitives
 from cbl.runtime.plan import PlanContext, check_executable, lower, lower_objective
 from cbl.runtime.plots import plot_step
 from cbl.runtime.registry import check_vocabulary
-from cbl.runtime.result import ObjectiveResult, RunResult, StepResult
+from cbl.runtime.result import AbstractStateChange, ObjectiveResult, RunResult, StepResult
 from cbl.runtime.settings import Settings
 
 
@@ -96,9 +101,11 @@ class Program:
         check: the :class:`cbl.compiler.check.CheckResult` (must be ``ok``).
         settings: runtime settings.
         scene: the :class:`cbl.world.scene.Scene` it will run in (for plan-time checks).
+        schema: a schema whose abstract state f(s) each run computes every cycle (None: none).
     """
 
-    def __init__(self, check, settings: Settings | None = None, scene=None, registry=None):
+    def __init__(self, check, settings: Settings | None = None, scene=None, registry=None,
+                 schema: SchemaOfRun | None = None):
         self.check = check
         self.settings = settings or Settings()
         self.registry = check_vocabulary(check.scope, registry)
@@ -145,6 +152,8 @@ class Program:
                 timeout = step.timeout_s if step.timeout_s is not None else self.settings.default_timeout_s
             self.steps.append(LoweredStep(i + 1, step, plan, fmt(step.source.controller), until, until_text,
                                           timeout, holding, holding_text, step.duration_s, step_name(step)))
+        self.abstract = None if schema is None else AbstractState(
+            schema, [(ls.step.expanded, [p.ident for p in plan_primitives(ls.plan)]) for ls in self.steps])
 
     def step(self, name: str) -> LoweredStep:
         """The step named ``name`` (see the module docstring); raises KeyError if no step or
@@ -164,6 +173,9 @@ class Program:
         so a caller can store it before the next step starts."""
         executor = Executor(robot, self.settings, self.objectives)
         self.executor = executor
+        f = self.abstract
+        if f is not None:
+            f.bind({t.ident: t for t in executor.tracks})
         results: list[StepResult] = []
         wall0, sim0 = time.perf_counter(), robot.time_s
         ok = True
@@ -175,6 +187,8 @@ class Program:
             if hooks is not None:
                 hooks.before_step(ls, executor)
                 on_cycle = lambda ls=ls: hooks.after_cycle(ls, executor)  # noqa: E731
+            if f is not None:
+                on_cycle = _with_abstract_state(on_cycle, f, robot, ls.index)
             fault = None
             try:
                 outcome = ls.run(executor, interrupted, on_cycle)
@@ -185,6 +199,8 @@ class Program:
                 outcome = StepOutcome(Status.PHYSICS_FAULT, False, 0, 0.0, 0.0, str(exc))
             except KeyboardInterrupt:
                 outcome = StepOutcome(Status.INTERRUPTED, False, 0, 0.0, 0.0, "interrupted (Ctrl-C)")
+            if f is not None:   # the step's last cycle ended it before its on_cycle
+                f.update(robot.time_s, ls.index)
             if outcome.status == Status.INTERRUPTED:
                 self.interrupted = True
             if hooks is not None and fault is None:
@@ -215,10 +231,15 @@ class Program:
         ok = ok and len(results) == len(self.steps) and not self.interrupted
         if status is None:
             status = "interrupted" if self.interrupted else "completed" if ok else "failed"
+        f = self.abstract
         return RunResult(program=program_path, scene=scene_path, seed=seed, status=status, ok=ok,
                          steps=results, objectives=[name for name, _ in self.objectives],
                          state_bits=state_bits(self.executor.tracks), simulated_s=round(sim, 6), wall_s=wall,
-                         real_time_factor=sim / stepping if stepping > 0 else 0.0)
+                         real_time_factor=sim / stepping if stepping > 0 else 0.0,
+                         action_schema=None if f is None else f.name,
+                         classes=None if f is None else list(f.classes),
+                         abstract_state=None if f is None or not f.changes else f.bits(),
+                         abstract_states=None if f is None else [AbstractStateChange(**c._asdict()) for c in f.changes])
 
     def _step_result(self, ls: LoweredStep, outcome, executor: Executor, plot_dir) -> StepResult:
         idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ()) + list(ls.holding or ())
@@ -236,7 +257,21 @@ class Program:
                           converged=outcome.converged, low_error=all(o.low_error for o in objectives),
                           cycles=outcome.cycles, simulated_s=round(outcome.simulated_s, 6),
                           wall_s=outcome.wall_s, objectives=objectives, state_bits=state_bits(executor.tracks),
+                          abstract_state=None if self.abstract is None or not self.abstract.changes
+                          else self.abstract.bits(),
+                          action_class=None if self.abstract is None else self.abstract.step_classes[ls.index - 1],
                           message=outcome.message, plot=plot)
+
+
+def _with_abstract_state(on_cycle, f: AbstractState, robot, step: int):
+    """``on_cycle`` followed by f(s) of this cycle (eq. 6.22)."""
+    if on_cycle is None:
+        return lambda: f.update(robot.time_s, step)
+
+    def both():
+        on_cycle()
+        f.update(robot.time_s, step)
+    return both
 
 
 def _step_text(ls: LoweredStep) -> str:
@@ -283,4 +318,6 @@ def _progress_line(r: StepResult) -> str:
     low = "low error" if r.low_error else "error not low"
     return (f"  {r.status} ({low}) after {r.cycles} cycles, {r.simulated_s:.3f} s simulated, "
             f"{r.wall_s:.2f} s wall; errors {errs}{more}; state {r.state_bits}"
+            + (f"; abstract state {r.abstract_state}" + (f" (a {r.action_class} action)" if r.action_class else "")
+               if r.abstract_state is not None else "")
             + (f"\n  {r.message}" if r.message and r.status != Status.CONVERGED else ""))

@@ -54,6 +54,9 @@ class StepResult(_Model):
         simulated_s, wall_s: simulated and wall-clock time of the step [s].
         objectives: the step's objectives (its controller's, and the ``until`` objective's).
         state_bits: b(s) over the program's objectives at the end of the step (eq. 3.39).
+        abstract_state: f(s) of the run's schema at the end of the step (eq. 6.21 bits), None
+            without a schema.
+        action_class: the schema's class the step's controller is in (eq. 6.17), None if none.
     """
 
     index: int
@@ -71,8 +74,18 @@ class StepResult(_Model):
     wall_s: float
     objectives: list[ObjectiveResult]
     state_bits: str
+    abstract_state: str | None = None
+    action_class: str | None = None
     message: str | None = None
     plot: str | None = None
+
+
+class AbstractStateChange(_Model):
+    """f(s) took the value ``bits`` at simulated time ``time_s`` [s] of the run, in step ``step``."""
+
+    time_s: float
+    step: int
+    bits: str
 
 
 class RunResult(_Model):
@@ -86,6 +99,10 @@ class RunResult(_Model):
         ok: every step succeeded and the run was not interrupted (``status`` ``completed``).
         real_time_factor: simulated seconds per wall second spent running steps (set-up and
             plotting excluded).
+        action_schema: the schema whose abstract state the run computed (None: none).
+        classes: its classes in bit order (the first is the rightmost bit of eq. 6.21).
+        abstract_state: f(s) at the end of the run (eq. 6.22).
+        abstract_states: f(s) on the first cycle and every cycle it changed.
     """
 
     schema_version: int = SCHEMA_VERSION
@@ -100,3 +117,7 @@ class RunResult(_Model):
     simulated_s: float
     wall_s: float
     real_time_factor: float
+    action_schema: str | None = None
+    classes: list[str] | None = None
+    abstract_state: str | None = None
+    abstract_states: list[AbstractStateChange] | None = None

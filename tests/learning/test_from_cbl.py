@@ -58,7 +58,7 @@ def test_lowered_example_has_four_reaches_and_four_grasps():
 def test_a_file_with_errors_raises_with_its_diagnostics(tmp_path):
     """A schema file that does not check raises SchemaSourceError carrying located diagnostics."""
     bad = tmp_path / "bad.cbl"
-    bad.write_text(LRG.read_text(encoding="utf-8").replace("absorbing 111\n", "absorbing 1111\n"), encoding="utf-8")
+    bad.write_text(LRG.read_text(encoding="utf-8").replace("absorbing 111\n", "absorbing 1111\n", 1), encoding="utf-8")
     with pytest.raises(SchemaSourceError) as info:
         load_schemas(bad)
     # the bad state, and the walk that now reaches 111 with no entry and nothing absorbing
@@ -67,8 +67,8 @@ def test_a_file_with_errors_raises_with_its_diagnostics(tmp_path):
 
 
 def test_asking_for_a_missing_schema_names_the_ones_there():
-    """load_schema with an unknown name, or without a name in a file of two, says which exist."""
-    with pytest.raises(SchemaSourceError, match="declares no schema S_x .it declares S_lrg, S_lrght"):
+    """load_schema with an unknown name, or without a name in a file of three, says which exist."""
+    with pytest.raises(SchemaSourceError, match="declares no schema S_x .it declares S_lrg, S_lrg2, S_lrght"):
         load_schema(LRG, "S_x")
-    with pytest.raises(SchemaSourceError, match="declares 2 schemas"):
+    with pytest.raises(SchemaSourceError, match="declares 3 schemas"):
         load_schema(LRG)
