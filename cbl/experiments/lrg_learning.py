@@ -128,8 +128,16 @@ def _save(out: Path, results: LrgResults) -> None:
 
 
 def load_results(out: Path) -> LrgResults:
-    """The records of a run folder."""
+    """The records of a run folder's ``lrg_learning.json``."""
     return LrgResults.model_validate_json((Path(out) / RESULTS_FILE).read_text(encoding="utf-8"))
+
+
+def gather(out: Path) -> LrgResults:
+    """The records of a run folder with those its learning experiments wrote since
+    ``lrg_learning.json`` was last rewritten (a run stopped while experiments were under way)."""
+    results = load_results(out)
+    _merge(results, _folder_records(Path(out)))
+    return results
 
 
 class LrgItem(NamedTuple):
@@ -511,4 +519,45 @@ def summary(results: LrgResults) -> str:
             best = min(rows, key=lambda r: r["median_initial_moment_residual_nm"])
             lines.append(f"sweep best cell: theta {best['theta']:.3f} rad kappa {best['kappa']:.2f}: median initial "
                          f"moment residual {best['median_initial_moment_residual_nm']:.4g} N m")
+    return "\n".join(lines)
+
+
+def acceptance(results: LrgResults, sweep: LrgResults, mode: str = "schema") -> str:
+    """Section 7.3's acceptance of ``mode``'s trials against the sweep's best cell, as text: the
+    median initial moment residual of trials 17-26 over the experiments (at most 1.5 x the best
+    cell's), that of trials 1-3 (at least 3 x that of 17-26), and the median chosen theta of
+    trials 17-26 (within 0.2 rad of the best cell's). A figure without trials says so."""
+    rows = [r for r in sweep_cells(sweep.of("sweep")) if r["median_initial_moment_residual_nm"] is not None]
+    if not rows:
+        return "acceptance: the sweep has no initial moment residual yet"
+    best = min(rows, key=lambda r: r["median_initial_moment_residual_nm"])
+    floor = best["median_initial_moment_residual_nm"]
+    rs = [r for r in results.of(mode) if not r.physics_fault]
+
+    def values(lo: int, hi: int, field: str) -> list[float]:
+        out = []
+        for r in rs:
+            v = r.parameters.get("theta") if field == "theta" else getattr(r, field)
+            if lo <= r.trial + 1 <= hi and v is not None and math.isfinite(v):
+                out.append(float(v))
+        return out
+
+    early, late = values(1, 3, "initial_moment_residual_nm"), values(17, 26, "initial_moment_residual_nm")
+    theta = values(17, 26, "theta")
+    lines = [f"acceptance of {mode} ({len({r.experiment for r in rs})} experiments) against the sweep's best cell "
+             f"theta {best['theta']:.3f} rad kappa {best['kappa']:.2f}, {floor:.4g} N m:"]
+    if late:
+        m = float(np.median(late))
+        lines.append(f"  trials 17-26: median {m:.4g} N m (n={len(late)}), {m / floor:.2f} x the best cell "
+                     f"({'within' if m <= 1.5 * floor else 'over'} 1.5 x)")
+        if early:
+            e = float(np.median(early))
+            lines.append(f"  trials 1-3: median {e:.4g} N m (n={len(early)}), {e / m:.2f} x trials 17-26 "
+                         f"({'at least' if e >= 3 * m else 'under'} 3 x)")
+        t = float(np.median(theta)) if theta else float("nan")
+        lines.append(f"  trials 17-26: median theta {t:.3f} rad, {abs(t - best['theta']):.3f} rad from the best cell's "
+                     f"({'within' if abs(t - best['theta']) <= 0.2 else 'over'} 0.2 rad)")
+    else:
+        lines.append(f"  no trial 17-26 with an initial moment residual yet (trials 1-3: "
+                     f"{f'median {np.median(early):.4g} N m, n={len(early)}' if early else 'none'})")
     return "\n".join(lines)

@@ -123,3 +123,33 @@ def test_experiment_usage_errors(argv, needle, tmp_path, capsys):
     argv = [str(tmp_path / "nowhere") if a == "NOWHERE" else a for a in argv]
     assert main(["experiment", "lrg-learning", *argv, *([] if "--out" in argv else ["--out", str(tmp_path)])]) == 2
     assert needle in capsys.readouterr().err
+
+
+def test_acceptance_compares_the_late_trials_with_the_best_cell(schema, tmp_path):
+    """The acceptance text gives the median initial residual of trials 17-26 and 1-3 and the
+    median theta of 17-26, each against the sweep's best cell, as computed from the records."""
+    import numpy as np
+
+    from cbl.experiments.lrg_learning import acceptance
+
+    learned = run_learning(schema, FakeRunner, tmp_path / "l", experiments=2, trials=26, seed=0)
+    sweep = run_sweep(schema, FakeRunner, tmp_path / "s", n_theta=7, n_kappa=5, per_cell=1, seed=0, cells=[2, 12, 30])
+    floor = initial_residual(0.0)
+    late = [r.initial_moment_residual_nm for r in learned.records if r.trial >= 16 and r.initial_moment_residual_nm]
+    early = [r.initial_moment_residual_nm for r in learned.records if r.trial < 3 and r.initial_moment_residual_nm]
+    text = acceptance(learned, sweep)
+    assert f"{floor:.4g} N m:" in text and "theta 0.000 rad kappa 0.50" in text
+    assert f"median {np.median(late):.4g} N m (n={len(late)}), {np.median(late) / floor:.2f} x the best cell" in text
+    assert f"trials 1-3: median {np.median(early):.4g} N m (n={len(early)})" in text
+    thetas = [r.parameters["theta"] for r in learned.records if r.trial >= 16]
+    assert f"median theta {np.median(thetas):.3f} rad" in text
+
+
+def test_redraw_gathers_the_records_of_a_stopped_experiment(schema, tmp_path, capsys):
+    """A run stopped while its experiments were under way has their trials in MODE/expK only;
+    --redraw gathers them into the figures and the summary."""
+    run_learning(schema, FakeRunner, tmp_path, experiments=1, trials=4, seed=0)
+    results = load_results(tmp_path)
+    (tmp_path / RESULTS_FILE).write_text(results.model_copy(update={"records": []}).model_dump_json())
+    assert main(["experiment", "lrg-learning", "--redraw", "--out", str(tmp_path)]) == 0
+    assert "schema: 4 trials" in capsys.readouterr().out
