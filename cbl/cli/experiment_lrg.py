@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 
 from cbl.errors import UsageError
-from cbl.experiments.lrg_learning import (RESULTS_FILE, acceptance, draw_figures, gather, run_learning, run_sweep,
-                                          summary)
+from cbl.experiments.lrg_learning import (RESULTS_FILE, acceptance, draw_figures, gather, records_table, run_learning,
+                                          run_sweep, summary)
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.experiments.lrg_process import SimRunner
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
@@ -50,6 +50,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--cells", type=int, nargs="+", metavar="K",
                    help="run only these sweep cells (numbered theta-major from 0; default all)")
     p.add_argument("--redraw", action="store_true", help="only draw the figures again from --out's JSON")
+    p.add_argument("--table", action="store_true", help="also print every trial as a Markdown table row")
     p.add_argument("--against", metavar="SWEEP_DIR",
                    help="also judge the learners' trials against the best cell of this sweep's folder (section 7.3)")
     add_sweep_arguments(p)
@@ -92,6 +93,8 @@ def run(args) -> int:
                                    modes=modes, **common)
     files = draw_figures(results, out)
     print(summary(results))
+    if args.table:
+        print(records_table(results))
     if args.against:
         if not (Path(args.against) / RESULTS_FILE).exists():
             raise UsageError(f"--against {args.against}: no {RESULTS_FILE} there")

@@ -561,3 +561,22 @@ def acceptance(results: LrgResults, sweep: LrgResults, mode: str = "schema") -> 
         lines.append(f"  no trial 17-26 with an initial moment residual yet (trials 1-3: "
                      f"{f'median {np.median(early):.4g} N m, n={len(early)}' if early else 'none'})")
     return "\n".join(lines)
+
+
+def records_table(results: LrgResults) -> str:
+    """Every record as a Markdown table row: mode, experiment, trial, theta, kappa, states, how
+    the grasp's close and slide ended (or the reach's last step, when no grasp ran), the initial and final moment residuals, the opposition's
+    angle to the axis, the outcome, wall seconds."""
+    head = ("| mode | exp | trial | theta [rad] | kappa | states | close, slide | initial moment residual "
+            "[N m] | final moment residual [N m] | opposition to axis [deg] | outcome | wall [s] |")
+    rows = [head, "|" + " --- |" * 12]
+    num = lambda v, f: "-" if v is None else format(v, f)  # noqa: E731
+    for r in results.records:
+        close = next((k for k, s in enumerate(r.steps) if s.startswith("opposed")), None)
+        ended = ", ".join(s.split(" ", 1)[-1] for s in r.steps[close:]) if close is not None else \
+            "reach " + r.steps[-1].split(" ", 1)[-1] if r.steps else "-"
+        rows.append(f"| {r.mode} | {r.experiment} | {r.trial + 1} | {num(r.parameters.get('theta'), '.3g')} | "
+                    f"{num(r.parameters.get('kappa'), '.3g')} | {' '.join(r.states)} | {ended} | "
+                    f"{num(r.initial_moment_residual_nm, '.4g')} | {num(r.final_moment_residual_nm, '.4g')} | "
+                    f"{num(r.angle_deg, '.1f')} | {r.outcome:.3f} | {r.wall_s:.0f} |")
+    return "\n".join(rows)

@@ -153,3 +153,14 @@ def test_redraw_gathers_the_records_of_a_stopped_experiment(schema, tmp_path, ca
     (tmp_path / RESULTS_FILE).write_text(results.model_copy(update={"records": []}).model_dump_json())
     assert main(["experiment", "lrg-learning", "--redraw", "--out", str(tmp_path)]) == 0
     assert "schema: 4 trials" in capsys.readouterr().out
+
+
+def test_the_records_table_has_a_row_per_trial(run):
+    """records_table gives a header, a rule and one row per record naming how the grasp ended."""
+    from cbl.experiments.lrg_learning import records_table
+
+    _, results = run
+    lines = records_table(results).splitlines()
+    assert len(lines) == 2 + len(results.records)
+    grasped = next(line for line, r in zip(lines[2:], results.records) if r.grasped)
+    assert "| timeout, objective-holds |" in grasped
