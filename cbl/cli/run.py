@@ -31,11 +31,12 @@ import sys
 from pathlib import Path
 
 from cbl.cli.common import read_text
-from cbl.compiler.api import check_source
+from cbl.compiler.api import check_file, check_source
 from cbl.compiler.diagnostics import render
 from cbl.errors import RuntimeFailure, UsageError
 from cbl.fileio import fsync_folder, write_atomic
 from cbl.runtime.diagnostics import failure_diagnostic_text
+from cbl.runtime.abstract_state import SchemaOfRun
 from cbl.runtime.preflight import preflight
 from cbl.runtime.program import Program
 from cbl.runtime.result import RunResult
@@ -59,6 +60,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="null space every subject-to composition uses (default: auto, per effector)")
     p.add_argument("--inverse", choices=("auto", "transpose", "pinv"),
                    help="how every effector maps gradients (default: auto, per effector)")
+    p.add_argument("--schema", metavar="[FILE:]NAME",
+                   help="compute this action schema's abstract state f(s) every cycle (eq. 6.22): a schema "
+                        "the program declares, or one of FILE")
 
 
 def run(args) -> int:
@@ -80,7 +84,7 @@ def run(args) -> int:
             say(render_diagnostic(d, sources))
         return 1
     try:
-        program = Program(check, settings, pre.scene)
+        program = Program(check, settings, pre.scene, schema=_schema_of_run(args.schema, check))
     except RuntimeFailure as exc:
         say(failure_diagnostic_text(exc, sources))
         return 1
@@ -214,6 +218,25 @@ def render_diagnostic(d, sources: dict[str, str]) -> str:
     if d.span.line > 0:
         return render(d, sources)
     return f"{d.span.file}: {d.severity}[{d.code}]: {d.message}" + (f"\n  help: {d.hint}" if d.hint else "")
+
+
+def _schema_of_run(spec: str | None, check):
+    """The schema ``--schema [FILE:]NAME`` names, with the class patterns of its file."""
+    if spec is None:
+        return None
+    path, _, name = spec.rpartition(":")
+    source = check
+    if path:
+        if not Path(path).is_file():
+            raise UsageError(f"--schema {spec}: no file {path}")
+        source = check_file(path)
+        if any(d.is_error for d in source.diagnostics):
+            raise UsageError(f"--schema {spec}: {path} has errors (cbl check {path} shows them)")
+    where = path or "the program"
+    if name not in source.schemas:
+        known = ", ".join(sorted(source.schemas)) or "none"
+        raise UsageError(f"--schema {spec}: {where} declares no schema {name} (its schemas: {known})")
+    return SchemaOfRun(source.schemas[name], source.classes)
 
 
 def _settings(args):
