@@ -1,13 +1,42 @@
-# The beach-ball rotation gait Dexter learned (Table 5.7): regrasps that keep the ball held,
-# each controller running in the null space of one that preserves force closure (section 5.5).
+# The rotation gait Dexter learned (Table 5.7) from the held start (bimanual_start.cbl).
+# open left hand, palm up; the right hand's guarded move (Table 5.5, controller 12) comes down
+# onto it and the grasp force controller (controller 5) squeezes the ball between the hands.
+# Ends in the start state 10000001111: held left/right, the left hand opposing gravity, both
+# hands in contact. The eleven objectives are Table 5.6's state bits, first bit first
+# (programs/README.md, "bimanual", has every reading).
 use dexter
-scene "../scenes/beach_ball.json"
+scene "../scenes/beach_ball_held.json"
 
-objective held = phi_f^sigma_f(left, right)(sigma_c(left, right))
+const f_l = [0.0, -1.0, 0.0]  # left contact on the side of the ball (eq. 5.14)
 const f_r = [0.0, 1.0, 0.0]
+const x_l = [0.40, 0.20, 1.22]  # Table 5.6's "arbitrary" reference positions
+const x_r = [0.40, -0.20, 1.22]
+const x_obj = [0.40, 0.10, 1.22]
+const x_down = [0.40, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
 
-run pi_sp|(right)(f_r) <| pi_gf|(left, right) timeout 10
-run pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav) timeout 10
-run pi_sgx|(left, right) <| pi_rgtheta|(right)^(right, grav) timeout 10
+objective contact_left = phi_fmin^sigma_f(left)(0.5 * unit(sigma_f(left)))
+objective contact_right = phi_fmin^sigma_f(right)(0.5 * unit(sigma_f(right)))
+objective grasp_lr = phi_fr^sigma_fr(left, right) & phi_mr^sigma_mr(left, right)
+objective grasp_lg = phi_fr^sigma_fr(left, grav) & phi_mr^sigma_mr(left, grav)
+objective grasp_rg = phi_fr^sigma_fr(right, grav) & phi_mr^sigma_mr(right, grav)
+objective perp_left = phi_fr^sigma_fr(left)(f_l)
+objective perp_right = phi_fr^sigma_fr(right)(f_r)
+objective at_left = phi_p^sigma_p(left)(x_l)
+objective at_right = phi_p^sigma_p(right)(x_r)
+objective at_obj = phi_p^sigma_p({left, right})(x_obj)
+objective held = phi_f^sigma_fi(left, right)(sigma_c(left, right))
+
+
+run pi_gm|(right)(x_down) until contact_right timeout 5
 run pi_gf|(left, right) until held timeout 5
-run pi_rgtheta|(left)^(left, grav) <| pi_gf|(left, right) timeout 10
+# Table 5.7, step 1: 10000001111 -> 00001001011
+run pi_sp|(right)(f_r) <| pi_gf|(left, right) until perp_right timeout 10
+# step 2 (the table prints phi_rgtheta for the superior; it is controller 1, pi_rgtheta):
+# -> 00000010011
+run pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav) until grasp_rg timeout 10
+# step 3, the macro action: pi_sgx of the left hand against the right under the right/gravity
+# grasp, then the squeeze: -> 10000010111
+run pi_sgx|(left)^(left, right) <| pi_rgtheta|(right)^(right, grav) until grasp_lr timeout 10
+run pi_gf|(left, right) until held timeout 5
+# step 4: -> 10000001111
+run pi_rgtheta|(left)^(left, grav) <| pi_gf|(left, right) until grasp_lg timeout 10

@@ -16,7 +16,7 @@ from cbl.errors import VocabularyMismatch
 from cbl.runtime.effectors import force, grasp, kinematic as effector_kinematic  # noqa: F401 - register
 from cbl.runtime.effectors.base import Effector
 from cbl.runtime.implements import IMPLEMENTED
-from cbl.runtime.potentials import quadratic  # noqa: F401 - registers the potentials
+from cbl.runtime.potentials import quadratic, threshold  # noqa: F401 - registers the potentials
 from cbl.runtime.potentials.base import Potential
 from cbl.runtime.sensors import contact, internal, kinematic, residual, vision  # noqa: F401 - register
 from cbl.runtime.sensors.base import Sensor

@@ -78,6 +78,7 @@ def _potentials() -> dict[str, PotentialGains]:
         "phi_p": PotentialGains(gain=4.0, low_error={"Position": 0.005, "ImagePosition": 4.0}),
         "phi_r": PotentialGains(gain=3.0, low_error={"Orientation": 0.05}),
         "phi_f": PotentialGains(gain=30.0, low_error={"Force": 0.15}),
+        "phi_fmin": PotentialGains(gain=30.0, low_error={"Force": 0.05}),
         "phi_m": PotentialGains(gain=30.0, low_error={"Moment": 0.005}),
         "phi_k": PotentialGains(gain=1.5, low_error={"Posture": 0.05}),
         # A good grasp's force residual (sum of unit normals) is under 0.3 in the thesis (4.5.2);

@@ -37,6 +37,9 @@ potential phi_m : Moment                     # moment
 potential phi_k : Posture                    # joint posture
 potential phi_fr : Force                     # force residual
 potential phi_mr : Moment                    # moment residual
+# force at least the reference's magnitude: the contact bits of Table 5.6 (a force "greater than
+# kappa_gm"); cbl/runtime/potentials/threshold.py says why phi_f cannot be that bit
+potential phi_fmin : Force
 
 # ---- sensor transforms ----
 sensor sigma_p(contact+) -> Position each    # forward kinematics
