@@ -1,0 +1,128 @@
+"""Run a checked bimanual program on the simulated Dexter and measure what happened to the ball.
+
+The harness reads the program's named objectives and steps, never step positions: after every
+step it records the step's name, status, the Table 5.6 state (:mod:`cbl.bimanual.state`), the
+ball's true position and rotation, and each hand's contact force.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from cbl.bimanual.state import read_state
+from cbl.compiler.bind import bind, load_template
+from cbl.errors import CblError
+from cbl.robot.transforms import matrix_from_quat
+from cbl.runtime.preflight import preflight
+from cbl.runtime.program import Hooks, Program
+from cbl.runtime.settings import load_settings
+from cbl.runtime.state import Robot
+from cbl.sim.scene_world import SceneWorld
+
+ROOT = Path(__file__).resolve().parents[2]
+BALL = "ball"
+SETTINGS = ROOT / "programs" / "bimanual.settings.json"
+
+
+@dataclass
+class StepRecord:
+    """One step as the harness saw it when it ended."""
+
+    index: int
+    name: str | None
+    controller: str
+    status: str
+    state: str
+    ball_m: list[float]
+    ball_rotation: list[list[float]]
+    force_left_n: float
+    force_right_n: float
+    left_m: list[float]
+    right_m: list[float]
+    simulated_s: float
+
+    def hand_angle_deg(self, side: str) -> float:
+        """Where a hand's fingertip centroid is around the ball, in the frontal (y, z) plane [deg]:
+        0 straight below the ball's centre, 90 on the robot's right (-y), -90 on its left (+y),
+        +-180 on top."""
+        d = np.asarray(self.left_m if side == "left" else self.right_m) - np.asarray(self.ball_m)
+        return float(np.degrees(np.arctan2(-d[1], -d[2])))
+
+
+@dataclass
+class Session:
+    """A program's run: its steps, the ball's position at the start and every cycle."""
+
+    program: str
+    start_ball_m: list[float]
+    steps: list[StepRecord] = field(default_factory=list)
+    ball_trace_m: list[list[float]] = field(default_factory=list)
+    trace_steps: list[int] = field(default_factory=list)
+    ok: bool = False
+
+    def step(self, name: str) -> StepRecord:
+        """The step named ``name`` (its ``until`` objective or defined controller)."""
+        found = [s for s in self.steps if s.name == name]
+        if len(found) != 1:
+            raise KeyError(f"{len(found)} steps named {name!r}")
+        return found[0]
+
+
+HANDS = {"left": ("l1", "l2", "l3"), "right": ("r1", "r2", "r3")}
+
+
+def hand_force(cycle, side: str) -> float:
+    """Magnitude [N] of the net force on a hand's three fingertips (load cells, world frame)."""
+    total = sum(cycle.readings[c].rotation @ np.asarray(cycle.readings[c].force_n, float) for c in HANDS[side])
+    return float(np.linalg.norm(total))
+
+
+class _Recorder(Hooks):
+    def __init__(self, session: Session, robot):
+        self.session, self.robot = session, robot
+
+    def after_cycle(self, step, executor) -> None:
+        pos, _ = self.robot.world.object_pose(BALL)
+        self.session.ball_trace_m.append([float(v) for v in pos])
+        self.session.trace_steps.append(step.index)
+
+    def after_step(self, step, outcome, executor) -> None:
+        pos, quat = self.robot.world.object_pose(BALL)
+        cycle = self.robot.sense()
+        fl, fr = hand_force(cycle, "left"), hand_force(cycle, "right")
+        left, right = (np.mean([cycle.readings[c].centre_world for c in HANDS[side]], axis=0).tolist()
+                       for side in ("left", "right"))
+        self.session.steps.append(StepRecord(step.index, step.name, step.controller_text, str(outcome.status),
+                                             read_state(executor), [float(v) for v in pos],
+                                             matrix_from_quat(quat).tolist(), fl, fr, left, right,
+                                             outcome.simulated_s))
+
+
+def run_session(program: str | Path, *, binds: dict | None = None, settings_path: Path = SETTINGS,
+                seed: int = 0, progress=None) -> Session:
+    """Check ``program`` (binding ``binds`` to its constants), build its scene and run it.
+
+    Raises:
+        CblError: the program does not check or bind, or cannot be lowered.
+    """
+    template = load_template(program)
+    check = bind(template, binds) if binds else template
+    pre = preflight(check, program, default_robot="dexter")
+    if pre.scene is None:
+        raise CblError(f"{program}: a bimanual program names a valid scene")
+    scene = pre.scene
+    settings = load_settings(settings_path)
+    prog = Program(check, settings, scene)
+    sw = SceneWorld(scene, seed=seed)
+    try:
+        robot = Robot(sw, settings)
+        pos, _ = sw.world.object_pose(BALL)
+        session = Session(str(program), [float(v) for v in pos])
+        result = prog.run(robot, hooks=_Recorder(session, robot), progress=progress, seed=seed)
+        session.ok = result.ok
+    finally:
+        sw.close()
+    return session

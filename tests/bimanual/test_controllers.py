@@ -1,0 +1,57 @@
+"""Table 5.5's controllers on the simulated Dexter, judged on what happens to the beach ball."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cbl.bimanual.session import ROOT, run_session
+from cbl.bimanual.state import START
+
+PROGRAMS = ROOT / "programs"
+
+
+@pytest.fixture(scope="module")
+def hold():
+    """The held start followed by the 2 s hold (bimanual_hold.cbl)."""
+    return run_session(PROGRAMS / "bimanual_hold.cbl")
+
+
+@pytest.mark.sim
+def test_held_start_is_the_thesis_start_state(hold):
+    """The right hand's guarded move and the grasp force controller reach 10000001111."""
+    assert hold.step("held").state == START
+
+
+@pytest.mark.sim
+def test_hold_keeps_the_ball_lifted_and_still_for_2_s(hold):
+    """Controller 5 keeps the ball within 1 cm of where it was, far above the table, for 2 s."""
+    squeeze = hold.step("held").index
+    held = np.array([p for p, i in zip(hold.ball_trace_m, hold.trace_steps) if i > squeeze])
+    assert len(held) >= 300  # 2 s at the 5 ms control period
+    start = np.array(hold.step("held").ball_m)
+    assert np.max(np.linalg.norm(held - start, axis=1)) < 0.01
+    assert held[:, 2].min() > 0.75 + 0.18 + 0.05  # the ball's bottom 5 cm above the table top
+    assert hold.step("pi_gf").state == START and hold.ok
+
+
+@pytest.mark.sim
+def test_guarded_move_stops_at_kappa_gm():
+    """Controller 12 pressed on the ball for 1.5 s ends pressing with kappa_gm = 0.5 N and leaves
+    the ball where it was."""
+    s = run_session(PROGRAMS / "bimanual_guarded.cbl")
+    step = s.step("pi_gm")
+    assert abs(step.force_right_n - 0.5) < 0.15
+    assert np.linalg.norm(np.array(step.ball_m) - np.array(s.start_ball_m)) < 0.01
+    assert step.state[-2:] == "11"  # both contact bits
+
+
+@pytest.mark.sim
+def test_object_reach_moves_the_held_ball_to_its_target():
+    """Controller 10 (the reach of gamma_obj = {left, right} under pi_gf) brings the ball's true
+    centre within 2 cm of x_obj, 10 cm to the left of where it started."""
+    s = run_session(PROGRAMS / "bimanual_reach.cbl")
+    step = s.step("at_obj")
+    assert step.status == "objective-holds"
+    assert np.linalg.norm(np.array(step.ball_m) - np.array([0.40, 0.10, 1.22])) < 0.02
+    assert np.linalg.norm(np.array(s.step("held").ball_m) - np.array(step.ball_m)) > 0.08
