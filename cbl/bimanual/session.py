@@ -101,28 +101,36 @@ class _Recorder(Hooks):
                                              outcome.simulated_s))
 
 
-def run_session(program: str | Path, *, binds: dict | None = None, settings_path: Path = SETTINGS,
-                seed: int = 0, progress=None) -> Session:
-    """Check ``program`` (binding ``binds`` to its constants), build its scene and run it.
+def load_program(program: str | Path, *, binds: dict | None = None, settings_path: Path = SETTINGS):
+    """Check ``program`` (binding ``binds`` to its constants) and lower it: (Program, Scene).
 
     Raises:
-        CblError: the program does not check or bind, or cannot be lowered.
+        CblError: the program does not check or bind, names no valid scene, or cannot be lowered.
     """
     template = load_template(program)
     check = bind(template, binds) if binds else template
     pre = preflight(check, program, default_robot="dexter")
     if pre.scene is None:
         raise CblError(f"{program}: a bimanual program names a valid scene")
-    scene = pre.scene
-    settings = load_settings(settings_path)
-    prog = Program(check, settings, scene)
+    return Program(check, load_settings(settings_path), pre.scene), pre.scene
+
+
+def run_on(robot, prog: Program, name: str, seed: int = 0, progress=None) -> Session:
+    """Run a lowered program on ``robot`` as it is now, recording every step."""
+    pos, _ = robot.world.object_pose(BALL)
+    session = Session(name, [float(v) for v in pos])
+    result = prog.run(robot, hooks=_Recorder(session, robot), progress=progress, seed=seed)
+    session.ok = result.ok
+    return session
+
+
+def run_session(program: str | Path, *, binds: dict | None = None, settings_path: Path = SETTINGS,
+                seed: int = 0, progress=None) -> Session:
+    """Check and lower ``program``, build its scene and run it (raises CblError as
+    :func:`load_program`)."""
+    prog, scene = load_program(program, binds=binds, settings_path=settings_path)
     sw = SceneWorld(scene, seed=seed)
     try:
-        robot = Robot(sw, settings)
-        pos, _ = sw.world.object_pose(BALL)
-        session = Session(str(program), [float(v) for v in pos])
-        result = prog.run(robot, hooks=_Recorder(session, robot), progress=progress, seed=seed)
-        session.ok = result.ok
+        return run_on(Robot(sw, prog.settings), prog, str(program), seed, progress)
     finally:
         sw.close()
-    return session
