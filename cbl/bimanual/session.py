@@ -12,12 +12,13 @@ from pathlib import Path
 
 import numpy as np
 
-from cbl.bimanual.state import read_state
+from cbl.bimanual.state import NAMES, read_state
 from cbl.compiler.bind import bind, load_template
 from cbl.errors import CblError
 from cbl.robot.transforms import matrix_from_quat
 from cbl.runtime.preflight import preflight
 from cbl.runtime.program import Hooks, Program
+from cbl.runtime.result import RunResult
 from cbl.runtime.settings import load_settings
 from cbl.runtime.state import Robot
 from cbl.sim.scene_world import SceneWorld
@@ -62,6 +63,7 @@ class Session:
     ball_trace_m: list[list[float]] = field(default_factory=list)
     trace_steps: list[int] = field(default_factory=list)
     ok: bool = False
+    result: RunResult | None = None  # the run's record, its state bits over Table 5.6's objectives
 
     def step(self, name: str) -> StepRecord:
         """The step named ``name`` (its ``until`` objective or defined controller)."""
@@ -121,6 +123,9 @@ def run_on(robot, prog: Program, name: str, seed: int = 0, progress=None) -> Ses
     session = Session(name, [float(v) for v in pos])
     result = prog.run(robot, hooks=_Recorder(session, robot), progress=progress, seed=seed)
     session.ok = result.ok
+    steps = [st.model_copy(update={"state_bits": rec.state}) for st, rec in zip(result.steps, session.steps)]
+    session.result = result.model_copy(update={"objectives": list(NAMES), "steps": steps,
+                                               "state_bits": steps[-1].state_bits if steps else ""})
     return session
 
 

@@ -30,6 +30,7 @@ SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
     ("vocab", "cbl.cli.vocab", "list the vocabulary: types, equations, implementing classes"),
     ("graph", "cbl.cli.graph", "draw a controller, a program's steps or a run's state transitions (DOT, PNG, SVG)"),
     ("lsp", "cbl.cli.lsp", "the language server for editors (LSP over stdio)"),
+    ("bimanual", "cbl.cli.bimanual", "the bimanual case study: explore its MDP, shortest controller sequences"),
 )
 
 EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2

@@ -1,0 +1,270 @@
+"""The bimanual manipulation MDP of thesis section 5.5.2 as a Gymnasium environment.
+
+States are Table 5.6's bit vectors (:mod:`cbl.bimanual.state`); actions are the controllers of
+Table 5.5 run in the null space of one of the three force-closure controllers (controllers 5, 1
+and 2), each a checked program in ``programs/bimanual_actions/``. For the rotation gait the two
+macro actions of section 5.5.3 replace their constituents, which are not actions of their own.
+
+An action whose superior's grasp does not hold in the current state (no hold to run under) is
+masked: ``info["action_mask"]`` has a 0 for it. Taken anyway, it ends at once as a failed
+transition: the state does not change, no reward, nothing is simulated, and the step counts
+toward the trial's 15. A physics fault (the simulator's watchdog) ends the trial truncated with
+``info["physics_fault"]`` set; it is recorded but never enters the experience the learners see
+(:class:`Experience` drops it).
+
+Reward (section 5.5.3): 1 for a transition into the start state 10000001111 whose net rotation
+of the ball since the last time the start state was entered is positive about the axis
+perpendicular to Dexter's frontal plane (world x), by at least ``min_rotation_deg``; else 0. The
+rotation is the ball's true pose (``info["rotation_deg"]``): the thesis measured it from the
+contacts' displacement on the ball, which is not built here.
+
+Two backends run the actions: :class:`SimBackend` on the simulated Dexter through the checked
+programs, and :class:`ModelBackend`, a transition model learned from executions (counts of
+observed transitions with their rotations), which the learners' planning and the breadth-first
+search use.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from abc import ABC, abstractmethod
+from collections import Counter, defaultdict
+from dataclasses import dataclass
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from cbl.bimanual.state import NAMES, START, holding_of
+from cbl.fileio import write_atomic
+
+ROOT = Path(__file__).resolve().parents[2]
+ACTION_DIR = ROOT / "programs" / "bimanual_actions"
+MAX_STEPS = 15  # controllers per trial (section 5.5.3)
+
+
+@dataclass(frozen=True)
+class Action:
+    """One action: its program in ``programs/bimanual_actions/`` and the Table 5.6 bit of the
+    force-closure controller it runs under (controller 5: held; 1: grasp_lg; 2: grasp_rg)."""
+
+    name: str
+    superior: str
+    text: str
+
+    @property
+    def path(self) -> Path:
+        """The checked program that runs this action."""
+        return ACTION_DIR / f"{self.name}.cbl"
+
+
+ACTIONS: tuple[Action, ...] = (
+    Action("slide_right", "held", "pi_sp|(right)(f_r) <| pi_gf|(left, right)"),
+    Action("slide_left", "held", "pi_sp|(left)(f_l) <| pi_gf|(left, right)"),
+    Action("rotate_right_on_left", "grasp_lg", "pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav)"),
+    Action("rotate_left_on_right", "grasp_rg", "pi_rgtheta|(left)^(left, grav) <| pi_rgtheta|(right)^(right, grav)"),
+    Action("rotate_left_on_hold", "held", "pi_rgtheta|(left)^(left, grav) <| pi_gf|(left, right)"),
+    Action("rotate_right_on_hold", "held", "pi_rgtheta|(right)^(right, grav) <| pi_gf|(left, right)"),
+    Action("grasp_left_macro", "grasp_rg",
+           "pi_sgx|(left)^(left, right) <| pi_rgtheta|(right)^(right, grav) ; pi_gf|(left, right)"),
+    Action("grasp_right_macro", "grasp_lg",
+           "pi_sgx|(right)^(right, left) <| pi_rgtheta|(left)^(left, grav) ; pi_gf|(left, right)"),
+)
+# Table 5.7: the learned gait, four actions per rotation.
+TABLE_5_7 = ("slide_right", "rotate_right_on_left", "grasp_left_macro", "rotate_left_on_hold")
+
+
+def action_mask(bits: str) -> np.ndarray:
+    """1 for each action whose superior's bit is set in ``bits``.
+
+    >>> action_mask(START).tolist()
+    [1, 1, 1, 0, 1, 1, 0, 1]
+    """
+    held = holding_of(bits)
+    return np.array([1 if a.superior in held else 0 for a in ACTIONS], dtype=np.int8)
+
+
+def observation(bits: str) -> np.ndarray:
+    """The observation: Table 5.6's bits, CONTACT LEFT first (index 0)."""
+    return np.array([int(b) for b in reversed(bits)], dtype=np.int8)
+
+
+def rotation_about_x_deg(r_from: np.ndarray, r_to: np.ndarray) -> float:
+    """The x component [deg] of the rotation vector that takes orientation ``r_from`` to ``r_to``
+    (both 3x3, world frame): the net rotation about the axis perpendicular to the frontal plane.
+
+    >>> c, s = math.cos(0.5), math.sin(0.5)
+    >>> round(rotation_about_x_deg(np.eye(3), np.array([[1, 0, 0], [0, c, -s], [0, s, c]])), 3)
+    28.648
+    """
+    r = np.asarray(r_to) @ np.asarray(r_from).T
+    angle = math.acos(max(-1.0, min(1.0, (np.trace(r) - 1) / 2)))
+    if angle < 1e-9:
+        return 0.0
+    axis = np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]]) / (2 * math.sin(angle))
+    return float(math.degrees(angle * axis[0]))
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What an action did: the new state, the ball's orientation after it (3x3), whether the
+    simulation faulted, and the action's step statuses."""
+
+    state: str
+    ball_rotation: np.ndarray
+    physics_fault: bool = False
+    statuses: tuple[str, ...] = ()
+
+
+class Backend(ABC):
+    """What runs the actions: the simulated robot or a learned model."""
+
+    @abstractmethod
+    def reset(self, seed: int | None) -> Outcome:
+        """Put the system in the start state; the outcome of getting there."""
+
+    @abstractmethod
+    def act(self, action: int) -> Outcome:
+        """Run ``ACTIONS[action]`` from the current state."""
+
+
+class Experience:
+    """Observed transitions (state, action, next state, rotation [deg]), physics faults kept
+    apart: they are recorded (``faults``) but never counted as transitions."""
+
+    def __init__(self):
+        self.counts: dict[tuple[str, int], Counter] = defaultdict(Counter)
+        self.rotations: dict[tuple[str, int, str], list[float]] = defaultdict(list)
+        self.faults: list[tuple[str, int]] = []
+
+    def add(self, state: str, action: int, outcome: Outcome, rotation_deg: float) -> None:
+        """Record one transition, or one fault."""
+        if outcome.physics_fault:
+            self.faults.append((state, action))
+            return
+        self.counts[(state, action)][outcome.state] += 1
+        self.rotations[(state, action, outcome.state)].append(rotation_deg)
+
+    def successors(self, state: str, action: int) -> Counter:
+        """Next states seen after ``action`` from ``state``, with counts."""
+        return self.counts.get((state, action), Counter())
+
+    def to_json(self) -> dict:
+        """A plain record (schema_version 1) of every transition and fault."""
+        return {"schema_version": 1,
+                "transitions": [{"state": s, "action": ACTIONS[a].name, "next": n, "count": c,
+                                 "rotations_deg": self.rotations[(s, a, n)]}
+                                for (s, a), nexts in sorted(self.counts.items()) for n, c in sorted(nexts.items())],
+                "faults": [{"state": s, "action": ACTIONS[a].name} for s, a in self.faults]}
+
+    @classmethod
+    def from_json(cls, data: dict) -> "Experience":
+        """Read :meth:`to_json`'s record back (raises ValueError on an unknown action or schema)."""
+        if data.get("schema_version") != 1:
+            raise ValueError("an experience file has schema_version 1")
+        index = {a.name: i for i, a in enumerate(ACTIONS)}
+        exp = cls()
+        for t in data["transitions"]:
+            if t["action"] not in index:
+                raise ValueError(f"unknown action {t['action']!r}; the actions are {', '.join(index)}")
+            holding_of(t["state"]), holding_of(t["next"])
+            key = (t["state"], index[t["action"]])
+            exp.counts[key][t["next"]] += int(t["count"])
+            exp.rotations[(t["state"], index[t["action"]], t["next"])].extend(float(r) for r in t["rotations_deg"])
+        exp.faults = [(f["state"], index[f["action"]]) for f in data.get("faults", [])]
+        return exp
+
+    def save(self, path: Path) -> None:
+        """Write atomically as JSON."""
+        write_atomic(path, json.dumps(self.to_json(), indent=1) + "\n")
+
+
+class ModelBackend(Backend):
+    """A learned transition model: next states drawn in proportion to how often each was seen,
+    the ball turned by the mean rotation seen on that transition. A state-action pair never
+    seen leaves the state as it is (an unknown transition fails)."""
+
+    def __init__(self, experience: Experience, seed: int = 0):
+        self.experience = experience
+        self.rng = np.random.default_rng(seed)
+        self.state = START
+        self.angle_deg = 0.0
+
+    def reset(self, seed: int | None) -> Outcome:
+        if seed is not None:
+            self.rng = np.random.default_rng(seed)
+        self.state, self.angle_deg = START, 0.0
+        return Outcome(START, np.eye(3))
+
+    def act(self, action: int) -> Outcome:
+        nexts = self.experience.successors(self.state, action)
+        if nexts:
+            states = sorted(nexts)
+            p = np.array([nexts[s] for s in states], float)
+            nxt = states[int(self.rng.choice(len(states), p=p / p.sum()))]
+            self.angle_deg += float(np.mean(self.experience.rotations[(self.state, action, nxt)]))
+            self.state = nxt
+        a = math.radians(self.angle_deg)
+        rot = np.array([[1, 0, 0], [0, math.cos(a), -math.sin(a)], [0, math.sin(a), math.cos(a)]])
+        return Outcome(self.state, rot)
+
+
+class BimanualEnv(gym.Env):
+    """The MDP as a ``gymnasium.Env``: ``Discrete(len(ACTIONS))`` actions,
+    ``MultiBinary(11)`` observations (Table 5.6, CONTACT LEFT first); ``info`` carries the
+    state string, ``action_mask``, ``rotation_deg`` (net rotation about world x since the last
+    entry into the start state), ``masked`` and ``physics_fault``.
+
+    Args:
+        backend: a :class:`SimBackend` or :class:`ModelBackend`.
+        min_rotation_deg: least net rotation that earns the reward.
+        max_steps: controllers per trial before it is truncated.
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, backend: Backend, min_rotation_deg: float = 45.0, max_steps: int = MAX_STEPS):
+        self.backend = backend
+        self.min_rotation_deg = min_rotation_deg
+        self.max_steps = max_steps
+        self.action_space = spaces.Discrete(len(ACTIONS))
+        self.observation_space = spaces.MultiBinary(len(NAMES))
+        self.experience = Experience()
+        self.state = START
+        self._ref = np.eye(3)
+        self._last = np.eye(3)
+        self._steps = 0
+
+    def _info(self, masked: bool = False, fault: bool = False) -> dict:
+        return {"state": self.state, "action_mask": action_mask(self.state),
+                "rotation_deg": rotation_about_x_deg(self._ref, self._last), "masked": masked,
+                "physics_fault": fault}
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        out = self.backend.reset(seed)
+        self.state, self._ref, self._last, self._steps = out.state, out.ball_rotation, out.ball_rotation, 0
+        return observation(self.state), self._info()
+
+    def step(self, action):
+        action = int(action)
+        self._steps += 1
+        truncated = self._steps >= self.max_steps
+        if not action_mask(self.state)[action]:
+            return observation(self.state), 0.0, False, truncated, self._info(masked=True)
+        before = self.state
+        out = self.backend.act(action)
+        rotation = rotation_about_x_deg(self._last, out.ball_rotation)
+        self.experience.add(before, action, out, rotation)
+        if out.physics_fault:
+            return observation(self.state), 0.0, False, True, self._info(fault=True)
+        self.state, self._last = out.state, out.ball_rotation
+        info = self._info()
+        reward, terminated = 0.0, False
+        if self.state == START and before != START:
+            if info["rotation_deg"] >= self.min_rotation_deg:
+                reward, terminated = 1.0, True
+            self._ref = self._last  # the rotation is counted from each entry into the start
+        return observation(self.state), reward, terminated, truncated, info
