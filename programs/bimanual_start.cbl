@@ -3,7 +3,7 @@
 # onto it and the grasp force controller (controller 5) squeezes the ball between the hands.
 # Ends in the start state 10000001111: held left/right, the left hand opposing gravity, both
 # hands in contact. The eleven objectives are Table 5.6's state bits, first bit first
-# (programs/README.md, "bimanual", has every reading).
+# (experiments/bimanual/README.md has every reading).
 use dexter
 scene "../scenes/beach_ball_held.json"
 

@@ -62,6 +62,7 @@ class Session:
     steps: list[StepRecord] = field(default_factory=list)
     ball_trace_m: list[list[float]] = field(default_factory=list)
     trace_steps: list[int] = field(default_factory=list)
+    force_trace_n: list[tuple[float, float]] = field(default_factory=list)  # (left, right), if traced
     ok: bool = False
     result: RunResult | None = None  # the run's record, its state bits over Table 5.6's objectives
 
@@ -83,13 +84,16 @@ def hand_force(cycle, side: str) -> float:
 
 
 class _Recorder(Hooks):
-    def __init__(self, session: Session, robot):
-        self.session, self.robot = session, robot
+    def __init__(self, session: Session, robot, trace_forces: bool = False):
+        self.session, self.robot, self.trace_forces = session, robot, trace_forces
 
     def after_cycle(self, step, executor) -> None:
         pos, _ = self.robot.world.object_pose(BALL)
         self.session.ball_trace_m.append([float(v) for v in pos])
         self.session.trace_steps.append(step.index)
+        if self.trace_forces:
+            cycle = self.robot.sense()
+            self.session.force_trace_n.append((hand_force(cycle, "left"), hand_force(cycle, "right")))
 
     def after_step(self, step, outcome, executor) -> None:
         pos, quat = self.robot.world.object_pose(BALL)
@@ -117,11 +121,12 @@ def load_program(program: str | Path, *, binds: dict | None = None, settings_pat
     return Program(check, load_settings(settings_path), pre.scene), pre.scene
 
 
-def run_on(robot, prog: Program, name: str, seed: int = 0, progress=None) -> Session:
-    """Run a lowered program on ``robot`` as it is now, recording every step."""
+def run_on(robot, prog: Program, name: str, seed: int = 0, progress=None, trace_forces: bool = False) -> Session:
+    """Run a lowered program on ``robot`` as it is now, recording every step (and each hand's
+    force every cycle with ``trace_forces``)."""
     pos, _ = robot.world.object_pose(BALL)
     session = Session(name, [float(v) for v in pos])
-    result = prog.run(robot, hooks=_Recorder(session, robot), progress=progress, seed=seed)
+    result = prog.run(robot, hooks=_Recorder(session, robot, trace_forces), progress=progress, seed=seed)
     session.ok = result.ok
     steps = [st.model_copy(update={"state_bits": rec.state}) for st, rec in zip(result.steps, session.steps)]
     session.result = result.model_copy(update={"objectives": list(NAMES), "steps": steps,
@@ -130,12 +135,12 @@ def run_on(robot, prog: Program, name: str, seed: int = 0, progress=None) -> Ses
 
 
 def run_session(program: str | Path, *, binds: dict | None = None, settings_path: Path = SETTINGS,
-                seed: int = 0, progress=None) -> Session:
+                seed: int = 0, progress=None, trace_forces: bool = False) -> Session:
     """Check and lower ``program``, build its scene and run it (raises CblError as
     :func:`load_program`)."""
     prog, scene = load_program(program, binds=binds, settings_path=settings_path)
     sw = SceneWorld(scene, seed=seed)
     try:
-        return run_on(Robot(sw, prog.settings), prog, str(program), seed, progress)
+        return run_on(Robot(sw, prog.settings), prog, str(program), seed, progress, trace_forces)
     finally:
         sw.close()

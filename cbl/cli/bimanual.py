@@ -4,7 +4,10 @@
 their transitions (``experience.json``) and one result per trial (``cbl graph --run DIR`` draws
 them as Fig. 5.4); ``path`` prints the shortest controller sequence between two states by
 breadth-first search (section 5.4) over Table 5.7's known transitions or a learned
-``experience.json``.
+``experience.json``; ``gait`` runs the rotation-gait learning experiment (section 5.5.3) on such
+a transition model, for Dyna-Q with SARSA(lambda) backups and the model-free baselines, and
+writes ``gait.json`` and Fig. 5.6; ``execute`` runs Table 5.7's gait on the simulated Dexter for
+some cycles and prints each step's state and the ball's rotation.
 """
 
 from __future__ import annotations
@@ -30,6 +33,17 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     s.add_argument("--from", dest="start", default=START, metavar="BITS")
     s.add_argument("--to", dest="goal", default=START, metavar="BITS", help="default the start: the shortest cycle")
     s.add_argument("--experience", metavar="FILE", help="a learned model (experience.json); default Table 5.7's")
+    g = sub.add_parser("gait", help="learn the rotation gait on a transition model (Fig. 5.6, Table 5.7)")
+    g.add_argument("--experience", metavar="FILE", help="the world's transitions (experience.json); default Table 5.7's")
+    g.add_argument("--experiments", type=int, default=18)
+    g.add_argument("--trials", type=int, default=40)
+    g.add_argument("--planning-steps", type=int, default=20, help="simulated backups per real step (Dyna)")
+    g.add_argument("--algorithms", nargs="+", default=["dyna", "sarsa", "q"], choices=["dyna", "sarsa", "q"])
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--out", default="runs/bimanual_gait", metavar="DIR")
+    x = sub.add_parser("execute", help="run Table 5.7's gait on the simulated Dexter")
+    x.add_argument("--cycles", type=int, default=4)
+    x.add_argument("--seed", type=int, default=0)
 
 
 def run(args) -> int:
@@ -43,6 +57,10 @@ def run(args) -> int:
         print(f"{n} transitions, {len(env.experience.faults)} physics faults; wrote {args.out}/experience.json "
               f"and {args.trials} trial results (cbl graph --run {args.out} --out fig_5_4.png)")
         return 0
+    if args.action == "gait":
+        return _gait(args)
+    if args.action == "execute":
+        return _execute(args)
     try:
         holding_of(args.start), holding_of(args.goal)
     except ValueError as exc:
@@ -64,3 +82,62 @@ def _load(path: str) -> Experience:
         return Experience.from_json(json.loads(Path(path).read_text(encoding="utf-8")))
     except (OSError, ValueError, KeyError, TypeError) as exc:
         raise UsageError(f"{path}: not a bimanual experience file ({exc})") from None
+
+
+def _gait(args) -> int:
+    from cbl.bimanual.gait import plot_curves, run_experiment, summarise, to_json
+    from cbl.fileio import write_atomic
+
+    if min(args.experiments, args.trials) < 1 or args.planning_steps < 0:
+        raise UsageError("--experiments and --trials are at least 1, --planning-steps at least 0")
+    world = known_model() if args.experience is None else _load(args.experience)
+    runs = {a: [run_experiment(world, a, args.trials, args.seed + e, args.planning_steps)
+                for e in range(args.experiments)] for a in args.algorithms}
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    write_atomic(out / "gait.json", to_json(runs))
+    write_atomic(out / "fig_5_6.png", plot_curves(runs))
+    world_name = "Table 5.7's known transitions" if args.experience is None else args.experience
+    print(f"world: {world_name}; {args.experiments} experiments x {args.trials} trials")
+    for algorithm, r in runs.items():
+        sm = summarise(r)
+        curve = sm["controllers_per_rotation"]
+        print(f"{algorithm}: controllers per rotation, trial 1 {curve[0]:.2f}, trial {min(20, len(curve))} "
+              f"{curve[min(20, len(curve)) - 1]:.2f}, last {curve[-1]:.2f}; greedy shortest gait after trial 20 in "
+              f"{sm['shortest_after_trial_20']} of {sm['experiments']}; median first trial "
+              f"{sm['median_first_shortest'] if sm['median_first_shortest'] is not None else 'n/a (not all found it)'}")
+    first = runs[args.algorithms[0]][0]
+    print(f"learned policy ({args.algorithms[0]}, experiment 1), as Table 5.7:")
+    text = {a.name: a.text for a in ACTIONS}
+    for i, (state, name) in enumerate(first.policy, 1):
+        print(f"  {i}  {state}  {text[name]}")
+    print(f"wrote {out}/gait.json and {out}/fig_5_6.png")
+    return 0
+
+
+def _execute(args) -> int:
+    from cbl.bimanual.mdp import TABLE_5_7, BimanualEnv
+    from cbl.bimanual.sim_backend import SimBackend
+
+    if args.cycles < 1:
+        raise UsageError("--cycles is at least 1")
+    index = {a.name: i for i, a in enumerate(ACTIONS)}
+    backend = SimBackend(seed=args.seed)
+    env = BimanualEnv(backend, max_steps=len(TABLE_5_7) * args.cycles)
+    try:
+        _, info = env.reset(seed=args.seed)
+        print(f"start {info['state']}")
+        for cycle in range(1, args.cycles + 1):
+            for name in TABLE_5_7:
+                _, reward, terminated, truncated, info = env.step(index[name])
+                status = "masked" if info["masked"] else ", ".join(backend.sessions[-1].steps[i].status
+                                                                  for i in range(len(backend.sessions[-1].steps)))
+                print(f"cycle {cycle}: {name} -> {info['state']} ({status}); rotation since the start state "
+                      f"{info['rotation_deg']:+.1f} deg{'; rewarded' if reward else ''}")
+                if info["masked"] or info["physics_fault"]:
+                    print("the gait cannot go on: the next action's superior does not hold"
+                          if info["masked"] else "physics fault")
+                    return 1
+    finally:
+        backend.close()
+    return 0

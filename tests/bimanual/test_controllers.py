@@ -37,11 +37,14 @@ def test_hold_keeps_the_ball_lifted_and_still_for_2_s(hold):
 
 @pytest.mark.sim
 def test_guarded_move_stops_at_kappa_gm():
-    """Controller 12 pressed on the ball for 1.5 s ends pressing with kappa_gm = 0.5 N and leaves
-    the ball where it was."""
-    s = run_session(PROGRAMS / "bimanual_guarded.cbl")
+    """Controller 12 pressed on the ball for 1.5 s, with its terms' gains slowed (the settings
+    file says which), presses with kappa_gm = 0.5 N, never much more, over its last 0.25 s and
+    leaves the ball where it was."""
+    s = run_session(PROGRAMS / "bimanual_guarded.cbl", trace_forces=True,
+                    settings_path=PROGRAMS / "bimanual_guarded.settings.json")
     step = s.step("pi_gm")
-    assert abs(step.force_right_n - 0.5) < 0.15
+    last = np.array([f for f, i in zip(s.force_trace_n, s.trace_steps) if i == step.index][-50:])
+    assert len(last) == 50 and abs(last[:, 1].mean() - 0.5) < 0.15 and last[:, 1].max() < 0.6
     assert np.linalg.norm(np.array(step.ball_m) - np.array(s.start_ball_m)) < 0.01
     assert step.state[-2:] == "11"  # both contact bits
 
