@@ -9,10 +9,10 @@ scene "../scenes/beach_ball_held.json"
 
 const f_l = [0.0, -1.0, 0.0]  # left contact on the side of the ball (eq. 5.14)
 const f_r = [0.0, 1.0, 0.0]
-const x_l = [0.40, 0.20, 1.22]  # Table 5.6's "arbitrary" reference positions
-const x_r = [0.40, -0.20, 1.22]
-const x_obj = [0.40, 0.10, 1.22]
-const x_down = [0.40, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
+const x_l = [0.4, 0.2, 1.22]  # Table 5.6's "arbitrary" reference positions
+const x_r = [0.4, -0.2, 1.22]
+const x_obj = [0.4, 0.1, 1.22]
+const x_down = [0.4, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
 
 objective contact_left = phi_fmin^sigma_f(left)(0.5 * unit(sigma_f(left)))
 objective contact_right = phi_fmin^sigma_f(right)(0.5 * unit(sigma_f(right)))
@@ -26,7 +26,6 @@ objective at_right = phi_p^sigma_p(right)(x_r)
 objective at_obj = phi_p^sigma_p({left, right})(x_obj)
 objective held = phi_f^sigma_fi(left, right)(sigma_c(left, right))
 
-
 run pi_gm|(right)(x_down) until contact_right timeout 5
 run pi_gf|(left, right) until held timeout 5
 # Table 5.7, step 1: 10000001111 -> 00001001011
@@ -34,9 +33,11 @@ run pi_sp|(right)(f_r) <| pi_gf|(left, right) until perp_right timeout 10
 # step 2 (the table prints phi_rgtheta for the superior; it is controller 1, pi_rgtheta):
 # -> 00000010011
 run pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav) until grasp_rg timeout 10
-# step 3, the macro action: pi_sgx of the left hand against the right under the right/gravity
-# grasp, then the squeeze: -> 10000010111
-run pi_sgx|(left)^(left, right) <| pi_rgtheta|(right)^(right, grav) until grasp_lr timeout 10
+# step 3, the macro action, as Table 5.7 prints it (pi_sgx|{l, r}), then the squeeze:
+# -> 10000010111. Section 5.5.3's text moves only the left hand, pi_sgx|(left)^(left, right):
+# that reading is the MDP's action (bimanual_actions/grasp_left_macro.cbl), which cbl check
+# flags with resource-mismatch, a lint that expects a controller to sense what it moves.
+run pi_sgx|(left, right) <| pi_rgtheta|(right)^(right, grav) until grasp_lr timeout 10
 run pi_gf|(left, right) until held timeout 5
 # step 4: -> 10000001111
 run pi_rgtheta|(left)^(left, grav) <| pi_gf|(left, right) until grasp_lg timeout 10

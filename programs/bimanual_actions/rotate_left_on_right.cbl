@@ -5,10 +5,10 @@ scene "../../scenes/beach_ball_held.json"
 
 const f_l = [0.0, -1.0, 0.0]  # left contact on the side of the ball (eq. 5.14)
 const f_r = [0.0, 1.0, 0.0]
-const x_l = [0.40, 0.20, 1.22]  # Table 5.6's "arbitrary" reference positions
-const x_r = [0.40, -0.20, 1.22]
-const x_obj = [0.40, 0.10, 1.22]
-const x_down = [0.40, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
+const x_l = [0.4, 0.2, 1.22]  # Table 5.6's "arbitrary" reference positions
+const x_r = [0.4, -0.2, 1.22]
+const x_obj = [0.4, 0.1, 1.22]
+const x_down = [0.4, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
 
 objective contact_left = phi_fmin^sigma_f(left)(0.5 * unit(sigma_f(left)))
 objective contact_right = phi_fmin^sigma_f(right)(0.5 * unit(sigma_f(right)))
@@ -21,6 +21,5 @@ objective at_left = phi_p^sigma_p(left)(x_l)
 objective at_right = phi_p^sigma_p(right)(x_r)
 objective at_obj = phi_p^sigma_p({left, right})(x_obj)
 objective held = phi_f^sigma_fi(left, right)(sigma_c(left, right))
-
 
 run pi_rgtheta|(left)^(left, grav) <| pi_rgtheta|(right)^(right, grav) until grasp_lg timeout 10
