@@ -25,6 +25,17 @@ PALM_UP = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
 PALM_DOWN = np.array([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])
 
 
+def facing_centre(angle_deg: float, spin_rad: float) -> np.ndarray:
+    """A palm rotation whose z axis points at the ball's centre from the contact at
+    ``angle_deg`` around it in the frontal (y, z) plane (0 below, 90 on the robot's right,
+    180 on top), turned by ``spin_rad`` about that axis."""
+    t = math.radians(angle_deg)
+    z = np.array([0.0, math.sin(t), math.cos(t)])
+    x0 = np.array([1.0, 0.0, 0.0])
+    x = math.cos(spin_rad) * x0 + math.sin(spin_rad) * np.cross(z, x0)
+    return np.column_stack([x, np.cross(z, x), z])
+
+
 @dataclass(frozen=True)
 class HandPlacement:
     """One hand of the start: its palm rotation, the motor angle of F1 and F2 and of F3 (set so

@@ -1,5 +1,7 @@
 """Write ``scenes/beach_ball_held.json``: the beach ball resting on the open, palm-up left hand,
-the right hand palm down 3 mm above it, the left fingertips 0.5 mm below it (the set-up of :mod:`cbl.bimanual.start`).
+the right hand palm down 3 mm above it, the left fingertips 0.5 mm below it (the set-up of
+:mod:`cbl.bimanual.start`), and ``scenes/beach_ball_side.json``: the right hand at the ball's
+upper right instead.
 
 Run: ``.venv/bin/python experiments/bimanual/start.py`` (prints each palm's remaining IK error).
 """
@@ -13,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cbl.bimanual.start import PALM_DOWN, PALM_UP, HandPlacement, solve_hand
+from cbl.bimanual.start import PALM_DOWN, PALM_UP, HandPlacement, facing_centre, solve_hand
 from cbl.experiments.start_pose import grasp_params
 from cbl.fileio import write_atomic
 from cbl.robot import names
@@ -30,31 +32,47 @@ LEFT = HandPlacement("left", PALM_UP @ rot_z(math.pi / 4), 0.6, 0.45, 1.0, 0.000
 RIGHT = HandPlacement("right", PALM_DOWN @ rot_z(math.pi / 4), 0.6, 0.45, 1.0, 0.003)
 
 
-def main() -> int:
+# The right hand at 150 degrees around the ball (upper right), touching it: the start of the
+# rotation-grasp test (controller 2 under controller 1). At 90 degrees, beside the ball, the
+# right arm has no solution (the best palm error is 0.13 m + rad), at 120 degrees only one 0.05
+# rad inside its limits.
+SIDE_RIGHT = HandPlacement("right", facing_centre(150.0, 3 * math.pi / 2), 0.6, 0.45, 1.0, 0.002)
+SIDE_SEED = (2.365, 1.064, 0.295, 2.131, -0.965, 1.303, -2.385)
+
+
+def write_scene(name: str, hands, description: str) -> bool:
+    """Solve ``hands`` in turn and write ``scenes/NAME``; False if a palm is not reached."""
     params = grasp_params()
     kin = Kinematics(params)
     q = kin.q(params.ready_pose_rad)
     joints: dict[str, float] = {}
-    for hand in (LEFT, RIGHT):
-        for joint, v in zip(names.arm_joints(hand.side), SEEDS[hand.side]):
+    for hand, seed in hands:
+        for joint, v in zip(names.arm_joints(hand.side), seed):
             q[kin.index(joint)] = v
         q, err = solve_hand(kin, params, q, hand, np.array(CENTRE), 0.18)
-        print(f"{hand.side}: palm error {err:.2e} m + rad")
+        print(f"{name} {hand.side}: palm error {err:.2e} m + rad")
         if err > 1e-4:
-            return 1
+            return False
         joints.update({j: round(float(q[kin.index(j)]), 6) for j in names.arm_joints(hand.side)})
         joints.update({f"{hand.side}_spread": hand.spread_rad, f"{hand.side}_f1": hand.flexion_rad,
                        f"{hand.side}_f2": hand.flexion_rad, f"{hand.side}_f3": hand.f3_flexion_rad})
-    scene = {
-        "schema_version": 1,
-        "description": "The 36 cm beach ball of thesis section 5.5 resting on the open, palm-up left hand, "
-                       "the right hand palm down 3 mm above it: a guarded move of the right hand and the grasp "
-                       "force controller reach the start state 10000001111. Written by experiments/bimanual/start.py.",
-        "objects": [{"name": "beach_ball", "id": "ball", "position_m": list(CENTRE), "rpy_rad": [0, 0, 0]}],
-        "robot": {"pose": "ready", "joints_rad": joints},
-    }
-    write_atomic(ROOT / "scenes" / "beach_ball_held.json", json.dumps(scene, indent=2) + "\n")
-    return 0
+    scene = {"schema_version": 1, "description": description + " Written by experiments/bimanual/start.py.",
+             "objects": [{"name": "beach_ball", "id": "ball", "position_m": list(CENTRE), "rpy_rad": [0, 0, 0]}],
+             "robot": {"pose": "ready", "joints_rad": joints}}
+    write_atomic(ROOT / "scenes" / name, json.dumps(scene, indent=2) + "\n")
+    return True
+
+
+def main() -> int:
+    held = write_scene("beach_ball_held.json", [(LEFT, SEEDS["left"]), (RIGHT, SEEDS["right"])],
+                       "The 36 cm beach ball of thesis section 5.5 resting on the open, palm-up left hand, the right "
+                       "hand palm down 3 mm above it: a guarded move of the right hand and the grasp force controller "
+                       "reach the start state 10000001111.")
+    side = write_scene("beach_ball_side.json", [(LEFT, SEEDS["left"]), (SIDE_RIGHT, SIDE_SEED)],
+                       "The 36 cm beach ball of thesis section 5.5 resting on the open, palm-up left hand, the right "
+                       "hand touching it at 150 degrees around it in the frontal plane (upper right): the start of the "
+                       "rotation grasp of the right hand.")
+    return 0 if held and side else 1
 
 
 if __name__ == "__main__":

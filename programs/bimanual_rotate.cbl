@@ -1,0 +1,27 @@
+# Controller 2 of Table 5.5, the right hand's rotation grasp against gravity (eq. 4.41), under
+# controller 1 (the left hand holding the ball against gravity), from the right hand touching the
+# ball at its upper right (scenes/beach_ball_side.json) after its guarded move (controller 12).
+use dexter
+scene "../scenes/beach_ball_side.json"
+
+const f_l = [0.0, -1.0, 0.0]  # left contact on the side of the ball (eq. 5.14)
+const f_r = [0.0, 1.0, 0.0]
+const x_l = [0.4, 0.2, 1.22]  # Table 5.6's "arbitrary" reference positions
+const x_r = [0.4, -0.2, 1.22]
+const x_obj = [0.4, 0.1, 1.22]
+const x_down = [0.4, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
+
+objective contact_left = phi_fmin^sigma_f(left)(0.5 * unit(sigma_f(left)))
+objective contact_right = phi_fmin^sigma_f(right)(0.5 * unit(sigma_f(right)))
+objective grasp_lr = phi_fr^sigma_fr(left, right) & phi_mr^sigma_mr(left, right)
+objective grasp_lg = phi_fr^sigma_fr(left, grav) & phi_mr^sigma_mr(left, grav)
+objective grasp_rg = phi_fr^sigma_fr(right, grav) & phi_mr^sigma_mr(right, grav)
+objective perp_left = phi_fr^sigma_fr(left)(f_l)
+objective perp_right = phi_fr^sigma_fr(right)(f_r)
+objective at_left = phi_p^sigma_p(left)(x_l)
+objective at_right = phi_p^sigma_p(right)(x_r)
+objective at_obj = phi_p^sigma_p({left, right})(x_obj)
+objective held = phi_f^sigma_fi(left, right)(sigma_c(left, right))
+
+run pi_gm|(right)(x_down) until contact_right timeout 5
+run pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav) until grasp_rg timeout 10
