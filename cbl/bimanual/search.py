@@ -1,14 +1,15 @@
 """Breadth-first search for the shortest controller sequence between two states of the
-bimanual MDP (section 5.4), over a known or learned transition model, and the model as the
-thesis's Fig. 5.4 (states as nodes, observed transitions as edges with counts)."""
+bimanual MDP (section 5.4), over a known or learned transition model. (The thesis's Fig. 5.4 of
+observed transitions is ``cbl graph --run`` over :mod:`cbl.bimanual.explore`'s trial results.)"""
 
 from __future__ import annotations
 
 from collections import deque
 
+import numpy as np
+
 from cbl.bimanual.mdp import ACTIONS, TABLE_5_7, Experience, Outcome
 from cbl.bimanual.state import START, holding_of
-from cbl.graph.model import Graph
 
 # Table 5.7's states, read: the first is printed with ten bits (1000001111); the eleven-bit start
 # state of the text, 10000001111, is meant.
@@ -22,7 +23,7 @@ def known_model() -> Experience:
     index = {a.name: i for i, a in enumerate(ACTIONS)}
     states = TABLE_5_7_STATES + (START,)
     for k, name in enumerate(TABLE_5_7):
-        exp.add(states[k], index[name], Outcome(states[k + 1], None), 90.0 if k == len(TABLE_5_7) - 1 else 0.0)
+        exp.add(states[k], index[name], Outcome(states[k + 1], np.eye(3)), 90.0 if k == len(TABLE_5_7) - 1 else 0.0)
     return exp
 
 
@@ -70,21 +71,3 @@ def shortest_sequence(exp: Experience, start: str, goal: str) -> list[tuple[str,
                     return path[::-1]
                 frontier.append(n)
     return [] if start == goal and not cycle else None
-
-
-def model_graph(exp: Experience, name: str = "bimanual MDP") -> Graph:
-    """Fig. 5.4: states as nodes (the start first), observed transitions as edges labelled with
-    the action and how often it was seen."""
-    graph = Graph(name, "states")
-    ids: dict[str, str] = {}
-
-    def node(bits: str) -> str:
-        if bits not in ids:
-            ids[bits] = graph.add(bits, "ellipse")
-        return ids[bits]
-
-    node(START)
-    for (s, a), nexts in sorted(exp.counts.items()):
-        for n, c in sorted(nexts.items()):
-            graph.connect(node(s), node(n), f"{ACTIONS[a].name} (x{c})")
-    return graph

@@ -1,7 +1,9 @@
 """The bimanual MDP's actions on the simulated Dexter: every action is a checked program of
-``programs/bimanual_actions/`` run through :meth:`cbl.runtime.program.Program.run` on one
-persistent robot; the start is ``programs/bimanual_start.cbl`` run once, then restored exactly
-from a snapshot at every reset (same seed, same trial)."""
+``programs/bimanual_actions/`` run through :meth:`cbl.runtime.program.Program.run` on the robot
+as the last action left it. Every reset builds a new world and runs ``programs/bimanual_start.cbl``
+in it: restoring a PyBullet snapshot instead keeps some solver state from before (measured: the
+ball 1e-9 m elsewhere after the same action), and a trial must not depend on the one before it
+(same seed, same trial)."""
 
 from __future__ import annotations
 
@@ -20,30 +22,29 @@ class SimBackend(Backend):
     """Actions on the simulator. ``close()`` when done.
 
     Args:
-        seed: the simulator's noise seed.
+        seed: the simulator's noise seed when ``reset`` is given none.
         progress: called with each step's progress line, or None.
     """
 
     def __init__(self, seed: int = 0, progress=None):
-        self.start, scene = load_program(START_PROGRAM)
+        self.start, self.scene = load_program(START_PROGRAM)
         self.actions = [load_program(a.path)[0] for a in ACTIONS]
-        self.scene_world = SceneWorld(scene, seed=seed)
-        self.robot = Robot(self.scene_world, self.start.settings)
         self.seed, self.progress = seed, progress
-        self._snapshot = None
+        self.scene_world = None
+        self.robot = None
+        self.start_session = None
         self.sessions = []
 
     def _ball(self):
         return matrix_from_quat(self.robot.world.object_pose(BALL)[1])
 
     def reset(self, seed: int | None) -> Outcome:
-        if self._snapshot is None:
-            self.start_session = run_on(self.robot, self.start, "start", self.seed, self.progress)
-            self._start_state = self.start_session.steps[-1].state
-            self._snapshot = self.robot.world.snapshot()
-        else:
-            self.robot.world.restore(self._snapshot)
-        return Outcome(self._start_state, self._ball())
+        self.close()
+        world_seed = self.seed if seed is None else seed  # the sensor-noise seed of this trial
+        self.scene_world = SceneWorld(self.scene, seed=world_seed)
+        self.robot = Robot(self.scene_world, self.start.settings)
+        self.start_session = run_on(self.robot, self.start, "start", world_seed, self.progress)
+        return Outcome(self.start_session.steps[-1].state, self._ball())
 
     def act(self, action: int) -> Outcome:
         session = run_on(self.robot, self.actions[action], ACTIONS[action].name, self.seed, self.progress)
@@ -54,5 +55,7 @@ class SimBackend(Backend):
         return Outcome(state, self._ball(), fault, statuses)
 
     def close(self) -> None:
-        """Disconnect the simulator."""
-        self.scene_world.close()
+        """Disconnect the simulator (if a world is up)."""
+        if self.scene_world is not None:
+            self.scene_world.close()
+            self.scene_world = None

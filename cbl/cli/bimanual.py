@@ -1,6 +1,7 @@
 """``cbl bimanual``: the bimanual case study of thesis section 5.5.
 
-``explore`` runs trials of random unmasked actions of the MDP on the simulated Dexter and writes
+``run`` runs one bimanual program and prints Table 5.6's eleven bits and the ball's position after
+every step; ``explore`` runs trials of random unmasked actions of the MDP on the simulated Dexter and writes
 their transitions (``experience.json``) and one result per trial (``cbl graph --run DIR`` draws
 them as Fig. 5.4); ``path`` prints the shortest controller sequence between two states by
 breadth-first search (section 5.4) over Table 5.7's known transitions or a learned
@@ -19,11 +20,17 @@ from pathlib import Path
 from cbl.bimanual.mdp import ACTIONS, Experience
 from cbl.bimanual.search import known_model, shortest_sequence
 from cbl.bimanual.state import START, holding_of
+from cbl.cli.common import print_diagnostics, read_text
+from cbl.compiler.api import check_source
 from cbl.errors import UsageError
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     sub = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    r = sub.add_parser("run", help="run a bimanual program, printing Table 5.6's state after every step")
+    r.add_argument("program", metavar="PROGRAM")
+    r.add_argument("--settings", metavar="FILE", help="default programs/bimanual.settings.json")
+    r.add_argument("--seed", type=int, default=0)
     e = sub.add_parser("explore", help="random trials of the MDP on the simulated Dexter")
     e.add_argument("--trials", type=int, default=3)
     e.add_argument("--seed", type=int, default=0)
@@ -57,6 +64,8 @@ def run(args) -> int:
         print(f"{n} transitions, {len(env.experience.faults)} physics faults; wrote {args.out}/experience.json "
               f"and {args.trials} trial results (cbl graph --run {args.out} --out fig_5_4.png)")
         return 0
+    if args.action == "run":
+        return _run(args)
     if args.action == "gait":
         return _gait(args)
     if args.action == "execute":
@@ -141,3 +150,22 @@ def _execute(args) -> int:
     finally:
         backend.close()
     return 0
+
+
+def _run(args) -> int:
+    from cbl.bimanual.session import SETTINGS, run_session
+    from cbl.bimanual.state import BITS
+
+    text = read_text(args.program)
+    check = check_source(text, args.program)
+    if not check.ok:
+        print_diagnostics(check.diagnostics, {args.program: text})
+        return 1
+    session = run_session(args.program, settings_path=Path(args.settings) if args.settings else SETTINGS,
+                          seed=args.seed)
+    print(f"state bits, Table 5.6 (rightmost first): {', '.join(label for _, label in BITS)}")
+    for st in session.steps:
+        set_names = [name for name, b in zip((n for n, _ in BITS), reversed(st.state)) if b == "1"]
+        print(f"step {st.index} {st.name or ''} {st.status}: {st.state} ({', '.join(set_names) or 'none'}); "
+              f"ball at ({st.ball_m[0]:.3f}, {st.ball_m[1]:.3f}, {st.ball_m[2]:.3f}) m")
+    return 0 if session.ok else 1
