@@ -5,13 +5,16 @@ scene "../../scenes/beach_ball_held.json"
 
 const f_l = [0.0, -1.0, 0.0]  # left contact on the side of the ball (eq. 5.14)
 const f_r = [0.0, 1.0, 0.0]
-const x_l = [0.4, 0.2, 1.22]  # Table 5.6's "arbitrary" reference positions
-const x_r = [0.4, -0.2, 1.22]
+# kappa_gm of the contact bits: phi_fmin compares magnitudes, so only its length counts (the
+# thesis's kappa_gm * unit(sigma_f) vanishes with the force and would set the bit with no contact)
+const kappa_contact = [0.0, 0.0, 0.5]
+const x_l = [0.4, 0.15, 1.5]  # Table 5.6's "arbitrary" reference positions, above the ball
+const x_r = [0.4, -0.15, 1.5]
 const x_obj = [0.4, 0.1, 1.22]
 const x_down = [0.4, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
 
-objective contact_left = phi_fmin^sigma_f(left)(0.5 * unit(sigma_f(left)))
-objective contact_right = phi_fmin^sigma_f(right)(0.5 * unit(sigma_f(right)))
+objective contact_left = phi_fmin^sigma_f(left)(kappa_contact)
+objective contact_right = phi_fmin^sigma_f(right)(kappa_contact)
 objective grasp_lr = phi_fr^sigma_fr(left, right) & phi_mr^sigma_mr(left, right)
 objective grasp_lg = phi_fr^sigma_fr(left, grav) & phi_mr^sigma_mr(left, grav)
 objective grasp_rg = phi_fr^sigma_fr(right, grav) & phi_mr^sigma_mr(right, grav)

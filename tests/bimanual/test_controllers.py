@@ -58,3 +58,15 @@ def test_object_reach_moves_the_held_ball_to_its_target():
     assert step.status == "objective-holds"
     assert np.linalg.norm(np.array(step.ball_m) - np.array([0.40, 0.10, 1.22])) < 0.02
     assert np.linalg.norm(np.array(s.step("held").ball_m) - np.array(step.ball_m)) > 0.08
+
+
+@pytest.mark.sim
+def test_right_reach_leaves_the_ball_on_the_left_hand():
+    """Controller 8 under controller 1 brings the right hand's tips to x_r above the ball while
+    the left hand keeps holding it against gravity (the ball moves under 1 cm)."""
+    s = run_session(PROGRAMS / "bimanual_reach_right.cbl")
+    step = s.step("at_right")
+    assert step.status == "objective-holds"
+    assert np.linalg.norm(np.array(step.right_m) - np.array([0.40, -0.15, 1.50])) < 0.01
+    assert np.linalg.norm(np.array(step.ball_m) - np.array(s.step("held").ball_m)) < 0.01
+    assert step.state == "00100001001"  # at_right, grasp_lg, contact_left; the right hand off the ball
