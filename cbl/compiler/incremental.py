@@ -37,12 +37,13 @@ from dataclasses import dataclass
 
 from cbl.compiler import ast
 from cbl.compiler.api import check_source, module_vocabulary
-from cbl.compiler.check import (PASSES, CheckResult, Ctx, check_classes, check_constants,
-                                check_definition_bodies, check_definitions, check_numbers, check_objectives,
-                                check_steps)
+from cbl.compiler.check import (CheckResult, Ctx, check_constants, check_definitions, check_numbers,
+                                check_objectives, check_steps)
+from cbl.compiler.definitions import check_definition_bodies
 from cbl.compiler.diagnostics import Diagnostic, Label, sort_key
 from cbl.compiler.names import declare
 from cbl.compiler.parse import parse_recovering
+from cbl.compiler.passes import PASSES, check_classes
 from cbl.compiler.recover import pieces
 
 STATEMENT_PASSES = (check_numbers, check_definitions, check_definition_bodies, check_objectives, check_steps)
@@ -484,28 +485,31 @@ def _fields(t: type) -> tuple[str, ...]:
 
 def _shift(node, lines: int, offset: int):
     """A copy of an AST node with every span moved down ``lines`` lines and on ``offset``
-    characters. The nodes are frozen, so the copy is made by filling a new instance's
-    ``__dict__`` (this runs for every node of every statement below an edit, so it is kept
-    to plain dictionary work)."""
+    characters. The nodes are frozen dataclasses with slots, so the copy is a new instance whose
+    fields are set directly (this runs for every node of every statement below an edit, so it
+    skips the constructor's checks)."""
     t = type(node)
     if t is tuple:
         return tuple([x if type(x) in _ATOMS else _shift(x, lines, offset) for x in node])
-    d = node.__dict__.copy()
-    if t is _Span:
-        if d["line"]:
-            d["line"] += lines
-            d["end_line"] += lines
-            d["start"] += offset
-            d["end"] += offset
-    else:
-        for k, v in d.items():
-            if type(v) not in _ATOMS:
-                d[k] = _shift(v, lines, offset)
     copy = _new(t)
-    _set(copy, "__dict__", d)
+    if t is _Span:
+        moved = node.line != 0
+        for k in _fields(t):
+            v = getattr(node, k)
+            if moved and k in _SPAN_LINES:
+                v += lines
+            elif moved and k in _SPAN_OFFSETS:
+                v += offset
+            _set(copy, k, v)
+        return copy
+    for k in _fields(t):
+        v = getattr(node, k)
+        _set(copy, k, v if type(v) in _ATOMS else _shift(v, lines, offset))
     return copy
 
 
+_SPAN_LINES = frozenset({"line", "end_line"})
+_SPAN_OFFSETS = frozenset({"start", "end"})
 _Span = ast.Span
 _ATOMS = frozenset({str, float, int, bool, type(None)})
 _new = object.__new__
