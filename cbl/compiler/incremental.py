@@ -86,10 +86,18 @@ class _Saved:
 
 
 class IncrementalChecker:
-    """Checks successive versions of one document, reusing unchanged statements' work.
+    r"""Checks successive versions of one document, reusing unchanged statements' work.
 
     ``check(text)`` returns what ``check_source(text, path)`` returns (``stats`` says how much
     was reused, for the benchmark and the tests).
+
+    Example:
+        >>> checker = IncrementalChecker()
+        >>> checker.check("use dexter\nconst a = 1\nconst b = [a, 2, 3]\n").ok
+        True
+        >>> r = checker.check("use dexter\nconst a = 1\nconst b = [a, 2, 4]\n")
+        >>> r.ok, checker.stats["reused"], r.constants["b"][0]
+        (True, 1, (1.0, 2.0, 4.0))
     """
 
     def __init__(self, path: str = "<input>"):
