@@ -149,10 +149,10 @@ def test_a_fault_during_a_step_ends_it_as_physics_fault_not_an_outcome(towel_wor
 def test_cbl_run_reports_a_physics_fault_at_the_step_line(tmp_path, monkeypatch, capsys):
     """``cbl run`` prints error[physics-fault] at the running step's .cbl line, exits 1 and
     stores the step's status as physics-fault in result.json."""
-    import cbl.sim.scene_world as scene_world
+    import cbl.cli.run as cli_run
     from cbl.cli.main import main
 
-    built = scene_world.SceneWorld
+    built = cli_run.SceneWorld
 
     class KickedSceneWorld(built):
         """The scene world with the roll kicked 0.1 s into the run."""
@@ -161,7 +161,7 @@ def test_cbl_run_reports_a_physics_fault_at_the_step_line(tmp_path, monkeypatch,
             super().__init__(*args, **kwargs)
             kick(self.world, 0.1, (0.0, 100.0, 0.0))
 
-    monkeypatch.setattr(scene_world, "SceneWorld", KickedSceneWorld)
+    monkeypatch.setattr(cli_run, "SceneWorld", KickedSceneWorld)  # the world `cbl run` builds
     prog = tmp_path / "hold_open.cbl"
     prog.write_text(PROGRAM)
     out = tmp_path / "out"
