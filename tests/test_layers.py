@@ -24,8 +24,11 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 )
 
 # Imported inside the function that needs them, for their import cost (pybullet, pinocchio,
-# matplotlib) or because they are optional extras (ray, and pygls behind the language server).
-DEFERRED = ("pybullet", "pinocchio", "matplotlib", "cbl.experiments.ray_backend", "cbl.editor.server")
+# matplotlib; cbl.world.scene, which loads and validates the robot parameters, and cbl.runtime.plan,
+# which loads the runtime and numpy: `cbl check` of a program with no scene pays for neither) or because they are optional extras (ray, and pygls
+# behind the language server).
+DEFERRED = ("pybullet", "pinocchio", "matplotlib", "cbl.world.scene", "cbl.runtime.plan", "cbl.experiments.ray_backend",
+            "cbl.editor.server")
 
 
 def modules() -> dict[str, Path]:
@@ -152,4 +155,4 @@ def test_the_contract_sees_an_upward_and_a_circular_import():
     edges = {"cbl.runtime.x": {"cbl.cli.y"}, "cbl.cli.y": {"cbl.runtime.x"}}
     assert layer("cbl.cli.y") > layer("cbl.runtime.x")
     assert cycles(edges) == {frozenset(edges)}
-    assert deferred("matplotlib.pyplot") and not deferred("cbl.runtime.plan")
+    assert deferred("matplotlib.pyplot") and not deferred("cbl.runtime.program")

@@ -26,7 +26,6 @@ from cbl.compiler.types import ValueType
 from cbl.compiler.vocab_files import available, vocab_path, vocab_source
 from cbl.compiler.vocabulary import load_scope
 from cbl.fileio import FileReadError, read_user_bytes
-from cbl.runtime.plan import dump_plan
 from cbl.runtime.preflight import preflight
 
 DUMPS = ("ast", "expanded", "tokens", "types", "plan")
@@ -179,6 +178,8 @@ def _dump(kind: str, expr, expanded, typed) -> str:
     if kind == "tokens":
         return " ".join(tokens(expanded))
     if kind == "plan":
+        from cbl.runtime.plan import dump_plan  # the runtime and numpy: only `--dump plan` needs them
+
         return dump_plan(typed)
     return json.dumps(_typed_json(typed), indent=2)
 

@@ -79,9 +79,9 @@ class Preflight:
 
 def empty_scene() -> Scene:
     """Dexter at an empty table: the scene of a program that names none."""
-    from cbl.world import scene as world_scene  # the robot parameters: see _check_scene
+    from cbl.world.scene import Scene as WorldScene  # the robot parameters: see _check_scene
 
-    return world_scene.Scene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready"}})
+    return WorldScene.model_validate({"schema_version": 1, "objects": [], "robot": {"pose": "ready"}})
 
 
 def scene_file(name: str, program: str | Path) -> Path:
@@ -127,10 +127,10 @@ def _check_scene(check, program, override: str | None, out: Preflight) -> None:
     # Imported only for a program with a scene: cbl.world.scene validates against the robot
     # parameters (numpy, pydantic models, the parameter file), half a second that every
     # `cbl check` of a program without a scene would pay. cbl.world is a layer below; no cycle.
-    from cbl.world import scene as world_scene
+    from cbl.world.scene import load_scene
 
     try:
-        out.loaded = world_scene.load_scene(path)
+        out.loaded = load_scene(path)
     except SceneError as exc:
         out.diagnostics += _scene_diagnostics(exc, path, span)
 
