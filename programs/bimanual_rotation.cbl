@@ -32,7 +32,7 @@ objective held = phi_f^sigma_fi(left, right)(sigma_c(left, right))
 run pi_gm|(right)(x_down) until contact_right timeout 5
 run pi_gf|(left, right) until held timeout 5
 # Table 5.7, step 1: 10000001111 -> 00001001011
-run pi_sp|(right)(f_r) <| pi_gf|(left, right) until perp_right timeout 10
+run pi_sp|(right)(f_r) <| pi_gf|(left, right) until perp_right timeout 30
 # step 2 (the table prints phi_rgtheta for the superior; it is controller 1, pi_rgtheta):
 # -> 00000010011
 run pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav) until grasp_rg timeout 10

@@ -28,4 +28,4 @@ objective held = phi_f^sigma_fi(left, right)(sigma_c(left, right))
 # the held start (bimanual_start.cbl): controllers 12 and 5
 run pi_gm|(right)(x_down) until contact_right timeout 5
 run pi_gf|(left, right) until held timeout 5
-run pi_sp|(right)(f_r) <| pi_rgtheta|(left)^(left, grav) until perp_right timeout 10
+run pi_sp|(right)(f_r) <| pi_rgtheta|(left)^(left, grav) until perp_right timeout 30

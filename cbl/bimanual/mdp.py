@@ -71,6 +71,10 @@ ACTIONS: tuple[Action, ...] = (
            "pi_sgx|(left)^(left, right) <| pi_rgtheta|(right)^(right, grav) ; pi_gf|(left, right)"),
     Action("grasp_right_macro", "grasp_lg",
            "pi_sgx|(right)^(right, left) <| pi_rgtheta|(left)^(left, grav) ; pi_gf|(left, right)"),
+    # the slides under the other hand's grasp against gravity: on the simulator the slide under
+    # pi_gf moves the ball with both hands instead (experiments/bimanual/README.md)
+    Action("slide_right_on_left", "grasp_lg", "pi_sp|(right)(f_r) <| pi_rgtheta|(left)^(left, grav)"),
+    Action("slide_left_on_right", "grasp_rg", "pi_sp|(left)(f_l) <| pi_rgtheta|(right)^(right, grav)"),
 )
 # Table 5.7: the learned gait, four actions per rotation.
 TABLE_5_7 = ("slide_right", "rotate_right_on_left", "grasp_left_macro", "rotate_left_on_hold")
@@ -80,7 +84,7 @@ def action_mask(bits: str) -> np.ndarray:
     """1 for each action whose superior's bit is set in ``bits``.
 
     >>> action_mask(START).tolist()
-    [1, 1, 1, 0, 1, 1, 0, 1]
+    [1, 1, 1, 0, 1, 1, 0, 1, 1, 0]
     """
     held = holding_of(bits)
     return np.array([1 if a.superior in held else 0 for a in ACTIONS], dtype=np.int8)

@@ -70,3 +70,15 @@ def test_right_reach_leaves_the_ball_on_the_left_hand():
     assert np.linalg.norm(np.array(step.right_m) - np.array([0.40, -0.15, 1.50])) < 0.01
     assert np.linalg.norm(np.array(step.ball_m) - np.array(s.step("held").ball_m)) < 0.01
     assert step.state == "00100001001"  # at_right, grasp_lg, contact_left; the right hand off the ball
+
+
+@pytest.mark.sim
+def test_slide_to_position_takes_the_right_hand_to_the_side_of_the_ball():
+    """Controller 7 (eq. 5.14) under controller 1 slides the right hand from the top of the ball
+    until its contact normal is perpendicular to gravity, while the left hand holds the ball:
+    Table 5.7's second state, 00001001011."""
+    s = run_session(PROGRAMS / "bimanual_slide.cbl")
+    before, after = s.step("held"), s.step("perp_right")
+    assert after.status == "objective-holds" and after.state == "00001001011"
+    assert before.hand_angle_deg("right") > 170 and after.hand_angle_deg("right") < 120
+    assert np.linalg.norm(np.array(after.ball_m) - np.array(before.ball_m)) < 0.02

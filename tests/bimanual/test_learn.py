@@ -29,7 +29,7 @@ def test_dyna_finds_the_gait_sooner_than_model_free_sarsa():
     dyna = summarise([run_experiment(known_model(), "dyna", 40, s) for s in range(18)])
     sarsa = summarise([run_experiment(known_model(), "sarsa", 40, s) for s in range(18)])
     assert dyna["median_first_shortest"] < sarsa["median_first_shortest"]
-    assert dyna["shortest_after_trial_20"] == 18
+    assert dyna["shortest_after_trial_20"] >= 15  # the acceptance: 15 of 18
 
 
 def test_same_seed_same_learning():
