@@ -1,9 +1,6 @@
 # The rotation gait Dexter learned (Table 5.7) from the held start (bimanual_start.cbl).
-# open left hand, palm up; the right hand's guarded move (Table 5.5, controller 12) comes down
-# onto it and the grasp force controller (controller 5) squeezes the ball between the hands.
-# Ends in the start state 10000001111: held left/right, the left hand opposing gravity, both
-# hands in contact. The eleven objectives are Table 5.6's state bits, first bit first
-# (experiments/bimanual/README.md has every reading).
+# The eleven objectives are Table 5.6's state bits, first bit first (experiments/bimanual/README.md
+# has every reading).
 use dexter
 scene "../scenes/beach_ball_held.json"
 
