@@ -17,12 +17,17 @@ import argparse
 import json
 from pathlib import Path
 
-from cbl.bimanual.mdp import ACTIONS, Experience
+from cbl.bimanual.explore import explore
+from cbl.bimanual.gait import plot_curves, run_experiment, summarise, to_json
+from cbl.bimanual.mdp import ACTIONS, TABLE_5_7, BimanualEnv, Experience
+from cbl.bimanual.session import SETTINGS, run_session
+from cbl.bimanual.sim_backend import SimBackend
 from cbl.bimanual.search import known_model, shortest_sequence
-from cbl.bimanual.state import START, holding_of
+from cbl.bimanual.state import BITS, START, holding_of
 from cbl.cli.common import print_diagnostics, read_text
 from cbl.compiler.api import check_source
 from cbl.errors import UsageError
+from cbl.fileio import write_atomic
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
@@ -55,7 +60,6 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
 
 def run(args) -> int:
     if args.action == "explore":
-        from cbl.bimanual.explore import explore  # pybullet only for this action
 
         if args.trials < 1 or args.max_steps < 1:
             raise UsageError("--trials and --max-steps are at least 1")
@@ -94,8 +98,6 @@ def _load(path: str) -> Experience:
 
 
 def _gait(args) -> int:
-    from cbl.bimanual.gait import plot_curves, run_experiment, summarise, to_json
-    from cbl.fileio import write_atomic
 
     if min(args.experiments, args.trials) < 1 or args.planning_steps < 0:
         raise UsageError("--experiments and --trials are at least 1, --planning-steps at least 0")
@@ -125,8 +127,6 @@ def _gait(args) -> int:
 
 
 def _execute(args) -> int:
-    from cbl.bimanual.mdp import TABLE_5_7, BimanualEnv
-    from cbl.bimanual.sim_backend import SimBackend
 
     if args.cycles < 1:
         raise UsageError("--cycles is at least 1")
@@ -153,8 +153,6 @@ def _execute(args) -> int:
 
 
 def _run(args) -> int:
-    from cbl.bimanual.session import SETTINGS, run_session
-    from cbl.bimanual.state import BITS
 
     text = read_text(args.program)
     check = check_source(text, args.program)
