@@ -270,12 +270,14 @@ class Ctx:
         return not seen
 
     def _same_resources(self, p, sensor, effector) -> None:
-        """Lint: a controller senses what it actuates; only sensed-only resources (gravity,
-        section 4.4.2) may be added on the sensor's side, as pi_g|T^S does."""
+        """Lint: a controller senses what it actuates. The sensor may sense more than the effector
+        moves: sensed-only resources (gravity, section 4.4.2, as pi_g|T^S does), or contacts held
+        still while another moves against them (the sliding grasp of one hand against the other,
+        ``pi_sgx|(left)^(left, right)``, Table 5.5 controllers 3 and 4)."""
         sensor_only = self.scope.sensor_only_kinds()
         sensed = {r.name for r in sensor.resources if r.kind not in sensor_only}
         acted = {r.name for r in effector.resources}
-        if sensed != acted:
+        if not acted <= sensed:
             self.report("resource-mismatch", f"effector {fmt(p.effector)} and sensor {fmt(p.sensor)} are over "
                         "different resources", p.span,
                         "a controller usually senses the resources it moves; check the resource lists",

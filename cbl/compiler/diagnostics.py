@@ -45,7 +45,7 @@ CODES: dict[str, str] = {
     "scene": "the scene file a program names is missing or not a valid scene (cbl/runtime/preflight.py)",
     "no-implementation": "a declared resource the robot named by 'use' does not have (cbl/runtime/preflight.py)",
     "repeated-resource": "a transform that lists one resource twice",
-    "resource-mismatch": "a sensor and an effector over different resources (beyond sensed-only ones)",
+    "resource-mismatch": "an effector that moves resources its sensor does not sense",
     "look-alike": "a Unicode character that looks like one of the language's but is not",
     "unused-param": "a definition parameter that the body never uses",
     "bind": "a value bound from Python to a constant the program does not declare, or of another shape",

@@ -236,8 +236,9 @@ EXPLANATIONS: dict[str, Explanation] = {
         "List each resource once.",
         "use dexter\nrun pi_gf|(r1, r23)\n"),
     "resource-mismatch": Explanation(
-        "A sensor and an effector over different resources (a warning): the controller senses one contact "
-        "and moves another, so its error may never fall. Sensed-only resources such as gravity are exempt.",
+        "An effector that moves a resource its sensor does not sense (a warning): the controller senses one "
+        "contact and moves another, so its error may never fall. Sensing more than is moved is fine: "
+        "gravity, or a contact held still while another slides against it (pi_sgx|(left)^(left, right)).",
         "use dexter\nrun phi_p|tau_p(r1)^sigma_p(r2)([0.5, 0.1, 0.2])\n",
         "Sense and move the same resources.",
         "use dexter\nrun phi_p|tau_p(r2)^sigma_p(r2)([0.5, 0.1, 0.2])\n"),
