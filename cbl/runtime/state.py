@@ -111,7 +111,7 @@ class LazyReadings(Mapping):
     controllers use no force): the six cells' raw wrenches and tip poses in two batched calls,
     then each reading (tip weight removed, contact located,
     :meth:`cbl.sim.loadcell.LoadCells.read_all`) when it is first asked for. A cycle describes
-    its own instant, so a first use after the world has stepped is refused. With force noise
+    its own instant, so a first use after the world has stepped (or closed) is refused. With force noise
     every reading is made at sense time, in contact order, so the noise generator's draws do not
     depend on which cells are used."""
 
@@ -126,6 +126,8 @@ class LazyReadings(Mapping):
 
     def _fetch(self) -> dict:
         w = self._cells.world
+        if w.cid is None:
+            raise SimulationError(f"load cells of the cycle at {self._time_s:.3f} s read after the world closed")
         if w.time_s != self._time_s:
             raise SimulationError(f"load cells of the cycle at {self._time_s:.3f} s read after the world "
                                   f"stepped to {w.time_s:.3f} s")

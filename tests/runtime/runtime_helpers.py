@@ -47,6 +47,8 @@ def run_text(text: str, *, scene: Scene | None = None, settings: Settings | None
             on_world(robot)
         run = program.run(robot, plot_dir=plot_dir)
         robot.final = robot.sense()
+        for contact in robot.final.readings:  # read now: the world closes before the test looks
+            robot.final.readings[contact]
         from cbl.robot.resources import CONTACTS, contact_frame
 
         robot.final_tip = {c: robot.world.link_pose(contact_frame(c))[0] for c in CONTACTS}
