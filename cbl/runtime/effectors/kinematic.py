@@ -40,22 +40,12 @@ class JointSelection(Effector):
     constant = True
 
     def jacobian(self, cycle, resources):
-        return _selection(dof_indices(cycle.robot, resources), cycle.robot.n)
-
-
-def _selection(idx: np.ndarray, n: int) -> np.ndarray:
-    """The rows of the n x n identity at ``idx`` (read-only: the same array every cycle)."""
-    key = (idx.tobytes(), n)
-    j = _SELECTIONS.get(key)
-    if j is None:
-        j = np.zeros((len(idx), n))
+        """Made once per bound effector (``constant``); read-only, since it is shared."""
+        idx = dof_indices(cycle.robot, resources)
+        j = np.zeros((len(idx), cycle.robot.n))
         j[np.arange(len(idx)), idx] = 1.0
         j.setflags(write=False)
-        j = _SELECTIONS[key] = j
-    return j
-
-
-_SELECTIONS: dict[tuple[bytes, int], np.ndarray] = {}
+        return j
 
 
 @implements("tau_p", "7.1")
