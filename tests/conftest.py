@@ -1,8 +1,8 @@
 """The two test lanes: a test that starts the simulator carries ``@pytest.mark.sim``, so that
 ``pytest -m "not sim"`` is a fast lane. An unmarked test that builds a simulated world in this
-process fails, naming the marker it lacks. A test marked ``slow`` (seconds spent waiting on
-other processes: a local Ray instance, a sweep killed and resumed) leaves the fast lane with the
-sim tests; plain ``pytest`` runs everything."""
+process fails, naming the marker it lacks. A test marked ``slow`` (seconds of property search or
+of learning, or spent waiting on other processes: a local Ray instance, a sweep killed and
+resumed) leaves the fast lane with the sim tests; plain ``pytest`` runs everything."""
 
 from __future__ import annotations
 

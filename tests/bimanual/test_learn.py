@@ -23,6 +23,7 @@ def test_dyna_learns_the_table_5_7_gait():
         assert run.greedy_shortest[-1]
 
 
+@pytest.mark.slow
 def test_dyna_finds_the_gait_sooner_than_model_free_sarsa():
     """Over 18 experiments the median first trial of the greedy shortest gait is earlier with
     planning than without."""
@@ -80,6 +81,7 @@ def test_greedy_rollout_of_an_untrained_learner_is_not_the_gait():
     assert not rewarded and len(names) == 15
 
 
+@pytest.mark.slow
 def test_cli_gait_writes_results(tmp_path):
     """cbl bimanual gait prints each algorithm's summary and the policy, and writes JSON and PNG."""
     r = subprocess.run([sys.executable, "-m", "cbl", "bimanual", "gait", "--experiments", "2", "--trials", "25",

@@ -113,6 +113,7 @@ def test_mask_follows_the_superiors():
         assert mask.tolist() == [int(named[a.superior]) for a in ACTIONS]
 
 
+@pytest.mark.slow
 def test_cli_path_prints_the_gait_and_refuses_bad_states(tmp_path):
     """cbl bimanual path prints the four steps; a ten-bit state is a usage error (exit 2)."""
     ok = subprocess.run([sys.executable, "-m", "cbl", "bimanual", "path"], capture_output=True, text=True)

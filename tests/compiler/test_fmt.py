@@ -82,6 +82,7 @@ def test_every_comment_of_a_multi_line_statement_survives():
     assert "    # the height\n" in once
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(st.sampled_from(SHIPPED), st.lists(st.integers(0, 10**6), min_size=1, max_size=12))
 def test_comments_at_random_boundaries_of_shipped_files_survive(path, picks):

@@ -91,6 +91,7 @@ POOL = ["pi_gf|A*", "pi_gf|(r1, r23)", "pi_trans|A*(_)", "Xi* ( pi_g|A*^Xi* | pi
         "phi_f|tau_gf(A*)^sigma_f(A*)(Xi*)", "phi_p|tau_p(C*)^sigma_p(C*)(_)", "phi_p|Xi*"]
 
 
+@pytest.mark.slow
 def test_the_decision_finds_every_overlap_the_generated_controllers_show():
     """Against brute force over the generator's well-typed controllers: every pair of the pool
     that some generated controller puts in both classes is decided as overlapping, and every

@@ -92,6 +92,7 @@ def _run_edits(path: Path, text: str, steps, every: bool = True) -> None:
             _same(result, check_source(text, str(path)))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
 @settings(max_examples=5, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data())
@@ -101,6 +102,7 @@ def test_incremental_matches_full_check_on_shipped_programs(path, data):
     _run_edits(path, text, data.draw(edits(text)))
 
 
+@pytest.mark.slow
 @settings(max_examples=2, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(data=st.data())
 def test_incremental_matches_full_check_on_the_large_file(data):
