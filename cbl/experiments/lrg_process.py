@@ -17,8 +17,9 @@ What the learner is told, read from the run's steps and objectives:
 - the context (section 7.2.3): the schema's context sensors (``sigma_cent3(cam_l, cam_r)``,
   ``sigma_maj3(cam_l, cam_r)``) read once the first action has converged;
 - the grasp's graded error (section 7.2.3): by default (``grade="initial"``) the moment residual
-  (``grasped3[2]``, ``grasped2[2]``) on the slide's first cycle, i.e. where the close left the
-  contacts; with ``grade="final"`` the residual at the slide's end. The thesis grades "the
+  (``grasped3[2]``, ``grasped2[2]``) on the slide's first cycle with every contact touching (the
+  first cycle, unless a contact the close left short of the roll gives the residual no value
+  until the slide brings it on), i.e. where the close left the contacts; with ``grade="final"`` the residual at the slide's end. The thesis grades "the
   controller error at grasp convergence" and judges the learning by the initial residual (Fig.
   7.3): on Dexter a good reach gave both a low one. The simulated sliding grasp ends at about
   0.005 N m whatever the reach (or stalls a little above it from the best reaches, whose
@@ -29,8 +30,8 @@ What the learner is told, read from the run's steps and objectives:
   raised) is reported as the action's fault, which keeps the trial out of experience.
 
 What the experiment records besides (:class:`TrialMeasures`, judged from the simulator's truth
-and never fed to a controller): the moment residual on the first cycle of the slide (the thesis's
-"initial moment residual", Fig. 7.3), the final force and moment residuals, and the angle between
+and never fed to a controller): the moment residual on the first cycle of the slide at which it has
+a value (the thesis's "initial moment residual", Fig. 7.3), the final force and moment residuals, and the angle between
 the contacts' plane and the roll's true axis at the start of the grasp (Fig. 7.4).
 
 The simulator sits behind :class:`Runner` (:class:`SimRunner`), so the process's reading of
@@ -120,8 +121,9 @@ class RunReport(NamedTuple):
 
     Attributes:
         steps: the steps that ran, in order.
-        first_errors: objective name -> error on the first control cycle of the grasp step (empty
-            when it did not run).
+        first_errors: objective name -> error on the first control cycle of the grasp step at
+            which its moment residual has a value (empty when it did not run; the last cycle's
+            when it never had one).
         tips_m: positions of the grasp's contacts at the start of the close, i.e. where the reach
             left them (None: it did not run).
         axis: the roll's true axis at that moment (judging only).
@@ -266,10 +268,10 @@ def _fault_of(step: StepReport) -> PhysicsFault:
     return PhysicsFault(m[1], m[2], float(m[3]), float(m[4]))
 
 
-class _Watch(Hooks):
-    """The hooks of one template's run: the grasp step's first-cycle errors, where the fingertips
-    and the roll's axis are when the close starts, every step's report; the slide runs after the
-    close however the close ended."""
+class Watch(Hooks):
+    """The hooks of one template's run: the grasp step's first errors with a moment residual,
+    where the fingertips and the roll's axis are when the close starts, every step's report; the
+    slide runs after the close however the close ended."""
 
     def __init__(self, robot: Robot, opposition: Opposition | None):
         self.robot, self.opp = robot, opposition
@@ -283,7 +285,8 @@ class _Watch(Hooks):
             self.axis = tuple(object_truth(self.robot.world, "roll")[1])
 
     def after_cycle(self, step, executor) -> None:
-        if self.opp is not None and step.name == self.opp.grasp_step and not self.first:
+        if self.opp is not None and step.name == self.opp.grasp_step and self.first.get(self.opp.moment_term) is None:
+            # a residual over a contact that touches nothing has no value (cbl.runtime.sensors.residual)
             self.first = {t.name: _none(t.error) for t in executor.objective(step.name)}
 
     def after_step(self, step, outcome, executor) -> None:
@@ -320,7 +323,7 @@ class SimRunner:
 
     def run(self, template: str, values: Mapping[str, float]) -> RunReport:
         prog = program(template, values, self.robot.settings, self.scene)
-        watch = _Watch(self.robot, GRASPS.get(template))
+        watch = Watch(self.robot, GRASPS.get(template))
         try:
             result = prog.run(self.robot, hooks=watch)
         except RuntimeFailure as exc:   # no blob, a sensor that cannot be read: the action failed

@@ -176,3 +176,19 @@ def test_opposition_angle_of_tilted_contacts():
     assert opposition_deg(((0, 0, 0), (1, 0, 0), (0, 1, 0)), (0, 0, 1)) == pytest.approx(90.0)
     assert opposition_deg(((0, 0, 0), (1, 0, 0)), (0, 0, 1)) == pytest.approx(90.0)
     assert opposition_deg(((0, 0, 0), (0, 0, 1)), (0, 0, 1)) == pytest.approx(0.0)
+
+
+def test_the_initial_residual_is_the_first_with_a_value():
+    """The watch keeps the slide's errors from its first cycle at which the moment residual has a
+    value: a contact still short of the roll (no value, NaN) does not leave it empty."""
+    from types import SimpleNamespace
+
+    from cbl.experiments.lrg_process import Watch
+
+    opp = GRASPS["lrg_grasp2"]
+    watch = Watch(None, opp)
+    step = SimpleNamespace(name=opp.grasp_step)
+    for moment in (float("nan"), float("nan"), 0.004, 0.002):
+        tracks = [SimpleNamespace(name=opp.force_term, error=0.5), SimpleNamespace(name=opp.moment_term, error=moment)]
+        watch.after_cycle(step, SimpleNamespace(objective=lambda name, tracks=tracks: tracks))
+    assert watch.first == {opp.force_term: 0.5, opp.moment_term: 0.004}
