@@ -273,6 +273,7 @@ def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     results = _results(out, seed, experiments, trials, contacts, grade, resume)
+    _save(out, results)   # the settings, before any trial: a run stopped early can be gathered
     counts: dict[tuple[str, int], int] = {}
     for r in results.records:
         counts[(r.mode, r.experiment)] = counts.get((r.mode, r.experiment), 0) + 1
@@ -355,6 +356,7 @@ def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Pa
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     results = _results(out, seed, n_theta * n_kappa, per_cell, contacts, grade, resume)
+    _save(out, results)
     done = {(r.mode, r.experiment, r.trial) for r in results.records}
     grid = sweep_grid(schema, n_theta, n_kappa)
     order = list(range(len(grid)) if cells is None else cells)
