@@ -29,7 +29,6 @@ import os
 import statistics
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -47,6 +46,7 @@ from cbl.runtime.settings import Settings, load_settings
 from cbl.runtime.state import Robot
 from cbl.sim.scene_world import SceneWorld
 from cbl.world.scene import Scene
+from timing import base_tree  # benchmarks/timing.py, next to this script
 
 REACH = "phi_p|tau_p(r1)^sigma_p(r1)([0.5, -0.3, 0.9])"
 CHAIN = ("phi_k|tau_k(right_arm)^sigma_k(right_arm) <| phi_p|tau_p(r2)^sigma_p(r2)([0.45, -0.3, 0.9]) "
@@ -285,15 +285,6 @@ def measure() -> dict:
     run(SGX, compiled_plan(robot, plan, s), hand_sgx(robot, s, plan))
     sw.close()
     return out
-
-
-def base_tree(commit: str) -> Path:
-    """A worktree of ``commit`` under the system's temp folder (made once)."""
-    path = Path(tempfile.gettempdir()) / f"cbl-bench-{commit}"
-    if not path.exists():
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(path), commit],
-                       check=True, capture_output=True)
-    return path
 
 
 def run_child(tree: Path) -> dict:

@@ -1,8 +1,13 @@
-"""Timing helper shared by the benchmark scripts."""
+"""Helpers shared by the benchmark scripts: timing, and the checkout of the base they compare with."""
 
 from __future__ import annotations
 
+import subprocess
+import tempfile
 import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def per_call(fn, n: int) -> float:
@@ -12,3 +17,12 @@ def per_call(fn, n: int) -> float:
     for _ in range(n):
         fn()
     return (time.perf_counter() - t) / n
+
+
+def base_tree(commit: str) -> Path:
+    """A worktree of ``commit`` under the system's temp folder (made once)."""
+    path = Path(tempfile.gettempdir()) / f"cbl-bench-{commit}"
+    if not path.exists():
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(path), commit],
+                       check=True, capture_output=True)
+    return path

@@ -24,6 +24,7 @@ import subprocess
 import sys
 import tempfile
 from pathlib import Path
+from timing import base_tree  # benchmarks/timing.py, next to this script
 
 ROOT = Path(__file__).resolve().parent.parent
 BASE = "0e6ec6d"  # the commit before the control-loop work
@@ -32,15 +33,6 @@ GRASP = ["experiment", "grasp", "--object", "towel_roll", "--contacts", "2", "--
 # wall (13s elapsed, ETA 1m30s)" and "[1/10] trial 0000, roll at ...: ... [11 s wall] (11s elapsed)".
 WALL = {"grasp": re.compile(r", ([0-9.]+) s wall( \(.*\))?$"), "vision": re.compile(r" \[([0-9.]+) s wall\]( \(.*\))?$")}
 TRIAL = {"grasp": re.compile(r"^\[\d+/\d+\] trial \d+:"), "vision": re.compile(r"^\[\d+/\d+\] trial ")}
-
-
-def base_tree(commit: str) -> Path:
-    """A worktree of ``commit`` under the system's temp folder (made once)."""
-    path = Path(tempfile.gettempdir()) / f"cbl-bench-{commit}"
-    if not path.exists():
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(path), commit],
-                       check=True, capture_output=True)
-    return path
 
 
 def run_once(tree: Path, kind: str, args: list[str], out: Path) -> tuple[list[float], float, list[str]]:
