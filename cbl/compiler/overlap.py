@@ -819,8 +819,25 @@ def _fingerprint(scope: Scope) -> str:
     return repr((sorted(scope.resources.items()), sorted(scope.sets.items()), sorted(scope.potentials.items()),
                  sorted((k, repr(v)) for k, v in scope.sensors.items()),
                  sorted((k, repr(v)) for k, v in scope.effectors.items()),
-                 sorted((k, fmt(v)) for k, v in scope.defs.items()),
-                 sorted((k, fmt(v)) for k, v in scope.consts.items()), sorted(scope.spaces.items())))
+                 sorted((k, _printed(v)) for k, v in scope.defs.items()),
+                 sorted((k, _printed(v)) for k, v in scope.consts.items()), sorted(scope.spaces.items())))
+
+
+_PRINTED: dict[int, tuple[object, str]] = {}
+
+
+def _printed(node) -> str:
+    """``fmt(node)``, remembered by identity (the entry holds the node, so the id stays its own):
+    the vocabulary's definitions, and the editor's unchanged statements, are the same objects
+    from one check to the next, and printing them all was most of a re-check's fingerprint."""
+    hit = _PRINTED.get(id(node))
+    if hit is not None and hit[0] is node:
+        return hit[1]
+    text = fmt(node)
+    if len(_PRINTED) > 16384:
+        _PRINTED.clear()
+    _PRINTED[id(node)] = (node, text)
+    return text
 
 
 # ---- the check ``cbl check`` runs ------------------------------------------------------------------
