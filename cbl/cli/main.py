@@ -3,7 +3,7 @@
 Each subcommand lives in its own module under ``cbl.cli`` and exposes ``add_arguments(parser)``
 and ``run(args) -> int``. Modules are imported only when their subcommand is chosen, so that
 ``cbl check`` never pays for importing pybullet. Exit codes: 0 success, 1 the input has errors,
-2 bad usage or an internal error.
+2 bad usage or an internal error, 141 when the reader of the output went away (a closed pipe).
 """
 
 from __future__ import annotations
@@ -57,6 +57,17 @@ def _version() -> str:
     return f"cbl {__version__}"
 
 
+EXIT_BROKEN_PIPE = 141
+
+
+def _silence_stdout() -> None:
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):  # stdout is not a file (captured in a test)
+        pass
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     selected = next((a for a in argv if not a.startswith("-")), None)
@@ -74,6 +85,12 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"cbl {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # The reader went away (`cbl check --dump tokens BIG | head`): not an error of cbl's. Point
+        # stdout at /dev/null so that the interpreter's final flush does not fail again, and exit
+        # as a process ended by SIGPIPE would (128 + 13).
+        _silence_stdout()
+        return EXIT_BROKEN_PIPE
     except Exception:  # noqa: BLE001 - the one place internal errors are caught
         print(f"cbl {args.command}: internal error (a bug in cbl, please report it); "
               "set CBL_DEBUG=1 for the traceback", file=sys.stderr)

@@ -29,6 +29,19 @@ def test_a_real_process_checks_and_formats(tmp_path):
     assert (r.returncode, r.stdout) == (1, f"would reformat {p}\n"), r.stderr
 
 
+def test_a_reader_that_goes_away_is_no_internal_error():
+    """`cbl check --dump tokens BIG | head`: when the reader closes the pipe, cbl stops quietly with
+    exit 141 (as a process ended by SIGPIPE) instead of reporting an internal error."""
+    big = ROOT / "tests" / "editor" / "data" / "large.cbl"  # its tokens fill the pipe many times over
+    p = subprocess.Popen([sys.executable, "-m", "cbl", "check", "--dump", "tokens", str(big)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdout.read(100)
+    p.stdout.close()
+    err = p.stderr.read().decode()
+    assert p.wait(timeout=120) == 141, err
+    assert "internal error" not in err and "Traceback" not in err, err
+
+
 def test_check_shipped_programs_ok():
     """Every shipped program and schema checks clean: `path: OK` and exit 0."""
     files = sorted(str(p.relative_to(ROOT)) for p in list((ROOT / "programs").glob("*.cbl")) +
