@@ -27,7 +27,8 @@ from __future__ import annotations
 from collections.abc import Collection, Mapping
 
 from cbl.compiler.typed_schema import TypedSchema
-from cbl.learning.state import bit_string, from_bits
+from cbl.learning.state import from_bits
+from cbl.runtime.abstract_state import bit_string
 
 
 class StateFunction:

@@ -26,7 +26,8 @@ from pydantic import BaseModel, ConfigDict, model_validator
 
 from cbl.learning.errors import SchemaError
 from cbl.learning.instantiation import Instantiation
-from cbl.learning.state import bit_string, class_bit, parse_bit_string
+from cbl.learning.state import class_bit, parse_bit_string
+from cbl.runtime.abstract_state import bit_string
 
 SCHEMA_VERSION = 1
 

@@ -47,8 +47,8 @@ def abstract_state(signatures: Sequence[ClassSignature], converged: Collection[t
     Example:
         >>> track = ClassSignature(frozenset({("phi_p", "sigma_p_head")}))
         >>> reach = ClassSignature(frozenset({("phi_p", "sigma_p_hand")}))
-        >>> bit_string(abstract_state([track, reach], {("phi_p", "sigma_p_head")}), 2)
-        '01'
+        >>> abstract_state([track, reach], {("phi_p", "sigma_p_head")})
+        1
     """
     return from_bits(class_converged(sig, converged) for sig in signatures)
 
@@ -56,18 +56,6 @@ def abstract_state(signatures: Sequence[ClassSignature], converged: Collection[t
 def from_bits(bits: Iterable[bool]) -> int:
     """The state whose bit i is the i-th truth value (eq. 6.19: the set of converged classes)."""
     return sum(1 << i for i, b in enumerate(bits) if b)
-
-
-def bit_string(state: int, width: int) -> str:
-    """The thesis's printing of a state (eq. 6.21): the last class's bit first.
-
-    Example:
-        >>> bit_string(0b011, 5)
-        '00011'
-    """
-    if state < 0 or state >> width:
-        raise ValueError(f"state {state} does not fit in {width} bits")
-    return format(state, f"0{width}b")
 
 
 def parse_bit_string(text: str, width: int) -> int:

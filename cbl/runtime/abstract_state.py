@@ -43,7 +43,14 @@ class StateChange(NamedTuple):
 
 
 def bit_string(state: int, width: int) -> str:
-    """A state as eq. 6.21 prints it, the last class's bit first."""
+    """The thesis's printing of a state (eq. 6.21): the last class's bit first.
+
+    Example:
+        >>> bit_string(0b011, 5)
+        '00011'
+    """
+    if state < 0 or state >> width:
+        raise ValueError(f"state {state} does not fit in {width} bits")
     return format(state, f"0{width}b")
 
 

@@ -10,7 +10,8 @@ from pydantic import ValidationError
 from cbl.learning.errors import SchemaError
 from cbl.learning.instantiation import Instantiation, ParameterRange
 from cbl.learning.schema import AbstractSchema
-from cbl.learning.state import ClassSignature, abstract_state, bit_string, class_converged, parse_bit_string
+from cbl.learning.state import ClassSignature, abstract_state, class_converged, parse_bit_string
+from cbl.runtime.abstract_state import bit_string
 
 CLASSES = ("track", "reach", "grasp", "hold", "transport")  # R_lrg in bit order (eq. 7.19, 7.21)
 
