@@ -38,6 +38,8 @@ import numpy as np
 from gymnasium import spaces
 
 from cbl.bimanual.state import NAMES, START, holding_of
+from cbl.compiler.bind import load_template
+from cbl.compiler.format import fmt
 from cbl.fileio import write_atomic
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -52,29 +54,32 @@ class Action:
 
     name: str
     superior: str
-    text: str
 
     @property
     def path(self) -> Path:
         """The checked program that runs this action."""
         return ACTION_DIR / f"{self.name}.cbl"
 
+    @property
+    def text(self) -> str:
+        """The action's controllers as its program writes them (a macro action's joined by
+        ``;``), printed from the checked program."""
+        return " ; ".join(fmt(step.source.controller) for step in load_template(self.path).steps)
+
 
 ACTIONS: tuple[Action, ...] = (
-    Action("slide_right", "held", "pi_sp|(right)(f_r) <| pi_gf|(left, right)"),
-    Action("slide_left", "held", "pi_sp|(left)(f_l) <| pi_gf|(left, right)"),
-    Action("rotate_right_on_left", "grasp_lg", "pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav)"),
-    Action("rotate_left_on_right", "grasp_rg", "pi_rgtheta|(left)^(left, grav) <| pi_rgtheta|(right)^(right, grav)"),
-    Action("rotate_left_on_hold", "held", "pi_rgtheta|(left)^(left, grav) <| pi_gf|(left, right)"),
-    Action("rotate_right_on_hold", "held", "pi_rgtheta|(right)^(right, grav) <| pi_gf|(left, right)"),
-    Action("grasp_left_macro", "grasp_rg",
-           "pi_sgx|(left)^(left, right) <| pi_rgtheta|(right)^(right, grav) ; pi_gf|(left, right)"),
-    Action("grasp_right_macro", "grasp_lg",
-           "pi_sgx|(right)^(right, left) <| pi_rgtheta|(left)^(left, grav) ; pi_gf|(left, right)"),
+    Action("slide_right", "held"),
+    Action("slide_left", "held"),
+    Action("rotate_right_on_left", "grasp_lg"),
+    Action("rotate_left_on_right", "grasp_rg"),
+    Action("rotate_left_on_hold", "held"),
+    Action("rotate_right_on_hold", "held"),
+    Action("grasp_left_macro", "grasp_rg"),
+    Action("grasp_right_macro", "grasp_lg"),
     # the slides under the other hand's grasp against gravity: on the simulator the slide under
     # pi_gf moves the ball with both hands instead (experiments/bimanual/README.md)
-    Action("slide_right_on_left", "grasp_lg", "pi_sp|(right)(f_r) <| pi_rgtheta|(left)^(left, grav)"),
-    Action("slide_left_on_right", "grasp_rg", "pi_sp|(left)(f_l) <| pi_rgtheta|(right)^(right, grav)"),
+    Action("slide_right_on_left", "grasp_lg"),
+    Action("slide_left_on_right", "grasp_rg"),
 )
 # Table 5.7: the learned gait, four actions per rotation.
 TABLE_5_7 = ("slide_right", "rotate_right_on_left", "grasp_left_macro", "rotate_left_on_hold")
