@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from cbl.compiler import ast
 from cbl.compiler.depth import LIMIT
 from cbl.compiler.diagnostics import Diagnostic, Label, error
+from cbl.compiler.memo import IdentityMemo
 from cbl.compiler.names import Scope, did_you_mean
 from cbl.errors import CblError
 
@@ -96,21 +97,9 @@ def tree_depth(node, _shared: bool = True) -> int:
     return deepest
 
 
-_SHARED: dict[int, tuple[object, int]] = {}
-
-
-def _shared_depth(node) -> int:
-    """``tree_depth`` of a definition or an expansion body, looked up by identity (the entry
-    holds the node, so the id stays its own); computed without the lookup inside, so that
-    measuring never recurses."""
-    hit = _SHARED.get(id(node))
-    if hit is not None and hit[0] is node:
-        return hit[1]
-    depth = tree_depth(node, _shared=False)
-    if len(_SHARED) > 4096:
-        _SHARED.clear()
-    _SHARED[id(node)] = (node, depth)
-    return depth
+# ``tree_depth`` of a definition or an expansion body, by identity: the expansion memo shares them
+# between every call of a definition. Computed without the lookup inside, so measuring never recurses.
+_shared_depth = IdentityMemo(lambda node: tree_depth(node, _shared=False), limit=4096)
 
 
 _FIELDS: dict[type, tuple[str, ...] | None] = {}

@@ -52,6 +52,7 @@ from cbl.compiler.diagnostics import Label
 from cbl.compiler.expand import Expansion, expand
 from cbl.compiler.format import fmt, tokens
 from cbl.compiler.generate import TypeOracle
+from cbl.compiler.memo import IdentityMemo
 from cbl.compiler.names import Scope
 from cbl.compiler.parse import parse_expr
 from cbl.compiler.patterns import CLOSE, OPEN, Pattern, _In, _Lit, _rename_params
@@ -823,21 +824,10 @@ def _fingerprint(scope: Scope) -> str:
                  sorted((k, _printed(v)) for k, v in scope.consts.items()), sorted(scope.spaces.items())))
 
 
-_PRINTED: dict[int, tuple[object, str]] = {}
-
-
-def _printed(node) -> str:
-    """``fmt(node)``, remembered by identity (the entry holds the node, so the id stays its own):
-    the vocabulary's definitions, and the editor's unchanged statements, are the same objects
-    from one check to the next, and printing them all was most of a re-check's fingerprint."""
-    hit = _PRINTED.get(id(node))
-    if hit is not None and hit[0] is node:
-        return hit[1]
-    text = fmt(node)
-    if len(_PRINTED) > 16384:
-        _PRINTED.clear()
-    _PRINTED[id(node)] = (node, text)
-    return text
+# ``fmt(node)`` by identity: the vocabulary's definitions, and the editor's unchanged statements,
+# are the same objects from one check to the next, and printing them all was most of a re-check's
+# fingerprint.
+_printed = IdentityMemo(fmt, limit=16384)
 
 
 # ---- the check ``cbl check`` runs ------------------------------------------------------------------
