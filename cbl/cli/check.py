@@ -125,9 +125,13 @@ def _read(path: str) -> tuple[bytes | None, object]:
     """A file's bytes, or an ``io`` diagnostic saying why it cannot be read."""
     if path == STDIN:
         try:
-            return sys.stdin.buffer.read(), None
+            data = sys.stdin.buffer.read(MAX_PROGRAM_BYTES + 1)
         except OSError as exc:
             return None, error("io", f"cannot read {path}: {exc.strerror or exc}", ast.Span.none(path))
+        if len(data) > MAX_PROGRAM_BYTES:
+            return None, error("io", f"cannot read {path}: is over the limit of {MAX_PROGRAM_BYTES} bytes",
+                               ast.Span.none(path))
+        return data, None
     try:
         return read_user_bytes(path, MAX_PROGRAM_BYTES), None
     except FileReadError as exc:

@@ -13,9 +13,13 @@ from cbl.fileio import FileReadError, read_user_bytes, write_atomic
 
 __all__ = ["MAX_PROGRAM_BYTES", "print_diagnostics", "read_text", "write_atomic"]
 
-# The largest program cbl reads [bytes]: a device (/dev/zero never ends) or a FIFO is refused
-# before a byte is read, as for the files a program names (cbl.fileio.read_user_bytes).
-MAX_PROGRAM_BYTES = 64 << 20
+# The largest program cbl reads [bytes]; a larger one is refused before it is parsed. Checking
+# costs about 36 s and 90 bytes of memory per byte of program (measured on 2 MB of consts,
+# definitions and objectives: 72 s, 184 MB RSS), so 2 MiB bounds one check at about 75 s and
+# 200 MB; a 50 MB file (once 507 s and 9.8 GB) is refused at once. The largest shipped program
+# is 7 KB. A device (/dev/zero never ends) or a FIFO is refused before a byte is read, as for
+# the files a program names (cbl.fileio.read_user_bytes); standard input is read up to the limit.
+MAX_PROGRAM_BYTES = 2 << 20
 
 
 def read_text(path: str) -> str:

@@ -9,6 +9,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from lark.exceptions import UnexpectedInput
 
+from cbl.cli.common import MAX_PROGRAM_BYTES
 from cbl.compiler.api import check_source, decode_source
 from cbl.compiler.depth import LIMIT, split_too_deep
 from cbl.compiler.parse import parse_recovering, parser
@@ -101,6 +102,21 @@ def test_stdin_directories_and_warnings_as_errors(tmp_path):
     assert cbl("check", "--warnings-as-errors", str(tmp_path / "a")).returncode == 1
     p = cbl("check", "-", input="use dexter\nrun pi_gf|(left right)\n")
     assert p.returncode == 1 and "<stdin>:2:17: error[syntax]" in p.stdout
+
+
+def test_a_program_over_the_size_limit_is_refused_before_it_is_parsed(tmp_path):
+    """A file or standard input over MAX_PROGRAM_BYTES is an io error naming the limit (exit 2),
+    and the other files are still checked."""
+    line = "const c = [0.1, 0.2, 0.3]\n"
+    big = tmp_path / "big.cbl"
+    big.write_text("use dexter\n" + line * (MAX_PROGRAM_BYTES // len(line) + 1), encoding="utf-8")
+    ok = tmp_path / "ok.cbl"
+    ok.write_text("use dexter\nrun pi_gf|(left, right)\n", encoding="utf-8")
+    r = cbl("check", str(big), str(ok))
+    assert r.returncode == 2
+    assert f"over the limit of {MAX_PROGRAM_BYTES}" in r.stderr and f"{ok}: OK" in r.stdout
+    r = cbl("check", "-", input=big.read_text(encoding="utf-8"))
+    assert r.returncode == 2 and f"over the limit of {MAX_PROGRAM_BYTES} bytes" in r.stderr
 
 
 def test_json_for_usage_errors_and_dumps():
