@@ -8,6 +8,10 @@ set cams = {cam_l, cam_r}
 set odd = {r1, r9}  # E: unknown-name unknown resource 'r9'
 objective grasped = phi_fr^sigma_fr(fingers) & phi_mr^sigma_mr(fingers)
 run pi_sgx|fingers until grasped timeout 20
+# a set in the sensor of an objective's reference, the objective named by a step
+objective touching = phi_fmin^sigma_f(fingers)(0.15 * unit(sigma_c(fingers)))
+run pi_sgx|fingers until grasped while touching timeout 20
+objective bad_touch = phi_fmin^sigma_f(fingers)(0.15 * unit(sigma_c(three)))  # E: reference-mismatch reference 0.15 * unit(sigma_c(r1, r2, r3)) is 3 x 3 numbers
 run pi_gm|three(sigma_p(three)) timeout 2
 run phi_p|tau_p(r1)^sigma_p(r1)(sigma_cent3(cams)) timeout 2
 run phi_p|tau_p(fingers)^sigma_p(fingers)(sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r))) timeout 2  # E: reference-mismatch reference sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r)) is Position[1] but potential phi_p with sensor sigma_p(r1, r23) expects Position[2]
