@@ -81,6 +81,9 @@ class Evaluator:
         self._keep: list = []  # the nodes keyed by id() in _constant, kept alive
         # guarded force terms: id -> (last cycle's time, item -> held unit normal); see held_unit
         self._held: dict[int, tuple[float, dict]] = {}
+        # (guarded term, item) whose tip first touched in this cycle; the executor stops the
+        # joints that move it (Executor.settle_touched)
+        self.new_touches: list[tuple[PlanPrimitive, int]] = []
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -262,10 +265,7 @@ class Evaluator:
         percentile 3.1 N, over 2 s; with the whole Jacobian blocked, at most 2.0 N from 100 ms
         after first contact and 0.6-0.9 N at the end)."""
         eff = p.effector
-        blocks = eff.impl.member_jacobians(cycle, eff.resources)
-        if blocks is None:
-            kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
-            blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
+        blocks = member_jacobians(eff, cycle)
         items = np.asarray(ref, float).reshape(-1, 3)
         guarded = id(p) in self._held  # held_unit has evaluated this term's reference
         rows = []
@@ -283,8 +283,8 @@ class Evaluator:
 
     def held_unit(self, p: PlanPrimitive, node: R.RefOp, cycle, v: np.ndarray) -> np.ndarray:
         """``unit(sigma_f(M))`` (eq. 5.13's guarded move) for a term that runs on: an item whose
-        load cell reads under the contact threshold takes the located contact normal it last had
-        above it, since the term started; none if it has not touched.
+        load cell reads under the contact threshold takes the located contact normal of its
+        first touch since the term started; none if it has not touched.
 
         A tip that strikes a surface bounces off, and its load cell then reads nothing. With no
         direction the force term asked for no force and its direction row
@@ -295,7 +295,10 @@ class Evaluator:
         that has touched along its normal, and the force term brings it back to kappa_gm. The
         located normal, not the force's direction, is kept: in the millisecond a tip leaves the
         surface its load cell reads its own rebound (measured: directions up to 70 deg off the
-        table's normal, some pointing away from it)."""
+        table's normal, some pointing away from it). The first touch's normal, not the latest:
+        while a tip rebounds its located normal turns too (measured on the table: (-1, 0.03,
+        -0.02) 30 ms after the first touch), and with that normal kept the force term closed
+        two fingers at 0.15 rad/s for 2 s with every tip off the table; the step stalled."""
         t = cycle.time_s
         seen, held = self._held.get(id(p), (None, {}))
         if seen is None or t < seen or t - seen > 1.5 * self.settings.control_period_s:
@@ -309,8 +312,9 @@ class Evaluator:
             if float(np.linalg.norm(u)) > 0.0:
                 n = touching_average(cycle, r)[1]
                 size = float(np.linalg.norm(n))
-                if size > 1e-9:
+                if size > 1e-9 and i not in held:
                     held[i] = n / size
+                    self.new_touches.append((p, i))
             elif i in held:
                 items[i] = held[i]
         return items.reshape(-1)
@@ -355,3 +359,13 @@ def joint_space_gradient(y: np.ndarray, j: np.ndarray, grad: np.ndarray, inverte
     a superior's first-order progress on 40 seeded random arm configurations
     (``tests/runtime/test_null_space_priority.py``); projected off J^T nabla_x phi, none."""
     return (j.T @ grad if inverted else y)[None, :]
+
+
+def member_jacobians(eff, cycle) -> list[list[np.ndarray]]:
+    """Per resource of the effector, the position Jacobian (3 x n) of each physical member; an
+    effector without members gives one block per three rows of its constraint Jacobian."""
+    blocks = eff.impl.member_jacobians(cycle, eff.resources)
+    if blocks is None:
+        kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
+        blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
+    return blocks

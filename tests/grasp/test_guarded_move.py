@@ -58,19 +58,20 @@ def pressed():
 
 
 @pytest.mark.sim
-def test_guarded_move_holds_each_touching_tip_near_kappa_gm(pressed):
-    """Every tip strikes the table; from 100 ms after its first contact its force stays under
-    5 kappa_gm, its median under 2 kappa_gm, and over the last second every tip presses at most
-    2 kappa_gm, with at least one tip still on the table."""
+def test_guarded_move_stops_each_tip_and_settles_it_at_kappa_gm(pressed):
+    """Every tip strikes the table (the impact is not bounded: the arm arrives at 1 rad/s); from
+    50 ms after its first contact its force stays under 4 kappa_gm, and the step converges with
+    every tip on the table within phi_f's low error (0.15 N) of kappa_gm. Measured: impacts
+    33-37 N, then at most 0.85 N until the tips have bounced off and back, 1.7 N as they come
+    back on, 0.50 N each at the end; before the servo targets were settled on contact and the
+    first touch's normal kept, 6.7 N 50 ms after contact, re-strikes of 2-3.7 N, and a step that
+    stalled with one tip off the table."""
     log, status = pressed
-    assert status != "physics-fault"
+    assert status == "converged"
     t = log[:, 0]
     for k in range(len(NAMES)):
         f = log[:, k + 1]
         touched = np.nonzero(f > 0.25)[0]
         assert len(touched), f"{NAMES[k]} never touched the table"
-        after = f[t >= t[touched[0]] + 0.1]
-        assert after.max() <= 5 * KAPPA_GM_N and np.median(after) <= 2 * KAPPA_GM_N
-    last = log[t >= t[-1] - 1.0, 1:]
-    assert last.max() <= 2 * KAPPA_GM_N
-    assert (last[-1] > 0.25).any()
+        assert f[t >= t[touched[0]] + 0.05].max() <= 4 * KAPPA_GM_N
+    assert np.abs(log[-1, 1:] - KAPPA_GM_N).max() <= 0.15
