@@ -69,6 +69,9 @@ class TrialOutcome(BaseModel):
     # how far the object moved during each step of the program, in program order (the reaches,
     # the guarded move, the sliding grasp) [m]
     step_moved_m: list[float] = []
+    # how each step ended and how long it ran, in program order [status, s simulated]
+    step_status: list[str] = []
+    step_simulated_s: list[float] = []
 
 
 def _value(x: float) -> float | None:
@@ -194,6 +197,8 @@ class Measure(Hooks):
     def __init__(self, robot, contacts: int, object_id: str):
         self.robot, self.contacts, self.object_id = robot, contacts, object_id
         self.step_moved: list[float] = []
+        self.step_status: list[str] = []
+        self.step_simulated_s: list[float] = []
         self._at_start = None
         self.before: float | None = None
         self.reached = self.touched = self.converged = False
@@ -214,6 +219,8 @@ class Measure(Hooks):
     def after_step(self, step, outcome, executor) -> None:
         self.status = str(outcome.status)
         self.step_moved.append(float(np.linalg.norm(self._object_position() - self._at_start)))
+        self.step_status.append(str(outcome.status))
+        self.step_simulated_s.append(float(outcome.simulated_s))
         if step.name == "pi_gm":
             c = self.robot.sense()
             self.touched = sum(c.readings[n].in_contact for n in NAMES) >= self.contacts
@@ -258,4 +265,4 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
         force_residual_trace=[float(e) for e in grasped[0].errors],
         moment_residual_trace=[float(e) for e in grasped[1].errors],
         force_error_trace_n=[float(e) for e in m.force_track.errors] if m.force_track else [],
-        step_moved_m=m.step_moved)
+        step_moved_m=m.step_moved, step_status=m.step_status, step_simulated_s=m.step_simulated_s)

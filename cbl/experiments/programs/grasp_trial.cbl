@@ -4,9 +4,10 @@
 # three). The open hand's fingertip reach via the untilted drawn-back pose (a step the set-up
 # keeps only for side starts tilted under -0.3 rad) to the drawn-back pose, the reach in to the
 # start pose, each fingertip's guarded move toward the object (eq. 5.13, its targets inside the
-# object, so it ends on its time limit or a stall), then the sliding grasp (eq. 4.31) until the
-# force and moment residuals hold. The reach moves the arm only: the open hand posture is its
-# superior (tau_k's task null space leaves the fingers still).
+# object, so it ends on its time limit, a stall, or every tip pressing kappa_gm), then the sliding
+# grasp (eq. 4.31) until the force and moment residuals hold, while every virtual finger touches.
+# The reach moves the arm only: the open hand posture is its superior (tau_k's task null space
+# leaves the fingers still).
 use dexter
 
 # the contacts of the grasp
@@ -29,6 +30,11 @@ const gm_r2 = [0.4455, -0.1575, 0.8573]
 const gm_r3 = [0.4456, -0.1581, 0.9036]
 
 objective grasped = phi_fr^sigma_fr(fingers) & phi_mr^sigma_mr(fingers)
+# every virtual finger presses at least the experiment's contact threshold [N], in any direction
+# (phi_fmin reads only the reference's magnitude): a slide that has lost a contact pushes the
+# object with the other alone, and ends "dropped" instead
+const kappa_touch = 0.15
+objective touching = phi_fmin^sigma_f(fingers)(kappa_touch * unit(sigma_c(fingers)))
 # the open hand's posture (the reach's superior); "reached" is its low error at the start pose
 objective open = phi_k^sigma_k(right_hand)(hand)
 
@@ -45,4 +51,4 @@ run phi_p|tau_p(r3, r2, r1)^sigma_p(r3, r2, r1)(start_r3, start_r2, start_r1)
     <| phi_k|tau_k(right_hand)^sigma_k(right_hand)(hand)
     timeout 3
 run pi_gm|(r1, r2, r3)(gm_r1, gm_r2, gm_r3) timeout 2.5
-run pi_sgx|fingers until grasped timeout 20
+run pi_sgx|fingers until grasped while touching timeout 20
