@@ -81,9 +81,6 @@ class Evaluator:
         self._keep: list = []  # the nodes keyed by id() in _constant, kept alive
         # guarded force terms: id -> (last cycle's time, item -> held unit normal); see held_unit
         self._held: dict[int, tuple[float, dict]] = {}
-        # (guarded term, item) whose tip first touched in this cycle; the executor stops the
-        # joints that move it (Executor.settle_touched)
-        self.new_touches: list[tuple[PlanPrimitive, int]] = []
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -265,7 +262,10 @@ class Evaluator:
         percentile 3.1 N, over 2 s; with the whole Jacobian blocked, at most 2.0 N from 100 ms
         after first contact and 0.6-0.9 N at the end)."""
         eff = p.effector
-        blocks = member_jacobians(eff, cycle)
+        blocks = eff.impl.member_jacobians(cycle, eff.resources)
+        if blocks is None:
+            kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
+            blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
         items = np.asarray(ref, float).reshape(-1, 3)
         guarded = id(p) in self._held  # held_unit has evaluated this term's reference
         rows = []
@@ -297,8 +297,9 @@ class Evaluator:
         surface its load cell reads its own rebound (measured: directions up to 70 deg off the
         table's normal, some pointing away from it). The first touch's normal, not the latest:
         while a tip rebounds its located normal turns too (measured on the table: (-1, 0.03,
-        -0.02) 30 ms after the first touch), and with that normal kept the force term closed
-        two fingers at 0.15 rad/s for 2 s with every tip off the table; the step stalled."""
+        -0.02) 30 ms after the first touch), and with the latest normal kept one tip stayed off
+        the table (median 0 N) and the step stalled; with the first touch's, the step converges
+        with every tip at 0.50 N (tests/grasp/test_guarded_move.py)."""
         t = cycle.time_s
         seen, held = self._held.get(id(p), (None, {}))
         if seen is None or t < seen or t - seen > 1.5 * self.settings.control_period_s:
@@ -314,7 +315,6 @@ class Evaluator:
                 size = float(np.linalg.norm(n))
                 if size > 1e-9 and i not in held:
                     held[i] = n / size
-                    self.new_touches.append((p, i))
             elif i in held:
                 items[i] = held[i]
         return items.reshape(-1)
@@ -360,12 +360,3 @@ def joint_space_gradient(y: np.ndarray, j: np.ndarray, grad: np.ndarray, inverte
     (``tests/runtime/test_null_space_priority.py``); projected off J^T nabla_x phi, none."""
     return (j.T @ grad if inverted else y)[None, :]
 
-
-def member_jacobians(eff, cycle) -> list[list[np.ndarray]]:
-    """Per resource of the effector, the position Jacobian (3 x n) of each physical member; an
-    effector without members gives one block per three rows of its constraint Jacobian."""
-    blocks = eff.impl.member_jacobians(cycle, eff.resources)
-    if blocks is None:
-        kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
-        blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
-    return blocks

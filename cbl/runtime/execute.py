@@ -27,7 +27,7 @@ import numpy as np
 
 from cbl.errors import PhysicsFault, SensorUnavailable
 from cbl.runtime import references as R
-from cbl.runtime.compose import Evaluator, member_jacobians
+from cbl.runtime.compose import Evaluator
 from cbl.runtime.convergence import Track
 from cbl.runtime.endings import Cycle, Ending, Status, conditions_of, first_ending
 from cbl.runtime.limits import limit_blocked
@@ -124,7 +124,6 @@ class Executor:
         mask = np.ones(robot.n)
         targets = robot.targets()
         step = np.zeros(robot.n)
-        self.evaluator.new_touches.clear()
         for _ in range(4):
             records.clear()
             # No mask until a DOF is locked: J * 1 is J, so the first pass skips the products.
@@ -138,27 +137,7 @@ class Executor:
             if not out.any():
                 break
             mask[out] = 0.0
-        return np.clip(self.settle_touched(cycle, targets) + step, robot.lower, robot.upper) - targets
-
-    def settle_touched(self, cycle, targets: np.ndarray) -> np.ndarray:
-        """The servo targets with every DOF that moves a tip first touching in this cycle
-        (under a guarded force term, eq. 5.13) set to where that DOF is: the guarded move stops
-        where it touches. The servo's lead on the moving arm (measured: 0.039 rad on j1 and
-        0.011 rad on j4 at the arm's 1 rad/s) otherwise presses the tip on after the position
-        term has stopped it (:meth:`cbl.runtime.compose.Evaluator.direction_rows`): palm down
-        on the table, aimed 25 cm below it, the tips pressed 6.7 N 50 ms after first contact
-        and struck again at 2-3.7 N; with the targets settled, at most 0.9 N from 50 ms after
-        contact; the tips then bounce 10-13 mm off (the force term's answer to the 35 N impact) and
-        come back on at up to 1.7 N (tests/grasp/test_guarded_move.py)."""
-        touched = self.evaluator.new_touches
-        if not touched:
-            return targets
-        settled = targets.copy()
-        for p, i in touched:
-            for j in member_jacobians(p.effector, cycle)[i]:
-                moves = np.any(np.asarray(j) != 0.0, axis=0)
-                settled[moves] = cycle.q_act[moves]
-        return settled
+        return np.clip(targets + step, robot.lower, robot.upper) - targets
 
     def observe(self, cycle, records: dict, idle: bool = True, watched: frozenset = frozenset(),
                 busy: bool = True) -> None:
