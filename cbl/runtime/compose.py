@@ -54,6 +54,11 @@ from cbl.runtime.linalg import damped_solve, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 from cbl.runtime.sensors.contact import remembered_normal, touching_average
 
+# A guarded tip's kept normal follows the located one only while the two are within 20 deg
+# (Evaluator.held_unit): a tip sliding on a 5 cm roll at 5 cm/s turns its normal 0.3 deg a
+# control cycle, and a normal that jumps further is a rebound's misreading, not the surface.
+HELD_NORMAL_COS = math.cos(math.radians(20.0))
+
 
 @dataclass
 class Record:
@@ -283,8 +288,9 @@ class Evaluator:
 
     def held_unit(self, p: PlanPrimitive, node: R.RefOp, cycle, v: np.ndarray) -> np.ndarray:
         """``unit(sigma_f(M))`` (eq. 5.13's guarded move) for a term that runs on: an item whose
-        load cell reads under the contact threshold takes the located contact normal of its
-        first touch since the term started; none if it has not touched.
+        load cell reads under the contact threshold takes the located contact normal it last had
+        above it since the term started, a normal that jumped more than 20 deg from the kept one
+        left out (``HELD_NORMAL_COS``); none if it has not touched.
 
         A tip that strikes a surface bounces off, and its load cell then reads nothing. With no
         direction the force term asked for no force and its direction row
@@ -295,11 +301,13 @@ class Evaluator:
         that has touched along its normal, and the force term brings it back to kappa_gm. The
         located normal, not the force's direction, is kept: in the millisecond a tip leaves the
         surface its load cell reads its own rebound (measured: directions up to 70 deg off the
-        table's normal, some pointing away from it). The first touch's normal, not the latest:
-        while a tip rebounds its located normal turns too (measured on the table: (-1, 0.03,
-        -0.02) 30 ms after the first touch), and with the latest normal kept one tip stayed off
-        the table (median 0 N) and the step stalled; with the first touch's, the step converges
-        with every tip at 0.50 N (tests/grasp/test_guarded_move.py)."""
+        table's normal, some pointing away from it). While a tip rebounds its located normal
+        jumps too (measured on the table: (-1, 0.03, -0.02) 30 ms after the first touch); with
+        that kept, one tip stayed off the table (median 0 N) and the step stalled, and with the
+        jumps left out it converges with every tip at 0.50 N (tests/grasp/test_guarded_move.py).
+        Keeping the first touch's normal instead converged on the table too, but on the beach
+        ball, whose normal turns under the hand, the right hand's contact bit never settled
+        (tests/bimanual/test_controllers.py)."""
         t = cycle.time_s
         seen, held = self._held.get(id(p), (None, {}))
         if seen is None or t < seen or t - seen > 1.5 * self.settings.control_period_s:
@@ -313,7 +321,7 @@ class Evaluator:
             if float(np.linalg.norm(u)) > 0.0:
                 n = touching_average(cycle, r)[1]
                 size = float(np.linalg.norm(n))
-                if size > 1e-9 and i not in held:
+                if size > 1e-9 and (i not in held or float(held[i] @ n) >= HELD_NORMAL_COS * size):
                     held[i] = n / size
             elif i in held:
                 items[i] = held[i]

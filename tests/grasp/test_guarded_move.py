@@ -62,10 +62,10 @@ def test_guarded_move_holds_each_touching_tip_near_kappa_gm(pressed):
     """Every tip strikes the table (the impact is not bounded: the arm arrives at 1 rad/s); from
     100 ms after its first contact its force stays under 8 kappa_gm with a median under
     2 kappa_gm, and the step converges with every tip within phi_f's low error (0.15 N) of
-    kappa_gm. Measured: impacts 35-37 N, at most 6.7 N 50 ms after contact and 3.7 N from
-    100 ms (tips striking again after bouncing off), medians 0.45-0.68 N, 0.50 N each at the
-    end; with each tip's latest located normal kept instead of its first touch's, one tip
-    stayed off the table (median 0 N) and the step stalled."""
+    kappa_gm. Measured: impacts 35-37 N, at most 6.7 N 50 ms after contact and 3.6 N from
+    100 ms (tips striking again after bouncing off), medians 0.01-0.72 N, 0.50 N each at the
+    end; with the normals located during the rebound kept, one tip stayed off the table
+    (median 0 N) and the step stalled."""
     log, status = pressed
     assert status == "converged"
     t = log[:, 0]
