@@ -47,13 +47,13 @@ class WatchdogBounds:
     penetration_m: float
 
 
-# Three times the largest of each seen over the 170 grasp-experiment trials listed in the README
-# ("The simulated Dexter"), rounded up; none of those trials had a solver failure (the deepest
-# contact was 1.0 mm). The largest speed, 3.6 m/s, was a towel roll knocked off the table
-# falling 0.75 m to the floor (free fall gives 3.8 m/s); the fastest joint, 42 rad/s, in the
-# same trial, as the hand knocked it; a 1.6 rad step of a wrist target swings a distal finger
-# joint at 66 rad/s.
-DEFAULT_BOUNDS = WatchdogBounds(speed_m_s=11.0, joint_speed_rad_s=130.0, penetration_m=0.003)
+# Three times the largest of each seen over the grasp-experiment trials listed in the README
+# ("The simulated Dexter"), rounded up; none of those trials had a solver failure. The largest
+# speed, 3.6 m/s, was a towel roll knocked off the table falling 0.75 m to the floor (free fall
+# gives 3.8 m/s); the fastest joint, 42 rad/s, in the same trial, as the hand knocked it; a
+# 1.6 rad step of a wrist target swings a distal finger joint at 66 rad/s. The deepest contact,
+# 1.1 mm, was a roll rolling out of a dropped slide (Experiment 1 seed 1, trial 27).
+DEFAULT_BOUNDS = WatchdogBounds(speed_m_s=11.0, joint_speed_rad_s=130.0, penetration_m=0.0035)
 
 
 QUANTITIES = ("speed", "joint-speed", "penetration")
