@@ -264,8 +264,9 @@ class Evaluator:
         moving it along its normal. Blocking only the normal still let the position term, aimed
         far inside the surface, press the tips (measured, palm down on the table aimed 25 cm
         below it, the normal kept after bounces: one tip at 0.3-6 N, median 0.5 N, 95th
-        percentile 3.1 N, over 2 s; with the whole Jacobian blocked, at most 2.0 N from 100 ms
-        after first contact and 0.6-0.9 N at the end)."""
+        percentile 3.1 N, over 2 s; with the whole Jacobian blocked, medians of 0.01-0.72 N from
+        100 ms after first contact, re-strikes after bounces of up to 3.6 N, and every tip at
+        0.50 N at the end, tests/grasp/test_guarded_move.py)."""
         eff = p.effector
         blocks = eff.impl.member_jacobians(cycle, eff.resources)
         if blocks is None:
