@@ -131,6 +131,18 @@ def read_user_bytes(path: str | Path, max_bytes: int = MAX_USER_FILE_BYTES) -> b
         os.close(fd)
 
 
+def read_stream_bytes(stream, name: str, max_bytes: int) -> bytes:
+    """At most ``max_bytes`` from a binary stream (standard input), read up to one byte past
+    the limit; :class:`FileReadError` if there is more or the read fails."""
+    try:
+        data = stream.read(max_bytes + 1)
+    except OSError as exc:
+        raise FileReadError(name, f"cannot read: {exc.strerror or exc}") from None
+    if len(data) > max_bytes:
+        raise FileReadError(name, f"is over the limit of {max_bytes} bytes")
+    return data
+
+
 def _kind(mode: int) -> str:
     for test, name in ((stat.S_ISCHR, "character device"), (stat.S_ISBLK, "block device"),
                        (stat.S_ISFIFO, "pipe"), (stat.S_ISSOCK, "socket")):

@@ -25,7 +25,7 @@ from cbl.compiler.names import did_you_mean
 from cbl.compiler.types import ValueType
 from cbl.compiler.vocab_files import available, vocab_path, vocab_source
 from cbl.compiler.vocabulary import load_scope
-from cbl.fileio import FileReadError, read_user_bytes
+from cbl.fileio import FileReadError, read_stream_bytes, read_user_bytes
 from cbl.runtime.preflight import preflight
 
 DUMPS = ("ast", "expanded", "tokens", "types", "plan")
@@ -123,16 +123,9 @@ def _expand_paths(paths: list[str]) -> list[str]:
 
 def _read(path: str) -> tuple[bytes | None, object]:
     """A file's bytes, or an ``io`` diagnostic saying why it cannot be read."""
-    if path == STDIN:
-        try:
-            data = sys.stdin.buffer.read(MAX_PROGRAM_BYTES + 1)
-        except OSError as exc:
-            return None, error("io", f"cannot read {path}: {exc.strerror or exc}", ast.Span.none(path))
-        if len(data) > MAX_PROGRAM_BYTES:
-            return None, error("io", f"cannot read {path}: is over the limit of {MAX_PROGRAM_BYTES} bytes",
-                               ast.Span.none(path))
-        return data, None
     try:
+        if path == STDIN:
+            return read_stream_bytes(sys.stdin.buffer, path, MAX_PROGRAM_BYTES), None
         return read_user_bytes(path, MAX_PROGRAM_BYTES), None
     except FileReadError as exc:
         return None, error("io", f"cannot read {path}: {exc.reason}", ast.Span.none(path))

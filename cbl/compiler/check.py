@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 from cbl.compiler import ast, refs
 from cbl.compiler.diagnostics import Diagnostic, Label, error, warning
-from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, spread_sets, walk
+from cbl.compiler.expand import Expansion, call_graph_cycles, expand, names_in, walk
 from cbl.compiler.format import fmt
 from cbl.compiler.names import BUILTIN_CONSTANTS, Resource, Scope, did_you_mean, takes_sensors
 from cbl.compiler.typed import (TypedCall, TypedConj, TypedController, TypedPrimitive, TypedSubjectTo,
@@ -246,7 +246,10 @@ class Ctx:
                 return None
             if e.name in self.failed_objectives:
                 return None  # its declaration's error is reported once, at the declaration
-            return self.objective(spread_sets(decl.objective, self.scope))
+            # expanded as its declaration was (check_objectives): sets spread everywhere in it,
+            # the sensors of its references included, and its calls expanded
+            e = expand(decl.objective, self.scope, self.diags, check_arguments=True)
+            return self.objective(e) if e is not None else None
         if isinstance(e, ast.Conj):
             terms = [self.objective(t) for t in e.terms]
             return None if any(t is None for t in terms) else TypedConj(tuple(terms), e.span)

@@ -202,36 +202,6 @@ def _spread_call(call: ast.Call, scope: Scope) -> ast.Call:
     return dataclasses.replace(call, bar=groups[0], hat=groups[1])
 
 
-def spread_sets(node, scope: Scope):
-    """``node`` with the program's sets spread in its primitives' resource lists and in the
-    sensors of their references (``kappa * unit(sigma_c(fingers))``); calls are spread when
-    they are expanded."""
-    if not scope.sets:
-        return node
-    t = type(node)
-    if t is ast.Primitive:
-        node = _spread_primitive(node, scope)
-    elif t is ast.Transform:
-        return _spread_transform(node, scope) if node.is_sensor else node
-    elif t is ast.Call:
-        return node
-    fields = _child_fields(t)
-    if fields is None:
-        return node
-    changed = {}
-    for name in fields:
-        value = getattr(node, name)
-        if type(value) is tuple:
-            out = tuple(spread_sets(x, scope) for x in value)
-            if any(a is not b for a, b in zip(out, value)):
-                changed[name] = out
-        elif _child_fields(type(value)) is not None:
-            out = spread_sets(value, scope)
-            if out is not value:
-                changed[name] = out
-    return dataclasses.replace(node, **changed) if changed else node
-
-
 def _expand_all(items: tuple, scope, diags, stack, level) -> tuple:
     out = tuple(_expand(x, scope, diags, stack, level) for x in items)
     return items if all(a is b for a, b in zip(out, items)) else out

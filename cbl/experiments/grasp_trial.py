@@ -202,8 +202,12 @@ class Measure(Hooks):
         self._at_start = None
         self.before: float | None = None
         self.reached = self.touched = self.converged = False
-        self.status = "not-run"
         self.force_track = None
+
+    @property
+    def status(self) -> str:
+        """How the last step that ran ended ("not-run" before any)."""
+        return self.step_status[-1] if self.step_status else "not-run"
 
     def _object_position(self) -> np.ndarray:
         return self.robot.world.object_pose(self.object_id)[0]
@@ -217,7 +221,6 @@ class Measure(Hooks):
             self.reached = executor.objective("open")[0].low
 
     def after_step(self, step, outcome, executor) -> None:
-        self.status = str(outcome.status)
         self.step_moved.append(float(np.linalg.norm(self._object_position() - self._at_start)))
         self.step_status.append(str(outcome.status))
         self.step_simulated_s.append(float(outcome.simulated_s))
@@ -241,6 +244,7 @@ def run_trial(scene_world, robot, scene, index: int, pose: StartPose, contacts: 
     axis_point, _ = scene_world.world.object_pose(object_id)
     via, values, used = trial_values(robot.kin, robot.params, pose, axis_point, radius_m)
     values["fingers"] = ("r1", "r23") if contacts == 2 else ("r1", "r2", "r3")
+    values["kappa_touch"] = robot.settings.contact_threshold_n  # the slide's `while touching`
     prog = program("grasp_trial", values, robot.settings, scene, without=() if via else ("pi_via",))
     t0 = robot.time_s
     m = Measure(robot, contacts, object_id)

@@ -368,4 +368,3 @@ def joint_space_gradient(y: np.ndarray, j: np.ndarray, grad: np.ndarray, inverte
     a superior's first-order progress on 40 seeded random arm configurations
     (``tests/runtime/test_null_space_priority.py``); projected off J^T nabla_x phi, none."""
     return (j.T @ grad if inverted else y)[None, :]
-

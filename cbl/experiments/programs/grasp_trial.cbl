@@ -30,9 +30,9 @@ const gm_r2 = [0.4455, -0.1575, 0.8573]
 const gm_r3 = [0.4456, -0.1581, 0.9036]
 
 objective grasped = phi_fr^sigma_fr(fingers) & phi_mr^sigma_mr(fingers)
-# every virtual finger presses at least the experiment's contact threshold [N], in any direction
-# (phi_fmin reads only the reference's magnitude): a slide that has lost a contact pushes the
-# object with the other alone, and ends "dropped" instead
+# every virtual finger presses at least the experiment's contact threshold [N] (bound to it by
+# the set-up), in any direction (phi_fmin reads only the reference's magnitude): a slide that has
+# lost a contact pushes the object with the other alone, and ends "dropped" instead
 const kappa_touch = 0.15
 objective touching = phi_fmin^sigma_f(fingers)(kappa_touch * unit(sigma_c(fingers)))
 # the open hand's posture (the reach's superior); "reached" is its low error at the start pose
