@@ -1,6 +1,6 @@
 """``cbl learn``: schema structured learning (Table 6.2) on the simulated Dexter, and its view.
 
-    cbl learn SCHEMA.cbl --scene S --trials N --seed S --out DIR [--resume] [--explore greedy]
+    cbl learn SCHEMA.cbl --scene S --trials N --seed S --out DIR [--resume] [--explore optimistic]
     cbl learn SCHEMA.cbl --scene S --out DIR --greedy-only N   # run what was learned, learn nothing
     cbl learn view DIR --params theta kappa [--context ...] [--png FILE]
 
@@ -37,7 +37,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--experiment", type=int, default=0, help="which experiment of a series")
     p.add_argument("--out", metavar="DIR", help="the run folder (experience.jsonl, learner.json)")
     p.add_argument("--resume", action="store_true", help="continue the run in --out")
-    p.add_argument("--explore", choices=("greedy", "random", "curiosity"), default="greedy")
+    p.add_argument("--explore", choices=("optimistic", "greedy", "random", "curiosity"), default="optimistic")
     p.add_argument("--greedy-only", type=int, metavar="N",
                    help="run the learned greedy policy N times, learning nothing, the folder unchanged")
     p.add_argument("--params", nargs=2, metavar=("X", "Y"), help="(view) the two parameters")

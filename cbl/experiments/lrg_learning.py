@@ -302,7 +302,7 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
     if p.mode == "flat":
         _flat(schema, process, keep, p.experiment, p.trials, seed)
         return kept.records
-    config = LearnerConfig(seed=seed, experiment=p.experiment, explore="greedy" if p.mode == "schema" else "random")
+    config = LearnerConfig(seed=seed, experiment=p.experiment, explore="optimistic" if p.mode == "schema" else "random")
     learner = SchemaLearner.resume(folder, schema, config) if (folder / "learner.json").exists() \
         else SchemaLearner(schema, config, folder)
     while len(learner.records) < p.trials:

@@ -15,7 +15,9 @@ import numpy as np
 
 from cbl.learning.flat import FlatConfig, FlatSarsaLearner
 from cbl.learning.learner import LearnerConfig, SchemaLearner
-from cbl.learning.synthetic import SyntheticProcess, synthetic_schema
+from cbl.learning.synthetic import BROAD, TWO_BASINS, Landscape, SyntheticProcess, synthetic_schema
+
+LANDSCAPES = {"broad": (BROAD, 0.2), "two-basins": (TWO_BASINS, 0.5)}   # landscape, noise
 
 THRESHOLD = 0.5
 WINDOW = 5
@@ -50,16 +52,19 @@ class LearnerRun(NamedTuple):
     outcomes: list[float]
 
 
-def run_all(seeds: Sequence[int], trials: int) -> list[LearnerRun]:
-    """The three learners on each seed, on the synthetic process of that seed."""
+def run_all(seeds: Sequence[int], trials: int, landscape: Landscape = BROAD, noise: float = 0.2) -> list[LearnerRun]:
+    """The learners on each seed, on the synthetic process of that seed."""
     schema = synthetic_schema()
     out = []
     for seed in seeds:
-        for name, explore in (("schema greedy", "greedy"), ("schema random", "random")):
+        def process():
+            return SyntheticProcess(seed, noise=noise, landscape=landscape)
+        for name, explore in (("schema optimistic", "optimistic"), ("schema greedy", "greedy"),
+                              ("schema random", "random")):
             learner = SchemaLearner(schema, LearnerConfig(seed=seed, explore=explore))
-            out.append(LearnerRun(name, seed, grasp_outcomes(learner.run(SyntheticProcess(seed), trials))))
+            out.append(LearnerRun(name, seed, grasp_outcomes(learner.run(process(), trials))))
         flat = FlatSarsaLearner(schema, FlatConfig(seed=seed))
-        out.append(LearnerRun("flat SARSA(lambda)", seed, [e.outcome for e in flat.run(SyntheticProcess(seed), trials)]))
+        out.append(LearnerRun("flat SARSA(lambda)", seed, [e.outcome for e in flat.run(process(), trials)]))
     return out
 
 
@@ -82,8 +87,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=8)
     parser.add_argument("--trials", type=int, default=100)
+    parser.add_argument("--landscape", choices=sorted(LANDSCAPES), default="broad")
     args = parser.parse_args(argv)
-    runs = run_all(range(args.seeds), args.trials)
+    landscape, noise = LANDSCAPES[args.landscape]
+    runs = run_all(range(args.seeds), args.trials, landscape, noise)
     print("\n".join(summary(runs, args.trials)))
     return 0
 

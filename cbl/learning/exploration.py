@@ -5,6 +5,10 @@ needs the model of k trials ago declares ``lookback_trials``; the learner then p
 P*_k, the P* of the experience from before the last k trials.
 
 - ``greedy`` (Tables 6.1, 6.2 step 4, eq. 6.11): the action of D with the largest P*(a | s, c).
+- ``optimistic``: greedy over P* of the optimistic estimates (:meth:`KnnEstimator.p_optimistic`),
+  which carry the thesis's "untried looks good" prior from untried templates to untried regions
+  of their parameters; D is re-drawn by the same P*. What was learned is still read with the
+  thesis's estimate (``run_greedy``, ``greedy_action``).
 - ``random`` (chapter 8's baseline): a uniform draw over all feasible instantiations g^{-1}(a'),
   not only D.
 - ``curiosity`` (eq. 8.1): the action of D with the largest exploration value
@@ -66,6 +70,8 @@ class Explorer(ABC):
     name: ClassVar[str]
     equation: ClassVar[str]
     lookback_trials: int = 0
+    # whether Choice.pstar (and D's re-draw) use the optimistic estimates
+    optimistic: ClassVar[bool] = False
 
     @abstractmethod
     def choose(self, choice: Choice, rng: np.random.Generator) -> Action:
@@ -85,6 +91,13 @@ class Greedy(Explorer):
 
     def choose(self, choice: Choice, rng: np.random.Generator) -> Action:
         return argmax_random_tie(choice.samples, [choice.pstar.value(choice.state, a) for a in choice.samples], rng)
+
+
+@explorer("optimistic", "eq. 6.11 over optimistic estimates")
+class Optimistic(Greedy):
+    """pi*(s, c) = argmax over D of P*(a | s, c), P* of the optimistic estimates."""
+
+    optimistic = True
 
 
 @explorer("random", "chapter 8, random exploration")

@@ -19,6 +19,20 @@ context (the first action runs before the context is read) the context adds no d
 With fewer than k experiences of the template the mean is over those there are; with none the
 estimate is ``prior`` (default 1.0: untried actions look good, as the thesis's trial-1 estimates
 do in Fig. 8.3, so greedy selection tries them).
+
+The optimistic estimate (:meth:`KnnEstimator.p_optimistic`, for the ``optimistic`` exploration
+strategy) extends that prior from untried templates to untried regions of a template's
+parameters: of the k nearest, only those within ``optimistic_radius`` of the query in state, path
+and action parameters count (the context is given, not chosen: a new context does not make an
+action untried), and the prior counts as ``optimistic_weight`` more of them,
+
+    P_opt = (sum of the near outcomes + w * prior) / (number near + w),
+
+so an action far from every experience estimates the prior, one with a single poor neighbour
+about two thirds of the way up to it, and one amid k poor ones close to their mean. The thesis's
+estimate (:meth:`KnnEstimator.p_success`) borrows the nearest experiences however far they are:
+where the outcome is flat and noisy away from a narrow optimum, every untried action then looks
+as poor as the tried ones, and greedy selection stays where it first did moderately well.
 """
 
 from __future__ import annotations
@@ -46,6 +60,9 @@ class KnnConfig(BaseModel):
         parameter_scale: per ``key.parameter``, the difference that counts as distance 1
             (default: the parameter's range width).
         min_distance: the floor of d in inverse-distance weights.
+        optimistic_radius: in the optimistic estimate, an experience farther than this from the
+            query, context left out, is not a neighbour.
+        optimistic_weight: in the optimistic estimate, how many neighbours the prior counts as.
     """
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -56,6 +73,8 @@ class KnnConfig(BaseModel):
     state_weight: float = Field(1.0, gt=0.0)
     parameter_scale: dict[str, float] = {}
     min_distance: float = Field(1e-6, gt=0.0)
+    optimistic_radius: float = Field(0.5, gt=0.0)
+    optimistic_weight: float = Field(0.5, ge=0.0)
 
 
 class Experience(NamedTuple):
@@ -137,26 +156,42 @@ class KnnEstimator:
             self._cache[group] = (np.vstack(self._rows[group]), np.array(self._outcomes[group]))
         return self._cache[group]
 
-    def distances(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> np.ndarray:
-        """Euclidean distance from the query to every experience of its group."""
+    def distances(self, state: UnderlyingState, context: Sequence[float] | None, action: Action,
+                  with_context: bool = True) -> np.ndarray:
+        """Euclidean distance from the query to every experience of its group (over the state,
+        the path and the action alone without ``with_context``)."""
         data = self._data(self.group(state, action))
         if data is None:
             return np.zeros(0)
         diff = data[0] - self.features(state, context, action)
+        if not with_context:
+            w = self.schema.width
+            diff[:, w:w + self.schema.context_size] = 0.0
         diff[np.isnan(diff)] = 0.0
         return np.sqrt(np.einsum("ij,ij->i", diff, diff))
 
     def p_success(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> float:
         """P(success | s, c, a): the (weighted) mean outcome of the k nearest experiences."""
+        return self._estimate(state, context, action, None, 0.0)
+
+    def p_optimistic(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> float:
+        """P(success | s, c, a) with the prior counted among the near experiences (module docstring)."""
+        return self._estimate(state, context, action, self.config.optimistic_radius, self.config.optimistic_weight)
+
+    def _estimate(self, state: UnderlyingState, context: Sequence[float] | None, action: Action,
+                  radius: float | None, prior_weight: float) -> float:
+        cfg = self.config
         data = self._data(self.group(state, action))
         if data is None:
-            return self.config.prior
+            return cfg.prior
         d = self.distances(state, context, action)
-        k = min(self.config.k, len(d))
+        k = min(cfg.k, len(d))
         # A stable sort: ties in distance go to the earlier experience, so estimates are reproducible.
         near = np.argsort(d, kind="stable")[:k]
-        y = data[1][near]
-        if self.config.weighting == "uniform":
-            return float(y.mean())
-        w = 1.0 / np.maximum(d[near], self.config.min_distance)
-        return float((w * y).sum() / w.sum())
+        if radius is not None:
+            near = near[self.distances(state, context, action, with_context=False)[near] <= radius]
+        w = np.ones(len(near)) if cfg.weighting == "uniform" else 1.0 / np.maximum(d[near], cfg.min_distance)
+        total = w.sum() + prior_weight
+        if total == 0.0:
+            return cfg.prior
+        return float(((w * data[1][near]).sum() + prior_weight * cfg.prior) / total)

@@ -4,7 +4,8 @@ One trial, as Table 6.2 numbers its steps:
 
 1-2. the process starts a trial: state s_t and (when known) context c;
 3.   B(s_t) = D_{s_t,c}(pi'(f(s_t))), the sample of the class the policy takes;
-4.   the exploration strategy picks from it (greedy: argmax P*(a | s_t, c), eq. 6.11, 6.14);
+4.   the exploration strategy picks from it (greedy: argmax P*(a | s_t, c), eq. 6.11, 6.14;
+     the default, optimistic, the same over optimistic estimates, :mod:`cbl.learning.exploration`);
 5-6. the process executes it and reports s_{t+1} (and c, once the localize action has read it);
 7.   the outcome (1/0 by T', graded for a graded class) joins the k-NN data;
 8.   D of the class is re-drawn toward the maxima of P* under the updated model;
@@ -71,7 +72,7 @@ class LearnerConfig(BaseModel):
     schema_version: int = SCHEMA_VERSION
     seed: int = 0
     experiment: int = 0
-    explore: Literal["greedy", "random", "curiosity"] = "greedy"
+    explore: Literal["optimistic", "greedy", "random", "curiosity"] = "optimistic"
     curiosity_k: int = Field(3, ge=1)
     knn: KnnConfig = KnnConfig()
     samples: SampleConfig = SampleConfig()
@@ -152,16 +153,19 @@ class SchemaLearner:
             self.samples = snap.sample_sets()
         self.estimator = KnnEstimator(self.schema, self.config.knn, experiences(self.schema, self.records))
 
-    def pstar(self, context: tuple[float, ...] | None, estimator: KnnEstimator | None = None) -> PStar:
-        """Eq. 6.14 with B(s) the sample D of pi'(f(s)) and T_s(s, a) = (T'(f(s), g(a)), path + a)."""
+    def pstar(self, context: tuple[float, ...] | None, estimator: KnnEstimator | None = None,
+              optimistic: bool = False) -> PStar:
+        """Eq. 6.14 with B(s) the sample D of pi'(f(s)) and T_s(s, a) = (T'(f(s), g(a)), path + a),
+        over the estimator's P(success), or its optimistic estimate."""
         est = estimator if estimator is not None else self.estimator
+        p = est.p_optimistic if optimistic else est.p_success
         schema = self.schema
 
         def choices(state: UnderlyingState):
             cls = schema.abstract_action(state.abstract)
             return self.samples.get(cls, ()) if cls else ()
 
-        return PStar(lambda s, a: est.p_success(s, context, a), choices, successor(schema),
+        return PStar(lambda s, a: p(s, context, a), choices, successor(schema),
                      lambda s: schema.is_absorbing(s.abstract))
 
     def greedy_action(self, state: UnderlyingState, context: tuple[float, ...] | None) -> tuple[Action | None, float]:
@@ -207,7 +211,8 @@ class SchemaLearner:
         context = None if start.context is None else tuple(float(x) for x in start.context)
         past = self._past_estimator() if explorer.lookback_trials else None
         states, actions, fault = [schema.bits(state.abstract)], [], None
-        pstar = self.pstar(context)
+        optimistic = explorer.optimistic
+        pstar = self.pstar(context, optimistic=optimistic)
         while not schema.is_absorbing(state.abstract):
             cls = schema.abstract_action(state.abstract)
             if cls is None:
@@ -238,11 +243,11 @@ class SchemaLearner:
                 self.estimator.add(Experience(state, context, action, outcome))              # step 7
             if context is None and result.context is not None:
                 context = tuple(float(x) for x in result.context)
-            pstar = self.pstar(context)
+            pstar = self.pstar(context, optimistic=optimistic)
             if learn:                                                                         # step 8
                 self.samples[cls] = redraw(schema, cls, self.samples[cls], [pstar.value(state, a) for a in self.samples[cls]],
                                            self.config.samples, self.rng)
-                pstar = self.pstar(context)   # B(s) of this class changed: a fresh memo
+                pstar = self.pstar(context, optimistic=optimistic)   # B(s) of this class changed: a fresh memo
             state = UnderlyingState(result.state, state.path + (action,))
             if not adhered:                                                                   # step 9
                 break

@@ -37,7 +37,7 @@ class SampleConfig(BaseModel):
     size: int = Field(24, ge=1)
     keep: float = Field(0.5, gt=0.0, le=1.0)
     uniform: float = Field(0.25, ge=0.0, le=1.0)
-    spread: float = Field(0.08, ge=0.0)
+    spread: float = Field(0.15, ge=0.0)
 
 
 def is_finite_class(schema: AbstractSchema, cls: str) -> bool:

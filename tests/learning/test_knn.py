@@ -42,6 +42,20 @@ def test_mean_of_the_k_nearest_by_range_scaled_euclidean_distance():
     assert est.p_success(S0, (0.0,), reach(0.8, 0.2)) == pytest.approx((1.0 + 0.5) / 2)
 
 
+def test_the_optimistic_estimate_counts_the_prior_among_the_near_experiences():
+    """Within the radius the prior counts as w more neighbours; beyond it, an experience is no
+    neighbour. With k 2, radius 0.5, w 0.5 and the prior 1: amid 0.2 and 0.4 (both near),
+    (0.2 + 0.4 + 0.5) / 2.5; with only the 0.4 near, (0.4 + 0.5) / 1.5; with none near, the prior.
+    The thesis's estimate at the last query is still the mean of the two nearest, however far."""
+    est = KnnEstimator(schema(), KnnConfig(k=2, optimistic_radius=0.5, optimistic_weight=0.5))
+    est.add(Experience(S0, (0.0,), reach(0.0, 0.0), 0.2))
+    est.add(Experience(S0, (0.0,), reach(0.0, 0.3), 0.4))
+    assert est.p_optimistic(S0, (0.0,), reach(0.0, 0.1)) == pytest.approx(1.1 / 2.5)
+    assert est.p_optimistic(S0, (0.0,), reach(0.0, 0.7)) == pytest.approx(0.9 / 1.5)   # distances 0.7, 0.4
+    assert est.p_optimistic(S0, (0.0,), reach(2.0, 1.0)) == 1.0
+    assert est.p_success(S0, (0.0,), reach(2.0, 1.0)) == pytest.approx(0.3)
+
+
 def test_inverse_distance_weighting():
     """Weights 1/d over the k nearest: (1/0.1 * 1 + 1/0.3 * 0) / (1/0.1 + 1/0.3) = 0.75."""
     est = KnnEstimator(schema(), KnnConfig(k=2, weighting="inverse-distance"))
