@@ -9,6 +9,12 @@ the controller error", which cannot hold at zero error, so cbl uses
 
 which is 1 at e = 0, one half at e = e0, and e0 / e (inversely proportional) for e >> e0. e0 is
 the schema's, per graded class, in the controller's error unit (N m for a moment residual).
+
+A graded action that does not converge (its transition does not adhere to T', eq. 6.9) has no
+error at convergence: it failed, and its outcome is 0 whatever error it reported. Graded so, a
+reach from which grasps reach a low residual but never hold (on the robot, two-contact theta
+0.785: 0.0016 N m, held 0 of 3) is not mistaken for one from which they hold (theta pi/2: 0.0016
+N m, held 6 of 6).
 """
 
 from __future__ import annotations
@@ -29,9 +35,10 @@ def graded_outcome(error: float, e0: float) -> float:
 
 
 def action_outcome(adhered: bool, error: float | None, e0: float | None) -> float:
-    """The outcome of an action: graded by ``error`` for a graded class (``e0`` given) when the
-    controller reported its error at convergence, otherwise 1 if the transition adhered to T'
-    and 0 if not."""
+    """The outcome of an action: 0 if its transition did not adhere to T'; otherwise graded by
+    ``error`` for a graded class (``e0`` given) whose controller reported its error, else 1."""
+    if not adhered:
+        return 0.0
     if e0 is not None and error is not None:
         return graded_outcome(error, e0)
-    return 1.0 if adhered else 0.0
+    return 1.0

@@ -124,3 +124,4 @@ def test_graded_outcome_falls_from_one_and_is_inversely_proportional_at_large_er
     assert graded_outcome(math.nan, 0.002) == 0.0
     assert action_outcome(True, None, None) == 1.0 and action_outcome(False, None, None) == 0.0
     assert action_outcome(True, 0.006, 0.002) == 0.25
+    assert action_outcome(False, 0.0001, 0.002) == 0.0   # a grasp that did not converge failed

@@ -25,7 +25,7 @@ def test_cbl_learn_runs_a_trial_on_the_robot_and_records_it(tmp_path, capsys):
     assert reach["cls"] == "reach" and set(reach["parameters"]) == {"theta", "kappa"}
     for a, before, after in zip(rec["actions"], rec["states"], rec["states"][1:]):
         assert a["state_before"] == before and a["state_after"] == after
-        assert (after == a["expected"]) == (a["outcome"] > 0 or a["cls"] == "grasp")
+        assert (after == a["expected"]) == (a["outcome"] > 0)
     assert rec["reached_absorbing"] == (rec["states"][-1] == "111")
     assert rec["physics_fault"] is None or not rec["reached_absorbing"]
     assert "S_lrg: 1 trials" in capsys.readouterr().out
