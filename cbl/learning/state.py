@@ -1,4 +1,7 @@
-"""Abstract states: which classes of controllers are converged (section 6.5.2, eq. 6.18-6.22).
+"""Abstract states as bit vectors (section 6.5.2, eq. 6.19-6.21), and the state the learner
+conditions on. f(s) itself, which classes are converged, is computed by the runtime every control
+cycle (:mod:`cbl.runtime.abstract_state`) and from a schema's instantiations
+(:mod:`cbl.learning.abstract_state`).
 
 An abstract state is held as an ``int`` whose bit ``i`` is ``p'(R_{i+1})``, the convergence of the
 schema's ``i``-th class (classes in bit order). Printed as the thesis prints it (eq. 6.21), the
@@ -8,49 +11,8 @@ and reach converged.
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Iterable
 from typing import NamedTuple
-
-
-class ClassSignature(NamedTuple):
-    """What a class's convergence depends on (eq. 6.18).
-
-    Attributes:
-        paired: (potential, sensor transform) pairs ``phi_i^sigma_j`` written in the class; each
-            must be converged with low error.
-        unpaired: potentials written without a sensor (``phi_i^Xi*``); each must be converged with
-            low error for some sensor transform.
-    """
-
-    paired: frozenset[tuple[str, str]] = frozenset()
-    unpaired: frozenset[str] = frozenset()
-
-
-def class_converged(signature: ClassSignature, converged: Collection[tuple[str, str]]) -> bool:
-    """p'(R_k) of eq. 6.18: every pair of the class converged, every unpaired potential converged
-    for some sensor transform. ``converged`` is the underlying state s: the converged pairs.
-
-    Example:
-        >>> sig = ClassSignature(frozenset({("phi_fr", "sigma_fr")}), frozenset({"phi_mr"}))
-        >>> class_converged(sig, {("phi_fr", "sigma_fr"), ("phi_mr", "sigma_mrx")})
-        True
-        >>> class_converged(sig, {("phi_fr", "sigma_fr")})
-        False
-    """
-    potentials = {phi for phi, _ in converged}
-    return signature.paired <= set(converged) and all(phi in potentials for phi in signature.unpaired)
-
-
-def abstract_state(signatures: Sequence[ClassSignature], converged: Collection[tuple[str, str]]) -> int:
-    """f_R(s) of eq. 6.22 as the bit vector of eq. 6.21: bit i set when class i is converged.
-
-    Example:
-        >>> track = ClassSignature(frozenset({("phi_p", "sigma_p_head")}))
-        >>> reach = ClassSignature(frozenset({("phi_p", "sigma_p_hand")}))
-        >>> abstract_state([track, reach], {("phi_p", "sigma_p_head")})
-        1
-    """
-    return from_bits(class_converged(sig, converged) for sig in signatures)
 
 
 def from_bits(bits: Iterable[bool]) -> int:

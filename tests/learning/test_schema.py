@@ -10,7 +10,7 @@ from pydantic import ValidationError
 from cbl.learning.errors import SchemaError
 from cbl.learning.instantiation import Instantiation, ParameterRange
 from cbl.learning.schema import AbstractSchema
-from cbl.learning.state import ClassSignature, abstract_state, class_converged, parse_bit_string
+from cbl.learning.state import parse_bit_string
 from cbl.runtime.abstract_state import bit_string
 
 CLASSES = ("track", "reach", "grasp", "hold", "transport")  # R_lrg in bit order (eq. 7.19, 7.21)
@@ -92,18 +92,6 @@ def test_instantiation_keys_are_unique_and_macros_count_their_steps():
     macro = Instantiation(key="close_then_slide", steps=("pi_close", "pi_slide"))
     assert macro.is_macro and macro.step_names == ("pi_close", "pi_slide")
     assert not Instantiation(key="pi_slide").is_macro
-
-
-def test_class_predicate_of_eq_6_18_needs_every_pair_and_some_sensor_for_unpaired_potentials():
-    """p'(R_k) holds only when every pair converged and each unpaired potential converged for some sensor."""
-    grasp = ClassSignature(paired=frozenset({("phi_fr", "sigma_fr")}), unpaired=frozenset({"phi_mr"}))
-    assert class_converged(grasp, {("phi_fr", "sigma_fr"), ("phi_mr", "sigma_mrx")})
-    assert not class_converged(grasp, {("phi_mr", "sigma_mrx")})
-    assert not class_converged(grasp, {("phi_fr", "sigma_fr"), ("phi_p", "sigma_p")})
-    track = ClassSignature(paired=frozenset({("phi_p", "sigma_cent2")}))
-    s = {("phi_fr", "sigma_fr"), ("phi_mr", "sigma_mr")}
-    assert bit_string(abstract_state([track, grasp], s), 2) == "10"
-    assert bit_string(abstract_state([track, grasp], s | {("phi_p", "sigma_cent2")}), 2) == "11"
 
 
 def test_bit_strings_print_the_last_class_first():
