@@ -528,11 +528,22 @@ def acceptance(results: LrgResults, sweep: LrgResults, mode: str = "schema") -> 
     """Section 7.3's acceptance of ``mode``'s trials against the sweep's best cell, as text: the
     median initial moment residual of trials 17-26 over the experiments (at most 1.5 x the best
     cell's), that of trials 1-3 (at least 3 x that of 17-26), and the median chosen theta of
-    trials 17-26 (within 0.2 rad of the best cell's). A figure without trials says so."""
+    trials 17-26 (within 0.2 rad of the best cell's). A figure without trials says so. When the
+    best cell's grasps held in fewer than half its trials (a low residual from which the grasp does
+    not hold), the same figures follow against the best cell whose grasps held in at least half."""
     rows = [r for r in sweep_cells(sweep.of("sweep")) if r["median_initial_moment_residual_nm"] is not None]
     if not rows:
         return "acceptance: the sweep has no initial moment residual yet"
     best = min(rows, key=lambda r: r["median_initial_moment_residual_nm"])
+    lines = _acceptance_against(results, mode, best, "the sweep's best cell")
+    holding = [r for r in rows if 2 * r["grasped"] >= r["trials"]]
+    if holding and best not in holding:
+        lines += _acceptance_against(results, mode, min(holding, key=lambda r: r["median_initial_moment_residual_nm"]),
+                                     "the best cell whose grasps held in at least half its trials")
+    return "\n".join(lines)
+
+
+def _acceptance_against(results: LrgResults, mode: str, best: dict, which: str) -> list[str]:
     floor = best["median_initial_moment_residual_nm"]
     rs = [r for r in results.of(mode) if not r.physics_fault]
 
@@ -546,8 +557,9 @@ def acceptance(results: LrgResults, sweep: LrgResults, mode: str = "schema") -> 
 
     early, late = values(1, 3, "initial_moment_residual_nm"), values(17, 26, "initial_moment_residual_nm")
     theta = values(17, 26, "theta")
-    lines = [f"acceptance of {mode} ({len({r.experiment for r in rs})} experiments) against the sweep's best cell "
-             f"theta {best['theta']:.3f} rad kappa {best['kappa']:.2f}, {floor:.4g} N m:"]
+    lines = [f"acceptance of {mode} ({len({r.experiment for r in rs})} experiments) against {which} "
+             f"theta {best['theta']:.3f} rad kappa {best['kappa']:.2f}, {floor:.4g} N m "
+             f"(held {best['grasped']} of {best['trials']}):"]
     if late:
         m = float(np.median(late))
         lines.append(f"  trials 17-26: median {m:.4g} N m (n={len(late)}), {m / floor:.2f} x the best cell "
@@ -562,7 +574,7 @@ def acceptance(results: LrgResults, sweep: LrgResults, mode: str = "schema") -> 
     else:
         lines.append(f"  no trial 17-26 with an initial moment residual yet (trials 1-3: "
                      f"{f'median {np.median(early):.4g} N m, n={len(early)}' if early else 'none'})")
-    return "\n".join(lines)
+    return lines
 
 
 def records_table(results: LrgResults) -> str:

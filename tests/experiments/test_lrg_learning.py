@@ -9,8 +9,8 @@ import pytest
 from cbl.cli.main import main
 from cbl.errors import UsageError
 from cbl.experiments.backend import ProcessPool
-from cbl.experiments.lrg_learning import (RESULTS_FILE, draw_figures, load_results, run_learning, run_sweep,
-                                          sweep_cells, sweep_grid, summary)
+from cbl.experiments.lrg_learning import (RESULTS_FILE, acceptance, draw_figures, load_results, run_learning,
+                                          run_sweep, sweep_cells, sweep_grid, summary)
 from cbl.learning.from_cbl import load_schema
 from tests.learning.test_robot_process import FakeRunner, initial_residual
 
@@ -130,19 +130,34 @@ def test_acceptance_compares_the_late_trials_with_the_best_cell(schema, tmp_path
     median theta of 17-26, each against the sweep's best cell, as computed from the records."""
     import numpy as np
 
-    from cbl.experiments.lrg_learning import acceptance
-
     learned = run_learning(schema, FakeRunner, tmp_path / "l", experiments=2, trials=26, seed=0)
     sweep = run_sweep(schema, FakeRunner, tmp_path / "s", n_theta=7, n_kappa=5, per_cell=1, seed=0, cells=[2, 12, 30])
     floor = initial_residual(0.0)
     late = [r.initial_moment_residual_nm for r in learned.records if r.trial >= 16 and r.initial_moment_residual_nm]
     early = [r.initial_moment_residual_nm for r in learned.records if r.trial < 3 and r.initial_moment_residual_nm]
     text = acceptance(learned, sweep)
-    assert f"{floor:.4g} N m:" in text and "theta 0.000 rad kappa 0.50" in text
+    assert f"{floor:.4g} N m (held 1 of 1):" in text and "theta 0.000 rad kappa 0.50" in text
+    assert "held in at least half" not in text
     assert f"median {np.median(late):.4g} N m (n={len(late)}), {np.median(late) / floor:.2f} x the best cell" in text
     assert f"trials 1-3: median {np.median(early):.4g} N m (n={len(early)})" in text
     thetas = [r.parameters["theta"] for r in learned.records if r.trial >= 16]
     assert f"median theta {np.median(thetas):.3f} rad" in text
+
+
+def test_acceptance_also_judges_against_the_best_cell_whose_grasps_held(schema, tmp_path):
+    """When the lowest residual comes from reaches whose grasps do not hold (the fake's theta
+    under 0.5), the acceptance adds the same figures against the best cell that held."""
+    class Slips(FakeRunner):
+        def __init__(self):
+            super().__init__(holds=lambda theta: theta > 0.5)
+
+    learned = run_learning(schema, Slips, tmp_path / "l", experiments=1, trials=20, seed=0)
+    sweep = run_sweep(schema, Slips, tmp_path / "s", n_theta=7, n_kappa=5, per_cell=1, seed=0, cells=[2, 12, 30])
+    text = acceptance(learned, sweep)
+    assert "the sweep's best cell theta 0.000 rad kappa 0.50" in text and "(held 0 of 1)" in text
+    theta = sweep_grid(schema, 7, 5)[12][0]
+    assert (f"the best cell whose grasps held in at least half its trials theta {theta:.3f} rad kappa 0.50, "
+            f"{initial_residual(theta):.4g} N m (held 1 of 1)") in text
 
 
 def test_redraw_gathers_the_records_of_a_stopped_experiment(schema, tmp_path, capsys):

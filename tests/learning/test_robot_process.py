@@ -32,8 +32,9 @@ class FakeRunner:
     """Answers each template with a canned report of the S_lrg (3 contacts) or S_lrg2 (2)
     templates; the initial moment residual grows with theta, the final one falls a little."""
 
-    def __init__(self, fault_on=None, reach_fails=False, contacts=3):
+    def __init__(self, fault_on=None, reach_fails=False, contacts=3, holds=lambda theta: True):
         self.runs, self.fault_on, self.reach_fails, self.open = [], fault_on, reach_fails, False
+        self.holds = holds  # theta -> whether the grasp after that reach holds
         self.roll_xy_m = (0.53, -0.07)
         self.theta = None
         self.reach, self.grasp = f"lrg_reach{contacts}", f"lrg_grasp{contacts}"
@@ -67,8 +68,9 @@ class FakeRunner:
         if name == self.grasp:
             tips = ((0.05, 0, 1), (-0.05, 0.02, 1), (-0.05, -0.02, 1)) if len(opp.contacts) == 3 else \
                 ((0.05, 0, 1), (-0.05, 0, 1))
+            held = self.holds(self.theta)
             return RunReport((StepReport(opp.close_step, "timeout", False, False, {}),
-                              StepReport(opp.grasp_step, "objective-holds", True, True,
+                              StepReport(opp.grasp_step, "objective-holds" if held else "stalled", held, held,
                                          {opp.force_term: 0.02, opp.moment_term: final_residual(self.theta)})),
                              first_errors={opp.moment_term: initial_residual(self.theta)}, tips_m=tips, axis=(0, 0, 1))
         return RunReport((StepReport("tracked", "objective-holds", True, True, {}),))
