@@ -29,10 +29,13 @@ def test_a_real_process_checks_and_formats(tmp_path):
     assert (r.returncode, r.stdout) == (1, f"would reformat {p}\n"), r.stderr
 
 
-def test_a_reader_that_goes_away_is_no_internal_error():
+def test_a_reader_that_goes_away_is_no_internal_error(tmp_path):
     """`cbl check --dump tokens BIG | head`: when the reader closes the pipe, cbl stops quietly with
     exit 141 (as a process ended by SIGPIPE) instead of reporting an internal error."""
-    big = ROOT / "tests" / "editor" / "data" / "large.cbl"  # its tokens fill the pipe many times over
+    # 3,000 steps dump about 450 KB of tokens, seven times a 64 KiB pipe buffer, so the writer is
+    # still writing when the reader goes away (an output that fits the buffer may finish first).
+    big = tmp_path / "big.cbl"
+    big.write_text("use dexter\n" + "run pi_gf|(r1, r23) <| pi_gf|(r1, r2)\n" * 3000, encoding="utf-8")
     p = subprocess.Popen([sys.executable, "-m", "cbl", "check", "--dump", "tokens", str(big)],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     p.stdout.read(100)
