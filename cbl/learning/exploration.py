@@ -90,7 +90,7 @@ class Greedy(Explorer):
     """pi*(s, c) = argmax over D of P*(a | s, c)."""
 
     def choose(self, choice: Choice, rng: np.random.Generator) -> Action:
-        return argmax_random_tie(choice.samples, [choice.pstar.value(choice.state, a) for a in choice.samples], rng)
+        return argmax_random_tie(choice.samples, choice.pstar.values(choice.state, choice.samples), rng)
 
 
 @explorer("optimistic", "eq. 6.11 over optimistic estimates")
@@ -123,7 +123,7 @@ class Curiosity(Explorer):
 
     def choose(self, choice: Choice, rng: np.random.Generator) -> Action:
         past = choice.pstar_past
-        scores = [choice.pstar.value(choice.state, a) - past.value(choice.state, a) for a in choice.samples]
+        scores = np.subtract(choice.pstar.values(choice.state, choice.samples), past.values(choice.state, choice.samples))
         return argmax_random_tie(choice.samples, scores, rng)
 
 

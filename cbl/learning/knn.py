@@ -126,6 +126,10 @@ class KnnEstimator:
 
     def features(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> np.ndarray:
         """The scaled feature vector of (s, c, a); context numbers are NaN where c is unknown."""
+        return np.concatenate([self._head(state, context), np.asarray(action.values, float) / self._param_scale[action.key]])
+
+    def _head(self, state: UnderlyingState, context: Sequence[float] | None) -> np.ndarray:
+        """The state, context and path part of a feature vector (memoised)."""
         key = (state, None if context is None else tuple(context))
         head = self._heads.get(key)
         if head is None:
@@ -139,7 +143,7 @@ class KnnEstimator:
                 ctx = np.asarray(context, float) / self._context_scale
             path = [np.asarray(a.values, float) / self._param_scale[a.key] for a in state.path]
             head = self._heads[key] = np.concatenate([bits * self.config.state_weight, ctx, *path])
-        return np.concatenate([head, np.asarray(action.values, float) / self._param_scale[action.key]])
+        return head
 
     def add(self, e: Experience) -> None:
         """Add one experience to the data the estimates average."""
@@ -156,42 +160,63 @@ class KnnEstimator:
             self._cache[group] = (np.vstack(self._rows[group]), np.array(self._outcomes[group]))
         return self._cache[group]
 
+    def _queries(self, context: Sequence[float] | None, pairs: Sequence[tuple[UnderlyingState, Action]]) -> np.ndarray:
+        """The feature vectors of (s, c, a) for pairs of one group, one row each."""
+        return np.vstack([np.concatenate([self._head(state, context),
+                                          np.asarray(action.values, float) / self._param_scale[action.key]])
+                          for state, action in pairs])
+
+    def _distances(self, group: tuple, queries: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Euclidean distances from each query row to every experience of ``group``: over every
+        feature, and over the state, the path and the action alone (the context left out)."""
+        diff = self._data(group)[0][None, :, :] - queries[:, None, :]
+        diff[np.isnan(diff)] = 0.0
+        full = np.sqrt(np.einsum("qij,qij->qi", diff, diff))
+        w = self.schema.width
+        diff[:, :, w:w + self.schema.context_size] = 0.0
+        return full, np.sqrt(np.einsum("qij,qij->qi", diff, diff))
+
     def distances(self, state: UnderlyingState, context: Sequence[float] | None, action: Action,
                   with_context: bool = True) -> np.ndarray:
         """Euclidean distance from the query to every experience of its group (over the state,
         the path and the action alone without ``with_context``)."""
-        data = self._data(self.group(state, action))
-        if data is None:
+        group = self.group(state, action)
+        if group not in self._rows:
             return np.zeros(0)
-        diff = data[0] - self.features(state, context, action)
-        if not with_context:
-            w = self.schema.width
-            diff[:, w:w + self.schema.context_size] = 0.0
-        diff[np.isnan(diff)] = 0.0
-        return np.sqrt(np.einsum("ij,ij->i", diff, diff))
+        full, without = self._distances(group, self._queries(context, [(state, action)]))
+        return (full if with_context else without)[0]
 
     def p_success(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> float:
         """P(success | s, c, a): the (weighted) mean outcome of the k nearest experiences."""
-        return self._estimate(state, context, action, None, 0.0)
+        return float(self.estimates(context, [(state, action)])[0])
 
     def p_optimistic(self, state: UnderlyingState, context: Sequence[float] | None, action: Action) -> float:
         """P(success | s, c, a) with the prior counted among the near experiences (module docstring)."""
-        return self._estimate(state, context, action, self.config.optimistic_radius, self.config.optimistic_weight)
+        return float(self.estimates(context, [(state, action)], optimistic=True)[0])
 
-    def _estimate(self, state: UnderlyingState, context: Sequence[float] | None, action: Action,
-                  radius: float | None, prior_weight: float) -> float:
+    def estimates(self, context: Sequence[float] | None, pairs: Sequence[tuple[UnderlyingState, Action]],
+                  optimistic: bool = False) -> np.ndarray:
+        """P(success | s, c, a) for every (s, a) of ``pairs`` at once (the optimistic estimate with
+        ``optimistic``): one distance computation per group instead of one per query."""
         cfg = self.config
-        data = self._data(self.group(state, action))
-        if data is None:
-            return cfg.prior
-        d = self.distances(state, context, action)
-        k = min(cfg.k, len(d))
-        # A stable sort: ties in distance go to the earlier experience, so estimates are reproducible.
-        near = np.argsort(d, kind="stable")[:k]
-        if radius is not None:
-            near = near[self.distances(state, context, action, with_context=False)[near] <= radius]
-        w = np.ones(len(near)) if cfg.weighting == "uniform" else 1.0 / np.maximum(d[near], cfg.min_distance)
-        total = w.sum() + prior_weight
-        if total == 0.0:
-            return cfg.prior
-        return float(((w * data[1][near]).sum() + prior_weight * cfg.prior) / total)
+        radius, prior_weight = (cfg.optimistic_radius, cfg.optimistic_weight) if optimistic else (None, 0.0)
+        out = np.full(len(pairs), cfg.prior)
+        rows_of: dict[tuple, list[int]] = {}
+        for i, (state, action) in enumerate(pairs):
+            rows_of.setdefault(self.group(state, action), []).append(i)
+        for group, rows in rows_of.items():
+            data = self._data(group)
+            if data is None:
+                continue
+            full, without = self._distances(group, self._queries(context, [pairs[i] for i in rows]))
+            k = min(cfg.k, full.shape[1])
+            # A stable sort: ties in distance go to the earlier experience, so estimates are reproducible.
+            nearest = np.argsort(full, axis=1, kind="stable")[:, :k]
+            d = np.take_along_axis(full, nearest, axis=1)
+            w = np.ones_like(d) if cfg.weighting == "uniform" else 1.0 / np.maximum(d, cfg.min_distance)
+            if radius is not None:   # a neighbour beyond the radius weighs 0
+                w = w * (np.take_along_axis(without, nearest, axis=1) <= radius)
+            total = w.sum(axis=1) + prior_weight
+            mean = ((w * data[1][nearest]).sum(axis=1) + prior_weight * cfg.prior) / np.where(total > 0.0, total, 1.0)
+            out[rows] = np.where(total > 0.0, mean, cfg.prior)
+        return out

@@ -158,15 +158,15 @@ class SchemaLearner:
         """Eq. 6.14 with B(s) the sample D of pi'(f(s)) and T_s(s, a) = (T'(f(s), g(a)), path + a),
         over the estimator's P(success), or its optimistic estimate."""
         est = estimator if estimator is not None else self.estimator
-        p = est.p_optimistic if optimistic else est.p_success
         schema = self.schema
 
         def choices(state: UnderlyingState):
             cls = schema.abstract_action(state.abstract)
             return self.samples.get(cls, ()) if cls else ()
 
-        return PStar(lambda s, a: p(s, context, a), choices, successor(schema),
-                     lambda s: schema.is_absorbing(s.abstract))
+        return PStar(lambda s, a: est.estimates(context, [(s, a)], optimistic)[0], choices, successor(schema),
+                     lambda s: schema.is_absorbing(s.abstract),
+                     p_many=lambda pairs: est.estimates(context, pairs, optimistic))
 
     def greedy_action(self, state: UnderlyingState, context: tuple[float, ...] | None) -> tuple[Action | None, float]:
         """pi*(s, c) over D and its P*: what was learned, chosen without exploring."""
@@ -245,7 +245,7 @@ class SchemaLearner:
                 context = tuple(float(x) for x in result.context)
             pstar = self.pstar(context, optimistic=optimistic)
             if learn:                                                                         # step 8
-                self.samples[cls] = redraw(schema, cls, self.samples[cls], [pstar.value(state, a) for a in self.samples[cls]],
+                self.samples[cls] = redraw(schema, cls, self.samples[cls], pstar.values(state, self.samples[cls]),
                                            self.config.samples, self.rng)
                 pstar = self.pstar(context, optimistic=optimistic)   # B(s) of this class changed: a fresh memo
             state = UnderlyingState(result.state, state.path + (action,))

@@ -10,6 +10,9 @@ succeed) and 0 where B is empty. The context c is fixed for a trial (section 6.4
 into ``p_success``. Values are memoised: one :class:`PStar` serves one model of P(success); make a
 new one when the model changes (in a chain schema that is once a trial). It is written over any
 hashable state and action so that the same code serves schemas whose T_s depends on the action.
+Where the model can estimate many (state, action) pairs at once (``p_many``, the k-NN estimator's
+batch), the first value asked for has the tree below it estimated level by level, one batch per
+level: every pair the recursion of eq. 6.14 would reach, no more.
 """
 
 from __future__ import annotations
@@ -29,6 +32,8 @@ class PStar(Generic[S, A]):
         choices: B(s), the actions allowed in s.
         successor: T_s(s, a) of eq. 6.13.
         absorbing: whether s is absorbing.
+        p_many: P(success | s, c, a) for a sequence of (s, a) pairs at once, the same numbers as
+            ``p_success`` (default: ``p_success`` for each).
 
     Example:
         >>> p = {"a1": 0.5, "a2": 0.8, "b1": 0.9, "b2": 0.4}
@@ -39,22 +44,43 @@ class PStar(Generic[S, A]):
     """
 
     def __init__(self, p_success: Callable[[S, A], float], choices: Callable[[S], Sequence[A]],
-                 successor: Callable[[S, A], S], absorbing: Callable[[S], bool]):
-        self._p = p_success
+                 successor: Callable[[S, A], S], absorbing: Callable[[S], bool],
+                 p_many: Callable[[Sequence[tuple[S, A]]], Sequence[float]] | None = None):
+        self._p_many = p_many if p_many is not None else (lambda pairs: [p_success(s, a) for s, a in pairs])
         self._choices = choices
         self._next = successor
         self._absorbing = absorbing
+        self._p: dict[tuple[S, A], float] = {}       # P(success | s, c, a)
+        self._after: dict[tuple[S, A], S] = {}       # T_s(s, a)
         self._values: dict[tuple[S, A], float] = {}
         self._best: dict[S, float] = {}
-        self.evaluations = 0  # calls of p_success: with the memo, one per (state, action)
+        self.evaluations = 0  # estimates of P(success): with the memo, one per (state, action)
+
+    def _estimate(self, pairs: Sequence[tuple[S, A]]) -> None:
+        """Estimate P(success) of ``pairs`` and of every pair below them in the tree, a level at a time."""
+        while pairs:
+            todo = [pair for pair in dict.fromkeys(pairs) if pair not in self._p]
+            self.evaluations += len(todo)
+            for pair, p in zip(todo, self._p_many(todo) if todo else ()):
+                self._p[pair] = float(p)
+                self._after[pair] = self._next(*pair)
+            below = dict.fromkeys(self._after[pair] for pair in todo)
+            pairs = [(s, a) for s in below if s not in self._best and not self._absorbing(s) for a in self._choices(s)]
 
     def value(self, state: S, action: A) -> float:
         """P*(a | s, c), eq. 6.14."""
         key = (state, action)
         if key not in self._values:
-            self.evaluations += 1
-            self._values[key] = self._p(state, action) * self.value_of_state(self._next(state, action))
+            if key not in self._p:
+                self._estimate([key])
+            self._values[key] = self._p[key] * self.value_of_state(self._after[key])
         return self._values[key]
+
+    def values(self, state: S, actions: Sequence[A]) -> list[float]:
+        """P*(a | s, c) for each of ``actions``, the tree below them estimated together."""
+        if any((state, a) not in self._p for a in actions):
+            self._estimate([(state, a) for a in actions])
+        return [self.value(state, a) for a in actions]
 
     def value_of_state(self, state: S) -> float:
         """max_{a in B(s)} P*(a | s, c): 1 at an absorbing state, 0 where B(s) is empty."""
@@ -62,14 +88,14 @@ class PStar(Generic[S, A]):
             if self._absorbing(state):
                 self._best[state] = 1.0
             else:
-                self._best[state] = max((self.value(state, a) for a in self._choices(state)), default=0.0)
+                self._best[state] = max(self.values(state, self._choices(state)), default=0.0)
         return self._best[state]
 
     def best(self, state: S) -> tuple[A | None, float]:
         """pi*(s, c) of eq. 6.11 and its value: the first action of B(s) with the largest P*."""
         best_a, best_v = None, -1.0
-        for a in self._choices(state):
-            v = self.value(state, a)
+        choices = self._choices(state)
+        for a, v in zip(choices, self.values(state, choices)):
             if v > best_v:
                 best_a, best_v = a, v
         return best_a, max(best_v, 0.0)

@@ -21,6 +21,7 @@ Example:
 from __future__ import annotations
 
 import math
+from functools import cached_property
 
 from pydantic import BaseModel, ConfigDict, model_validator
 
@@ -106,13 +107,21 @@ class AbstractSchema(BaseModel):
         """The state every trial starts in."""
         return self.state(self.start) if self.start else 0
 
+    @cached_property
+    def _absorbing_states(self) -> frozenset[int]:
+        return frozenset(self.state(b) for b in self.absorbing)
+
+    @cached_property
+    def _policy_by_state(self) -> dict[int, str]:
+        return {self.state(b): cls for b, cls in self.policy.items()}
+
     def is_absorbing(self, state: int) -> bool:
         """Whether ``state`` ends a trial (Table 6.2, step 10)."""
-        return self.bits(state) in self.absorbing
+        return state in self._absorbing_states
 
     def abstract_action(self, state: int) -> str | None:
         """pi'(f(s)): the class the policy takes in ``state``, None where it has no entry."""
-        return self.policy.get(self.bits(state))
+        return self._policy_by_state.get(state)
 
     def transition(self, state: int, cls: str) -> int:
         """T'(s', a') of eq. 7.24: set the class's bit and keep every bit already converged."""

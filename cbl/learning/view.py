@@ -74,7 +74,7 @@ def success_grid(learner: SchemaLearner, key: str, x: str, y: str, context: Sequ
     other parameters at ``fixed`` (default: their ranges' middles)."""
     q = _Query(learner, key, (x, y), context, fixed, quantity)
     xs, ys = q.axis(x, n), q.axis(y, n)
-    values = np.array([[q.estimate({x: float(xv), y: float(yv)}) for xv in xs] for yv in ys])
+    values = np.array(q.estimates([{x: float(xv), y: float(yv)} for yv in ys for xv in xs])).reshape(len(ys), len(xs))
     points = [(p[x], p[y], v) for p, v in q.points()]
     return SuccessGrid(key, x, y, xs, ys, values, q.context, quantity, q.trials, points)
 
@@ -99,7 +99,7 @@ def success_curve(learner: SchemaLearner, key: str, x: str, context: Sequence[fl
     """The estimate at n values of parameter ``x`` of template ``key`` (others at ``fixed``)."""
     q = _Query(learner, key, (x,), context, fixed, quantity)
     xs = q.axis(x, n)
-    values = np.array([q.estimate({x: float(v)}) for v in xs])
+    values = np.array(q.estimates([{x: float(v)} for v in xs]))
     return SuccessCurve(key, x, xs, values, q.context, quantity, q.trials, [(p[x], v) for p, v in q.points()])
 
 
@@ -127,12 +127,12 @@ class _Query:
         p = next(p for p in self.template.parameters if p.name == name)
         return np.linspace(p.low, p.high, n)
 
-    def estimate(self, values: Mapping[str, float]) -> float:
-        point = self.base | dict(values)
-        a = Action(self.cls, self.key, tuple(point[name] for name in self.names))
+    def estimates(self, points: Sequence[Mapping[str, float]]) -> list[float]:
+        """The estimate at each point (parameter values; the others at ``base``), in one batch."""
+        actions = [Action(self.cls, self.key, tuple((self.base | dict(v))[name] for name in self.names)) for v in points]
         if self.quantity == "pstar":
-            return self.pstar.value(self.state, a)
-        return self.learner.estimator.p_success(self.state, self.context, a)
+            return self.pstar.values(self.state, actions)
+        return [float(p) for p in self.learner.estimator.estimates(self.context, [(self.state, a) for a in actions])]
 
     def points(self) -> list[tuple[dict[str, float], float]]:
         """Each experienced action of the template: its parameters and, for ``pstar``, the product

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from cbl.learning.instantiation import Action, Instantiation, ParameterRange
@@ -125,3 +126,21 @@ def test_graded_outcome_falls_from_one_and_is_inversely_proportional_at_large_er
     assert action_outcome(True, None, None) == 1.0 and action_outcome(False, None, None) == 0.0
     assert action_outcome(True, 0.006, 0.002) == 0.25
     assert action_outcome(False, 0.0001, 0.002) == 0.0   # a grasp that did not converge failed
+
+
+def test_a_batch_of_queries_estimates_what_each_query_alone_does():
+    """``estimates`` over pairs of several states and templates (one never tried) gives exactly the
+    single-query p_success and p_optimistic, with either weighting."""
+    rng = np.random.default_rng(3)
+    after = UnderlyingState(0b01, (reach(0.5, 0.5),))
+    for config in (KnnConfig(k=3), KnnConfig(k=2, weighting="inverse-distance")):
+        est = KnnEstimator(schema(), config)
+        for _ in range(12):
+            est.add(Experience(S0, (float(rng.uniform()),), reach(*rng.uniform(0, 1, 2)), float(rng.uniform())))
+            est.add(Experience(after, (0.3,), Action("grasp", "g", ()), float(rng.uniform())))
+        pairs = [(S0, reach(*rng.uniform(0, 1, 2))) for _ in range(5)] + [(after, Action("grasp", "g", ())),
+                                                                          (S0, Action("reach", "p", (0.4,)))]
+        for optimistic, single in ((False, est.p_success), (True, est.p_optimistic)):
+            batch = est.estimates((0.3,), pairs, optimistic=optimistic)
+            assert list(batch) == [single(s, (0.3,), a) for s, a in pairs]
+            assert batch[-1] == config.prior   # template p has no experience

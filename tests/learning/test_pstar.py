@@ -86,6 +86,24 @@ def test_memo_evaluates_each_state_action_pair_once():
     assert ps.evaluations == pairs
 
 
+def test_a_batched_model_is_asked_once_per_level_for_the_same_values():
+    """With ``p_many`` the tree is estimated a level at a time (DEPTH batches for the whole tree),
+    every pair once, and P* is what the one-pair-at-a-time recursion gives."""
+    states, choices, p_success = tree(6)
+    batches = []
+
+    def p_many(pairs):
+        batches.append(list(pairs))
+        return [p_success(s, a) for s, a in pairs]
+
+    one = PStar(p_success, choices, lambda s, a: s + (a,), lambda s: len(s) >= DEPTH)
+    many = PStar(p_success, choices, lambda s, a: s + (a,), lambda s: len(s) >= DEPTH, p_many=p_many)
+    assert many.best(()) == one.best(())
+    assert [many.value((), a) for a in choices(())] == [one.value((), a) for a in choices(())]
+    assert [len({s for s, _ in b}) for b in batches] == [sum(len(s) == d for s in states) for d in range(DEPTH)]
+    assert many.evaluations == one.evaluations == sum(len(choices(s)) for s in states)
+
+
 def test_absorbing_state_is_worth_one_and_a_state_without_choices_zero():
     """The recursion stops at 1 on an absorbing state and at 0 where B(s) is empty."""
     ps = PStar(lambda s, a: 0.5, lambda s: ("x",) if s == 0 else (), lambda s, a: s + 1, lambda s: s == 1)
