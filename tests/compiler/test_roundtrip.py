@@ -15,25 +15,15 @@ SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[Heal
 
 @SETTINGS
 @given(top_level())
-def test_parse_of_format_is_identity(tree):
-    """Parsing the canonical ASCII text of a tree gives the same tree back."""
+def test_format_round_trips_in_both_spellings_and_is_idempotent(tree):
+    """Parsing the canonical ASCII text of a tree gives the same tree back; the Greek spelling
+    (φ_p, ◁, ±, ∧) is the same language; formatting the formatted text changes nothing.
+    (One generated tree serves the three properties: generating it is most of the cost.)"""
     text = fmt(tree, ASCII)
-    assert parse_expr(text) == tree, text
-
-
-@SETTINGS
-@given(top_level())
-def test_unicode_spelling_parses_to_the_same_tree(tree):
-    """The Greek spelling (φ_p, ◁, ±, ∧) is the same language as the ASCII one."""
+    back = parse_expr(text)
+    assert back == tree, text
     assert parse_expr(fmt(tree, UNICODE)) == tree
-
-
-@SETTINGS
-@given(top_level())
-def test_format_is_idempotent(tree):
-    """Formatting the formatted text changes nothing."""
-    once = fmt(tree)
-    assert fmt(parse_expr(once)) == once
+    assert fmt(back) == fmt(tree)
 
 
 def test_module_format_keeps_comments_and_is_idempotent():
