@@ -73,6 +73,7 @@ def test_a_stopped_experiment_resumes_to_the_uninterrupted_result(schema, tmp_pa
     assert strip(resumed.records) == strip(whole.records) and len(whole.records) == 8
 
 
+@pytest.mark.slow
 def test_two_workers_give_the_same_records_as_one(schema, tmp_path):
     """Experiments and sweep trials run on a pool of two processes give the records of a run in
     this process (apart from wall time), in the same order."""

@@ -64,6 +64,7 @@ def test_flat_learner_learns_the_order_on_a_deterministic_process():
     assert all(len(e.actions) <= 6 for e in episodes)
 
 
+@pytest.mark.slow
 def test_schema_learner_beats_random_and_flat_sarsa_in_trials_to_threshold():
     """Over 4 seeds and 60 trials, the schema learner's median trials to a 0.5 mean outcome (window 5) is
     below random instantiations' and flat SARSA(lambda)'s, each of which misses the threshold on most seeds."""

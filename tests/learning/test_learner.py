@@ -28,7 +28,11 @@ def chosen_reach_value(record) -> float:
     return expected_outcome(Action("reach", a.key, tuple(a.parameters.values())), record.context[0])
 
 
-@pytest.mark.parametrize("seed, explore", [*((s, "optimistic") for s in range(5)), (0, "greedy"), (4, "greedy")])
+# Seed 0 of the default strategy stays in the fast lane; the other seeds, and the thesis's greedy
+# choice, are learning runs of seconds each and run in the default run.
+@pytest.mark.parametrize("seed, explore", [(0, "optimistic"), *(pytest.param(s, e, marks=pytest.mark.slow) for s, e in
+                                           [(1, "optimistic"), (2, "optimistic"), (3, "optimistic"), (4, "optimistic"),
+                                            (0, "greedy"), (4, "greedy")])])
 def test_the_learner_finds_the_known_maximum_within_60_trials(seed, explore):
     """Trials 41-60 choose reaches worth at least 0.7 of the optimum, and what was learned, run
     greedily in 20 fresh contexts, at least 0.6 of it; random instantiations stay under half of
@@ -45,6 +49,7 @@ def test_the_learner_finds_the_known_maximum_within_60_trials(seed, explore):
     assert np.mean([chosen_reach_value(r) for r in random[40:]]) < 0.5 * late
 
 
+@pytest.mark.slow
 def test_optimistic_estimates_leave_the_second_basin_that_holds_the_greedy_learner():
     """On TWO_BASINS (the robot's two-contact landscape: a narrow optimum at the range's end and
     a shallower basin away from it), 8 experiments of 26 trials as section 7.3 runs them: with
