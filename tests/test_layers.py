@@ -24,10 +24,10 @@ LAYERS: tuple[tuple[str, ...], ...] = (
 )
 
 # Imported inside the function that needs them, for their import cost (pybullet, pinocchio,
-# matplotlib; cbl.world.scene, which loads and validates the robot parameters, and cbl.runtime.plan,
+# matplotlib, scipy; cbl.world.scene, which loads and validates the robot parameters, and cbl.runtime.plan,
 # which loads the runtime and numpy: `cbl check` of a program with no scene pays for neither) or because they are optional extras (ray, and pygls
 # behind the language server).
-DEFERRED = ("pybullet", "pinocchio", "matplotlib", "cbl.world.scene", "cbl.runtime.plan", "cbl.experiments.ray_backend",
+DEFERRED = ("pybullet", "pinocchio", "matplotlib", "scipy", "cbl.world.scene", "cbl.runtime.plan", "cbl.experiments.ray_backend",
             "cbl.editor.server")
 
 

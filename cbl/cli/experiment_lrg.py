@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 
 from cbl.errors import UsageError
-from cbl.experiments.lrg_learning import (RESULTS_FILE, acceptance, draw_figures, gather, records_table, run_learning,
-                                          run_sweep, summary)
+from cbl.experiments.lrg_learning import (RESULTS_FILE, acceptance, draw_figures, gather, learning_curve,
+                                          records_table, run_learning, run_sweep, summary)
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.experiments.lrg_process import SimRunner
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
@@ -102,5 +102,7 @@ def run(args) -> int:
         for mode in ("schema", "random", "flat"):
             if results.of(mode):
                 print(acceptance(results, sweep, mode))
+    if results.of("schema"):
+        print(learning_curve(results))
     print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")
     return 0

@@ -6,7 +6,8 @@ jittered up to 2 cm), vision only, the right hand's three contacts; the reach in
 ``schemas/localize_reach_grasp.cbl``); with ``contacts`` 2 the schema is S_lrg2, r1 against r23
 and ``pi_rmaj2(theta) <| pi_pmaj(kappa)``. Three ways to choose the reach, the same trial budget:
 
-- ``schema``: the schema learner of Table 6.2, greedy (:class:`cbl.learning.learner.SchemaLearner`);
+- ``schema``: the schema learner of Table 6.2 with the optimistic explorer, its default
+  (:class:`cbl.learning.learner.SchemaLearner`, :mod:`cbl.learning.exploration`);
 - ``random``: the same learner choosing uniformly from g^{-1}(a') (no learning in the choice);
 - ``flat``: tabular SARSA(lambda) over the controller state bits and the sampled instantiations of
   every class, in any order (:class:`cbl.learning.flat.FlatSarsaLearner`, section 6.1).
@@ -575,6 +576,69 @@ def _acceptance_against(results: LrgResults, mode: str, best: dict, which: str) 
         lines.append(f"  no trial 17-26 with an initial moment residual yet (trials 1-3: "
                      f"{f'median {np.median(early):.4g} N m, n={len(early)}' if early else 'none'})")
     return lines
+
+
+WINDOW = 3   # trials pooled when a run's level is read from its median by trial
+
+
+def first_trial_at(records: Sequence[LrgRecord], level: float, trials: int) -> int | None:
+    """The first trial t (1-based) at which the median initial moment residual of trials
+    t-2..t, pooled over the experiments, is at most ``level``; None if no window reaches it."""
+    per = by_trial([r for r in records if r.initial_moment_residual_nm is not None], "initial_moment_residual_nm",
+                   trials)
+    for t in range(WINDOW, trials + 1):
+        pooled = [v for vs in per[t - WINDOW:t] for v in vs]
+        if pooled and float(np.median(pooled)) <= level:
+            return t
+    return None
+
+
+def late_values(records: Sequence[LrgRecord], field: str = "initial_moment_residual_nm") -> list[float]:
+    """The finite values of ``field`` in trials 17-26 (physics faults left out)."""
+    out = []
+    for r in records:
+        v = r.parameters.get("theta") if field == "theta" else getattr(r, field)
+        if not r.physics_fault and 17 <= r.trial + 1 <= 26 and v is not None and math.isfinite(v):
+            out.append(float(v))
+    return out
+
+
+def learning_curve(results: LrgResults) -> str:
+    """Where the schema learner levels off, and how the baselines compare (section 7.3).
+
+    The level is the median initial moment residual of the schema learner's trials 17-26. The
+    schema learner levels off at the first trial whose 3-trial window (pooled over experiments)
+    is within 1.5 x of it; each baseline is judged by the first trial whose window reaches the
+    level itself (the issue's "needs at least three times as many trials"), and its trials 17-26
+    against the learner's by a one-sided Mann-Whitney U test (scipy): a small p says the
+    baseline's residuals are larger."""
+    learner = [r for r in results.of("schema") if not r.physics_fault]
+    late = late_values(learner)
+    if not late:
+        return "learning curve: the schema learner has no trial 17-26 with an initial moment residual yet"
+    level = float(np.median(late))
+    t = first_trial_at(learner, 1.5 * level, results.trials)
+    lines = [f"learning curve: schema trials 17-26 median {level:.4g} N m; the {WINDOW}-trial window first within "
+             f"1.5 x of it at trial {t if t is not None else '- (never)'}"]
+    reached = first_trial_at(learner, level, results.trials)
+    for mode in ("random", "flat"):
+        rs = [r for r in results.of(mode) if not r.physics_fault]
+        if not rs:
+            continue
+        b = first_trial_at(rs, level, results.trials)
+        when = f"at trial {b}" if b is not None else f"never within {results.trials} trials"
+        ratio = f", {b / reached:.1f} x the schema learner's {reached}" if b is not None and reached else ""
+        base_late = late_values(rs)
+        line = f"  {mode}: reaches the schema learner's level {when}{ratio}"
+        if base_late:
+            from scipy.stats import mannwhitneyu  # scipy is imported where a test is run: its import cost
+
+            u = mannwhitneyu(base_late, late, alternative="greater")
+            line += (f"; trials 17-26 median {np.median(base_late):.4g} N m (n={len(base_late)}), "
+                     f"{np.median(base_late) / level:.1f} x the learner's; Mann-Whitney U {u.statistic:.0f}, "
+                     f"one-sided p {u.pvalue:.2g}")
+        lines.append(line)
+    return "\n".join(lines)
 
 
 def records_table(results: LrgResults) -> str:

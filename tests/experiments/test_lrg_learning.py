@@ -180,3 +180,39 @@ def test_the_records_table_has_a_row_per_trial(run):
     assert len(lines) == 2 + len(results.records)
     grasped = next(line for line, r in zip(lines[2:], results.records) if r.grasped)
     assert "| timeout, objective-holds |" in grasped
+
+
+def _curve_results(schema_level, random_level):
+    """Two experiments of 26 trials per mode whose initial residual is schema_level(t) and random_level(t)."""
+    from cbl.experiments.lrg_learning import LrgRecord, LrgResults
+
+    records = [LrgRecord(mode=mode, experiment=e, trial=t, parameters={"theta": 1.0, "kappa": 0.5},
+                         initial_moment_residual_nm=level(t) * (1.0 + 0.01 * e))
+               for mode, level in (("schema", schema_level), ("random", random_level)) for e in range(2) for t in range(26)]
+    return LrgResults(seed=0, experiments=2, trials=26, records=records)
+
+
+def test_the_learning_curve_says_where_the_learner_levels_and_when_a_baseline_reaches_it():
+    """A learner at 0.01 N m for 9 trials, then 0.001 (x 1.01 in its second experiment): its
+    level is their median, 0.001005. The window of trials 9-11 holds four values of six at that
+    level, so its median is within 1.5 x at trial 11, and the window of 10-12 is the first at the
+    level itself. A baseline at 0.02 until trial 23 reaches the level in the window of 24-26: 26,
+    2.2 x 12. Its trials 17-26 are larger (a small one-sided p)."""
+    from cbl.experiments.lrg_learning import first_trial_at, learning_curve
+
+    results = _curve_results(lambda t: 0.01 if t < 9 else 0.001, lambda t: 0.02 if t < 23 else 0.001)
+    assert first_trial_at(results.of("schema"), 0.0015, 26) == 11
+    assert first_trial_at(results.of("random"), 0.0015, 26) == 25
+    text = learning_curve(results)
+    assert "schema trials 17-26 median 0.001005 N m; the 3-trial window first within 1.5 x of it at trial 11" in text
+    assert "random: reaches the schema learner's level at trial 26, 2.2 x the schema learner's 12" in text
+    p = float(text.split("one-sided p ")[1])
+    assert p < 0.01
+
+
+def test_a_baseline_that_never_reaches_the_level_says_so():
+    """A random baseline that stays at 0.02 N m never reaches the learner's level, and says so."""
+    from cbl.experiments.lrg_learning import learning_curve
+
+    text = learning_curve(_curve_results(lambda t: 0.001, lambda t: 0.02))
+    assert "random: reaches the schema learner's level never within 26 trials" in text
