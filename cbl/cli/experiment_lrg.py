@@ -91,14 +91,16 @@ def run(args) -> int:
                 raise UsageError("--no-schema without --random or --flat runs nothing")
             results = run_learning(schema, runner, out, experiments=args.experiments, trials=args.trials,
                                    modes=modes, **common)
-    files = draw_figures(results, out)
-    print(summary(results))
-    if args.table:
-        print(records_table(results))
+    sweep = None
     if args.against:
         if not (Path(args.against) / RESULTS_FILE).exists():
             raise UsageError(f"--against {args.against}: no {RESULTS_FILE} there")
         sweep = gather(Path(args.against))
+    files = draw_figures(results, out, sweep)
+    print(summary(results))
+    if args.table:
+        print(records_table(results))
+    if sweep is not None:
         for mode in ("schema", "random", "flat"):
             if results.of(mode):
                 print(acceptance(results, sweep, mode))

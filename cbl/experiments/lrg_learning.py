@@ -431,10 +431,26 @@ def sweep_cells(records: Sequence[LrgRecord]) -> list[dict]:
     return rows
 
 
-def draw_figures(results: LrgResults, out: Path) -> list[Path]:
+def best_cells(sweep: LrgResults) -> list[tuple[str, dict]]:
+    """The sweep's best cell (lowest median initial moment residual) and, when its grasps held in
+    fewer than half its trials, the best cell whose grasps held in at least half, each with a name."""
+    rows = [r for r in sweep_cells(sweep.of("sweep")) if r["median_initial_moment_residual_nm"] is not None]
+    if not rows:
+        return []
+    best = min(rows, key=lambda r: r["median_initial_moment_residual_nm"])
+    out = [("the sweep's best cell", best)]
+    holding = [r for r in rows if 2 * r["grasped"] >= r["trials"]]
+    if holding and best not in holding:
+        out.append(("the best cell whose grasps held in at least half its trials",
+                    min(holding, key=lambda r: r["median_initial_moment_residual_nm"])))
+    return out
+
+
+def draw_figures(results: LrgResults, out: Path, sweep: LrgResults | None = None) -> list[Path]:
     """Fig. 7.3 (median initial moment residual by trial) and Fig. 7.4 (mean angle of the contacts'
-    plane to the major axis by trial, one standard deviation) per mode present; the sweep's cell
-    medians as a heat map when the run has a sweep. Returns the files written."""
+    plane to the major axis by trial, one standard deviation) per mode present, with the best
+    cells of ``sweep`` as horizontal lines in Fig. 7.3; the sweep's cell medians as a heat map when
+    the run has a sweep. Returns the files written."""
     import matplotlib  # matplotlib is imported where a figure is drawn: its import cost
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -448,6 +464,10 @@ def draw_figures(results: LrgResults, out: Path) -> list[Path]:
             per = by_trial(results.of(mode), "initial_moment_residual_nm", trials)
             xs = [i + 1 for i, v in enumerate(per) if v]
             ax.plot(xs, [float(np.median(per[i - 1])) for i in xs], marker="o", ms=3, label=mode)
+        for (which, cell), style in zip(best_cells(sweep) if sweep is not None else [], ("--", ":")):
+            ax.axhline(cell["median_initial_moment_residual_nm"], color="grey", ls=style, lw=1,
+                       label=f"sweep, theta {cell['theta']:.2f} kappa {cell['kappa']:.2f}"
+                             f"{' (held)' if 2 * cell['grasped'] >= cell['trials'] else ''}")
         ax.set_yscale("log")
         ax.set_xlabel("trial")
         ax.set_ylabel("median initial moment residual [N m]")
@@ -532,16 +552,10 @@ def acceptance(results: LrgResults, sweep: LrgResults, mode: str = "schema") -> 
     trials 17-26 (within 0.2 rad of the best cell's). A figure without trials says so. When the
     best cell's grasps held in fewer than half its trials (a low residual from which the grasp does
     not hold), the same figures follow against the best cell whose grasps held in at least half."""
-    rows = [r for r in sweep_cells(sweep.of("sweep")) if r["median_initial_moment_residual_nm"] is not None]
-    if not rows:
+    cells = best_cells(sweep)
+    if not cells:
         return "acceptance: the sweep has no initial moment residual yet"
-    best = min(rows, key=lambda r: r["median_initial_moment_residual_nm"])
-    lines = _acceptance_against(results, mode, best, "the sweep's best cell")
-    holding = [r for r in rows if 2 * r["grasped"] >= r["trials"]]
-    if holding and best not in holding:
-        lines += _acceptance_against(results, mode, min(holding, key=lambda r: r["median_initial_moment_residual_nm"]),
-                                     "the best cell whose grasps held in at least half its trials")
-    return "\n".join(lines)
+    return "\n".join(line for which, cell in cells for line in _acceptance_against(results, mode, cell, which))
 
 
 def _acceptance_against(results: LrgResults, mode: str, best: dict, which: str) -> list[str]:

@@ -159,6 +159,8 @@ def test_acceptance_also_judges_against_the_best_cell_whose_grasps_held(schema, 
     theta = sweep_grid(schema, 7, 5)[12][0]
     assert (f"the best cell whose grasps held in at least half its trials theta {theta:.3f} rad kappa 0.50, "
             f"{initial_residual(theta):.4g} N m (held 1 of 1)") in text
+    (tmp_path / "f").mkdir()
+    assert [f.name for f in draw_figures(learned, tmp_path / "f", sweep)] == ["fig_7_3.png", "fig_7_4.png"]
 
 
 def test_redraw_gathers_the_records_of_a_stopped_experiment(schema, tmp_path, capsys):
