@@ -518,7 +518,7 @@ def _write_fig(fig, path: Path) -> Path:
 
 def summary(results: LrgResults) -> str:
     """Text: per mode, the median initial moment residual of trials 1-3 and of the last ten trials,
-    the grasps and faults; for the sweep, the best cell."""
+    the grasps and faults, and per experiment its last ten trials; for the sweep, the best cell."""
     lines = []
     for mode in ("schema", "random", "flat"):
         rs = [r for r in results.of(mode) if not r.physics_fault]
@@ -533,6 +533,14 @@ def summary(results: LrgResults) -> str:
                      f"{sum(r.physics_fault for r in results.of(mode))} physics faults; median initial moment "
                      f"residual trials 1-3 {med(first)} N m (n={len(first)}), trials {late0 + 1}-{results.trials} "
                      f"{med(late)} N m (n={len(late)}); median theta there {med(theta_late)} rad")
+        for e in sorted({r.experiment for r in rs}):
+            mine = [r for r in rs if r.experiment == e]
+            late_e = [r.initial_moment_residual_nm for r in mine
+                      if r.trial >= late0 and r.initial_moment_residual_nm is not None]
+            theta_e = [r.parameters["theta"] for r in mine if r.trial >= late0 and "theta" in r.parameters]
+            lines.append(f"  exp {e}: {len(mine)} trials, {sum(r.grasped for r in mine)} grasped; trials "
+                         f"{late0 + 1}-{results.trials} median {med(late_e)} N m (n={len(late_e)}), "
+                         f"median theta {med(theta_e)} rad")
     rows = [r for r in sweep_cells(results.of("sweep")) if r["median_initial_moment_residual_nm"] is not None]
     if results.of("sweep"):
         cells = sweep_cells(results.of("sweep"))

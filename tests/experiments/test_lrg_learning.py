@@ -170,7 +170,8 @@ def test_redraw_gathers_the_records_of_a_stopped_experiment(schema, tmp_path, ca
     results = load_results(tmp_path)
     (tmp_path / RESULTS_FILE).write_text(results.model_copy(update={"records": []}).model_dump_json())
     assert main(["experiment", "lrg-learning", "--redraw", "--out", str(tmp_path)]) == 0
-    assert "schema: 4 trials" in capsys.readouterr().out
+    text = capsys.readouterr().out
+    assert "schema: 4 trials" in text and "  exp 0: 4 trials" in text
 
 
 def test_the_records_table_has_a_row_per_trial(run):
