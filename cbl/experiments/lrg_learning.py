@@ -482,7 +482,7 @@ def draw_figures(results: LrgResults, out: Path, sweep: LrgResults | None = None
             sd = np.array([np.std(per[i - 1]) for i in xs])
             ax.errorbar(xs, mean, yerr=sd, marker="o", ms=3, capsize=2, label=mode)
         ax.set_xlabel("trial")
-        ax.set_ylabel("contacts' plane to major axis [deg]")
+        ax.set_ylabel(("contacts' plane" if results.contacts == 3 else "line r1-r23") + " to major axis [deg]")
         ax.set_title("Fig. 7.4: orientation by trial (mean, 1 sd)")
         ax.legend()
         written.append(_write_fig(fig, out / "fig_7_4.png"))
