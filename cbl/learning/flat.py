@@ -4,8 +4,9 @@ Tabular SARSA(lambda) (:mod:`cbl.learning.tabular`) whose state is the controlle
 abstract state the process reports) and whose actions are the same sampled instantiations of
 every class as the schema learner's first D (drawn from the same seed), runnable in any order.
 An episode ends at a grasp (an action of a graded class) or after ``max_actions`` actions; the
-reward is the grasp's outcome (:func:`cbl.learning.outcome.graded_outcome`), 0 for every other
-action. Exploration is epsilon-greedy. A physics fault ends the episode with no backup, so the
+reward is the grasp's outcome as the schema learner scores it
+(:func:`cbl.learning.outcome.action_outcome`: 0 for a grasp that did not converge), 0 for every
+other action. Exploration is epsilon-greedy. A physics fault ends the episode with no backup, so the
 fault's data never reach the table.
 """
 
@@ -17,7 +18,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from cbl.learning.instantiation import Action
-from cbl.learning.outcome import graded_outcome
+from cbl.learning.outcome import action_outcome
 from cbl.learning.process import Process
 from cbl.learning.samples import SampleConfig, initial_samples
 from cbl.learning.schema import AbstractSchema
@@ -81,7 +82,9 @@ class FlatSarsaLearner:
                 fault = True
                 break
             graded = action.cls in schema.graded
-            reward = graded_outcome(result.error, schema.graded[action.cls]) if graded and result.error is not None else 0.0
+            # the schema learner's rule (eq. 6.9): a grasp that did not converge (its bit unset) failed
+            held = bool(result.state & (1 << schema.classes.index(action.cls)))
+            reward = action_outcome(held, result.error, schema.graded[action.cls]) if graded else 0.0
             terminal = graded or step == cfg.max_actions - 1
             outcome = reward if graded else outcome
             nxt = None if terminal else epsilon_greedy(self.q, result.state, self.actions, cfg.epsilon, self.rng)

@@ -64,6 +64,28 @@ def test_flat_learner_learns_the_order_on_a_deterministic_process():
     assert all(len(e.actions) <= 6 for e in episodes)
 
 
+class Slipping(Chain):
+    """As :class:`Chain`, but the grasp never converges (its bit stays unset) however low its error."""
+
+    def execute(self, action):
+        if action.cls == "grasp":
+            return ActionResult(self.state, error=0.0)
+        return super().execute(action)
+
+
+def test_a_grasp_that_does_not_converge_earns_the_flat_learner_nothing():
+    """The flat learner scores a grasp as the schema learner does (eq. 6.9): one whose bit is not
+    set failed, and its error of 0, worth 1 to a converged grasp, is worth 0."""
+    schema = synthetic_schema().model_copy(update={"instantiations": {
+        "track": (Instantiation(key="pi_track"),), "reach": (Instantiation(key="pi_reach"),),
+        "grasp": (Instantiation(key="pi_grasp"),)}})
+    slipping = FlatSarsaLearner(schema, FlatConfig(seed=0, epsilon=0.1, alpha=0.5)).run(Slipping(), 60)
+    assert any(a.cls == "grasp" for e in slipping for a in e.actions)
+    assert all(e.outcome == 0.0 for e in slipping)
+    held = FlatSarsaLearner(schema, FlatConfig(seed=0, epsilon=0.1, alpha=0.5)).run(Chain(), 60)
+    assert max(e.outcome for e in held) == 1.0
+
+
 @pytest.mark.slow
 def test_schema_learner_beats_random_and_flat_sarsa_in_trials_to_threshold():
     """Over 4 seeds and 60 trials, the schema learner's median trials to a 0.5 mean outcome (window 5) is
