@@ -516,6 +516,18 @@ def _write_fig(fig, path: Path) -> Path:
     return path
 
 
+def trial_values(records: Sequence[LrgRecord], first: int, last: int,
+                 field: str = "initial_moment_residual_nm") -> list[float]:
+    """The finite values of ``field`` (a record field, or ``theta``) in trials ``first``-``last``
+    (1-based), physics faults left out."""
+    out = []
+    for r in records:
+        v = r.parameters.get("theta") if field == "theta" else getattr(r, field)
+        if not r.physics_fault and first <= r.trial + 1 <= last and v is not None and math.isfinite(v):
+            out.append(float(v))
+    return out
+
+
 def summary(results: LrgResults) -> str:
     """Text: per mode, the median initial moment residual of trials 1-3 and of the last ten trials,
     the grasps and faults, and per experiment its last ten trials; for the sweep, the best cell."""
@@ -524,10 +536,9 @@ def summary(results: LrgResults) -> str:
         rs = [r for r in results.of(mode) if not r.physics_fault]
         if not rs:
             continue
-        first = [r.initial_moment_residual_nm for r in rs if r.trial < 3 and r.initial_moment_residual_nm is not None]
+        first = trial_values(rs, 1, 3)
         late0 = max(0, results.trials - 10)
-        late = [r.initial_moment_residual_nm for r in rs if r.trial >= late0 and r.initial_moment_residual_nm is not None]
-        theta_late = [r.parameters.get("theta") for r in rs if r.trial >= late0 and "theta" in r.parameters]
+        late, theta_late = (trial_values(rs, late0 + 1, results.trials, f) for f in ("initial_moment_residual_nm", "theta"))
         med = lambda v: f"{np.median(v):.4g}" if v else "-"  # noqa: E731
         lines.append(f"{mode}: {len(rs)} trials, {sum(r.grasped for r in rs)} grasped, "
                      f"{sum(r.physics_fault for r in results.of(mode))} physics faults; median initial moment "
@@ -535,19 +546,16 @@ def summary(results: LrgResults) -> str:
                      f"{med(late)} N m (n={len(late)}); median theta there {med(theta_late)} rad")
         for e in sorted({r.experiment for r in rs}):
             mine = [r for r in rs if r.experiment == e]
-            late_e = [r.initial_moment_residual_nm for r in mine
-                      if r.trial >= late0 and r.initial_moment_residual_nm is not None]
-            theta_e = [r.parameters["theta"] for r in mine if r.trial >= late0 and "theta" in r.parameters]
+            late_e, theta_e = (trial_values(mine, late0 + 1, results.trials, f)
+                               for f in ("initial_moment_residual_nm", "theta"))
             lines.append(f"  exp {e}: {len(mine)} trials, {sum(r.grasped for r in mine)} grasped; trials "
                          f"{late0 + 1}-{results.trials} median {med(late_e)} N m (n={len(late_e)}), "
                          f"median theta {med(theta_e)} rad")
-    rows = [r for r in sweep_cells(results.of("sweep")) if r["median_initial_moment_residual_nm"] is not None]
     if results.of("sweep"):
         cells = sweep_cells(results.of("sweep"))
         lines.append(f"sweep: {len(cells)} cells, {sum(c['trials'] for c in cells)} trials, "
                      f"{sum(c['grasped'] for c in cells)} grasped, {sum(c['faults'] for c in cells)} physics faults")
-        if rows:
-            best = min(rows, key=lambda r: r["median_initial_moment_residual_nm"])
+        for _, best in best_cells(results)[:1]:
             lines.append(f"sweep best cell: theta {best['theta']:.3f} rad kappa {best['kappa']:.2f}: median initial "
                          f"moment residual {best['median_initial_moment_residual_nm']:.4g} N m")
     return "\n".join(lines)
@@ -569,17 +577,7 @@ def acceptance(results: LrgResults, sweep: LrgResults, mode: str = "schema") -> 
 def _acceptance_against(results: LrgResults, mode: str, best: dict, which: str) -> list[str]:
     floor = best["median_initial_moment_residual_nm"]
     rs = [r for r in results.of(mode) if not r.physics_fault]
-
-    def values(lo: int, hi: int, field: str) -> list[float]:
-        out = []
-        for r in rs:
-            v = r.parameters.get("theta") if field == "theta" else getattr(r, field)
-            if lo <= r.trial + 1 <= hi and v is not None and math.isfinite(v):
-                out.append(float(v))
-        return out
-
-    early, late = values(1, 3, "initial_moment_residual_nm"), values(17, 26, "initial_moment_residual_nm")
-    theta = values(17, 26, "theta")
+    early, late, theta = trial_values(rs, 1, 3), trial_values(rs, 17, 26), trial_values(rs, 17, 26, "theta")
     lines = [f"acceptance of {mode} ({len({r.experiment for r in rs})} experiments) against {which} "
              f"theta {best['theta']:.3f} rad kappa {best['kappa']:.2f}, {floor:.4g} N m "
              f"(held {best['grasped']} of {best['trials']}):"]
@@ -615,16 +613,6 @@ def first_trial_at(records: Sequence[LrgRecord], level: float, trials: int) -> i
     return None
 
 
-def late_values(records: Sequence[LrgRecord], field: str = "initial_moment_residual_nm") -> list[float]:
-    """The finite values of ``field`` in trials 17-26 (physics faults left out)."""
-    out = []
-    for r in records:
-        v = r.parameters.get("theta") if field == "theta" else getattr(r, field)
-        if not r.physics_fault and 17 <= r.trial + 1 <= 26 and v is not None and math.isfinite(v):
-            out.append(float(v))
-    return out
-
-
 def learning_curve(results: LrgResults) -> str:
     """Where the schema learner levels off, and how the baselines compare (section 7.3).
 
@@ -635,7 +623,7 @@ def learning_curve(results: LrgResults) -> str:
     against the learner's by a one-sided Mann-Whitney U test (scipy): a small p says the
     baseline's residuals are larger."""
     learner = [r for r in results.of("schema") if not r.physics_fault]
-    late = late_values(learner)
+    late = trial_values(learner, 17, 26)
     if not late:
         return "learning curve: the schema learner has no trial 17-26 with an initial moment residual yet"
     level = float(np.median(late))
@@ -650,7 +638,7 @@ def learning_curve(results: LrgResults) -> str:
         b = first_trial_at(rs, level, results.trials)
         when = f"at trial {b}" if b is not None else f"never within {results.trials} trials"
         ratio = f", {b / reached:.1f} x the schema learner's {reached}" if b is not None and reached else ""
-        base_late = late_values(rs)
+        base_late = trial_values(rs, 17, 26)
         line = f"  {mode}: reaches the schema learner's level {when}{ratio}"
         if base_late:
             from scipy.stats import mannwhitneyu  # scipy is imported where a test is run: its import cost
