@@ -42,7 +42,7 @@ from cbl.experiments.backend import Backend, InProcess
 from cbl.experiments.lrg_process import Grade, RobotProcess, Runner
 from cbl.experiments.work import Trials, WorkItem
 from cbl.fileio import write_atomic
-from cbl.learning.flat import FlatConfig, FlatSarsaLearner
+from cbl.learning.flat import FlatConfig, FlatSarsaLearner, FlatSnapshot
 from cbl.learning.instantiation import Action
 from cbl.learning.learner import LearnerConfig, SchemaLearner
 from cbl.learning.outcome import graded_outcome
@@ -160,6 +160,7 @@ class _ExperimentRecords(BaseModel):
 
     schema_version: int = SCHEMA_VERSION
     records: list[LrgRecord] = []
+    flat: FlatSnapshot | None = None   # the flat learner after the last record (mode flat)
 
 
 @dataclass(frozen=True)
@@ -267,9 +268,8 @@ def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out:
     from seed and the experiment), its experience and records in ``out/MODE/expK``.
 
     With ``resume`` a folder with results continues: a schema or random learner resumes from its
-    experience file (the same results as a run never stopped), a flat learner, whose table is
-    not saved, runs its experiment again from its first trial; finished experiments are not run
-    again. ``contacts`` (2 or 3: which schema ``schema`` is) is stored with the results.
+    experience file, a flat learner from the snapshot stored with its records (both give the same
+    results as a run never stopped); finished experiments are not run again. ``contacts`` (2 or 3: which schema ``schema`` is) is stored with the results.
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -292,7 +292,10 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
     folder.mkdir(parents=True, exist_ok=True)
     path = folder / RECORDS_FILE
     kept = _ExperimentRecords.model_validate_json(path.read_text(encoding="utf-8")) \
-        if path.exists() and p.mode != "flat" else _ExperimentRecords()
+        if path.exists() else _ExperimentRecords()
+    if p.mode == "flat":
+        _flat(schema, process, kept, path, p.experiment, p.trials, seed, progress)
+        return kept.records
     done = {r.trial for r in kept.records}
 
     def keep(r: LrgRecord) -> None:
@@ -300,9 +303,6 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
         write_atomic(path, kept.model_dump_json(indent=1) + "\n")
         progress(_line(r))
 
-    if p.mode == "flat":
-        _flat(schema, process, keep, p.experiment, p.trials, seed)
-        return kept.records
     config = LearnerConfig(seed=seed, experiment=p.experiment, explore="optimistic" if p.mode == "schema" else "random")
     learner = SchemaLearner.resume(folder, schema, config) if (folder / "learner.json").exists() \
         else SchemaLearner(schema, config, folder)
@@ -320,21 +320,31 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
     return kept.records
 
 
-def _flat(schema, process, keep, e, trials, seed) -> None:
-    """The flat learner's episodes for experiment ``e`` (its table is not saved: a resumed flat
-    experiment runs again from its first episode)."""
-    learner = FlatSarsaLearner(schema, FlatConfig(seed=seed, experiment=e))
+def _flat(schema, process, kept: _ExperimentRecords, path: Path, e: int, trials: int, seed: int,
+          progress: Callable[[str], None]) -> None:
+    """The flat learner's episodes for experiment ``e``, each record written to ``path`` with the
+    learner's snapshot after it (one atomic write), so that a stopped experiment goes on from its
+    last record. Records without a matching snapshot (an older file) are run again."""
+    config = FlatConfig(seed=seed, experiment=e)
+    if kept.flat is not None and kept.flat.episodes == len(kept.records):
+        learner = FlatSarsaLearner.resume(schema, config, kept.flat)
+    else:
+        learner = FlatSarsaLearner(schema, config)
+        kept.records, kept.flat = [], None
     graded = next(iter(schema.graded))
-    while len(learner.episodes) < trials:
+    grasp_bit = 1 << schema.classes.index(graded)
+    while learner.done < trials:
         t0 = time.perf_counter()
         ep = learner.run_episode(process)
-        t = len(learner.episodes) - 1
         reach = next((a for a in ep.actions if a.cls == REACH), None)
-        grasp_bit = 1 << schema.classes.index(graded)
-        keep(_measured(process, "flat", e, t, instantiation=reach.key if reach else None,
-                       parameters=reach.parameters(schema.template(REACH, reach.key)) if reach else {},
-                       states=[schema.bits(s) for s in ep.states], grasped=bool(ep.states[-1] & grasp_bit),
-                       outcome=ep.outcome, physics_fault=ep.fault, wall_s=time.perf_counter() - t0))
+        r = _measured(process, "flat", e, learner.done - 1, instantiation=reach.key if reach else None,
+                      parameters=reach.parameters(schema.template(REACH, reach.key)) if reach else {},
+                      states=[schema.bits(s) for s in ep.states], grasped=bool(ep.states[-1] & grasp_bit),
+                      outcome=ep.outcome, physics_fault=ep.fault, wall_s=time.perf_counter() - t0)
+        kept.records.append(r)
+        kept.flat = learner.snapshot()
+        write_atomic(path, kept.model_dump_json(indent=1) + "\n")
+        progress(_line(r))
 
 
 def sweep_grid(schema: AbstractSchema, n_theta: int, n_kappa: int) -> list[tuple[float, float]]:

@@ -8,6 +8,11 @@ reward is the grasp's outcome as the schema learner scores it
 (:func:`cbl.learning.outcome.action_outcome`: 0 for a grasp that did not converge), 0 for every
 other action. Exploration is epsilon-greedy. A physics fault ends the episode with no backup, so the
 fault's data never reach the table.
+
+:meth:`FlatSarsaLearner.snapshot` is the learner after an episode (its table, its generator's
+state, the episodes done); :meth:`FlatSarsaLearner.resume` goes on from one, with the same
+episodes after it as a learner never stopped (each episode's start is seeded by the process from
+the experiment and the episode, not from the learner's generator).
 """
 
 from __future__ import annotations
@@ -41,6 +46,23 @@ class FlatConfig(BaseModel):
     samples: SampleConfig = SampleConfig()
 
 
+class FlatSnapshot(BaseModel):
+    """The flat learner between episodes, as stored with an experiment's records.
+
+    Attributes:
+        episodes: the episodes done.
+        rng_state: ``numpy.random.Generator.bit_generator.state`` after the last of them.
+        q: every backed-up Q(s, a) as (state bits, index of the action in the learner's sampled
+            instantiations, value); the instantiations are drawn again from the seed.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    episodes: int = Field(ge=0)
+    rng_state: dict
+    q: list[tuple[int, int, float]]
+
+
 class FlatEpisode(NamedTuple):
     """One episode: the actions run, the bits after each, the grasp outcome (0 without a grasp)."""
 
@@ -60,17 +82,37 @@ class FlatSarsaLearner:
         self.actions: tuple[Action, ...] = tuple(a for acts in initial_samples(schema, config.samples, self.rng).values()
                                                  for a in acts)
         self.q = QTable(config.initial_q)
-        self.episodes: list[FlatEpisode] = []
+        self.episodes: list[FlatEpisode] = []   # the episodes run by this object
+        self.done = 0                          # every episode, those before a resume included
+
+    @classmethod
+    def resume(cls, schema: AbstractSchema, config: FlatConfig, snap: FlatSnapshot) -> FlatSarsaLearner:
+        """The learner of ``snap``: its table and generator restored, ``snap.episodes`` done."""
+        learner = cls(schema, config)
+        index = dict(enumerate(learner.actions))
+        for state, a, value in snap.q:
+            if a not in index:
+                raise ValueError(f"the snapshot's action {a} is not one of the {len(index)} sampled instantiations")
+            learner.q[(state, index[a])] = value
+        learner.rng.bit_generator.state = snap.rng_state
+        learner.done = snap.episodes
+        return learner
+
+    def snapshot(self) -> FlatSnapshot:
+        """What :meth:`resume` needs to go on from here."""
+        index = {a: i for i, a in enumerate(self.actions)}
+        q = sorted((int(s), index[a], float(v)) for (s, a), v in self.q.values.items())
+        return FlatSnapshot(episodes=self.done, rng_state=self.rng.bit_generator.state, q=q)
 
     def run(self, process: Process, episodes: int) -> list[FlatEpisode]:
-        """Run episodes until ``episodes`` are done."""
-        while len(self.episodes) < episodes:
+        """Run episodes until ``episodes`` are done; return those run by this object."""
+        while self.done < episodes:
             self.run_episode(process)
         return self.episodes
 
     def run_episode(self, process: Process) -> FlatEpisode:
         cfg, schema = self.config, self.schema
-        state = process.start(cfg.experiment, len(self.episodes)).state
+        state = process.start(cfg.experiment, self.done).state
         traces = Traces()
         action = epsilon_greedy(self.q, state, self.actions, cfg.epsilon, self.rng)
         done, states, outcome, fault = [], [state], 0.0, False
@@ -95,4 +137,5 @@ class FlatSarsaLearner:
             state, action = result.state, nxt
         episode = FlatEpisode(tuple(done), tuple(states), outcome, fault)
         self.episodes.append(episode)
+        self.done += 1
         return episode

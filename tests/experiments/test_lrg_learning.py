@@ -63,14 +63,19 @@ def test_a_folder_with_results_needs_resume_and_the_same_settings(run, schema):
         run_learning(schema, FakeRunner, out, experiments=2, trials=8, seed=0, grade="final", resume=True)
 
 
-def test_a_stopped_experiment_resumes_to_the_uninterrupted_result(schema, tmp_path):
+@pytest.mark.parametrize("mode", ["schema", "random", "flat"])
+def test_a_stopped_experiment_resumes_to_the_uninterrupted_result(schema, tmp_path, mode):
     """An experiment stopped after 5 of 8 trials and resumed records the same trials as one run
-    in one go (its records and experience are in MODE/expK)."""
-    whole = run_learning(schema, FakeRunner, tmp_path / "whole", experiments=1, trials=8, seed=4)
-    run_learning(schema, FakeRunner, tmp_path / "part", experiments=1, trials=5, seed=4)
-    resumed = run_learning(schema, FakeRunner, tmp_path / "part", experiments=1, trials=8, seed=4, resume=True)
+    in one go (its records and experience, or the flat learner's snapshot, are in MODE/expK); the
+    first five are the stopped run's own, not run again."""
+    kw = dict(experiments=1, seed=4, modes=(mode,))
+    whole = run_learning(schema, FakeRunner, tmp_path / "whole", trials=8, **kw)
+    part = run_learning(schema, FakeRunner, tmp_path / "part", trials=5, **kw)
+    resumed = run_learning(schema, FakeRunner, tmp_path / "part", trials=8, resume=True, **kw)
+    assert [r.wall_s for r in resumed.records[:5]] == [r.wall_s for r in part.records]  # kept, not run again
     strip = lambda rs: [r.model_dump(exclude={"wall_s"}) for r in rs]  # noqa: E731
     assert strip(resumed.records) == strip(whole.records) and len(whole.records) == 8
+    assert [r.mode for r in whole.records] == [mode] * 8
 
 
 @pytest.mark.slow

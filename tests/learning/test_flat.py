@@ -9,7 +9,7 @@ import pytest
 
 from cbl.learning.compare import grasp_outcomes, trials_to_threshold
 from cbl.learning.instantiation import Instantiation
-from cbl.learning.flat import FlatConfig, FlatSarsaLearner
+from cbl.learning.flat import FlatConfig, FlatSarsaLearner, FlatSnapshot
 from cbl.learning.learner import LearnerConfig, SchemaLearner
 from cbl.learning.process import ActionResult, TrialStart
 from cbl.learning.synthetic import SyntheticProcess, synthetic_schema
@@ -111,3 +111,19 @@ def test_flat_actions_are_the_schema_learners_first_sample():
     d = SchemaLearner(schema, LearnerConfig(seed=6)).samples
     assert flat.actions == tuple(a for cls in schema.classes for a in d[cls])
     assert len(flat.actions) == 1 + 24 + 1
+
+
+def test_a_resumed_flat_learner_runs_the_episodes_of_one_never_stopped():
+    """Stopped after 7 episodes, its snapshot through JSON, resumed: episodes 8-20 and the final
+    table equal those of a learner that ran all 20 in one go."""
+    schema = synthetic_schema()
+    config = FlatConfig(seed=3, epsilon=0.3)
+    whole = FlatSarsaLearner(schema, config)
+    whole.run(SyntheticProcess(3), 20)
+    first = FlatSarsaLearner(schema, config)
+    first.run(SyntheticProcess(3), 7)
+    snap = FlatSnapshot.model_validate_json(first.snapshot().model_dump_json())
+    assert snap.episodes == 7 and snap.q
+    second = FlatSarsaLearner.resume(schema, config, snap)
+    assert second.run(SyntheticProcess(3), 20) == whole.episodes[7:]
+    assert second.q.values == whole.q.values and second.done == 20
