@@ -12,10 +12,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from cbl.vision.moments import Ellipse2
+from cbl.vision.sphere import Sphere, sphere_of
 from cbl.vision.triangulate import PinholeCamera, triangulate
 
 
@@ -88,47 +90,93 @@ def _min_area_direction(xy: np.ndarray, steps: int = 180) -> np.ndarray:
     return best
 
 
-def _frame(points: np.ndarray, view_dir: np.ndarray, image_axis=None) -> np.ndarray:
-    """Rows: the major direction and two directions across it, chosen by gravity.
+class _Frame(NamedTuple):
+    """The axes of :func:`_frame`.
 
-    The principal axis of the points decides lying (elevation below 45 degrees) or standing.
-    A lying object's major direction is the long side of the smallest rectangle around the
-    points seen from above (an outline's principal axis leans toward its densest edges),
-    tilted by the points' height slope along it; across it are the horizontal and "up". A
-    standing object's major direction is ``image_axis`` if it is given and standing too,
-    else the points' principal axis; across it, the horizontal directions across and along
-    the view.
+    Attributes:
+        axes: rows, the major direction and two directions across it.
+        rims: the object stands and its outline is mostly its two upright rims.
+        squat: the object stands but its outline reaches further across than its rims rise.
+        footprint: unit direction of the long side of the smallest rectangle around the
+            points seen from above, and that side's length [m].
+    """
+
+    axes: np.ndarray
+    rims: bool
+    squat: bool
+    footprint: tuple[np.ndarray, float]
+
+
+def _frame(points: np.ndarray, view_dir: np.ndarray, image_axis=None) -> _Frame:
+    """The major direction and two directions across it, chosen by gravity (:class:`_Frame`).
+
+    An object stands when its outline rises at least as far as it reaches across the table: the
+    points' vertical extent against the long side of the smallest rectangle around them seen
+    from above. The points' principal axis decided this before; a squat standing carton's
+    outline is two upright rims further apart than they are tall, with the top face's far edge
+    between them, so its principal axis lay down (measured: 6.3 x 6.3 x 10 cm and
+    13 x 13 x 17 cm cartons read as lying, eccentricity 0.67-0.94 against 1.58 and 1.30, while
+    their outlines' vertical extents were within 1.2 cm of their heights).
+
+    A lying object's major direction is that rectangle's long side (an outline's principal axis
+    leans toward its densest edges), tilted by the points' height slope along it; across it are
+    the horizontal and "up". A standing object whose principal axis stands too (its rims
+    dominate) takes ``image_axis`` if that is given and standing, else the principal axis; a
+    squat one the vertical (its image axes lean with the top face: measured 6-13 degrees).
+    Across a standing object's: the horizontal directions across and along the view.
     """
     d = points - points.mean(axis=0)
     _, vecs = np.linalg.eigh(d.T @ d)
     a1 = vecs[:, -1]
     up = np.array([0.0, 0.0, 1.0])
-    standing = abs(a1[2]) >= math.sqrt(0.5)
-    if standing and image_axis is not None:
+    h = _min_area_direction(d[:, :2])
+    standing = float(np.ptp(d[:, 2])) >= float(np.ptp(d[:, :2] @ h))
+    rims = standing and abs(a1[2]) >= math.sqrt(0.5)
+    if rims and image_axis is not None:
         hint = np.asarray(image_axis, float)
         hint = hint / max(float(np.linalg.norm(hint)), 1e-12)
         if abs(hint[2]) >= math.sqrt(0.5):
             a1 = hint
-    if not standing:
-        h = _min_area_direction(d[:, :2])
+    if standing:
+        a1 = a1 if rims else up
+        e2 = np.cross(up, np.array([view_dir[0], view_dir[1], 0.0]))
+        e2 -= a1 * (e2 @ a1)
+    else:
         s = d[:, :2] @ h
         slope = float(s @ d[:, 2] / max(s @ s, 1e-12))
         a1 = np.array([h[0], h[1], slope])
         a1 /= np.linalg.norm(a1)
         e2 = np.cross(up, a1)
-    else:
-        e2 = np.cross(up, np.array([view_dir[0], view_dir[1], 0.0]))
-        e2 -= a1 * (e2 @ a1)
     e2 /= np.linalg.norm(e2)
-    return np.array([a1, e2, np.cross(a1, e2)])
+    return _Frame(np.array([a1, e2, np.cross(a1, e2)]), rims, standing and not rims,
+                  (np.array([h[0], h[1], 0.0]), float(np.ptp(d[:, :2] @ h))))
 
 
 def _up_or_forward(v: np.ndarray) -> np.ndarray:
     return -v if v[2] < 0 or (v[2] == 0 and v[0] < 0) else v
 
 
-def features3_contour(points_m: np.ndarray, view_dir, image_axis=None) -> Features3:
+def sphere_features(sphere: Sphere, view_dir) -> Features3:
+    """The features of a sphere (:mod:`cbl.vision.sphere`): every axis its radius, the major one
+    horizontal and across the view (elevation 0, as a sphere's truth is written), the minor one
+    across both; eccentricity 1."""
+    v = np.asarray(view_dir, float)
+    across = np.cross([0.0, 0.0, 1.0], v)
+    across = across / max(float(np.linalg.norm(across)), 1e-12)
+    minor = np.cross(v, across)
+    minor = minor / max(float(np.linalg.norm(minor)), 1e-12)
+    r = sphere.radius_m
+    return Features3(np.asarray(sphere.centre_m, float), _up_or_forward(across * r), _up_or_forward(minor * r),
+                     1.0, 0.0, 2.0 * r)
+
+
+def features3_contour(points_m: np.ndarray, view_dir, image_axis=None, eye_m=None) -> Features3:
     """3-D features from the stereo outline points (see :mod:`cbl.vision.contour`).
+
+    With ``eye_m`` (the point between the cameras), an outline that is a sphere's occluding
+    contour gives that sphere's features (:func:`sphere_features`, :func:`cbl.vision.sphere.sphere_of`):
+    a sphere rests on no face, and the axes chosen by gravity below would measure its tilted
+    outline circle short across the view.
 
     The major direction is the points' principal axis, or for a standing object the direction
     ``image_axis`` triangulated from the two images' major axes (eq. 7.3, :func:`features3`);
@@ -139,9 +187,12 @@ def features3_contour(points_m: np.ndarray, view_dir, image_axis=None) -> Featur
     points' extents, so the ends c +- maj3 are the object's extremes (what eq. 7.3-7.4
     approximate); ``sigma_min3`` is the larger of the two half-extents across the major axis,
     the width a camera sees. The centre is the middle of the extents; along the viewing
-    direction of a standing object it is the median of the points instead, since the outline's
-    vertical sides touch the object at its mid-depth (exact for a cylinder; a carton seen
-    face-on comes out up to half its depth too near).
+    direction of a standing object whose outline is mostly its two upright rims it is the median
+    of the points instead, since those rims touch the object at its mid-depth (exact for a
+    cylinder; a carton seen face-on comes out up to half its depth too near). A squat carton's
+    outline also runs along its top face's far edge, so the extents span its depth: the middle
+    (measured on the 13 x 13 x 17 cm carton: 2.9 mm off its centre by the middle, 19.8 mm by
+    the median).
 
     Why the image axes for a standing object: a solid of revolution and the camera's centre
     are mirror-symmetric about the plane through the centre and the object's axis, so each
@@ -156,13 +207,17 @@ def features3_contour(points_m: np.ndarray, view_dir, image_axis=None) -> Featur
         points_m: (N, 3) outline points in the base frame [m].
         view_dir: direction from the cameras to the object (base frame).
         image_axis: the major direction triangulated from the image axes (eq. 7.3), or None.
+        eye_m: the point between the two cameras [m], or None (no test for a sphere).
     """
     pts = np.asarray(points_m, float)
-    axes = _frame(pts, np.asarray(view_dir, float), image_axis)
+    if eye_m is not None and (sphere := sphere_of(pts, eye_m)) is not None:
+        return sphere_features(sphere, view_dir)
+    frame = _frame(pts, np.asarray(view_dir, float), image_axis)
+    axes = frame.axes
     proj = pts @ axes.T
     lo, hi = proj.min(axis=0), proj.max(axis=0)
     mid = (lo + hi) / 2.0
-    if abs(axes[0][2]) >= math.sqrt(0.5):
+    if frame.rims:
         # Standing: the outline's far top and near bottom are rims seen edge-on, poorly
         # matched; its vertical sides are the tangent lines at the object's mid-depth.
         mid[2] = float(np.median(proj[:, 2]))
@@ -171,5 +226,12 @@ def features3_contour(points_m: np.ndarray, view_dir, image_axis=None) -> Featur
     k = 1 if half[1] >= half[2] else 2
     major = _up_or_forward(axes[0] * half[0])
     minor = _up_or_forward(axes[k] * half[k])
+    if frame.squat:
+        # A squat carton turned about the vertical shows its footprint's diagonal across the
+        # view: its width is the footprint's long side (measured on the 13 x 13 x 17 cm carton
+        # at four yaws: 14.5-14.6 cm, against 14.6-17.5 cm across the view).
+        direction, side = frame.footprint
+        half[k] = side / 2.0
+        minor = _up_or_forward(direction * half[k])
     return Features3(centre, major, minor, float(half[0] / max(half[k], 1e-12)),
                      elevation_rad(major), float(2.0 * half[0]))

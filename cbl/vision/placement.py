@@ -58,15 +58,19 @@ def place_object(kind: str, xy_m, yaw_rad: float = 0.0, *, look: bool = True,
         (world, servo, truth) -- the caller closes the world.
     """
     world = World()
-    servo = JointServo(world)
-    spec = get_object(kind)
-    quat = world.pb.getQuaternionFromEuler([0.0, 0.0, yaw_rad])
-    rot = np.array(world.pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
-    z = world.params.layout.table_top_z_m + spec.half_height(rot) + 0.001
-    world.add_object("object", kind, (float(xy_m[0]), float(xy_m[1]), z), quat)
-    world.settle(settle_s)
-    pos, quat = world.object_pose("object")
-    rot = np.array(world.pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
-    if look:
-        look_at(world, pos, servo)
+    try:
+        servo = JointServo(world)
+        spec = get_object(kind)
+        quat = world.pb.getQuaternionFromEuler([0.0, 0.0, yaw_rad])
+        rot = np.array(world.pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
+        z = world.params.layout.table_top_z_m + spec.half_height(rot) + 0.001
+        world.add_object("object", kind, (float(xy_m[0]), float(xy_m[1]), z), quat)
+        world.settle(settle_s)
+        pos, quat = world.object_pose("object")
+        rot = np.array(world.pb.getMatrixFromQuaternion(quat)).reshape(3, 3)
+        if look:
+            look_at(world, pos, servo)
+    except BaseException:
+        world.close()   # the object could not rest (a physics fault): nothing is left open
+        raise
     return world, servo, truth_of(spec, pos, rot)

@@ -139,8 +139,8 @@ class StereoVision:
             if len(points) < 6:
                 raise NoBlobError(left, f"the blob's outline does not match {right}'s")
             axes = features3(vl.camera, el, vr.camera, er)
-            view_dir = axes.centroid_m - (vl.camera.centre_m + vr.camera.centre_m) / 2
-            self._features[key] = features3_contour(points, view_dir, axes.major_m)
+            eye = (vl.camera.centre_m + vr.camera.centre_m) / 2
+            self._features[key] = features3_contour(points, axes.centroid_m - eye, axes.major_m, eye)
         return self._features[key]
 
     def sigma_cent3(self, left: str, right: str) -> np.ndarray:

@@ -14,10 +14,12 @@ from importlib import resources
 
 import numpy as np
 
+from cbl.errors import PhysicsFault
 from cbl.vision.errors import VisionError
 from cbl.vision.features import features3
-from cbl.vision.placement import place_object
+from cbl.vision.placement import place_object, truth_of
 from cbl.vision.sensors import StereoVision, ellipse
+from cbl.world.objects import get_object
 
 # Table x, y [m], yaw [rad]. Between the hands (fingertips hang at x 0.45, y +-0.25, 6 cm
 # above the table in the ready pose), where no hand or forearm hides the object from the head.
@@ -67,14 +69,23 @@ def appendix_b() -> dict[str, tuple[float, float, float]]:
 
 
 def measure_object(kind: str, pose: tuple[float, float, float]) -> Measurement:
-    """Place ``kind`` at ``pose`` and measure it with both methods."""
+    """Place ``kind`` at ``pose`` and measure it with both methods. A pose where the object
+    cannot rest (a physics fault while it settles: the 36 cm beach ball between the hands
+    presses into the right palm) is a failed measurement with the fault as its error."""
     x, y, yaw = pose
-    world, _, truth = place_object(kind, (x, y), yaw)
     book = appendix_b().get(kind, (None, None, None))
-    base = dict(object=kind, x_m=x, y_m=y, yaw_rad=yaw, true_elevation_rad=truth.elevation_rad,
-                true_eccentricity=truth.eccentricity, true_length_m=truth.length_m,
-                appendix_elevation_rad=book[0], appendix_eccentricity=book[1],
-                appendix_length_m=book[2])
+    base = dict(object=kind, x_m=x, y_m=y, yaw_rad=yaw, appendix_elevation_rad=book[0],
+                appendix_eccentricity=book[1], appendix_length_m=book[2])
+    failed = dict(centroid_error_m=None, axes_centroid_error_m=None, elevation_rad=None,
+                  eccentricity=None, length_m=None)
+    try:
+        world, _, truth = place_object(kind, (x, y), yaw)
+    except PhysicsFault as exc:
+        t = truth_of(get_object(kind), (x, y, 0.0), np.eye(3))
+        return Measurement(**failed, true_elevation_rad=t.elevation_rad, true_eccentricity=t.eccentricity,
+                           true_length_m=t.length_m, error=f"physics fault while the object settled: {exc}", **base)
+    base.update(true_elevation_rad=truth.elevation_rad, true_eccentricity=truth.eccentricity,
+                true_length_m=truth.length_m)
     try:
         vision = StereoVision(world)
         f = vision.features("cam_l", "cam_r")
@@ -85,10 +96,8 @@ def measure_object(kind: str, pose: tuple[float, float, float]) -> Measurement:
             axes_centroid_error_m=float(np.linalg.norm(g.centroid_m - truth.centre_m)),
             elevation_rad=f.elevation_rad, eccentricity=f.eccentricity, length_m=f.length_m,
             **base)
-    except VisionError as exc:
-        return Measurement(centroid_error_m=None, axes_centroid_error_m=None,
-                           elevation_rad=None, eccentricity=None, length_m=None,
-                           error=str(exc), **base)
+    except (VisionError, PhysicsFault) as exc:
+        return Measurement(**failed, error=str(exc), **base)
     finally:
         world.close()
 

@@ -21,9 +21,10 @@ from cbl.world.objects import library
 
 EQ_7_2 = "phi_p^sigma_tri(sigma_cent2(cam_l), sigma_cent2(cam_r))"
 CENT3 = "phi_p^sigma_cent3(cam_l, cam_r)"
-# |sigma_tri(sigma_cent2 ...) - sigma_cent3| [m]: the image centroid of a blob is not the image
-# of the object's centre (perspective of its top face), which the outline method corrects.
-# Measured 4.5-42.9 mm over the 31 library objects at the first survey pose.
+# |sigma_tri(sigma_cent2 ...) - true centre| [m]: the image centroid of a blob is not the image
+# of the object's centre (perspective of its top face; a ball's near side), which the outline
+# method corrects. Measured 4.5-47.3 mm over the 31 library objects at the first survey pose;
+# sigma_cent3 lies 5.7-51.3 mm from it (the beach ball's the largest).
 BOUND_M = 0.05
 
 
@@ -37,28 +38,31 @@ def sensor(text: str):
 
 
 def read_both(kind: str):
-    """(sigma_tri of the image centroids, sigma_cent3) [m] of ``kind`` at the first survey pose."""
+    """(sigma_tri of the image centroids, sigma_cent3, the true centre) [m] of ``kind`` at the
+    first survey pose."""
     x, y, yaw = POSES[0]
-    world, servo, _ = place_object(kind, (x, y), yaw)
+    world, servo, truth = place_object(kind, (x, y), yaw)
     try:
         robot = Robot(SimpleNamespace(world=world, servo=servo))
         cycle = robot.sense()
-        return sensor(EQ_7_2).read(cycle), sensor(CENT3).read(cycle)
+        return sensor(EQ_7_2).read(cycle), sensor(CENT3).read(cycle), truth.centre_m
     finally:
         world.close()
 
 
 @pytest.mark.sim
-def test_eq_7_2_in_cbl_stays_near_sigma_cent3_on_the_object_library():
-    """For every library object, sigma_tri over the two image centroids lies within 5 cm of
-    sigma_cent3, and each object differs (the two are different methods, not one value twice)."""
-    gaps = {}
+def test_eq_7_2_in_cbl_stays_near_the_true_centre_on_the_object_library():
+    """For every library object, sigma_tri over the two image centroids lies within 5 cm of the
+    object's true centre, and differs from sigma_cent3 (the two are different methods, not one
+    value twice)."""
+    errors, gaps = {}, {}
     for kind in library():
-        tri, cent3 = read_both(kind)
+        tri, cent3, centre = read_both(kind)
         assert tri.shape == (3,) and np.all(np.isfinite(tri))
+        errors[kind] = float(np.linalg.norm(tri - centre))
         gaps[kind] = float(np.linalg.norm(tri - cent3))
-    worst = max(gaps, key=gaps.get)
-    assert gaps[worst] < BOUND_M, f"{worst}: {1e3 * gaps[worst]:.1f} mm"
+    worst = max(errors, key=errors.get)
+    assert errors[worst] < BOUND_M, f"{worst}: {1e3 * errors[worst]:.1f} mm"
     assert min(gaps.values()) > 0.0
 
 

@@ -14,6 +14,7 @@ CASES = [  # (object, table position [m], yaw [rad]); the roll stands, the box l
     ("towel_roll", (0.62, 0.12), 0.0),
     ("butter_cracker_box", (0.50, 0.00), 0.3),
     ("butter_cracker_box", (0.60, -0.10), -0.2),
+    ("plastic_ball", (0.55, 0.00), 0.0),   # read 1.42-1.63 and 13.5 mm off before the sphere test
 ]
 
 
@@ -28,6 +29,24 @@ def test_features_match_the_objects_geometry(placed, kind, xy, yaw):
     assert abs(f.length_m / truth.length_m - 1) < 0.15
     assert abs(f.eccentricity / truth.eccentricity - 1) < 0.20
     assert abs(f.elevation_rad - truth.elevation_rad) < math.radians(10)
+
+
+@pytest.mark.parametrize("kind", ["grocery_18", "grocery_20"])
+@pytest.mark.sim
+def test_a_squat_standing_carton_reads_standing_at_every_survey_pose(placed, kind):
+    """6.3 x 6.3 x 10 cm and 13 x 13 x 17 cm cartons, upright: the elevation within 10 degrees
+    of vertical, the eccentricity within 25 % and the centroid within 12 mm, at each of the
+    survey's four poses. Measured: elevation 90, eccentricity 1.21-1.49 against 1.58 and
+    1.16-1.27 against 1.30, centroid 2.1-10.3 mm; they read lying (elevation 0-24 degrees,
+    eccentricity 0.67-0.94) when the outline's principal axis decided standing."""
+    from cbl.vision.survey import POSES
+
+    for x, y, yaw in POSES:
+        _, vision, truth = placed(kind, (x, y), yaw)
+        f = vision.features("cam_l", "cam_r")
+        assert abs(f.elevation_rad - math.pi / 2) < math.radians(10), (x, y, yaw)
+        assert abs(f.eccentricity / truth.eccentricity - 1) < 0.25, (x, y, yaw, f.eccentricity)
+        assert np.linalg.norm(f.centroid_m - truth.centre_m) < 0.012, (x, y, yaw)
 
 
 @pytest.mark.sim
