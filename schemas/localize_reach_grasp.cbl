@@ -84,6 +84,39 @@ schema S_lrg2 {
         until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
 }
 
+# S_lrg23 (chapter 8): the right hand may reach and grasp with two contacts (r1 against r23) or
+# three (r1, r2, r3), the instantiations of S_lrg2 and S_lrg together, so that how the learner
+# explores decides which grasp types it finds (greedy, random or curiosity, eq. 8.1).
+schema S_lrg23 {
+    classes track, reach, grasp  # R_lrg in bit order (eq. 7.21): track is bit 0
+    policy 000 -> track, 001 -> reach, 011 -> grasp
+    absorbing 111
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
+    context major = sigma_maj3(cam_l, cam_r) scale 0.05
+    graded grasp 0.002
+    track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
+    reach <- rmaj2_pmaj: pi_rmaj2|(r1, r23)(theta)
+        <| pi_pmaj|({r1, r23})(kappa)
+        <| pi_open|right_hand
+        until converged timeout 10 with theta in [0, pi / 2], kappa in [0, 1]
+    reach <- rmaj3_pmaj: pi_rmaj3|(r1, r2, r3)(theta)
+        <| pi_pmaj|({r1, r2, r3})(kappa)
+        <| pi_open|right_hand
+        until converged timeout 10 with theta in [0, pi / 2], kappa in [0, 1]
+    grasp <- close_slide2:
+        pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r1)),
+        sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r2)),
+        sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
+        <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+        until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
+    grasp <- close_slide:
+        pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r1)),
+        sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r2)),
+        sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
+        <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+        until opposed3 timeout 6 then pi_sgx|(r1, r2, r3) until grasped3 timeout 20
+}
+
 # S_lrght (eq. 7.26): localize, reach, grasp, hold and transport. pi'_lrght is eq. 7.23; the same
 # T' requires the grasp force controller to stay converged while the object is lifted.
 schema S_lrght {

@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 
 from cbl.errors import UsageError
-from cbl.experiments.lrg_learning import (RESULTS_FILE, acceptance, draw_figures, gather, learning_curve,
-                                          records_table, run_learning, run_sweep, summary)
+from cbl.experiments.lrg_learning import (LEARNING_MODES, RESULTS_FILE, acceptance, draw_figures, gather,
+                                          learning_curve, records_table, run_learning, run_sweep, summary)
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.experiments.lrg_process import SimRunner
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
@@ -38,11 +38,20 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE", help="the file declaring S_lrg and S_lrg2")
     p.add_argument("--contacts", type=int, default=3, choices=(2, 3),
                    help="three contacts r1, r2, r3 (S_lrg, section 7.3; default) or r1 against r23 (S_lrg2)")
+    p.add_argument("--schema-name", metavar="NAME",
+                   help="learn this schema of --schema instead of the one --contacts names, e.g. S_lrg23 "
+                        "(two- or three-contact reaches and grasps, chapter 8)")
     p.add_argument("--grade", default="initial", choices=("initial", "final"),
                    help="the grasp's moment residual the learner is graded by: where the close left the "
                         "contacts (default) or at the slide's end")
     p.add_argument("--random", action="store_true", help="also run the random-instantiation baseline")
     p.add_argument("--flat", action="store_true", help="also run the flat SARSA(lambda) learner")
+    p.add_argument("--greedy", action="store_true",
+                   help="also run the schema learner with greedy action selection (Tables 6.1, 6.2; chapter 8)")
+    p.add_argument("--curiosity", action="store_true",
+                   help="also run the schema learner with curiosity-based exploration (eq. 8.1)")
+    p.add_argument("--curiosity-k", type=int, default=3, metavar="K",
+                   help="curiosity's look-back: P* now against P* of the model K trials ago (default 3)")
     p.add_argument("--no-schema", action="store_true", help="skip the schema learner (baselines only)")
     p.add_argument("--sweep", action="store_true", help="the floor sweep instead: a theta x kappa grid, no learning")
     p.add_argument("--grid", type=int, nargs=2, default=(7, 5), metavar=("THETAS", "KAPPAS"))
@@ -67,7 +76,7 @@ def run(args) -> int:
             raise UsageError(f"{out}: no {RESULTS_FILE} to draw from")
         results = gather(out)
     else:
-        for name in ("experiments", "trials", "per_cell"):
+        for name in ("experiments", "trials", "per_cell", "curiosity_k"):
             if getattr(args, name) < 1:
                 raise UsageError(f"--{name.replace('_', '-')} must be at least 1, got {getattr(args, name)}")
         if args.cells and not all(0 <= c < args.grid[0] * args.grid[1] for c in args.cells):
@@ -75,22 +84,23 @@ def run(args) -> int:
         if min(args.grid) < 2:
             raise UsageError(f"--grid needs at least 2 values per parameter, got {args.grid[0]} {args.grid[1]}")
         try:
-            schema = load_schema(args.schema, SCHEMA_OF_CONTACTS[args.contacts])
+            schema = load_schema(args.schema, args.schema_name or SCHEMA_OF_CONTACTS[args.contacts])
         except SchemaSourceError as exc:
             raise UsageError(str(exc)) from None
         runner = functools.partial(SimRunner, seed=args.seed)
         common = dict(seed=args.seed, contacts=args.contacts, grade=args.grade, resume=args.resume,
                       backend=sweep_backend(args), progress=_say)
+        learning = dict(schema_name=args.schema_name, curiosity_k=args.curiosity_k)
         if args.sweep:
             results = run_sweep(schema, runner, out, n_theta=args.grid[0], n_kappa=args.grid[1],
                                 per_cell=args.per_cell, cells=args.cells, **common)
         else:
-            modes = ([] if args.no_schema else ["schema"]) + (["random"] if args.random else []) + \
-                (["flat"] if args.flat else [])
+            modes = ([] if args.no_schema else ["schema"]) + \
+                [m for m in ("greedy", "curiosity", "random", "flat") if getattr(args, m)]
             if not modes:
-                raise UsageError("--no-schema without --random or --flat runs nothing")
+                raise UsageError("--no-schema without --greedy, --curiosity, --random or --flat runs nothing")
             results = run_learning(schema, runner, out, experiments=args.experiments, trials=args.trials,
-                                   modes=modes, **common)
+                                   modes=modes, **common, **learning)
     sweep = None
     if args.against:
         if not (Path(args.against) / RESULTS_FILE).exists():
@@ -101,7 +111,7 @@ def run(args) -> int:
     if args.table:
         print(records_table(results))
     if sweep is not None:
-        for mode in ("schema", "random", "flat"):
+        for mode in LEARNING_MODES:
             if results.of(mode):
                 print(acceptance(results, sweep, mode))
     if results.of("schema"):

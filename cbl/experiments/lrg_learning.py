@@ -10,7 +10,13 @@ and ``pi_rmaj2(theta) <| pi_pmaj(kappa)``. Three ways to choose the reach, the s
   (:class:`cbl.learning.learner.SchemaLearner`, :mod:`cbl.learning.exploration`);
 - ``random``: the same learner choosing uniformly from g^{-1}(a') (no learning in the choice);
 - ``flat``: tabular SARSA(lambda) over the controller state bits and the sampled instantiations of
-  every class, in any order (:class:`cbl.learning.flat.FlatSarsaLearner`, section 6.1).
+  every class, in any order (:class:`cbl.learning.flat.FlatSarsaLearner`, section 6.1);
+- ``greedy`` and ``curiosity`` (chapter 8): the schema learner with the thesis's greedy choice
+  (Tables 6.1, 6.2) or with curiosity-based exploration (eq. 8.1, look-back ``curiosity_k``
+  trials). With a schema whose grasp class has several instantiations (S_lrg23: two or three
+  contacts) every learning trial also records the estimated success of the best policy
+  instantiation for each grasp (:meth:`cbl.learning.learner.SchemaLearner.best_by_key`), which
+  :mod:`cbl.experiments.exploration_figures` draws as Fig. 8.1, 8.3 and 8.4.
 
 And the floor: a sweep of the reach parameters over a grid, no learning (:func:`run_sweep`).
 
@@ -25,7 +31,6 @@ finish, so a killed run keeps what it measured. The figures are drawn from that 
 
 from __future__ import annotations
 
-import io
 import math
 import sys
 import time
@@ -39,6 +44,8 @@ from pydantic import BaseModel, ConfigDict
 
 from cbl.errors import UsageError
 from cbl.experiments.backend import Backend, InProcess
+from cbl.experiments.exploration_figures import draw_exploration, exploration_summary
+from cbl.experiments.figures import write_fig
 from cbl.experiments.lrg_process import Grade, RobotProcess, Runner
 from cbl.experiments.work import Trials, WorkItem
 from cbl.fileio import write_atomic
@@ -52,17 +59,23 @@ SCHEMA_VERSION = 1
 RESULTS_FILE = "lrg_learning.json"
 RECORDS_FILE = "lrg_records.json"
 REACH = "reach"
-Mode = Literal["schema", "random", "flat", "sweep"]
-MODES = ("schema", "random", "flat", "sweep")
+Mode = Literal["schema", "greedy", "curiosity", "random", "flat", "sweep"]
+MODES = ("schema", "greedy", "curiosity", "random", "flat", "sweep")
+LEARNING_MODES = MODES[:-1]
+# The schema learner's exploration in each of its modes (cbl.learning.exploration).
+EXPLORE_OF_MODE = {"schema": "optimistic", "greedy": "greedy", "curiosity": "curiosity", "random": "random"}
 
 
 class LrgRecord(BaseModel):
     """One trial of the experiment (or one cell trial of the sweep).
 
     Attributes:
-        mode: ``schema``, ``random``, ``flat`` or ``sweep``.
+        mode: one of :data:`MODES`.
         experiment, trial: which (both from 0).
         instantiation: the reach's template key; ``parameters`` its values (theta [rad], kappa).
+        grasp: the grasp's template key (None: no grasp ran).
+        estimates: after the trial, the estimated success of the best policy instantiation with
+            each grasp key, in the trial's context (schemas with several grasps; chapter 8).
         context: sigma_cent3 and sigma_maj3 [m] as the track left them (None: never read).
         initial_moment_residual_nm: the moment residual on the slide's first cycle [N m].
         final_force_residual, final_moment_residual_nm: at the slide's end.
@@ -82,6 +95,8 @@ class LrgRecord(BaseModel):
     trial: int
     instantiation: str | None = None
     parameters: dict[str, float] = {}
+    grasp: str | None = None
+    estimates: dict[str, float] = {}
     context: list[float] | None = None
     initial_moment_residual_nm: float | None = None
     final_force_residual: float | None = None
@@ -107,6 +122,8 @@ class LrgResults(BaseModel):
     trials: int
     contacts: int = 3
     grade: Literal["initial", "final"] = "initial"
+    schema_name: str | None = None   # None: the schema of ``contacts`` (S_lrg, S_lrg2)
+    curiosity_k: int = 3             # eq. 8.1's look-back [trials], for mode curiosity
     records: list[LrgRecord] = []
 
     def of(self, mode: str) -> list[LrgRecord]:
@@ -175,6 +192,7 @@ class LrgTrials(Trials):
         seed: the series' seed (the learners are seeded from it and their experiment).
         grade: what grades the grasp (:class:`RobotProcess`).
         say: print each trial's line on stderr as it ends (workers share the terminal).
+        curiosity_k: eq. 8.1's look-back [trials] for mode curiosity.
     """
 
     kind: ClassVar[str] = "lrg-learning"
@@ -185,6 +203,7 @@ class LrgTrials(Trials):
     seed: int
     grade: Grade = "initial"
     say: bool = False
+    curiosity_k: int = 3
 
     def setup(self) -> AbstractSchema:
         return AbstractSchema.model_validate_json(self.schema_json)
@@ -196,7 +215,7 @@ class LrgTrials(Trials):
         try:
             if p.mode == "sweep":
                 return [_sweep_trial(schema, process, p)]
-            return _experiment(schema, process, p, Path(self.out), self.seed, progress)
+            return _experiment(schema, process, p, Path(self.out), self.seed, progress, self.curiosity_k)
         finally:
             process.close()
 
@@ -205,17 +224,20 @@ class LrgTrials(Trials):
 
 
 def _results(out: Path, seed: int, experiments: int, trials: int, contacts: int, grade: str,
-             resume: bool) -> LrgResults:
+             resume: bool, schema_name: str | None = None, curiosity_k: int = 3) -> LrgResults:
     """The folder's results so far (with every learning experiment's own records merged), or
     new ones; a folder made with other settings is refused."""
     if not (out / RESULTS_FILE).exists():
-        return LrgResults(seed=seed, experiments=experiments, trials=trials, contacts=contacts, grade=grade)
+        return LrgResults(seed=seed, experiments=experiments, trials=trials, contacts=contacts, grade=grade,
+                          schema_name=schema_name, curiosity_k=curiosity_k)
     results = load_results(out)
     if not resume:
         raise UsageError(f"{out} holds results ({len(results.records)} trials): --resume continues them, "
                          f"or choose another --out")
-    stored = {"seed": results.seed, "contacts": results.contacts, "grade": results.grade}
-    asked = {"seed": seed, "contacts": contacts, "grade": grade}
+    stored = {"seed": results.seed, "contacts": results.contacts, "grade": results.grade,
+              "schema": results.schema_name, "curiosity look-back": results.curiosity_k}
+    asked = {"seed": seed, "contacts": contacts, "grade": grade, "schema": schema_name,
+             "curiosity look-back": curiosity_k}
     diff = [f"{k} {stored[k]} there, {asked[k]} here" for k in stored if stored[k] != asked[k]]
     if diff:
         raise UsageError(f"{out}: cannot resume: it was made with other settings ({'; '.join(diff)})")
@@ -262,7 +284,8 @@ def _run_items(trials: LrgTrials, items: list[WorkItem], results: LrgResults, ou
 def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, experiments: int,
                  trials: int, seed: int, modes: Sequence[str] = ("schema",), contacts: int = 3,
                  grade: Grade = "initial", resume: bool = False, backend: Backend | None = None,
-                 progress: Callable[[str], None] = _silent) -> LrgResults:
+                 progress: Callable[[str], None] = _silent, schema_name: str | None = None,
+                 curiosity_k: int = 3) -> LrgResults:
     """``experiments`` x ``trials`` of each mode, one work item per (mode, experiment), run by
     ``backend`` (default: in this process); each experiment's learner starts afresh (seeded
     from seed and the experiment), its experience and records in ``out/MODE/expK``.
@@ -273,7 +296,10 @@ def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out:
     """
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    results = _results(out, seed, experiments, trials, contacts, grade, resume)
+    bad = [m for m in modes if m not in LEARNING_MODES]
+    if bad:
+        raise UsageError(f"no learning mode {', '.join(bad)}; there are {', '.join(LEARNING_MODES)}")
+    results = _results(out, seed, experiments, trials, contacts, grade, resume, schema_name, curiosity_k)
     _save(out, results)   # the settings, before any trial: a run stopped early can be gathered
     counts: dict[tuple[str, int], int] = {}
     for r in results.records:
@@ -281,12 +307,13 @@ def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out:
     items = [WorkItem(f"{mode}-{e}", seed, LrgItem(mode, e, trials=trials)) for mode in modes
              for e in range(experiments) if counts.get((mode, e), 0) < trials]
     # each trial's line is printed where it runs (an experiment's trials end long before it does)
-    lrg = LrgTrials(schema.model_dump_json(), make_runner, str(out), seed, grade, say=progress is not _silent)
+    lrg = LrgTrials(schema.model_dump_json(), make_runner, str(out), seed, grade, say=progress is not _silent,
+                    curiosity_k=curiosity_k)
     return _run_items(lrg, items, results, out, backend, progress)
 
 
 def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: Path, seed: int,
-                progress: Callable[[str], None]) -> list[LrgRecord]:
+                progress: Callable[[str], None], curiosity_k: int = 3) -> list[LrgRecord]:
     """One learning experiment's trials in order, each recorded in ``out/MODE/expK`` as it ends."""
     folder = out / p.mode / f"exp{p.experiment}"
     folder.mkdir(parents=True, exist_ok=True)
@@ -303,7 +330,9 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
         write_atomic(path, kept.model_dump_json(indent=1) + "\n")
         progress(_line(r))
 
-    config = LearnerConfig(seed=seed, experiment=p.experiment, explore="optimistic" if p.mode == "schema" else "random")
+    config = LearnerConfig(seed=seed, experiment=p.experiment, explore=EXPLORE_OF_MODE[p.mode], curiosity_k=curiosity_k)
+    graded = next(iter(schema.graded))
+    several = len(schema.instantiations[graded]) > 1
     learner = SchemaLearner.resume(folder, schema, config) if (folder / "learner.json").exists() \
         else SchemaLearner(schema, config, folder)
     while len(learner.records) < p.trials:
@@ -312,9 +341,11 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
             continue
         reach = next((a for a in rec.actions if a.cls == REACH), None)
         grasp = next((a for a in rec.actions if a.cls in schema.graded), None)
+        context = None if rec.context is None else tuple(rec.context)
         keep(_measured(process, p.mode, p.experiment, rec.trial, instantiation=reach.key if reach else None,
-                       parameters=reach.parameters if reach else {}, context=rec.context,
-                       states=rec.states, grasped=rec.reached_absorbing,
+                       parameters=reach.parameters if reach else {}, grasp=grasp.key if grasp else None,
+                       estimates=learner.best_by_key(context, graded) if several else {},
+                       context=rec.context, states=rec.states, grasped=rec.reached_absorbing,
                        outcome=grasp.outcome if grasp else 0.0,
                        physics_fault=rec.physics_fault is not None, wall_s=rec.wall_s))
     return kept.records
@@ -407,8 +438,10 @@ def _line(r: LrgRecord) -> str:
     p = " ".join(f"{k} {v:.3f}" for k, v in r.parameters.items())
     imr = "-" if r.initial_moment_residual_nm is None else f"{r.initial_moment_residual_nm:.4g}"
     ang = "-" if r.angle_deg is None else f"{r.angle_deg:.1f}"
+    grasp = (f" grasp {r.grasp}; best estimated " + ", ".join(f"{k} {v:.2f}" for k, v in r.estimates.items())
+             if r.estimates else "")
     return (f"{r.mode} exp {r.experiment} trial {r.trial + 1}: {p} states {' '.join(r.states)} initial moment "
-            f"residual {imr} N m angle {ang} deg outcome {r.outcome:.3f}"
+            f"residual {imr} N m angle {ang} deg outcome {r.outcome:.3f}{grasp}"
             f"{' PHYSICS FAULT' if r.physics_fault else ''} ({r.wall_s:.0f} s)")
 
 
@@ -466,7 +499,7 @@ def draw_figures(results: LrgResults, out: Path, sweep: LrgResults | None = None
     import matplotlib.pyplot as plt
 
     written = []
-    modes = [m for m in ("schema", "random", "flat") if results.of(m)]
+    modes = [m for m in LEARNING_MODES if results.of(m)]
     if modes:
         trials = results.trials
         fig, ax = plt.subplots(figsize=(6, 3.6))
@@ -483,7 +516,7 @@ def draw_figures(results: LrgResults, out: Path, sweep: LrgResults | None = None
         ax.set_ylabel("median initial moment residual [N m]")
         ax.set_title("Fig. 7.3: initial moment residual by trial")
         ax.legend()
-        written.append(_write_fig(fig, out / "fig_7_3.png"))
+        written.append(write_fig(fig, out / "fig_7_3.png"))
         fig, ax = plt.subplots(figsize=(6, 3.6))
         for mode in modes:
             per = by_trial(results.of(mode), "angle_deg", trials)
@@ -495,7 +528,9 @@ def draw_figures(results: LrgResults, out: Path, sweep: LrgResults | None = None
         ax.set_ylabel(("contacts' plane" if results.contacts == 3 else "line r1-r23") + " to major axis [deg]")
         ax.set_title("Fig. 7.4: orientation by trial (mean, 1 sd)")
         ax.legend()
-        written.append(_write_fig(fig, out / "fig_7_4.png"))
+        written.append(write_fig(fig, out / "fig_7_4.png"))
+    if (fig8 := draw_exploration(results, out)) is not None:
+        written.append(fig8)
     rows = sweep_cells(results.of("sweep"))
     if rows:
         thetas = sorted({r["theta"] for r in rows})
@@ -511,19 +546,8 @@ def draw_figures(results: LrgResults, out: Path, sweep: LrgResults | None = None
         ax.set_xlabel("theta [rad]")
         ax.set_ylabel("kappa")
         ax.set_title("floor sweep (no learning)")
-        written.append(_write_fig(fig, out / "sweep.png"))
+        written.append(write_fig(fig, out / "sweep.png"))
     return written
-
-
-def _write_fig(fig, path: Path) -> Path:
-    import matplotlib.pyplot as plt  # matplotlib is imported where a figure is drawn: its import cost
-
-    buf = io.BytesIO()
-    fig.tight_layout()
-    fig.savefig(buf, format="png", dpi=110)
-    plt.close(fig)
-    write_atomic(path, buf.getvalue())
-    return path
 
 
 def trial_values(records: Sequence[LrgRecord], first: int, last: int,
@@ -542,7 +566,7 @@ def summary(results: LrgResults) -> str:
     """Text: per mode, the median initial moment residual of trials 1-3 and of the last ten trials,
     the grasps and faults, and per experiment its last ten trials; for the sweep, the best cell."""
     lines = []
-    for mode in ("schema", "random", "flat"):
+    for mode in LEARNING_MODES:
         rs = [r for r in results.of(mode) if not r.physics_fault]
         if not rs:
             continue
@@ -561,6 +585,8 @@ def summary(results: LrgResults) -> str:
             lines.append(f"  exp {e}: {len(mine)} trials, {sum(r.grasped for r in mine)} grasped; trials "
                          f"{late0 + 1}-{results.trials} median {med(late_e)} N m (n={len(late_e)}), "
                          f"median theta {med(theta_e)} rad")
+    if text := exploration_summary(results):
+        lines.append(text)
     if results.of("sweep"):
         cells = sweep_cells(results.of("sweep"))
         lines.append(f"sweep: {len(cells)} cells, {sum(c['trials'] for c in cells)} trials, "

@@ -30,6 +30,7 @@ With ``out_dir`` every trial is appended to ``out_dir/experience.jsonl`` as it e
 from __future__ import annotations
 
 import time
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Literal
 
@@ -154,19 +155,29 @@ class SchemaLearner:
         self.estimator = KnnEstimator(self.schema, self.config.knn, experiences(self.schema, self.records))
 
     def pstar(self, context: tuple[float, ...] | None, estimator: KnnEstimator | None = None,
-              optimistic: bool = False) -> PStar:
+              optimistic: bool = False, only: Mapping[str, str] | None = None) -> PStar:
         """Eq. 6.14 with B(s) the sample D of pi'(f(s)) and T_s(s, a) = (T'(f(s), g(a)), path + a),
-        over the estimator's P(success), or its optimistic estimate."""
+        over the estimator's P(success), or its optimistic estimate; with ``only`` (class ->
+        instantiation key), B(s) of each class named holds only that key's actions."""
         est = estimator if estimator is not None else self.estimator
         schema = self.schema
 
         def choices(state: UnderlyingState):
             cls = schema.abstract_action(state.abstract)
-            return self.samples.get(cls, ()) if cls else ()
+            d = self.samples.get(cls, ()) if cls else ()
+            return [a for a in d if a.key == only[cls]] if only and cls in only else d
 
         return PStar(lambda s, a: est.estimates(context, [(s, a)], optimistic)[0], choices, successor(schema),
                      lambda s: schema.is_absorbing(s.abstract),
                      p_many=lambda pairs: est.estimates(context, pairs, optimistic))
+
+    def best_by_key(self, context: tuple[float, ...] | None, cls: str) -> dict[str, float]:
+        """For each instantiation key of ``cls``: the largest P* from the start state over the
+        policy instantiations whose ``cls`` action has that key, i.e. the estimated success of the
+        best of them (chapter 8's Fig. 8.3 and 8.4: the best two- and three-finger grasps)."""
+        start = UnderlyingState(self.schema.start_state)
+        keys = dict.fromkeys(t.key for t in self.schema.instantiations[cls])
+        return {key: self.pstar(context, only={cls: key}).value_of_state(start) for key in keys}
 
     def greedy_action(self, state: UnderlyingState, context: tuple[float, ...] | None) -> tuple[Action | None, float]:
         """pi*(s, c) over D and its P*: what was learned, chosen without exploring."""
