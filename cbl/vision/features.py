@@ -112,11 +112,11 @@ def _frame(points: np.ndarray, view_dir: np.ndarray, image_axis=None) -> _Frame:
 
     An object stands when its outline rises at least as far as it reaches across the table: the
     points' vertical extent against the long side of the smallest rectangle around them seen
-    from above. The points' principal axis decided this before; a squat standing carton's
-    outline is two upright rims further apart than they are tall, with the top face's far edge
-    between them, so its principal axis lay down (measured: 6.3 x 6.3 x 10 cm and
-    13 x 13 x 17 cm cartons read as lying, eccentricity 0.67-0.94 against 1.58 and 1.30, while
-    their outlines' vertical extents were within 1.2 cm of their heights).
+    from above. The points' principal axis cannot tell: a squat standing carton's outline is two
+    upright rims further apart than they are tall, with the top face's far edge between them, so
+    its principal axis lies down (measured: judged by it, 6.3 x 6.3 x 10 cm and 13 x 13 x 17 cm
+    cartons read as lying, eccentricity 0.67-0.94 against 1.58 and 1.30, while their outlines'
+    vertical extents are within 1.2 cm of their heights).
 
     A lying object's major direction is that rectangle's long side (an outline's principal axis
     leans toward its densest edges), tilted by the points' height slope along it; across it are
@@ -191,8 +191,8 @@ def features3_contour(points_m: np.ndarray, view_dir, image_axis=None, eye_m=Non
     of the points instead, since those rims touch the object at its mid-depth (exact for a
     cylinder; a carton seen face-on comes out up to half its depth too near). A squat carton's
     outline also runs along its top face's far edge, so the extents span its depth: the middle
-    (measured on the 13 x 13 x 17 cm carton: 2.9 mm off its centre by the middle, 19.8 mm by
-    the median).
+    (measured on the 13 x 13 x 17 cm carton over four poses: a mean of 4.7 mm off its centre by
+    the middle, 19.8 mm by the median).
 
     Why the image axes for a standing object: a solid of revolution and the camera's centre
     are mirror-symmetric about the plane through the centre and the object's axis, so each

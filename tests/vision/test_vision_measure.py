@@ -14,7 +14,7 @@ CASES = [  # (object, table position [m], yaw [rad]); the roll stands, the box l
     ("towel_roll", (0.62, 0.12), 0.0),
     ("butter_cracker_box", (0.50, 0.00), 0.3),
     ("butter_cracker_box", (0.60, -0.10), -0.2),
-    ("plastic_ball", (0.55, 0.00), 0.0),   # read 1.42-1.63 and 13.5 mm off before the sphere test
+    ("plastic_ball", (0.55, 0.00), 0.0),   # 1.42-1.63 and 13.5 mm off without the sphere test
 ]
 
 
@@ -37,8 +37,8 @@ def test_a_squat_standing_carton_reads_standing_at_every_survey_pose(placed, kin
     """6.3 x 6.3 x 10 cm and 13 x 13 x 17 cm cartons, upright: the elevation within 10 degrees
     of vertical, the eccentricity within 25 % and the centroid within 12 mm, at each of the
     survey's four poses. Measured: elevation 90, eccentricity 1.21-1.49 against 1.58 and
-    1.16-1.27 against 1.30, centroid 2.1-10.3 mm; they read lying (elevation 0-24 degrees,
-    eccentricity 0.67-0.94) when the outline's principal axis decided standing."""
+    1.16-1.27 against 1.30, centroid 2.1-10.3 mm; judged standing by the outline's principal
+    axis they read lying (elevation 0-24 degrees, eccentricity 0.67-0.94)."""
     from cbl.vision.survey import POSES
 
     for x, y, yaw in POSES:
