@@ -97,14 +97,15 @@ class _Frame(NamedTuple):
         axes: rows, the major direction and two directions across it.
         rims: the object stands and its outline is mostly its two upright rims.
         squat: the object stands but its outline reaches further across than its rims rise.
-        footprint: unit direction of the long side of the smallest rectangle around the
-            points seen from above, and that side's length [m].
+        footprint: for a squat or lying object, the unit direction of the long side of the
+            smallest rectangle around the points seen from above and that side's length [m];
+            None for one standing on its rims (it is not needed there).
     """
 
     axes: np.ndarray
     rims: bool
     squat: bool
-    footprint: tuple[np.ndarray, float]
+    footprint: tuple[np.ndarray, float] | None
 
 
 def _frame(points: np.ndarray, view_dir: np.ndarray, image_axis=None) -> _Frame:
@@ -129,9 +130,15 @@ def _frame(points: np.ndarray, view_dir: np.ndarray, image_axis=None) -> _Frame:
     _, vecs = np.linalg.eigh(d.T @ d)
     a1 = vecs[:, -1]
     up = np.array([0.0, 0.0, 1.0])
-    h = _min_area_direction(d[:, :2])
-    standing = float(np.ptp(d[:, 2])) >= float(np.ptp(d[:, :2] @ h))
+    rise = float(np.ptp(d[:, 2]))
+    # No direction reaches further than the diagonal of the points' x-y box (Cauchy-Schwarz), so
+    # an outline rising that far stands without the rectangle: the search over 180 directions
+    # (about 6 ms) is left out of every frame of a standing roll.
+    h = None if rise >= math.hypot(*np.ptp(d[:, :2], axis=0)) else _min_area_direction(d[:, :2])
+    standing = h is None or rise >= float(np.ptp(d[:, :2] @ h))
     rims = standing and abs(a1[2]) >= math.sqrt(0.5)
+    if h is None and not rims:
+        h = _min_area_direction(d[:, :2])
     if rims and image_axis is not None:
         hint = np.asarray(image_axis, float)
         hint = hint / max(float(np.linalg.norm(hint)), 1e-12)
@@ -148,8 +155,8 @@ def _frame(points: np.ndarray, view_dir: np.ndarray, image_axis=None) -> _Frame:
         a1 /= np.linalg.norm(a1)
         e2 = np.cross(up, a1)
     e2 /= np.linalg.norm(e2)
-    return _Frame(np.array([a1, e2, np.cross(a1, e2)]), rims, standing and not rims,
-                  (np.array([h[0], h[1], 0.0]), float(np.ptp(d[:, :2] @ h))))
+    footprint = None if h is None else (np.array([h[0], h[1], 0.0]), float(np.ptp(d[:, :2] @ h)))
+    return _Frame(np.array([a1, e2, np.cross(a1, e2)]), rims, standing and not rims, footprint)
 
 
 def _up_or_forward(v: np.ndarray) -> np.ndarray:
