@@ -3,7 +3,8 @@
 Each subcommand lives in its own module under ``cbl.cli`` and exposes ``add_arguments(parser)``
 and ``run(args) -> int``. Modules are imported only when their subcommand is chosen, so that
 ``cbl check`` never pays for importing pybullet. Exit codes: 0 success, 1 the input has errors,
-2 bad usage or an internal error, 141 when the reader of the output went away (a closed pipe).
+2 bad usage or an internal error, 130 and 143 when interrupted (SIGINT, SIGTERM), 141 when the
+reader of the output went away (a closed pipe).
 """
 
 from __future__ import annotations
@@ -11,7 +12,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import signal
 import sys
+import threading
 import traceback
 
 from cbl.errors import CblError
@@ -34,6 +37,24 @@ SUBCOMMANDS: tuple[tuple[str, str, str], ...] = (
 )
 
 EXIT_OK, EXIT_ERRORS, EXIT_USAGE = 0, 1, 2
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the program is so that it ends as an interrupt does: ``finally``
+    blocks run (a sweep ends its worker processes, folders are unlocked) instead of the process
+    vanishing mid-write."""
+
+
+def _raise_terminated(signum, frame) -> None:
+    raise Terminated
+
+
+def _on_sigterm(handler):
+    """Install ``handler`` for SIGTERM and return the one it replaces (signals can only be
+    handled in the main thread: called from another, this changes nothing)."""
+    if handler is None or threading.current_thread() is not threading.main_thread():
+        return None
+    return signal.signal(signal.SIGTERM, handler)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -77,14 +98,16 @@ def main(argv: list[str] | None = None) -> int:
     if getattr(args, "_module", None) is None:
         parser.print_help(sys.stderr)
         return EXIT_USAGE
+    previous = _on_sigterm(_raise_terminated)
     try:
         return int(args._module.run(args))
     except CblError as exc:
         print(f"cbl {args.command}: error: {exc}", file=sys.stderr)
         return getattr(exc, "exit_code", EXIT_USAGE)
-    except KeyboardInterrupt:
-        print(f"cbl {args.command}: interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as exc:
+        terminated = isinstance(exc, Terminated)
+        print(f"cbl {args.command}: {'terminated' if terminated else 'interrupted'}", file=sys.stderr)
+        return 128 + (signal.SIGTERM if terminated else signal.SIGINT)
     except BrokenPipeError:
         # The reader went away (`cbl check --dump tokens BIG | head`): not an error of cbl's. Point
         # stdout at /dev/null so that the interpreter's final flush does not fail again, and exit
@@ -97,6 +120,8 @@ def main(argv: list[str] | None = None) -> int:
         if os.environ.get("CBL_DEBUG"):
             traceback.print_exc(file=sys.stderr)
         return EXIT_USAGE
+    finally:
+        _on_sigterm(previous)
 
 
 if __name__ == "__main__":

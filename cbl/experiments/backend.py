@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import threading
+import time
 from abc import ABC, abstractmethod
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -55,10 +57,31 @@ class InProcess(Backend):
         return "in this process"
 
 
+def _exit_with_parent(parent: int) -> None:
+    """A pool worker's initializer: end the worker once the process that started it is gone.
+
+    A parent killed outright (SIGKILL, out of memory) runs no clean-up, and a worker left behind
+    would go on simulating for nobody. When its parent dies, a process is re-parented, so its
+    parent id changes; a daemon thread looks once a second.
+    """
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="cbl-parent-watch", daemon=True).start()
+
+
 class ProcessPool(Backend):
     """A pool of ``workers`` local processes. They are started with ``spawn``, never forked,
     so that no PyBullet client, Pinocchio model or thread of this process is copied into them;
-    each builds its own state (:meth:`Trials.setup`) on its first item and keeps it."""
+    each builds its own state (:meth:`Trials.setup`) on its first item and keeps it.
+
+    A sweep that ends early (an item failed, the user interrupted it, the caller stopped reading)
+    terminates the workers that are still running an item: their results would not be recorded,
+    and a learning experiment can run for many minutes. A worker whose parent is killed outright
+    ends within a second (:func:`_exit_with_parent`).
+    """
 
     def __init__(self, workers: int):
         if workers < 1:
@@ -68,9 +91,12 @@ class ProcessPool(Backend):
     def map(self, trials, items):
         if not items:
             return
+        others = set(multiprocessing.active_children())
         pool = ProcessPoolExecutor(max_workers=min(self.workers, len(items)),
-                                   mp_context=multiprocessing.get_context("spawn"))
+                                   mp_context=multiprocessing.get_context("spawn"),
+                                   initializer=_exit_with_parent, initargs=(os.getpid(),))
         futures = {pool.submit(run_here, trials, item): (k, item) for k, item in enumerate(items)}
+        finished = False
         try:
             pending = set(futures)
             while pending:
@@ -83,10 +109,13 @@ class ProcessPool(Backend):
                         raise TrialFailed(futures[f][1].id, "WorkerDied", "a worker process ended abruptly "
                                           "(killed, out of memory or crashed) while it ran", "a worker process") from None
                     yield futures[f][1], result
+            finished = True
         finally:
-            # After a failure or an interrupt, drop what has not started; what is running is
-            # abandoned (its result would not be recorded).
-            pool.shutdown(wait=False, cancel_futures=True)
+            # After a failure or an interrupt, drop what has not started and end what is running
+            pool.shutdown(wait=finished, cancel_futures=True)
+            if not finished:
+                for worker in set(multiprocessing.active_children()) - others:
+                    worker.terminate()
 
     def describe(self) -> str:
         return f"{self.workers} local worker processes"

@@ -74,12 +74,31 @@ def expected(item: WorkItem, scale: float = 1.0) -> list[float]:
     return [float(v) * scale for v in np.random.default_rng(item.seed).normal(size=item.params.n)]
 
 
-if __name__ == "__main__":  # a sweep to kill: python runner_helpers.py OUT WORKERS [--resume]
-    from runner_helpers import Draws as SweepDraws, items as sweep_items  # not __main__'s: workers import it
+def add_arguments(p) -> None:
+    """The synthetic sweep as a ``cbl`` subcommand, so that tests can run it through
+    :func:`cbl.cli.main.main` (its signal handling and exit codes)."""
+    p.add_argument("out")
+    p.add_argument("workers", type=int)
+    p.add_argument("--resume", action="store_true")
+    p.add_argument("--sleep", type=float, default=0.4, help="seconds each item takes")
+
+
+def run(args) -> int:
+    """Run 12 items (``count`` 12) into ``args.out``."""
+    # this module's own classes, not __main__'s: workers import them by this name
+    from runner_helpers import Draws as SweepDraws, items as sweep_items
 
     from cbl.experiments.progress import LineProgress
     from cbl.experiments.runner import backend_for, run_sweep
 
-    out, workers = Path(sys.argv[1]), int(sys.argv[2])
-    run_sweep(SweepDraws(), sweep_items(12, sleep_s=0.4), backend=backend_for(workers), out=out,
-              parameters={"count": 12}, resume="--resume" in sys.argv, progress=LineProgress(sys.stdout))
+    run_sweep(SweepDraws(), sweep_items(12, sleep_s=args.sleep), backend=backend_for(args.workers),
+              out=Path(args.out), parameters={"count": 12}, resume=args.resume, progress=LineProgress(sys.stdout))
+    return 0
+
+
+if __name__ == "__main__":  # a sweep to kill: python runner_helpers.py OUT WORKERS [--resume] [--sleep S]
+    import argparse
+
+    parser = argparse.ArgumentParser()
+    add_arguments(parser)
+    raise SystemExit(run(parser.parse_args()))

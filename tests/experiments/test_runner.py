@@ -116,6 +116,104 @@ def test_killed_sweep_keeps_finished_items_and_resume_matches_uninterrupted(tmp_
     assert _comparable(final) == _comparable(uninterrupted)
 
 
+def _children(pid: int) -> set[int]:
+    """The processes whose parent is ``pid`` (Linux's /proc)."""
+    found = set()
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:  # ended while we looked
+            continue
+        if int(fields[1]) == pid:
+            found.add(int(stat.parent.name))
+    return found
+
+
+def _alive(pids: set[int]) -> set[int]:
+    """Those of ``pids`` that still run (a zombie has ended)."""
+    alive = set()
+    for pid in pids:
+        try:
+            state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            continue
+        if state != "Z":
+            alive.add(pid)
+    return alive
+
+
+def _start_slow_sweep(out: Path, via_cli: bool) -> tuple[subprocess.Popen, set[int]]:
+    """Start a 2-worker sweep whose items take 60 s and return it with its two workers' pids."""
+    if via_cli:  # through cbl's entry point, with the synthetic sweep as its subcommand
+        code = ("import sys; sys.path.insert(0, sys.argv[1]); import cbl.cli.main as m; "
+                "m.SUBCOMMANDS += (('draws', 'runner_helpers', 'a synthetic sweep'),); "
+                "raise SystemExit(m.main(['draws', *sys.argv[2:]]))")
+        command = [sys.executable, "-c", code, str(HERE), str(out), "2", "--sleep", "60"]
+    else:
+        command = [sys.executable, str(HERE / "runner_helpers.py"), str(out), "2", "--sleep", "60"]
+    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    deadline = time.monotonic() + 60
+    while len(workers := _children(proc.pid)) < 2:
+        assert proc.poll() is None, proc.stderr.read()
+        assert time.monotonic() < deadline, "the sweep's two workers did not start"
+        time.sleep(0.1)
+    time.sleep(1.0)  # let them take their items
+    return proc, workers
+
+
+def _wait_gone(pids: set[int], seconds: float) -> set[int]:
+    deadline = time.monotonic() + seconds
+    while _alive(pids) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return _alive(pids)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads worker processes from /proc")
+def test_sigterm_ends_a_sweep_and_its_workers(tmp_path):
+    """SIGTERM to the cbl process alone (not its group) ends it as an interrupt: exit 143,
+    "terminated", and the workers running 60-second items end with it."""
+    proc, workers = _start_slow_sweep(tmp_path / "out", via_cli=True)
+    try:
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=30)
+        assert proc.returncode == 143, err
+        assert "draws: terminated" in err
+        assert _wait_gone(workers, 10) == set()
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads worker processes from /proc")
+def test_workers_end_when_their_parent_is_killed(tmp_path):
+    """A sweep killed outright (SIGKILL to its process alone) runs no clean-up; its workers notice
+    that their parent is gone and end within seconds instead of finishing 60-second items."""
+    proc, workers = _start_slow_sweep(tmp_path / "out", via_cli=False)
+    try:
+        proc.kill()
+        proc.wait(10)
+        assert _wait_gone(workers, 10) == set()
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+
+
+def test_a_sweep_stopped_early_ends_its_running_workers():
+    """A caller that stops reading the results (or fails on one) leaves no worker running."""
+    work = items(1) + [WorkItem(f"slow{k}", k, Draw(1, sleep_s=60.0)) for k in range(2)]
+    results = ProcessPool(2).map(Draws(), work)
+    first, _ = next(results)
+    assert first.id == "0000"
+    running = multiprocessing.active_children()
+    assert running
+    results.close()
+    deadline = time.monotonic() + 10
+    while any(p.is_alive() for p in running) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(p.is_alive() for p in running)
+
+
 def test_resume_with_other_parameters_is_refused(tmp_path):
     """A resume against a folder made with other parameters names them and runs nothing."""
     run_sweep(Draws(), items(3), out=tmp_path, parameters={"count": 3, "seed": 7})
