@@ -17,6 +17,7 @@ from cbl.errors import UsageError
 from cbl.experiments.lrg_learning import (LEARNING_MODES, RESULTS_FILE, acceptance, draw_figures, gather,
                                           learning_curve, records_table, run_learning, run_sweep, summary)
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
+from cbl.experiments.exploration_acceptance import Evaluation, evaluation_from_sweep, exploration_acceptance
 from cbl.experiments.lrg_process import SimRunner
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
 
@@ -62,7 +63,39 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--table", action="store_true", help="also print every trial as a Markdown table row")
     p.add_argument("--against", metavar="SWEEP_DIR",
                    help="also judge the learners' trials against the best cell of this sweep's folder (section 7.3)")
+    p.add_argument("--evaluate", action="append", default=[], metavar="GRASP=SWEEP_DIR",
+                   help="a separate evaluation of one grasp's best instantiation for chapter 8's acceptance: "
+                        "the best cell of a sweep of that grasp, e.g. close_slide2=experiments/lrg_learning/"
+                        "sweep2_seed0 (repeat for each grasp)")
     add_sweep_arguments(p)
+
+
+def _evaluation_folders(given: list[str]) -> list[tuple[str, Path]]:
+    """``--evaluate GRASP=SWEEP_DIR`` values as (grasp, folder), checked before anything runs."""
+    out = []
+    for text in given:
+        grasp, sep, folder = text.partition("=")
+        if not sep or not grasp or not folder:
+            raise UsageError(f"--evaluate {text}: expected GRASP=SWEEP_DIR")
+        if not (Path(folder) / RESULTS_FILE).exists():
+            raise UsageError(f"--evaluate {text}: no {RESULTS_FILE} in {folder}")
+        out.append((grasp, Path(folder)))
+    return out
+
+
+def _evaluations(folders: list[tuple[str, Path]], results) -> dict[str, Evaluation]:
+    """The separate evaluations, each of a grasp the run's records estimate."""
+    keys = {k for r in results.records for k in r.estimates}
+    out: dict[str, Evaluation] = {}
+    for grasp, folder in folders:
+        if grasp not in keys:
+            raise UsageError(f"--evaluate {grasp}={folder}: the run estimates no grasp {grasp!r}"
+                             + (f"; it has {', '.join(sorted(keys))}" if keys else " (it has no grasp estimates)"))
+        ev = evaluation_from_sweep(grasp, gather(folder), str(folder))
+        if ev is None:
+            raise UsageError(f"--evaluate {grasp}={folder}: no sweep trial without a physics fault there")
+        out[grasp] = ev
+    return out
 
 
 def _say(line: str) -> None:
@@ -71,6 +104,7 @@ def _say(line: str) -> None:
 
 def run(args) -> int:
     out = Path(args.out) if args.out else Path("runs") / "lrg_learning"
+    evaluate = _evaluation_folders(args.evaluate)
     if args.redraw:
         if not (out / RESULTS_FILE).exists():
             raise UsageError(f"{out}: no {RESULTS_FILE} to draw from")
@@ -114,6 +148,8 @@ def run(args) -> int:
         for mode in LEARNING_MODES:
             if results.of(mode):
                 print(acceptance(results, sweep, mode))
+    if text := exploration_acceptance(results, _evaluations(evaluate, results)):
+        print(text)
     if results.of("schema"):
         print(learning_curve(results))
     print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")

@@ -77,3 +77,27 @@ def test_a_resume_with_another_curiosity_look_back_is_refused(run):
     with pytest.raises(UsageError, match="curiosity look-back 2 there, 3 here"):
         run_learning(schema, BothRunner, out, experiments=2, trials=8, seed=1, modes=("curiosity",),
                      schema_name="S_lrg23", curiosity_k=3, resume=True)
+
+
+def test_redraw_judges_the_run_against_separate_evaluations(run, tmp_path, capsys):
+    """``--evaluate GRASP=SWEEP_DIR`` reads each grasp's best sweep cell and prints chapter 8's
+    acceptance; a grasp the run does not estimate is a usage error naming those it does."""
+    from cbl.cli.main import main
+    from cbl.experiments.lrg_learning import RESULTS_FILE, LrgRecord, LrgResults
+
+    out, _, _ = run
+    sweeps = {}
+    for key, theta in (("close_slide2", 1.5), ("close_slide", 0.2)):
+        sweeps[key] = tmp_path / key
+        sweeps[key].mkdir()
+        records = [LrgRecord(mode="sweep", experiment=c, trial=0, parameters={"theta": t, "kappa": 0.5},
+                             outcome=o) for c, (t, o) in enumerate(((theta, 0.7), (0.8, 0.2)))]
+        (sweeps[key] / RESULTS_FILE).write_text(LrgResults(seed=0, experiments=2, trials=1, records=records)
+                                                .model_dump_json())
+    args = ["experiment", "lrg-learning", "--redraw", "--out", str(out)]
+    assert main(args + [f"--evaluate={k}={d}" for k, d in sweeps.items()]) == 0
+    text = capsys.readouterr().out
+    assert "greedy (2 experiments): settles on one grasp" in text
+    assert f"separate evaluation of close_slide2: 0.700 (theta 1.500, kappa 0.500; 1 trial, {sweeps['close_slide2']})" in text
+    assert main(args + [f"--evaluate=close_slide4={sweeps['close_slide']}"]) == 2
+    assert "the run estimates no grasp 'close_slide4'; it has close_slide, close_slide2" in capsys.readouterr().err
