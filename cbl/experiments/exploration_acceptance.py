@@ -10,9 +10,10 @@
   curiosity ends with estimates of both grasps near their separate evaluations.
 
 A separate evaluation (:class:`Evaluation`) is a sweep of one grasp's reach parameters
-(``cbl experiment lrg-learning --sweep``): its cell with the highest mean outcome. With one or
-three trials a cell, the highest of many cell means is biased upward; the text says how many
-trials the cell has.
+(``cbl experiment lrg-learning --sweep``): its cell with the highest mean success, a trial's
+success being what P* estimates, its graded outcome if the grasp held and 0 if it did not. With
+one or three trials a cell, the highest of many cell means is biased upward; the text says how
+many trials the cell has.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ class Evaluation:
     Attributes:
         grasp: the grasp key (``close_slide2``).
         parameters: the reach parameters of the best cell.
-        success: its mean outcome.
+        success: its mean success (:func:`trial_success`).
         trials: the trials that mean is over.
         source: the sweep folder it comes from.
     """
@@ -48,8 +49,16 @@ class Evaluation:
     source: str
 
 
+def trial_success(r) -> float:
+    """What P* estimates of a trial: its recorded success, or (records without one) the graded
+    outcome when the grasp held and 0 when it did not."""
+    if r.success is not None:
+        return r.success
+    return r.outcome if r.grasped else 0.0
+
+
 def evaluation_from_sweep(grasp: str, sweep, source: str) -> Evaluation | None:
-    """The sweep's cell with the highest mean outcome over its trials without a physics fault
+    """The sweep's cell with the highest mean success over its trials without a physics fault
     (ties: more trials), or None when the sweep has no such trial."""
     cells: dict[tuple, list[float]] = defaultdict(list)
     params: dict[tuple, dict[str, float]] = {}
@@ -57,7 +66,7 @@ def evaluation_from_sweep(grasp: str, sweep, source: str) -> Evaluation | None:
         if r.physics_fault:
             continue
         key = tuple(sorted(r.parameters.items()))
-        cells[key].append(r.outcome)
+        cells[key].append(trial_success(r))
         params[key] = dict(r.parameters)
     if not cells:
         return None

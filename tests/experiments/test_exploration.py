@@ -91,7 +91,7 @@ def test_redraw_judges_the_run_against_separate_evaluations(run, tmp_path, capsy
         sweeps[key] = tmp_path / key
         sweeps[key].mkdir()
         records = [LrgRecord(mode="sweep", experiment=c, trial=0, parameters={"theta": t, "kappa": 0.5},
-                             outcome=o) for c, (t, o) in enumerate(((theta, 0.7), (0.8, 0.2)))]
+                             outcome=o, grasped=True) for c, (t, o) in enumerate(((theta, 0.7), (0.8, 0.2)))]
         (sweeps[key] / RESULTS_FILE).write_text(LrgResults(seed=0, experiments=2, trials=1, records=records)
                                                 .model_dump_json())
     args = ["experiment", "lrg-learning", "--redraw", "--out", str(out)]

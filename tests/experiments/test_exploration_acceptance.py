@@ -61,11 +61,13 @@ def test_curiosity_behind_random_does_not_meet_it():
 
 
 def test_the_separate_evaluation_is_the_sweeps_best_cell_without_faults():
-    def cell(theta, outcome, fault=False):
+    """Faults are left out, and a grasp that did not hold succeeds 0 whatever its residual."""
+    def cell(theta, outcome, fault=False, grasped=True):
         return LrgRecord(mode="sweep", experiment=0, trial=0, parameters={"theta": theta, "kappa": 0.5},
-                         outcome=outcome, physics_fault=fault)
+                         outcome=outcome, grasped=grasped, physics_fault=fault)
     sweep = LrgResults(seed=0, experiments=1, trials=1, records=[
-        cell(0.0, 0.4), cell(0.0, 0.6), cell(1.0, 0.9, fault=True), cell(1.0, 0.3), cell(1.5, 0.45)])
+        cell(0.0, 0.4), cell(0.0, 0.6), cell(1.0, 0.9, fault=True), cell(1.0, 0.3), cell(1.5, 0.45),
+        cell(0.5, 0.95, grasped=False)])
     ev = evaluation_from_sweep(TWO, sweep, "here")
     assert (ev.parameters["theta"], ev.success, ev.trials) == (0.0, 0.5, 2)
     assert evaluation_from_sweep(TWO, LrgResults(seed=0, experiments=1, trials=1), "here") is None
