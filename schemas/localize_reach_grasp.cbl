@@ -145,3 +145,40 @@ schema S_lrght {
     transport <- lift: phi_p|tau_p(right)^sigma_p(right)([0.45, -0.25, h]) <| pi_gf|(r1, r2, r3)
         until converged timeout 10 with h in [1.1, 1.3]
 }
+
+# S_lrght2 (section 7.4.2): S_lrght with two contacts, r1 against r23, as the thesis ran it on the
+# cracker box ("two-fingered reaches and grasps"), with the elevation of the major axis in the
+# context so that what is learned of the box lying is kept apart from the box standing (a
+# difference of 0.35 rad, 20 deg, counts as 1). The hold and the lift are the templates
+# cbl/experiments/programs/lrg_hold2.cbl and lrg_lift2.cbl; the runner binds lift_from to where
+# the contacts' centroid is when the lift starts.
+objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))
+const lift_from = [0.53, -0.07, 0.79]
+const up = [0.0, 0.0, 1.0]
+# The transport of eq. 5.9 with the contacts' centroid as its one reference (eq. 7.18).
+def pi_carry|G(x) = phi_p|tau_p({G})^sigma_p({G})(x) <| pi_gf|G
+
+schema S_lrght2 {
+    classes track, reach, grasp, hold, transport  # R_lrg in bit order (eq. 7.21)
+    policy 00000 -> track, 00001 -> reach, 00011 -> grasp, 00111 -> hold, 01111 -> transport
+    absorbing 11111
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
+    context major = sigma_maj3(cam_l, cam_r) scale 0.05
+    context elevation = sigma_phi(cam_l, cam_r) scale 0.35
+    graded grasp 0.002
+    track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
+    reach <- rmaj2_pmaj: pi_rmaj2|(r1, r23)(theta)
+        <| pi_pmaj|({r1, r23})(kappa)
+        <| pi_open|right_hand
+        until converged timeout 10 with theta in [0, pi / 2], kappa in [0, 1]
+    grasp <- close_slide2:
+        pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r1)),
+        sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r2)),
+        sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
+        <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+        until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
+    hold <- squeeze2: pi_gf|(r1, r23) until held timeout 5
+    transport <- lift2: pi_carry|(r1, r23)(lift_from + 0.015 * up) until converged timeout 3
+        then pi_carry|(r1, r23)(lift_from + h * up) until converged while held timeout 6
+        then pi_carry|(r1, r23)(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
+}

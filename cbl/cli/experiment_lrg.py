@@ -19,6 +19,7 @@ from cbl.experiments.lrg_learning import (LEARNING_MODES, RESULTS_FILE, acceptan
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.experiments.exploration_acceptance import Evaluation, evaluation_from_sweep, exploration_acceptance
 from cbl.experiments.lrg_process import SimRunner
+from cbl.experiments.presentation import parse_schedule
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
 
 SCHEMA_FILE = "schemas/localize_reach_grasp.cbl"
@@ -42,6 +43,10 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--schema-name", metavar="NAME",
                    help="learn this schema of --schema instead of the one --contacts names, e.g. S_lrg23 "
                         "(two- or three-contact reaches and grasps, chapter 8)")
+    p.add_argument("--present", default="towel_roll:standing", metavar="OBJECT[:POSE],...",
+                   help="what trial t shows, entry t mod n, at the same jittered place: library objects "
+                        "standing or lying (default towel_roll:standing; section 7.4.2: "
+                        "butter_cracker_box:lying,butter_cracker_box:standing)")
     p.add_argument("--grade", default="initial", choices=("initial", "final"),
                    help="the grasp's moment residual the learner is graded by: where the close left the "
                         "contacts (default) or at the slide's end")
@@ -121,9 +126,10 @@ def run(args) -> int:
             schema = load_schema(args.schema, args.schema_name or SCHEMA_OF_CONTACTS[args.contacts])
         except SchemaSourceError as exc:
             raise UsageError(str(exc)) from None
-        runner = functools.partial(SimRunner, seed=args.seed)
+        schedule = parse_schedule(args.present)
+        runner = functools.partial(SimRunner, seed=args.seed, schedule=schedule)
         common = dict(seed=args.seed, contacts=args.contacts, grade=args.grade, resume=args.resume,
-                      backend=sweep_backend(args), progress=_say)
+                      backend=sweep_backend(args), progress=_say, present=",".join(map(str, schedule)))
         learning = dict(schema_name=args.schema_name, curiosity_k=args.curiosity_k)
         if args.sweep:
             results = run_sweep(schema, runner, out, n_theta=args.grid[0], n_kappa=args.grid[1],

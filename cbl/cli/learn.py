@@ -18,7 +18,8 @@ import sys
 from pathlib import Path
 
 from cbl.errors import UsageError
-from cbl.experiments.lrg_process import RobotProcess, SimRunner, roll_position
+from cbl.experiments.lrg_process import RobotProcess, SimRunner
+from cbl.experiments.presentation import jittered
 from cbl.learning.errors import LearningError
 from cbl.learning.experience import EXPERIENCE_FILE
 from cbl.learning.from_cbl import SchemaSourceError, load_schema, load_schemas
@@ -63,7 +64,7 @@ def run(args) -> int:
     out = Path(args.out)
     schema = _schema(args)
     centre = _centre(args.scene)
-    position = (lambda seed, e, t: roll_position(seed, e, t, centre)) if centre else roll_position
+    position = (lambda seed, e, t: jittered(seed, e, t, centre)) if centre else jittered
     process = RobotProcess(schema, SimRunner(seed=args.seed, position=position))
     config = LearnerConfig(seed=args.seed, experiment=args.experiment, explore=args.explore)
     started = (out / RUN_FILE).exists()

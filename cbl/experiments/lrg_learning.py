@@ -1,6 +1,6 @@
 """Experiment 7.3: learning localize-reach-grasp on the towel roll (thesis section 7.3, Fig. 7.3, 7.4).
 
-The roll stands at about the same place (:func:`cbl.experiments.lrg_process.roll_position`,
+The roll stands at about the same place (:func:`cbl.experiments.presentation.jittered`,
 jittered up to 2 cm), vision only, the right hand's three contacts; the reach instantiations are
 ``pi_rmaj3(theta) <| pi_pmaj(kappa)``, theta in [0, pi/2], kappa in [0, 1] (S_lrg of
 ``schemas/localize_reach_grasp.cbl``); with ``contacts`` 2 the schema is S_lrg2, r1 against r23
@@ -84,7 +84,11 @@ class LrgRecord(BaseModel):
         grasped: the grasp's class bit set (its objective held).
         outcome: the grasp's outcome (1 / (1 + e / e0)); 0 when no grasp ran.
         physics_fault: the trial ended in a physics fault (kept out of experience).
-        roll_xy_m: where the roll stood; wall_s: the trial's wall time [s].
+        roll_xy_m: where the object stood; shown: what it was (``OBJECT:POSE``,
+            :mod:`cbl.experiments.presentation`; None: the towel roll standing, not written down).
+        success: the product of the trial's action outcomes, what P* estimates (eq. 6.8-6.14):
+            the grasp's graded outcome when every later action succeeded, 0 when one failed.
+        wall_s: the trial's wall time [s].
         steps: ``name status`` of every step that ran, in order.
     """
 
@@ -107,6 +111,8 @@ class LrgRecord(BaseModel):
     outcome: float = 0.0
     physics_fault: bool = False
     roll_xy_m: tuple[float, float] | None = None
+    shown: str | None = None
+    success: float | None = None
     wall_s: float = 0.0
     steps: list[str] = []
 
@@ -124,6 +130,7 @@ class LrgResults(BaseModel):
     grade: Literal["initial", "final"] = "initial"
     schema_name: str | None = None   # None: the schema of ``contacts`` (S_lrg, S_lrg2)
     curiosity_k: int = 3             # eq. 8.1's look-back [trials], for mode curiosity
+    present: str = "towel_roll:standing"  # what trial t shows: entry t mod n (cbl.experiments.presentation)
     records: list[LrgRecord] = []
 
     def of(self, mode: str) -> list[LrgRecord]:
@@ -137,6 +144,7 @@ def _measured(process: RobotProcess, mode: str, experiment: int, trial: int, **f
                      final_force_residual=m.final_force_residual if m else None,
                      final_moment_residual_nm=m.final_moment_residual_nm if m else None,
                      angle_deg=m.angle_deg if m else None, roll_xy_m=m.roll_xy_m if m else None,
+                     shown=m.shown if m else None,
                      steps=[f"{s['name']} {s['status']}" for s in m.steps] if m else [], **fields)
 
 
@@ -224,20 +232,22 @@ class LrgTrials(Trials):
 
 
 def _results(out: Path, seed: int, experiments: int, trials: int, contacts: int, grade: str,
-             resume: bool, schema_name: str | None = None, curiosity_k: int = 3) -> LrgResults:
+             resume: bool, schema_name: str | None = None, curiosity_k: int = 3,
+             present: str = "towel_roll:standing") -> LrgResults:
     """The folder's results so far (with every learning experiment's own records merged), or
     new ones; a folder made with other settings is refused."""
     if not (out / RESULTS_FILE).exists():
         return LrgResults(seed=seed, experiments=experiments, trials=trials, contacts=contacts, grade=grade,
-                          schema_name=schema_name, curiosity_k=curiosity_k)
+                          schema_name=schema_name, curiosity_k=curiosity_k, present=present)
     results = load_results(out)
     if not resume:
         raise UsageError(f"{out} holds results ({len(results.records)} trials): --resume continues them, "
                          f"or choose another --out")
     stored = {"seed": results.seed, "contacts": results.contacts, "grade": results.grade,
-              "schema": results.schema_name, "curiosity look-back": results.curiosity_k}
+              "schema": results.schema_name, "curiosity look-back": results.curiosity_k,
+              "presentation": results.present}
     asked = {"seed": seed, "contacts": contacts, "grade": grade, "schema": schema_name,
-             "curiosity look-back": curiosity_k}
+             "curiosity look-back": curiosity_k, "presentation": present}
     diff = [f"{k} {stored[k]} there, {asked[k]} here" for k in stored if stored[k] != asked[k]]
     if diff:
         raise UsageError(f"{out}: cannot resume: it was made with other settings ({'; '.join(diff)})")
@@ -285,7 +295,7 @@ def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out:
                  trials: int, seed: int, modes: Sequence[str] = ("schema",), contacts: int = 3,
                  grade: Grade = "initial", resume: bool = False, backend: Backend | None = None,
                  progress: Callable[[str], None] = _silent, schema_name: str | None = None,
-                 curiosity_k: int = 3) -> LrgResults:
+                 curiosity_k: int = 3, present: str = "towel_roll:standing") -> LrgResults:
     """``experiments`` x ``trials`` of each mode, one work item per (mode, experiment), run by
     ``backend`` (default: in this process); each experiment's learner starts afresh (seeded
     from seed and the experiment), its experience and records in ``out/MODE/expK``.
@@ -299,7 +309,7 @@ def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out:
     bad = [m for m in modes if m not in LEARNING_MODES]
     if bad:
         raise UsageError(f"no learning mode {', '.join(bad)}; there are {', '.join(LEARNING_MODES)}")
-    results = _results(out, seed, experiments, trials, contacts, grade, resume, schema_name, curiosity_k)
+    results = _results(out, seed, experiments, trials, contacts, grade, resume, schema_name, curiosity_k, present)
     _save(out, results)   # the settings, before any trial: a run stopped early can be gathered
     counts: dict[tuple[str, int], int] = {}
     for r in results.records:
@@ -345,8 +355,11 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
         keep(_measured(process, p.mode, p.experiment, rec.trial, instantiation=reach.key if reach else None,
                        parameters=reach.parameters if reach else {}, grasp=grasp.key if grasp else None,
                        estimates=learner.best_by_key(context, graded) if several else {},
-                       context=rec.context, states=rec.states, grasped=rec.reached_absorbing,
+                       context=rec.context, states=rec.states,
+                       grasped=bool(int(rec.states[-1], 2) >> schema.classes.index(graded) & 1) and rec.physics_fault is None,
                        outcome=grasp.outcome if grasp else 0.0,
+                       success=None if rec.physics_fault is not None else
+                       float(np.prod([a.outcome for a in rec.actions])) if rec.reached_absorbing else 0.0,
                        physics_fault=rec.physics_fault is not None, wall_s=rec.wall_s))
     return kept.records
 
@@ -389,7 +402,7 @@ def sweep_grid(schema: AbstractSchema, n_theta: int, n_kappa: int) -> list[tuple
 def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, n_theta: int, n_kappa: int,
               per_cell: int, seed: int, cells: Sequence[int] | None = None, contacts: int = 3,
               grade: Grade = "initial", resume: bool = False, backend: Backend | None = None,
-              progress: Callable[[str], None] = _silent) -> LrgResults:
+              progress: Callable[[str], None] = _silent, present: str = "towel_roll:standing") -> LrgResults:
     """The floor: every grid cell's reach (or only the cells numbered in ``cells``, theta-major
     from 0, in that order), then the grasp, ``per_cell`` times; no learning. A cell trial is
     "experiment" cell index, "trial" its repeat; the roll's jitter is seeded from them. Each
@@ -397,7 +410,7 @@ def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Pa
     second one, so a stopped sweep has covered the grid as evenly as it could."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    results = _results(out, seed, n_theta * n_kappa, per_cell, contacts, grade, resume)
+    results = _results(out, seed, n_theta * n_kappa, per_cell, contacts, grade, resume, present=present)
     _save(out, results)
     done = {(r.mode, r.experiment, r.trial) for r in results.records}
     grid = sweep_grid(schema, n_theta, n_kappa)
@@ -418,7 +431,9 @@ def _sweep_trial(schema: AbstractSchema, process: RobotProcess, p: LrgItem) -> L
     states = [schema.bits(state)]
     res = None
     for cls, template in chain:
-        values = (p.theta, p.kappa) if template.key == reach.key else ()
+        # the reach at the cell; any other action's parameters at their ranges' middles
+        values = (p.theta, p.kappa) if template.key == reach.key else \
+            tuple((q.low + q.high) / 2 for q in template.parameters)
         res = process.execute(Action(cls, template.key, values))
         states.append(schema.bits(res.state))
         if res.fault is not None:
@@ -428,9 +443,10 @@ def _sweep_trial(schema: AbstractSchema, process: RobotProcess, p: LrgItem) -> L
             outcome = graded_outcome(res.error, schema.graded[cls])
         if not res.state & (1 << schema.classes.index(cls)):
             break
+    absorbed = res is not None and schema.is_absorbing(res.state) and not fault
     return _measured(process, "sweep", p.experiment, p.trial, instantiation=reach.key,
                      parameters={"theta": p.theta, "kappa": p.kappa}, states=states,
-                     grasped=res is not None and schema.is_absorbing(res.state) and not fault, outcome=outcome,
+                     grasped=absorbed, outcome=outcome, success=None if fault else outcome if absorbed else 0.0,
                      physics_fault=fault, wall_s=time.perf_counter() - t0)
 
 

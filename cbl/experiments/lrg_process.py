@@ -49,10 +49,12 @@ from typing import Literal, NamedTuple, Protocol
 import numpy as np
 
 from cbl.errors import PhysicsFault, RuntimeFailure
+from cbl.experiments.hold import HOLD_THRESHOLD_N, OBJECTS
 from cbl.experiments.opposition import opposition_angle
 from cbl.experiments.start_pose import grasp_params
 from cbl.experiments.templates import program
-from cbl.experiments.vision_trials import fingertips, object_truth, towel_roll_scene
+from cbl.experiments.presentation import INSTANCE, TOWEL_ROLL, Shown, jittered, scene_of, shown_in
+from cbl.experiments.vision_trials import fingertips, object_truth
 from cbl.learning.errors import LearningError
 from cbl.learning.instantiation import Action
 from cbl.learning.process import ActionResult, TrialStart
@@ -60,6 +62,7 @@ from cbl.learning.schema import AbstractSchema
 from cbl.robot.resources import contacts_of
 from cbl.runtime.endings import Status
 from cbl.runtime.program import Hooks
+from cbl.runtime.settings import Override
 from cbl.runtime.sensors.vision import vision_of
 from cbl.runtime.state import Robot
 from cbl.sim.scene_world import SceneWorld
@@ -68,7 +71,7 @@ from cbl.sim.scene_world import SceneWorld
 # an unnamed instantiation's key is its canonical text.
 TRACK_KEY = "pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5"
 TEMPLATES = {TRACK_KEY: "lrg_track", "rmaj3_pmaj": "lrg_reach3", "close_slide": "lrg_grasp3",
-             "rmaj2_pmaj": "lrg_reach2", "close_slide2": "lrg_grasp2"}
+             "rmaj2_pmaj": "lrg_reach2", "close_slide2": "lrg_grasp2", "squeeze2": "lrg_hold2", "lift2": "lrg_lift2"}
 
 
 class Opposition(NamedTuple):
@@ -95,13 +98,30 @@ class Opposition(NamedTuple):
 
 GRASPS = {"lrg_grasp3": Opposition("opposed3", "grasped3", ("r1", "r2", "r3")),
           "lrg_grasp2": Opposition("opposed2", "grasped2", ("r1", "r23"))}
+# A lift template (S_lrght2's transport): the step that clears the table, which ends on its limit
+# as often as not (the grasp force controller holds the contacts back) and is judged by the lift
+# after it, as the close is by the slide; the contacts whose centroid the runner binds to
+# ``lift_from`` when the lift starts.
+class Lift(NamedTuple):
+    """A lift template's clear step and the contacts its ``lift_from`` is the centroid of."""
+
+    clear_step: str
+    contacts: tuple[str, ...]
+
+
+LIFTS = {"lrg_lift2": Lift("clear", ("r1", "r23"))}
+# The templates that hold the object: their hold objective's low-error threshold and the grasp
+# force controller's kappa_gf [N/m] for the object shown, as cbl experiment hold measured them
+# (cbl/experiments/hold.py: lifting needs 2 mu N >= m g per virtual finger pair).
+# The lift starts at half the default position gain (2/s), as cbl experiment hold's transport.
+HOLDING = {"lrg_hold2": {"held": Override(low_error=HOLD_THRESHOLD_N)},
+           "lrg_lift2": {"held": Override(low_error=HOLD_THRESHOLD_N), "pi_carry.phi_p": Override(gain=2.0)}}
+KAPPA_GF = {"towel_roll": OBJECTS["towel_roll"].kappa_gf_n_per_m,
+            "butter_cracker_box": OBJECTS["cracker_box"].kappa_gf_n_per_m}
 CLOSE_STEP, GRASP_STEP = GRASPS["lrg_grasp3"].close_step, GRASPS["lrg_grasp3"].grasp_step
 MOMENT_TERM, FORCE_TERM = GRASPS["lrg_grasp3"].moment_term, GRASPS["lrg_grasp3"].force_term
 # What grades the grasp (the error the outcome 1 / (1 + e / e0) reads, see RobotProcess).
 Grade = Literal["initial", "final"]
-# Where the roll stands [m] (section 7.3: "at about the same place"), jittered up to JITTER_M.
-ROLL_XY = (0.53, -0.07)
-JITTER_M = 0.02
 _FAULT = re.compile(r"physics fault: (\S+) (\S+) (\S+) over the bound (\S+)")
 
 
@@ -158,19 +178,12 @@ class TrialMeasures:
     """What one trial measured besides what the learner is told (Fig. 7.3, 7.4)."""
 
     roll_xy_m: tuple[float, float] | None = None
+    shown: str | None = None
     initial_moment_residual_nm: float | None = None
     final_force_residual: float | None = None
     final_moment_residual_nm: float | None = None
     angle_deg: float | None = None
     steps: list = field(default_factory=list)
-
-
-def roll_position(seed: int, experiment: int, trial: int, centre=ROLL_XY) -> tuple[float, float]:
-    """Where the roll stands in a trial: ``centre`` [m] jittered uniformly within a disc of
-    :data:`JITTER_M`, seeded from (seed, experiment, trial)."""
-    rng = np.random.default_rng([seed, experiment, trial, 7])
-    r, a = JITTER_M * math.sqrt(float(rng.uniform())), float(rng.uniform(0, 2 * math.pi))
-    return centre[0] + r * math.cos(a), centre[1] + r * math.sin(a)
 
 
 def opposition_deg(tips_m, axis) -> float:
@@ -216,7 +229,8 @@ class RobotProcess:
         self._open = True
         self.state, self.context_read = self.schema.start_state, False
         self._current = self.measures[(experiment, trial)] = TrialMeasures(
-            roll_xy_m=getattr(self.runner, "roll_xy_m", None))
+            roll_xy_m=getattr(self.runner, "roll_xy_m", None),
+            shown=str(s) if (s := getattr(self.runner, "shown", None)) is not None else None)
         return TrialStart(self.state)
 
     def execute(self, action: Action) -> ActionResult:
@@ -224,12 +238,14 @@ class RobotProcess:
         template = self.schema.template(action.cls, action.key)
         report = self.runner.run(TEMPLATES[action.key], action.parameters(template))
         opp = GRASPS.get(TEMPLATES[action.key])
+        lift = LIFTS.get(TEMPLATES[action.key])
+        judged_later = {opp.close_step if opp else None, lift.clear_step if lift else None} - {None}
         m = self._current
         m.steps.extend(s._asdict() for s in report.steps)
         fault = report.fault or next((_fault_of(s) for s in report.steps if s.status == Status.PHYSICS_FAULT.value),
                                      None)
         done = bool(report.steps) and report.steps[-1].converged and \
-            all(s.converged for s in report.steps if opp is None or s.name != opp.close_step)
+            all(s.converged for s in report.steps if s.name not in judged_later)
         if done and fault is None:
             self.state |= 1 << self.schema.classes.index(action.cls)
         error = context = None
@@ -273,8 +289,8 @@ class Watch(Hooks):
     where the fingertips and the roll's axis are when the close starts, every step's report; the
     slide runs after the close however the close ended."""
 
-    def __init__(self, robot: Robot, opposition: Opposition | None):
-        self.robot, self.opp = robot, opposition
+    def __init__(self, robot: Robot, opposition: Opposition | None, lift: Lift | None = None):
+        self.robot, self.opp, self.lift = robot, opposition, lift
         self.first: dict[str, float | None] = {}
         self.tips = self.axis = None
         self.reports: list[StepReport] = []
@@ -282,7 +298,7 @@ class Watch(Hooks):
     def before_step(self, step, executor) -> None:
         if self.opp is not None and step.name == self.opp.close_step:
             self.tips = tuple(map(tuple, contact_points(self.robot.world, self.opp.contacts)))
-            self.axis = tuple(object_truth(self.robot.world, "roll")[1])
+            self.axis = tuple(object_truth(self.robot.world, INSTANCE)[1])
 
     def after_cycle(self, step, executor) -> None:
         if self.opp is not None and step.name == self.opp.grasp_step and self.first.get(self.opp.moment_term) is None:
@@ -295,35 +311,45 @@ class Watch(Hooks):
                                        outcome.message))
 
     def go_on(self, step, outcome) -> bool:
-        return self.opp is not None and step.name == self.opp.close_step and outcome.status != Status.PHYSICS_FAULT
+        if outcome.converged:
+            return True
+        later = (self.opp.close_step if self.opp else None, self.lift.clear_step if self.lift else None)
+        return step.name in later and outcome.status != Status.PHYSICS_FAULT
 
 
 class SimRunner:
-    """Templates run on the simulated Dexter: one :class:`SceneWorld` per trial with the roll
-    standing at :func:`roll_position`, the right hand's flat open rest
+    """Templates run on the simulated Dexter: one :class:`SceneWorld` per trial showing the
+    schedule's object for that trial (:mod:`cbl.experiments.presentation`; the towel roll
+    standing by default) at its jittered place, the right hand's flat open rest
     (:func:`cbl.experiments.start_pose.grasp_params`).
 
     Args:
-        seed: the series' seed (roll positions and simulator noise come from it and the trial).
-        position: (seed, experiment, trial) -> (x, y) [m]; default :func:`roll_position`.
+        seed: the series' seed (places and simulator noise come from it and the trial).
+        position: (seed, experiment, trial) -> (x, y) [m]; default :func:`jittered`.
+        schedule: what trial t shows (entry t mod its length).
     """
 
     def __init__(self, seed: int = 0, settings=None,
-                 position: Callable[[int, int, int], tuple[float, float]] = roll_position):
-        self.seed, self.settings, self.position = seed, settings, position
+                 position: Callable[[int, int, int], tuple[float, float]] = jittered,
+                 schedule: tuple[Shown, ...] = TOWEL_ROLL):
+        self.seed, self.settings, self.position, self.schedule = seed, settings, position, schedule
         self.world = self.robot = self.scene = None
-        self.roll_xy_m = None
+        self.roll_xy_m = self.shown = None
 
     def begin(self, experiment: int, trial: int) -> None:
         self.roll_xy_m = self.position(self.seed, experiment, trial)
-        self.scene = towel_roll_scene(*self.roll_xy_m)
+        self.shown = shown_in(self.schedule, trial)
+        self.scene = scene_of(self.shown, self.roll_xy_m)
         sim_seed = (self.seed * 1_000_003 + experiment * 1_009 + trial) % 2 ** 31
         self.world = SceneWorld(self.scene, grasp_params(), seed=sim_seed)
         self.robot = Robot(self.world, self.settings)
 
     def run(self, template: str, values: Mapping[str, float]) -> RunReport:
-        prog = program(template, values, self.robot.settings, self.scene)
-        watch = Watch(self.robot, GRASPS.get(template))
+        lift = LIFTS.get(template)
+        if lift is not None:  # lift from where the contacts are now
+            values = {**values, "lift_from": tuple(contact_points(self.robot.world, lift.contacts).mean(axis=0))}
+        prog = program(template, values, self._settings_of(template), self.scene)
+        watch = Watch(self.robot, GRASPS.get(template), lift)
         try:
             result = prog.run(self.robot, hooks=watch)
         except RuntimeFailure as exc:   # no blob, a sensor that cannot be read: the action failed
@@ -336,6 +362,18 @@ class SimRunner:
             for i, r in enumerate(result.steps[:len(steps)]):
                 steps[i] = steps[i]._replace(low_error=r.low_error)
         return RunReport(tuple(steps), watch.first, watch.tips, watch.axis)
+
+    def _settings_of(self, template: str):
+        """The settings ``template`` runs with: the trial's, and for a template that holds the
+        object its hold threshold and lift gain. The shown object's kappa_gf goes to the robot,
+        whose sigma_c reads it (eq. 5.5), for the rest of the trial."""
+        s = self.robot.settings
+        if template not in HOLDING:
+            return s
+        kappa_gf = KAPPA_GF.get(self.shown.object, s.kappa_gf)
+        if kappa_gf != s.kappa_gf:
+            s = self.robot.settings = s.model_copy(update={"kappa_gf": kappa_gf})
+        return s.model_copy(update={"overrides": {**s.overrides, **HOLDING[template]}})
 
     def read(self, sensor: str) -> tuple[float, ...]:
         m = re.fullmatch(r"(sigma_\w+)\(([^)]*)\)", sensor.replace(" ", ""))

@@ -7,7 +7,7 @@ import math
 import pytest
 
 from cbl.experiments.lrg_process import (GRASP_STEP, GRASPS, TEMPLATES, RobotProcess, RunReport, StepReport,
-                                         opposition_deg, roll_position)
+                                         opposition_deg)
 from cbl.experiments.templates import program, template
 from cbl.learning.errors import LearningError
 from cbl.learning.from_cbl import load_schema
@@ -162,13 +162,6 @@ def test_an_instantiation_without_a_template_is_refused(schema):
                                     "reach": (schema.instantiations["reach"][0].model_copy(update={"key": "nope"}),)}})
     with pytest.raises(LearningError, match="nope"):
         RobotProcess(bad, FakeRunner())
-
-
-def test_roll_positions_are_seeded_and_within_the_jitter():
-    """The roll stands within 2 cm of its place, the same for the same (seed, experiment, trial)."""
-    ps = [roll_position(0, e, t) for e in range(3) for t in range(10)]
-    assert all(math.dist(p, (0.53, -0.07)) <= 0.02 + 1e-12 for p in ps)
-    assert roll_position(0, 1, 2) == roll_position(0, 1, 2) != roll_position(1, 1, 2)
 
 
 def test_opposition_angle_of_tilted_contacts():
