@@ -20,6 +20,8 @@ from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.experiments.exploration_acceptance import Evaluation, evaluation_from_sweep, exploration_acceptance
 from cbl.experiments.lrg_process import SimRunner
 from cbl.experiments.presentation import parse_schedule
+from cbl.experiments.presentation_figures import (cg_acceptance, draw_presentations, presentation_grids,
+                                                rerun_acceptance)
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
 
 SCHEMA_FILE = "schemas/localize_reach_grasp.cbl"
@@ -62,6 +64,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sweep", action="store_true", help="the floor sweep instead: a theta x kappa grid, no learning")
     p.add_argument("--grid", type=int, nargs=2, default=(7, 5), metavar=("THETAS", "KAPPAS"))
     p.add_argument("--per-cell", type=int, default=3, help="sweep trials per cell (default 3)")
+    p.add_argument("--at", type=float, nargs=2, action="append", metavar=("THETA", "KAPPA"),
+                   help="sweep these reach parameters instead of a grid (repeatable): re-runs of chosen "
+                        "instantiations, --per-cell times each")
+    p.add_argument("--reruns", metavar="SWEEP_DIR",
+                   help="judge the estimates of a run that showed several presentations against the re-runs "
+                        "in this sweep folder (made with --sweep --at)")
     p.add_argument("--cells", type=int, nargs="+", metavar="K",
                    help="run only these sweep cells (numbered theta-major from 0; default all)")
     p.add_argument("--redraw", action="store_true", help="only draw the figures again from --out's JSON")
@@ -110,6 +118,10 @@ def _say(line: str) -> None:
 def run(args) -> int:
     out = Path(args.out) if args.out else Path("runs") / "lrg_learning"
     evaluate = _evaluation_folders(args.evaluate)
+    if args.reruns and not (Path(args.reruns) / RESULTS_FILE).exists():
+        raise UsageError(f"--reruns {args.reruns}: no {RESULTS_FILE} there")
+    if args.at and not args.sweep:
+        raise UsageError("--at names sweep points: use it with --sweep")
     if args.redraw:
         if not (out / RESULTS_FILE).exists():
             raise UsageError(f"{out}: no {RESULTS_FILE} to draw from")
@@ -133,7 +145,7 @@ def run(args) -> int:
         learning = dict(schema_name=args.schema_name, curiosity_k=args.curiosity_k)
         if args.sweep:
             results = run_sweep(schema, runner, out, n_theta=args.grid[0], n_kappa=args.grid[1],
-                                per_cell=args.per_cell, cells=args.cells, **common)
+                                per_cell=args.per_cell, cells=args.cells, points=args.at, **common)
         else:
             modes = ([] if args.no_schema else ["schema"]) + \
                 [m for m in ("greedy", "curiosity", "random", "flat") if getattr(args, m)]
@@ -156,6 +168,12 @@ def run(args) -> int:
                 print(acceptance(results, sweep, mode))
     if text := exploration_acceptance(results, _evaluations(evaluate, results)):
         print(text)
+    if grids := presentation_grids(out, results):
+        files.append(draw_presentations(grids, out))
+        if text := cg_acceptance(grids, results.contacts):
+            print(text)
+        if args.reruns:
+            print(rerun_acceptance(grids, gather(Path(args.reruns))))
     if results.of("schema"):
         print(learning_curve(results))
     print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")

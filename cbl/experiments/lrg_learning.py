@@ -401,19 +401,22 @@ def sweep_grid(schema: AbstractSchema, n_theta: int, n_kappa: int) -> list[tuple
 
 def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, n_theta: int, n_kappa: int,
               per_cell: int, seed: int, cells: Sequence[int] | None = None, contacts: int = 3,
+              points: Sequence[tuple[float, float]] | None = None,
               grade: Grade = "initial", resume: bool = False, backend: Backend | None = None,
               progress: Callable[[str], None] = _silent, present: str = "towel_roll:standing") -> LrgResults:
     """The floor: every grid cell's reach (or only the cells numbered in ``cells``, theta-major
     from 0, in that order), then the grasp, ``per_cell`` times; no learning. A cell trial is
     "experiment" cell index, "trial" its repeat; the roll's jitter is seeded from them. Each
     trial is a work item for ``backend``: every cell's first repeat is queued before any
-    second one, so a stopped sweep has covered the grid as evenly as it could."""
+    second one, so a stopped sweep has covered the grid as evenly as it could. With ``points``
+    ((theta, kappa) pairs) those are the cells instead of the grid: the re-runs of chosen
+    instantiations (section 7.4's check of the estimates)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    results = _results(out, seed, n_theta * n_kappa, per_cell, contacts, grade, resume, present=present)
+    grid = [(float(t), float(k)) for t, k in points] if points else sweep_grid(schema, n_theta, n_kappa)
+    results = _results(out, seed, len(grid), per_cell, contacts, grade, resume, present=present)
     _save(out, results)
     done = {(r.mode, r.experiment, r.trial) for r in results.records}
-    grid = sweep_grid(schema, n_theta, n_kappa)
     order = list(range(len(grid)) if cells is None else cells)
     items = [WorkItem(f"sweep-{cell}-{rep}", seed, LrgItem("sweep", cell, rep, theta=grid[cell][0], kappa=grid[cell][1]))
              for rep in range(per_cell) for cell in order if ("sweep", cell, rep) not in done]
