@@ -149,7 +149,10 @@ schema S_lrght {
 # S_lrght2 (section 7.4.2): S_lrght with two contacts, r1 against r23, as the thesis ran it on the
 # cracker box ("two-fingered reaches and grasps"), with the elevation of the major axis in the
 # context so that what is learned of the box lying is kept apart from the box standing (a
-# difference of 0.35 rad, 20 deg, counts as 1). The hold and the lift are the templates
+# difference of 0.35 rad, 20 deg, counts as 1). No class is graded: success is the lift, every
+# action's outcome 1 or 0 by T' (Fig. 7.9's "probability of a successful lift"). Graded by the
+# moment residual as S_lrg is (e0 0.002 N m, the roll's), the box's two-contact grasps, at
+# 0.02-0.08 N m where the close leaves them, would score 0.02-0.09 even when the box is lifted. The hold and the lift are the templates
 # cbl/experiments/programs/lrg_hold2.cbl and lrg_lift2.cbl; the runner binds lift_from to where
 # the contacts' centroid is when the lift starts.
 objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))
@@ -165,7 +168,6 @@ schema S_lrght2 {
     context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
     context major = sigma_maj3(cam_l, cam_r) scale 0.05
     context elevation = sigma_phi(cam_l, cam_r) scale 0.35
-    graded grasp 0.002
     track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
     reach <- rmaj2_pmaj: pi_rmaj2|(r1, r23)(theta)
         <| pi_pmaj|({r1, r23})(kappa)
@@ -181,4 +183,31 @@ schema S_lrght2 {
     transport <- lift2: pi_carry|(r1, r23)(lift_from + 0.015 * up) until converged timeout 3
         then pi_carry|(r1, r23)(lift_from + h * up) until converged while held timeout 6
         then pi_carry|(r1, r23)(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
+}
+
+# S_lrgecc (section 7.4.1): S_lrg with the position-only reach beside the position-and-
+# orientation one, and the blob's eccentricity in the context (|maj3| / |min3|; a difference of
+# 0.25 counts as 1), so that the learner can find that a round object needs no orientation and
+# an eccentric one does. The three-contact grasp is the one instantiation of grasp, as in the
+# thesis; the position-only reach is cbl/experiments/programs/lrg_reachpos3.cbl.
+schema S_lrgecc {
+    classes track, reach, grasp  # R_lrg in bit order (eq. 7.21): track is bit 0
+    policy 000 -> track, 001 -> reach, 011 -> grasp
+    absorbing 111
+    context centroid = sigma_cent3(cam_l, cam_r) scale 0.05
+    context eccentricity = sigma_ecc(cam_l, cam_r) scale 0.25
+    graded grasp 0.002
+    track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
+    reach <- pmaj3: pi_pmaj|({r1, r2, r3})(kappa) <| pi_open|right_hand until converged timeout 10
+        with kappa in [0, 1]
+    reach <- rmaj3_pmaj: pi_rmaj3|(r1, r2, r3)(theta)
+        <| pi_pmaj|({r1, r2, r3})(kappa)
+        <| pi_open|right_hand
+        until converged timeout 10 with theta in [0, pi / 2], kappa in [0, 1]
+    grasp <- close_slide:
+        pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r1)),
+        sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r2)),
+        sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
+        <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+        until opposed3 timeout 6 then pi_sgx|(r1, r2, r3) until grasped3 timeout 20
 }

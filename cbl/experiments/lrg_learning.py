@@ -58,7 +58,7 @@ from cbl.learning.schema import AbstractSchema
 SCHEMA_VERSION = 1
 RESULTS_FILE = "lrg_learning.json"
 RECORDS_FILE = "lrg_records.json"
-REACH = "reach"
+REACH, GRASP = "reach", "grasp"
 Mode = Literal["schema", "greedy", "curiosity", "random", "flat", "sweep"]
 MODES = ("schema", "greedy", "curiosity", "random", "flat", "sweep")
 LEARNING_MODES = MODES[:-1]
@@ -341,7 +341,7 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
         progress(_line(r))
 
     config = LearnerConfig(seed=seed, experiment=p.experiment, explore=EXPLORE_OF_MODE[p.mode], curiosity_k=curiosity_k)
-    graded = next(iter(schema.graded))
+    graded = next(iter(schema.graded), GRASP)   # the grasp class, graded or (S_lrght2) not
     several = len(schema.instantiations[graded]) > 1
     learner = SchemaLearner.resume(folder, schema, config) if (folder / "learner.json").exists() \
         else SchemaLearner(schema, config, folder)
@@ -350,7 +350,7 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
         if rec.trial in done:
             continue
         reach = next((a for a in rec.actions if a.cls == REACH), None)
-        grasp = next((a for a in rec.actions if a.cls in schema.graded), None)
+        grasp = next((a for a in rec.actions if a.cls == graded), None)
         context = None if rec.context is None else tuple(rec.context)
         keep(_measured(process, p.mode, p.experiment, rec.trial, instantiation=reach.key if reach else None,
                        parameters=reach.parameters if reach else {}, grasp=grasp.key if grasp else None,

@@ -71,7 +71,8 @@ from cbl.sim.scene_world import SceneWorld
 # an unnamed instantiation's key is its canonical text.
 TRACK_KEY = "pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5"
 TEMPLATES = {TRACK_KEY: "lrg_track", "rmaj3_pmaj": "lrg_reach3", "close_slide": "lrg_grasp3",
-             "rmaj2_pmaj": "lrg_reach2", "close_slide2": "lrg_grasp2", "squeeze2": "lrg_hold2", "lift2": "lrg_lift2"}
+             "rmaj2_pmaj": "lrg_reach2", "close_slide2": "lrg_grasp2", "squeeze2": "lrg_hold2", "lift2": "lrg_lift2",
+             "pmaj3": "lrg_reachpos3"}
 
 
 class Opposition(NamedTuple):
@@ -249,13 +250,14 @@ class RobotProcess:
         if done and fault is None:
             self.state |= 1 << self.schema.classes.index(action.cls)
         error = context = None
-        if action.cls in self.schema.graded and opp is not None:
+        if opp is not None:   # a grasp: measured whether or not the schema grades it
             grasp = next((s for s in report.steps if s.name == opp.grasp_step), None)
             if grasp is not None:
                 m.final_moment_residual_nm = _none(grasp.errors.get(opp.moment_term))
                 m.final_force_residual = _none(grasp.errors.get(opp.force_term))
                 m.initial_moment_residual_nm = _none(report.first_errors.get(opp.moment_term))
-                error = m.initial_moment_residual_nm if self.grade == "initial" else m.final_moment_residual_nm
+                if action.cls in self.schema.graded:
+                    error = m.initial_moment_residual_nm if self.grade == "initial" else m.final_moment_residual_nm
             if report.tips_m is not None and report.axis is not None:
                 m.angle_deg = opposition_deg(report.tips_m, report.axis)
         if done and fault is None and not self.context_read:

@@ -61,12 +61,12 @@ def test_the_estimates_per_presentation_show_where_the_lift_holds(run, tmp_path)
     grids = {g.shown: g for g in presentation_grids(out, results, n=11)}
     lying, standing = grids["butter_cracker_box:lying"], grids["butter_cracker_box:standing"]
     assert lying.trials == standing.trials == 20 and lying.experiments == 1
-    # lying: far from the centre the estimate is low; standing it is not
-    assert lying.best_where(0.6, 1.0) < 0.2 < lying.best_where(0.0, 0.3)
-    assert standing.best_where(0.6, 1.0) > 0.2
-    text = cg_acceptance(list(grids.values()), contacts=2)
-    assert text.startswith("butter_cracker_box:lying: best estimate near the centre")
-    assert "butter_cracker_box:standing:" in text
+    # lying, far from the centre the estimate is lower by more than 0.3; standing it is not
+    assert lying.best_where(0.6, 1.0) + 0.3 <= lying.best_where(0.0, 0.3) == pytest.approx(1.0)
+    assert standing.best_where(0.6, 1.0) == pytest.approx(standing.best_where(0.0, 0.3))
+    lying_line, standing_line = cg_acceptance(list(grids.values()), contacts=2).splitlines()
+    assert lying_line.startswith("butter_cracker_box:lying: best estimate near the centre")
+    assert "(wanted at least 0.3: met)" in lying_line and "(wanted less than 0.15: met)" in standing_line
     path = draw_presentations(list(grids.values()), tmp_path)
     assert path.name == "fig_7_9.png" and path.read_bytes().startswith(b"\x89PNG")
 
