@@ -67,9 +67,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--at", type=float, nargs=2, action="append", metavar=("THETA", "KAPPA"),
                    help="sweep these reach parameters instead of a grid (repeatable): re-runs of chosen "
                         "instantiations, --per-cell times each")
-    p.add_argument("--reruns", metavar="SWEEP_DIR",
+    p.add_argument("--reruns", metavar="SWEEP_DIR", nargs="+", default=[],
                    help="judge the estimates of a run that showed several presentations against the re-runs "
-                        "in this sweep folder (made with --sweep --at)")
+                        "in these sweep folders (made with --sweep --at)")
     p.add_argument("--cells", type=int, nargs="+", metavar="K",
                    help="run only these sweep cells (numbered theta-major from 0; default all)")
     p.add_argument("--redraw", action="store_true", help="only draw the figures again from --out's JSON")
@@ -118,8 +118,9 @@ def _say(line: str) -> None:
 def run(args) -> int:
     out = Path(args.out) if args.out else Path("runs") / "lrg_learning"
     evaluate = _evaluation_folders(args.evaluate)
-    if args.reruns and not (Path(args.reruns) / RESULTS_FILE).exists():
-        raise UsageError(f"--reruns {args.reruns}: no {RESULTS_FILE} there")
+    for folder in args.reruns:
+        if not (Path(folder) / RESULTS_FILE).exists():
+            raise UsageError(f"--reruns {folder}: no {RESULTS_FILE} there")
     if args.at and not args.sweep:
         raise UsageError("--at names sweep points: use it with --sweep")
     if args.redraw:
@@ -172,8 +173,8 @@ def run(args) -> int:
         files.append(draw_presentations(grids, out))
         if text := cg_acceptance(grids, results.contacts):
             print(text)
-        if args.reruns:
-            print(rerun_acceptance(grids, gather(Path(args.reruns))))
+        for folder in args.reruns:
+            print(rerun_acceptance(grids, gather(Path(folder))))
     if results.of("schema"):
         print(learning_curve(results))
     print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")

@@ -81,3 +81,22 @@ def test_re_runs_are_judged_against_the_estimate_at_their_point(run):
                   success=est if k % 2 else est - 0.1) for k in range(8)])
     text = rerun_acceptance(grids, reruns)
     assert f"measured {est - 0.05:.3f} over 8 trials, estimated {est:.3f}: within 0.15" in text
+
+
+def test_redraw_draws_fig_7_9_and_judges_re_runs(run, tmp_path, capsys):
+    """``--redraw`` of a run that showed the box lying and standing writes fig_7_9.png and prints
+    the acceptance; ``--reruns`` adds each re-run point against its estimate."""
+    from cbl.cli.main import main
+    from cbl.experiments.lrg_learning import RESULTS_FILE
+
+    out, _ = run
+    reruns = tmp_path / "reruns"
+    reruns.mkdir()
+    rs = LrgResults(seed=1, experiments=1, trials=2, present="butter_cracker_box:lying", records=[
+        LrgRecord(mode="sweep", experiment=0, trial=k, shown="butter_cracker_box:lying",
+                  parameters={"theta": 1.5, "kappa": 0.1}, success=1.0) for k in range(2)])
+    (reruns / RESULTS_FILE).write_text(rs.model_dump_json())
+    assert main(["experiment", "lrg-learning", "--redraw", "--out", str(out), "--reruns", str(reruns)]) == 0
+    text = capsys.readouterr().out
+    assert (out / "fig_7_9.png").exists() and "butter_cracker_box:lying: best estimate near the centre" in text
+    assert "re-run butter_cracker_box:lying theta 1.500 kappa 0.10: measured 1.000 over 2 trials" in text
