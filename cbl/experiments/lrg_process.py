@@ -1,11 +1,14 @@
 """The robot as a :class:`cbl.learning.process.Process`: S_lrg's actions run on the simulated Dexter.
 
-Each instantiation of ``schemas/localize_reach_grasp.cbl``'s S_lrg is a checked template in
-``cbl/experiments/programs/`` (``lrg_track``, ``lrg_reach3``, ``lrg_grasp3``) whose parameters
-are named constants; :meth:`RobotProcess.execute` binds the chosen action's values through the
-compiler (:func:`cbl.experiments.templates.program`, i.e. :func:`cbl.compiler.bind.bind`) and
-runs it with :meth:`cbl.runtime.program.Program.run` and hooks on the trial's robot, the same
-check -> plan -> execute path as ``cbl run``.
+Each instantiation of ``schemas/localize_reach_grasp.cbl``'s schemas is a checked template in
+``cbl/experiments/programs/`` (:data:`TEMPLATES`: ``lrg_track``, the reaches ``lrg_reach3``,
+``lrg_reach2``, ``lrg_reachpos3``, the grasps ``lrg_grasp3``, ``lrg_grasp2``, S_lrght2's hold and
+lift ``lrg_hold2``, ``lrg_lift2``) whose parameters are named constants;
+:meth:`RobotProcess.execute` binds the chosen action's values through the compiler
+(:func:`cbl.experiments.templates.program`, i.e. :func:`cbl.compiler.bind.bind`) and runs it
+with :meth:`cbl.runtime.program.Program.run` and hooks on the trial's robot, the same
+check -> plan -> execute path as ``cbl run``. Each trial shows the object of its presentation
+schedule (:mod:`cbl.experiments.presentation`; the towel roll standing by default).
 
 What the learner is told, read from the run's steps and objectives:
 
