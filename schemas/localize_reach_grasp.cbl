@@ -179,7 +179,7 @@ schema S_lrght2 {
         sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
         <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
         until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
-    hold <- squeeze2: pi_gf|(r1, r23) until converged timeout 5
+    hold <- squeeze2: pi_gf|(r1, r23) for 1
     transport <- lift2: pi_carry|(r1, r23)(lift_from + 0.015 * up) until converged timeout 3
         then pi_carry|(r1, r23)(lift_from + h * up) until converged while held timeout 6
         then pi_carry|(r1, r23)(lift_from + h * up) while held for 2 with h in [0.08, 0.12]

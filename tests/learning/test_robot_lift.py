@@ -30,7 +30,7 @@ class LiftRunner(FakeRunner):
             self.kappa = values["kappa"]
         if name == "lrg_hold2":
             self.runs.append((name, dict(values)))
-            return RunReport((StepReport(None, "converged", True, True, {}),))
+            return RunReport((StepReport(None, "completed", True, True, {}),))
         if name == "lrg_lift2":
             self.runs.append((name, dict(values)))
             dropped = self.kappa > self.drops_beyond
