@@ -314,8 +314,9 @@ def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out:
     counts: dict[tuple[str, int], int] = {}
     for r in results.records:
         counts[(r.mode, r.experiment)] = counts.get((r.mode, r.experiment), 0) + 1
-    items = [WorkItem(f"{mode}-{e}", seed, LrgItem(mode, e, trials=trials)) for mode in modes
-             for e in range(experiments) if counts.get((mode, e), 0) < trials]
+    # experiment-major, so that a run stopped early has as many experiments of each mode as it could
+    items = [WorkItem(f"{mode}-{e}", seed, LrgItem(mode, e, trials=trials)) for e in range(experiments)
+             for mode in modes if counts.get((mode, e), 0) < trials]
     # each trial's line is printed where it runs (an experiment's trials end long before it does)
     lrg = LrgTrials(schema.model_dump_json(), make_runner, str(out), seed, grade, say=progress is not _silent,
                     curiosity_k=curiosity_k)
