@@ -445,6 +445,8 @@ def _sweep_trial(schema: AbstractSchema, process: RobotProcess, p: LrgItem) -> L
             break
         if cls in schema.graded and res.error is not None:
             outcome = graded_outcome(res.error, schema.graded[cls])
+        elif cls == GRASP and not schema.graded:   # an ungraded grasp succeeds 1 by T' (S_lrght2)
+            outcome = float(bool(res.state & (1 << schema.classes.index(cls))))
         if not res.state & (1 << schema.classes.index(cls)):
             break
     absorbed = res is not None and schema.is_absorbing(res.state) and not fault

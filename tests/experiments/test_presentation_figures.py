@@ -100,3 +100,16 @@ def test_redraw_draws_fig_7_9_and_judges_re_runs(run, tmp_path, capsys):
     text = capsys.readouterr().out
     assert (out / "fig_7_9.png").exists() and "butter_cracker_box:lying: best estimate near the centre" in text
     assert "re-run butter_cracker_box:lying theta 1.500 kappa 0.10: measured 1.000 over 2 trials" in text
+
+
+def test_a_re_run_sweep_of_an_ungraded_schema_succeeds_when_it_lifts(tmp_path):
+    """``--sweep --at`` points of S_lrght2: a lifted trial succeeds 1, a dropped one 0 (no class
+    is graded, so the grasp's outcome is its bit)."""
+    from cbl.experiments.lrg_learning import run_sweep
+
+    schema = load_schema(SCHEMA, "S_lrght2")
+    res = run_sweep(schema, BoxRunner, tmp_path, n_theta=2, n_kappa=2, per_cell=2, seed=0, contacts=2,
+                    points=[(1.5, 0.0), (1.5, 0.8)], present=",".join(map(str, SCHEDULE)))
+    got = {(r.parameters["kappa"], r.shown.split(":")[1]): (r.states[-1], r.success) for r in res.of("sweep")}
+    assert got == {(0.0, "lying"): ("11111", 1.0), (0.0, "standing"): ("11111", 1.0),
+                   (0.8, "lying"): ("01111", 0.0), (0.8, "standing"): ("11111", 1.0)}
