@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[2]
 GOLDEN = Path(__file__).parent / "golden"
 
@@ -29,6 +31,7 @@ def test_a_real_process_checks_and_formats(tmp_path):
     assert (r.returncode, r.stdout) == (1, f"would reformat {p}\n"), r.stderr
 
 
+@pytest.mark.slow
 def test_a_reader_that_goes_away_is_no_internal_error(tmp_path):
     """`cbl check --dump tokens BIG | head`: when the reader closes the pipe, cbl stops quietly with
     exit 141 (as a process ended by SIGPIPE) instead of reporting an internal error."""

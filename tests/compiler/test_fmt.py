@@ -95,6 +95,7 @@ def test_comments_at_random_boundaries_of_shipped_files_survive(path, picks):
 @SETTINGS
 @given(st.lists(top_level(), min_size=1, max_size=3), st.lists(st.integers(0, 10**6), min_size=1, max_size=10),
        st.sampled_from([ASCII, UNICODE]))
+@pytest.mark.slow
 def test_comments_at_random_boundaries_of_generated_programs_survive(trees, picks, style):
     """The same for generated controllers (in both spellings): comments survive, round trip holds,
     formatting is idempotent."""
@@ -102,6 +103,7 @@ def test_comments_at_random_boundaries_of_generated_programs_survive(trees, pick
     assert_formats_safely(with_comments(text, picks), style)
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(st.lists(top_level(), min_size=1, max_size=2))
 def test_long_statements_wrap_at_the_stated_width(trees):

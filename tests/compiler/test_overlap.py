@@ -60,6 +60,7 @@ def test_partial_and_equal_overlaps_get_their_own_help():
     assert any("have the same members" in w.message for w in warnings(r, "class-overlap"))
 
 
+@pytest.mark.slow
 def test_classes_sharing_only_ill_typed_token_strings_do_not_overlap():
     """phi_p|tau_f(r1)^sigma_p(r1) is in both token languages but is not well-typed (tau_f's rows
     are forces, sigma_p's range positions), so no overlap is reported."""

@@ -16,6 +16,7 @@ def _classes(src: str):
     return r
 
 
+@pytest.mark.slow
 def test_xi_star_in_reference_swallows_subject_to():
     """`Xi* phi_p|...(Xi*)` also matches a transport, as the issue warns; `_` does not."""
     r = _classes("class loose = Xi* phi_p|tau_p(A*)^sigma_p(A*)(Xi*)\n"

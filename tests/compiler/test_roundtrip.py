@@ -13,6 +13,7 @@ from tests.compiler.strategies import top_level
 SETTINGS = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
+@pytest.mark.slow
 @SETTINGS
 @given(top_level())
 def test_format_round_trips_in_both_spellings_and_is_idempotent(tree):

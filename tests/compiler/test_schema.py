@@ -149,6 +149,7 @@ def test_cbl_check_on_the_schemas_folder_exits_zero():
     assert proc.stdout.count(": OK") == len(SCHEMAS)
 
 
+@pytest.mark.slow
 def test_cbl_check_reports_an_instantiation_in_the_wrong_class_with_both_sides():
     """The eq. 6.17 error names the class it is in and the class it is listed under, and exits 1."""
     proc = cbl("check", GOLDEN)
@@ -190,6 +191,7 @@ _SCHEMAS = st.builds(lambda name, entries: ast.SchemaDecl(name, tuple(entries)),
                      st.lists(_ENTRY, max_size=6))
 
 
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(_SCHEMAS, min_size=1, max_size=2), st.sampled_from([ASCII, UNICODE]))
 def test_generated_schemas_round_trip_through_fmt(schemas, style):

@@ -111,6 +111,7 @@ def test_incremental_matches_full_check_on_the_large_file(data):
     _run_edits(LARGE, text, data.draw(edits(text, most=2)), every=False)
 
 
+@pytest.mark.slow
 def test_a_one_character_edit_reuses_every_other_statement():
     """Changing one digit of a constant re-checks that constant and its users only."""
     text = LARGE.read_text(encoding="utf-8")

@@ -79,6 +79,7 @@ def test_a_resume_with_another_curiosity_look_back_is_refused(run):
                      schema_name="S_lrg23", curiosity_k=3, resume=True)
 
 
+@pytest.mark.slow
 def test_redraw_judges_the_run_against_separate_evaluations(run, tmp_path, capsys):
     """``--evaluate GRASP=SWEEP_DIR`` reads each grasp's best sweep cell and prints chapter 8's
     acceptance; a grasp the run does not estimate is a usage error naming those it does."""

@@ -16,6 +16,8 @@ from tests.learning.test_robot_lift import LiftRunner
 from tests.learning.test_robot_process import SCHEMA
 
 SCHEDULE = (Shown("butter_cracker_box", "lying"), Shown("butter_cracker_box", "standing"))
+# 40-trial learning runs on the fake: seconds each, in the default run, out of the fast lane
+pytestmark = pytest.mark.slow
 
 
 class BoxRunner(LiftRunner):
