@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cbl.experiments.exploration_figures import WINDOWS, estimate_by_trial, grasp_keys
+from cbl.experiments.exploration_figures import WINDOWS, estimate_by_trial, grasp_keys, window_mean
 
 SETTLED_SHARE = 0.8          # of an experiment's last ten trials, for "settles on one grasp"
 GOOD_WITHIN = 0.15           # "good instantiations": an estimate within this of the evaluation
@@ -61,17 +61,13 @@ def evaluation_from_sweep(grasp: str, sweep, source: str) -> Evaluation | None:
     """The sweep's cell with the highest mean success over its trials without a physics fault
     (ties: more trials), or None when the sweep has no such trial."""
     cells: dict[tuple, list[float]] = defaultdict(list)
-    params: dict[tuple, dict[str, float]] = {}
     for r in sweep.of("sweep"):
-        if r.physics_fault:
-            continue
-        key = tuple(sorted(r.parameters.items()))
-        cells[key].append(trial_success(r))
-        params[key] = dict(r.parameters)
+        if not r.physics_fault:
+            cells[tuple(r.parameters.items())].append(trial_success(r))   # a sweep writes them in one order
     if not cells:
         return None
     key = max(cells, key=lambda k: (float(np.mean(cells[k])), len(cells[k])))
-    return Evaluation(grasp, params[key], float(np.mean(cells[key])), len(cells[key]), source)
+    return Evaluation(grasp, dict(key), float(np.mean(cells[key])), len(cells[key]), source)
 
 
 def _experiments(records: Sequence) -> dict[int, list]:
@@ -79,12 +75,6 @@ def _experiments(records: Sequence) -> dict[int, list]:
     for r in records:
         by[r.experiment].append(r)
     return {e: sorted(rs, key=lambda r: r.trial) for e, rs in sorted(by.items())}
-
-
-def _window(mean: np.ndarray, first: int, last: int) -> float:
-    part = mean[first - 1:last]
-    part = part[np.isfinite(part)]
-    return float(np.mean(part)) if part.size else float("nan")
 
 
 def _evaluation_text(e: Evaluation) -> str:
@@ -130,11 +120,11 @@ def curiosity_acceptance(curious: Sequence, random: Sequence, trials: int,
     keys = grasp_keys(curious)
     means = {m: {k: estimate_by_trial(rs, k, trials)[0] for k in keys} for m, rs in (("curiosity", curious), ("random", random))}
     (a, b), (c, d) = WINDOWS
-    first = max(keys, key=lambda k: _window(means["curiosity"][k], a, b))
+    first = max(keys, key=lambda k: window_mean(means["curiosity"][k], a, b))
     lines = [f"curiosity against random ({len(_experiments(curious))} and {len(_experiments(random))} experiments):"]
     faster = True
     for key, (lo, hi) in ((first, (a, b)), *((k, (c, d)) for k in keys if k != first)):
-        cur, rnd = _window(means["curiosity"][key], lo, hi), _window(means["random"][key], lo, hi)
+        cur, rnd = window_mean(means["curiosity"][key], lo, hi), window_mean(means["random"][key], lo, hi)
         ahead = cur > rnd
         faster = faster and ahead
         which = "found first" if key == first else "the other"

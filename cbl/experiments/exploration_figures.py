@@ -59,7 +59,8 @@ def estimate_by_trial(records: Sequence, key: str, trials: int) -> tuple[np.ndar
     return mean, sd
 
 
-def _window_mean(values: np.ndarray, first: int, last: int) -> float:
+def window_mean(values: np.ndarray, first: int, last: int) -> float:
+    """The mean of the finite ``values`` of trials ``first``..``last`` (from 1), NaN if none."""
     part = values[first - 1:last]
     part = part[np.isfinite(part)]
     return float(np.mean(part)) if part.size else float("nan")
@@ -77,7 +78,7 @@ def exploration_summary(results) -> str:
         lines.append(f"{mode}: grasps run in the last ten trials: {share}")
         for k in keys:
             mean, _ = estimate_by_trial(rs, k, results.trials)
-            wins = ", ".join(f"trials {a}-{b} {_window_mean(mean, a, b):.3f}" for a, b in WINDOWS)
+            wins = ", ".join(f"trials {a}-{b} {window_mean(mean, a, b):.3f}" for a, b in WINDOWS)
             last = mean[np.isfinite(mean)]
             lines.append(f"  {k}: estimated best success {wins}, last {last[-1]:.3f}" if last.size
                          else f"  {k}: no estimates")

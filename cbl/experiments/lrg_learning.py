@@ -323,6 +323,12 @@ def run_learning(schema: AbstractSchema, make_runner: Callable[[], Runner], out:
     return _run_items(lrg, items, results, out, backend, progress)
 
 
+def grasp_class(schema: AbstractSchema) -> str:
+    """The class whose action is the grasp: the graded one, or ``grasp`` in a schema that grades
+    none (S_lrght2, whose success is the lift)."""
+    return next(iter(schema.graded), GRASP)
+
+
 def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: Path, seed: int,
                 progress: Callable[[str], None], curiosity_k: int = 3) -> list[LrgRecord]:
     """One learning experiment's trials in order, each recorded in ``out/MODE/expK`` as it ends."""
@@ -342,7 +348,7 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
         progress(_line(r))
 
     config = LearnerConfig(seed=seed, experiment=p.experiment, explore=EXPLORE_OF_MODE[p.mode], curiosity_k=curiosity_k)
-    graded = next(iter(schema.graded), GRASP)   # the grasp class, graded or (S_lrght2) not
+    graded = grasp_class(schema)
     several = len(schema.instantiations[graded]) > 1
     learner = SchemaLearner.resume(folder, schema, config) if (folder / "learner.json").exists() \
         else SchemaLearner(schema, config, folder)
@@ -376,8 +382,7 @@ def _flat(schema, process, kept: _ExperimentRecords, path: Path, e: int, trials:
     else:
         learner = FlatSarsaLearner(schema, config)
         kept.records, kept.flat = [], None
-    graded = next(iter(schema.graded))
-    grasp_bit = 1 << schema.classes.index(graded)
+    grasp_bit = 1 << schema.classes.index(grasp_class(schema))
     while learner.done < trials:
         t0 = time.perf_counter()
         ep = learner.run_episode(process)
@@ -445,7 +450,7 @@ def _sweep_trial(schema: AbstractSchema, process: RobotProcess, p: LrgItem) -> L
             break
         if cls in schema.graded and res.error is not None:
             outcome = graded_outcome(res.error, schema.graded[cls])
-        elif cls == GRASP and not schema.graded:   # an ungraded grasp succeeds 1 by T' (S_lrght2)
+        elif cls == grasp_class(schema) and not schema.graded:   # an ungraded grasp succeeds 1 by T' (S_lrght2)
             outcome = float(bool(res.state & (1 << schema.classes.index(cls))))
         if not res.state & (1 << schema.classes.index(cls)):
             break

@@ -25,6 +25,7 @@ from typing import Literal
 import numpy as np
 
 from cbl.errors import UsageError
+from cbl.robot.transforms import matrix_from_rpy
 from cbl.world.objects import get_object, library
 from cbl.world.scene import Scene
 
@@ -119,7 +120,7 @@ def scene_of(shown: Shown, xy_m: tuple[float, float], table_top_z_m: float = 0.7
     """Dexter in the ready pose with ``shown`` resting on the table at ``xy_m`` (1 mm above it)."""
     spec = get_object(shown.object)
     rpy = pose_rpy(shown)
-    rotation = _rotation(rpy)
+    rotation = matrix_from_rpy(*rpy)
     z = table_top_z_m + spec.half_height(rotation) + 0.001
     x, y = xy_m
     return Scene.model_validate({
@@ -129,12 +130,3 @@ def scene_of(shown: Shown, xy_m: tuple[float, float], table_top_z_m: float = 0.7
                      "rpy_rad": list(rpy)}],
         "robot": {"pose": "ready"}})
 
-
-def _rotation(rpy) -> np.ndarray:
-    """The rotation matrix of fixed-axis roll, pitch, yaw (PyBullet's getQuaternionFromEuler)."""
-    r, p, y = rpy
-    cx, sx, cy, sy, cz, sz = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
-    rx = np.array([[1, 0, 0], [0, cx, -sx], [0, sx, cx]])
-    ry = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
-    rz = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
-    return rz @ ry @ rx

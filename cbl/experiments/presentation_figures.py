@@ -83,16 +83,19 @@ def presentation_grids(out: Path, results, mode: str = "schema", reach: str | No
     shows = presentations(records)
     if len(shows) < 2:
         return []
+    learners = {}   # each experiment's learner, read back once (it replays its experience)
+    for e in sorted({r.experiment for r in records}):
+        folder = Path(out) / mode / f"exp{e}"
+        if (folder / "learner.json").exists():
+            learners[e] = load_learner(folder)
     grids = []
     for shown in shows:
         values, trials, points = [], 0, []
-        for e in sorted({r.experiment for r in records}):
+        for e, learner in learners.items():
             mine = [r for r in records if r.experiment == e and r.shown == shown]
             contexts = [r.context for r in mine if r.context is not None]
-            folder = Path(out) / mode / f"exp{e}"
-            if not contexts or not (folder / "learner.json").exists():
+            if not contexts:
                 continue
-            learner = load_learner(folder)
             key = reach or next(t.key for t in learner.schema.instantiations["reach"])
             grid = success_grid(learner, key, "kappa", "theta", np.mean(contexts, axis=0), n=n)
             values.append(grid.values)

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from cbl.errors import UsageError
-from cbl.experiments.presentation import (TOWEL_ROLL, Shown, _rotation, jittered, parse_schedule, pose_rpy,
-                                          scene_of, shown_in)
+from cbl.experiments.presentation import TOWEL_ROLL, Shown, jittered, parse_schedule, pose_rpy, scene_of, shown_in
+from cbl.robot.transforms import matrix_from_rpy
 from cbl.experiments.vision_trials import towel_roll_scene
 from cbl.vision.placement import truth_of
 from cbl.world.objects import get_object
@@ -32,11 +32,11 @@ def test_the_standing_towel_roll_is_the_scene_of_the_section_7_3_runs():
 def test_standing_puts_the_longest_dimension_up_and_lying_puts_it_along_y(name):
     spec = get_object(name)
     for pose, axis in (("standing", (0, 0, 1)), ("lying", (0, 1, 0))):
-        truth = truth_of(spec, (0, 0, 0), _rotation(pose_rpy(Shown(name, pose))))
+        truth = truth_of(spec, (0, 0, 0), matrix_from_rpy(*pose_rpy(Shown(name, pose))))
         assert abs(float(np.dot(truth.major_axis, axis))) == pytest.approx(1.0)
         scene = scene_of(Shown(name, pose), (0.5, -0.1))
         z = scene.objects[0].position_m[2]
-        assert z == pytest.approx(0.75 + 0.001 + spec.half_height(_rotation(pose_rpy(Shown(name, pose)))))
+        assert z == pytest.approx(0.75 + 0.001 + spec.half_height(matrix_from_rpy(*pose_rpy(Shown(name, pose)))))
 
 
 def test_the_cracker_box_rests_on_its_faces():
