@@ -20,7 +20,7 @@ from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.experiments.exploration_acceptance import Evaluation, evaluation_from_sweep, exploration_acceptance
 from cbl.experiments.lrg_process import SimRunner
 from cbl.experiments.presentation import parse_schedule
-from cbl.experiments.presentation_figures import (cg_acceptance, draw_presentations, presentation_grids,
+from cbl.experiments.presentation_figures import (cg_acceptance, draw_presentations, learner_grids, mean_grids,
                                                 rerun_acceptance)
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
 
@@ -169,12 +169,18 @@ def run(args) -> int:
                 print(acceptance(results, sweep, mode))
     if text := exploration_acceptance(results, _evaluations(evaluate, results)):
         print(text)
-    if grids := presentation_grids(out, results):
-        files.append(draw_presentations(grids, out))
-        if text := cg_acceptance(grids, results.contacts):
-            print(text)
-        for folder in args.reruns:
-            print(rerun_acceptance(grids, gather(Path(folder))))
+    if per_learner := learner_grids(out, results):
+        grids = mean_grids(per_learner)
+        files.append(draw_presentations(grids, out, per_learner=per_learner))
+        reruns = [gather(Path(folder)) for folder in args.reruns]
+        judged = [(f"mean of {len(per_learner)} learners", grids)]
+        if len(per_learner) > 1:
+            judged += [(f"learner {e}", per_learner[e]) for e in sorted(per_learner)]
+        for who, gs in judged:
+            text = "\n".join(t for t in [cg_acceptance(gs, results.contacts),
+                                          *(rerun_acceptance(gs, r) for r in reruns)] if t)
+            if text:
+                print(f"{who}:\n" + "\n".join(f"  {line}" for line in text.splitlines()))
     if results.of("schema"):
         print(learning_curve(results))
     print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")

@@ -7,7 +7,10 @@ trial (:func:`cbl.learning.view.load_learner`, nothing written). A presentation'
 mean of the contexts its trials read (the schema's sensors after the track). The grid is P* of
 the reach (eq. 6.14: the estimated probability that the whole trial succeeds after it, so for
 S_lrght2 that the box is lifted and held), its other parameters at their ranges' middles, in the
-state the greedy policy reaches the reach in; over experiments the grids are averaged.
+state the greedy policy reaches the reach in; over experiments the grids are averaged
+(:func:`presentation_grids`), and each learner's own grids are kept too (:func:`learner_grids`):
+a mean over a learner that found where the lift holds and one that never did halves the first's
+estimate there, so the acceptance is judged for the mean and for each learner.
 
 Section 7.4.2's acceptance, for a run that showed one object lying and standing:
 - lying, the best estimate near the centre (kappa < 0.3; kappa runs from the centre to one end,
@@ -49,6 +52,7 @@ class PresentationGrid:
         experiments: how many learners the mean is over.
         trials: that presentation's trials behind them (physics faults left out).
         points: (kappa, theta, success) of each of its trials.
+        learner: the experiment whose learner this is, None for the mean over them.
     """
 
     shown: str
@@ -58,11 +62,26 @@ class PresentationGrid:
     experiments: int
     trials: int
     points: list[tuple[float, float, float]]
+    learner: int | None = None
 
     def peak(self) -> tuple[float, float, float]:
-        """(theta, kappa, estimate) of the grid's largest estimate."""
-        i, j = np.unravel_index(int(np.argmax(self.values)), self.values.shape)
-        return float(self.thetas[i]), float(self.kappas[j]), float(self.values[i, j])
+        """(theta, kappa, estimate) of the grid's largest estimate: the middle of the cells that
+        share it. A k-NN estimate is flat wherever the same k trials are nearest, so its largest
+        value is often a plateau, and the first cell of it (numpy's argmax) sits on the
+        plateau's edge: 0.39 rad from where the lifts were, on the lying box of section 7.4.2."""
+        top = self.values >= float(self.values.max()) - 1e-9
+        rows, cols = np.nonzero(top)
+        return float(self.thetas[rows].mean()), float(self.kappas[cols].mean()), float(self.values.max())
+
+    def plateau(self) -> tuple[float, float, float, float] | None:
+        """(theta low, theta high, kappa low, kappa high) of the cells sharing the largest
+        estimate, None when every cell does (the grid is flat: it has no peak)."""
+        top = self.values >= float(self.values.max()) - 1e-9
+        if top.all():
+            return None
+        rows, cols = np.nonzero(top)
+        return (float(self.thetas[rows].min()), float(self.thetas[rows].max()),
+                float(self.kappas[cols].min()), float(self.kappas[cols].max()))
 
     def best_where(self, lo: float, hi: float) -> float:
         """The largest estimate over the columns with ``lo <= kappa <= hi``."""
@@ -75,57 +94,82 @@ def presentations(records: Sequence) -> list[str]:
     return list(dict.fromkeys(r.shown for r in records if r.shown is not None))
 
 
-def presentation_grids(out: Path, results, mode: str = "schema", reach: str | None = None,
-                       n: int = 21) -> list[PresentationGrid]:
-    """One :class:`PresentationGrid` per presentation of ``mode``'s experiments (empty when the
-    run shows one presentation or has no such experiments)."""
+def learner_grids(out: Path, results, mode: str = "schema", reach: str | None = None,
+                  n: int = 21) -> dict[int, list[PresentationGrid]]:
+    """Each experiment's :class:`PresentationGrid` per presentation it showed, by experiment
+    (empty when the run shows one presentation or has no such experiments)."""
     records = [r for r in results.of(mode) if not r.physics_fault]
     shows = presentations(records)
     if len(shows) < 2:
-        return []
-    learners = {}   # each experiment's learner, read back once (it replays its experience)
+        return {}
+    out_grids: dict[int, list[PresentationGrid]] = {}
     for e in sorted({r.experiment for r in records}):
         folder = Path(out) / mode / f"exp{e}"
-        if (folder / "learner.json").exists():
-            learners[e] = load_learner(folder)
-    grids = []
-    for shown in shows:
-        values, trials, points = [], 0, []
-        for e, learner in learners.items():
+        if not (folder / "learner.json").exists():
+            continue
+        learner = load_learner(folder)   # read back once: it replays its experience
+        key = reach or next(t.key for t in learner.schema.instantiations["reach"])
+        for shown in shows:
             mine = [r for r in records if r.experiment == e and r.shown == shown]
             contexts = [r.context for r in mine if r.context is not None]
             if not contexts:
                 continue
-            key = reach or next(t.key for t in learner.schema.instantiations["reach"])
             grid = success_grid(learner, key, "kappa", "theta", np.mean(contexts, axis=0), n=n)
-            values.append(grid.values)
-            trials += len(mine)
-            points += [(r.parameters["kappa"], r.parameters["theta"], r.success or 0.0) for r in mine
-                       if "kappa" in r.parameters]
-        if values:
-            grids.append(PresentationGrid(shown, grid.xs, grid.ys, np.mean(values, axis=0), len(values), trials, points))
-    return grids
+            points = [(r.parameters["kappa"], r.parameters["theta"], r.success or 0.0) for r in mine
+                      if "kappa" in r.parameters]
+            out_grids.setdefault(e, []).append(
+                PresentationGrid(shown, grid.xs, grid.ys, grid.values, 1, len(mine), points, learner=e))
+    return out_grids
 
 
-def draw_presentations(grids: Sequence[PresentationGrid], out: Path, name: str = "fig_7_9.png") -> Path | None:
-    """Filled contours of each grid side by side, trials as dots coloured by their success."""
+def mean_grids(per_learner: dict[int, list[PresentationGrid]]) -> list[PresentationGrid]:
+    """One grid per presentation: the learners' grids averaged, their trials pooled."""
+    shows = list(dict.fromkeys(g.shown for grids in per_learner.values() for g in grids))
+    out = []
+    for shown in shows:
+        gs = [g for grids in per_learner.values() for g in grids if g.shown == shown]
+        out.append(PresentationGrid(shown, gs[0].kappas, gs[0].thetas, np.mean([g.values for g in gs], axis=0),
+                                    len(gs), sum(g.trials for g in gs), [p for g in gs for p in g.points]))
+    return out
+
+
+def presentation_grids(out: Path, results, mode: str = "schema", reach: str | None = None,
+                       n: int = 21) -> list[PresentationGrid]:
+    """One :class:`PresentationGrid` per presentation of ``mode``'s experiments, averaged over
+    them (empty when the run shows one presentation or has no such experiments)."""
+    return mean_grids(learner_grids(out, results, mode, reach, n))
+
+
+def draw_presentations(grids: Sequence[PresentationGrid], out: Path, name: str = "fig_7_9.png",
+                       per_learner: dict[int, list[PresentationGrid]] | None = None) -> Path | None:
+    """Filled contours of each grid side by side, trials as dots coloured by their success: the
+    mean over learners on the first row, then one row per learner when ``per_learner`` has more
+    than one."""
     if not grids:
         return None
     import matplotlib  # imported where a figure is drawn (its import cost)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, len(grids), figsize=(5.2 * len(grids), 4.4), squeeze=False)
+    rows = [list(grids)]
+    if per_learner and len(per_learner) > 1:
+        rows += [per_learner[e] for e in sorted(per_learner)]
+    cols = max(len(r) for r in rows)
+    fig, axes = plt.subplots(len(rows), cols, figsize=(5.2 * cols, 4.2 * len(rows)), squeeze=False)
     levels = np.linspace(0.0, 1.0, 11)
-    for ax, g in zip(axes[0], grids):
-        cs = ax.contourf(g.kappas, g.thetas, g.values, levels=levels, cmap="viridis", vmin=0, vmax=1)
-        if g.points:
-            px, py, pv = zip(*g.points)
-            ax.scatter(px, py, c=pv, cmap="viridis", vmin=0, vmax=1, edgecolors="white", s=22, linewidths=0.8)
-        ax.set_xlabel("kappa (0 centre, 1 end of the major axis)")
-        ax.set_ylabel("theta [rad]")
-        ax.set_title(f"{g.shown}: {g.trials} trials, {g.experiments} learner(s)", fontsize=9)
-    fig.colorbar(cs, ax=axes[0][-1], label="estimated P* (lifted and held)")
+    for row, axs in zip(rows, axes):
+        for ax in axs[len(row):]:
+            ax.set_visible(False)
+        for ax, g in zip(axs, row):
+            cs = ax.contourf(g.kappas, g.thetas, g.values, levels=levels, cmap="viridis", vmin=0, vmax=1)
+            if g.points:
+                px, py, pv = zip(*g.points)
+                ax.scatter(px, py, c=pv, cmap="viridis", vmin=0, vmax=1, edgecolors="white", s=22, linewidths=0.8)
+            ax.set_xlabel("kappa (0 centre, 1 end of the major axis)")
+            ax.set_ylabel("theta [rad]")
+            who = f"mean of {g.experiments} learner(s)" if g.learner is None else f"learner {g.learner}"
+            ax.set_title(f"{g.shown}: {g.trials} trials, {who}", fontsize=9)
+        fig.colorbar(cs, ax=axs[len(row) - 1], label="estimated P* (lifted and held)")
     fig.suptitle("Fig. 7.9: estimated success of the reach, per presentation")
     return write_fig(fig, Path(out) / name)
 
@@ -144,10 +188,16 @@ def cg_acceptance(grids: Sequence[PresentationGrid], contacts: int = 2) -> str:
             centre, ends = g.best_where(0.0, CENTRE_BELOW), g.best_where(ENDS_ABOVE, 1.0)
             theta, kappa, value = g.peak()
             off = abs(theta - perpendicular)
+            if (top := g.plateau()) is None:
+                peak = f"flat at {value:.3f}: no peak (not met)"
+            else:
+                spread = "" if top[0] == top[1] and top[2] == top[3] else \
+                    f" (the middle of theta {top[0]:.3f}-{top[1]:.3f}, kappa {top[2]:.2f}-{top[3]:.2f})"
+                peak = (f"peak {value:.3f} at theta {theta:.3f}, kappa {kappa:.2f}{spread}, {off:.3f} rad from "
+                        f"perpendicular ({'met' if off <= PEAK_WITHIN else 'not met'})")
             lines.append(f"{shown}: best estimate near the centre (kappa < {CENTRE_BELOW}) {centre:.3f}, near the ends "
                          f"(kappa > {ENDS_ABOVE}) {ends:.3f}: difference {centre - ends:+.3f} (wanted {want}: "
-                         f"{'met' if ok_if(centre - ends) else 'not met'}); peak {value:.3f} at theta {theta:.3f}, "
-                         f"kappa {kappa:.2f}, {off:.3f} rad from perpendicular ({'met' if off <= PEAK_WITHIN else 'not met'})")
+                         f"{'met' if ok_if(centre - ends) else 'not met'}); {peak}")
     return "\n".join(lines)
 
 

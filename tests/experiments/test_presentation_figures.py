@@ -7,10 +7,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cbl.experiments.lrg_learning import LrgRecord, LrgResults, run_learning
+from cbl.experiments.lrg_learning import LrgRecord, LrgResults, gather, run_learning
 from cbl.experiments.presentation import Shown, shown_in
-from cbl.experiments.presentation_figures import (cg_acceptance, draw_presentations, presentation_grids,
-                                                  rerun_acceptance)
+from cbl.experiments.presentation_figures import (PresentationGrid, cg_acceptance, draw_presentations,
+                                                  learner_grids, mean_grids, presentation_grids, rerun_acceptance)
 from cbl.learning.from_cbl import load_schema
 from tests.learning.test_robot_lift import LiftRunner
 from tests.learning.test_robot_process import SCHEMA
@@ -115,3 +115,53 @@ def test_a_re_run_sweep_of_an_ungraded_schema_succeeds_when_it_lifts(tmp_path):
     got = {(r.parameters["kappa"], r.shown.split(":")[1]): (r.states[-1], r.success) for r in res.of("sweep")}
     assert got == {(0.0, "lying"): ("11111", 1.0), (0.0, "standing"): ("11111", 1.0),
                    (0.8, "lying"): ("01111", 0.0), (0.8, "standing"): ("11111", 1.0)}
+
+
+def _grid(shown, values, learner, trials=4):
+    return PresentationGrid(shown, np.array([0.0, 0.5, 1.0]), np.array([0.0, np.pi / 2]), np.array(values, float),
+                            1, trials, [(0.0, np.pi / 2, 1.0)] * trials, learner=learner)
+
+
+def test_the_mean_over_learners_halves_what_one_learner_found_so_each_is_judged_too():
+    """A learner that found the lift at the centre and one that never lifted: the mean's centre
+    estimate is half the first's, its gap under 0.3; the first learner alone meets it."""
+    found = [_grid("box:lying", [[0, 0, 0], [0.8, 0.2, 0.0]], 0), _grid("box:standing", [[0] * 3, [0] * 3], 0)]
+    never = [_grid("box:lying", [[0] * 3, [0] * 3], 1), _grid("box:standing", [[0] * 3, [0] * 3], 1)]
+    mean = {g.shown: g for g in mean_grids({0: found, 1: never})}
+    lying = mean["box:lying"]
+    assert lying.learner is None and lying.experiments == 2 and lying.trials == 8 and len(lying.points) == 8
+    assert lying.best_where(0.0, 0.3) == pytest.approx(0.4) and lying.peak() == pytest.approx((np.pi / 2, 0.0, 0.4))
+    assert "difference +0.400 (wanted at least 0.3: met)" in cg_acceptance(list(mean.values()))
+    alone = cg_acceptance(found).splitlines()[0]
+    assert "difference +0.800 (wanted at least 0.3: met)" in alone and "0.000 rad from perpendicular (met)" in alone
+    never_line = cg_acceptance(never).splitlines()[0]
+    assert "difference +0.000 (wanted at least 0.3: not met)" in never_line
+
+
+def test_redraw_judges_the_mean_and_each_learner(tmp_path, capsys):
+    from cbl.cli.main import main
+
+    out = tmp_path / "two"
+    schema = load_schema(SCHEMA, "S_lrght2")
+    run_learning(schema, BoxRunner, out, experiments=2, trials=6, seed=4, contacts=2, schema_name="S_lrght2",
+                 present=",".join(map(str, SCHEDULE)))
+    per = learner_grids(out, gather(out), n=11)
+    assert sorted(per) == [0, 1] and all(g.learner == e and g.trials == 3 for e, gs in per.items() for g in gs)
+    assert main(["experiment", "lrg-learning", "--redraw", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    heads = [line for line in text.splitlines() if line.endswith(":") and not line.startswith(" ")]
+    assert heads == ["mean of 2 learners:", "learner 0:", "learner 1:"]
+    assert text.count("  butter_cracker_box:lying: best estimate near the centre") == 3
+
+
+def test_a_plateau_peaks_at_its_middle_and_a_flat_grid_has_no_peak():
+    """k-NN estimates are flat where the same trials are nearest: the peak is the plateau's
+    middle, not its first cell, and a grid that is flat everywhere has none."""
+    g = PresentationGrid("box:lying", np.array([0.0, 0.5, 1.0]), np.array([0.0, 0.5, 1.0, 1.5]),
+                         np.array([[0, 0, 0], [0, 0, 0], [1.0, 0.5, 0], [1.0, 0.5, 0]], float), 1, 4, [])
+    assert g.peak() == pytest.approx((1.25, 0.0, 1.0)) and g.plateau() == (1.0, 1.5, 0.0, 0.0)
+    line = cg_acceptance([g, PresentationGrid("box:standing", g.kappas, g.thetas, np.zeros((4, 3)), 1, 4, [])])
+    lying, standing = line.splitlines()
+    assert "peak 1.000 at theta 1.250, kappa 0.00 (the middle of theta 1.000-1.500, kappa 0.00-0.00)" in lying
+    assert "0.321 rad from perpendicular (not met)" in lying
+    assert standing.endswith("flat at 0.000: no peak (not met)")
