@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cbl.vision.triangulate import PinholeCamera, triangulate
+from cbl.vision.triangulate import PinholeCamera, triangulate_many
 
 
 def fundamental(left: PinholeCamera, right: PinholeCamera) -> np.ndarray:
@@ -74,7 +74,7 @@ def contour_points(left: PinholeCamera, mask_l: np.ndarray, right: PinholeCamera
     if vs.size < 3:
         return np.zeros((0, 3))
     slopes = (np.abs(np.gradient(u_first, vs)), np.abs(np.gradient(u_last, vs)))
-    points = []
+    seen_l, seen_r = [], []
     for i, (v, ul, ur) in enumerate(zip(vs, u_first, u_last)):
         for side, u in ((0, ul), (1, ur)):
             if slopes[side][i] > max_slope:
@@ -82,5 +82,8 @@ def contour_points(left: PinholeCamera, mask_l: np.ndarray, right: PinholeCamera
             edges = _edges_on_line(mask_r, f @ np.array([u, v, 1.0]))
             if edges is None:
                 continue
-            points.append(triangulate(left, (u, v), right, edges[side]))
-    return np.array(points).reshape(-1, 3)
+            seen_l.append((u, v))
+            seen_r.append(edges[side])
+    if not seen_l:
+        return np.zeros((0, 3))
+    return triangulate_many(left, np.array(seen_l), right, np.array(seen_r))

@@ -59,19 +59,29 @@ class PinholeCamera:
 def triangulate(left: PinholeCamera, uv_left, right: PinholeCamera, uv_right) -> np.ndarray:
     """World point [m] seen at pixel ``uv_left`` [px] in ``left`` and ``uv_right`` in ``right``
     (linear DLT, ``sigma_tri``)."""
-    rows = []
-    for cam, uv in ((left, uv_left), (right, uv_right)):
+    return triangulate_many(left, np.asarray(uv_left, float)[None], right, np.asarray(uv_right, float)[None])[0]
+
+
+def triangulate_many(left: PinholeCamera, uv_left: np.ndarray, right: PinholeCamera,
+                     uv_right: np.ndarray) -> np.ndarray:
+    """(N, 3) world points [m] of N pixel pairs, (N, 2) each: :func:`triangulate` on every
+    pair at once (one stacked SVD instead of N: an outline's hundreds of points cost as much
+    as the rest of its frame)."""
+    uv_left, uv_right = np.asarray(uv_left, float), np.asarray(uv_right, float)
+    n = uv_left.shape[0]
+    a = np.empty((n, 4, 4))
+    for i, (cam, uv) in enumerate(((left, uv_left), (right, uv_right))):
         k_inv = np.linalg.inv(cam.intrinsics)
-        x, y, _ = k_inv @ np.array([uv[0], uv[1], 1.0])
+        xy = np.column_stack([uv, np.ones(n)]) @ k_inv.T
+        x, y = xy[:, :1], xy[:, 1:2]
         p = cam.world_to_camera[:3, :]  # normalised camera: K = I
-        rows.append(x * p[2] - p[0])
-        rows.append(y * p[2] - p[1])
-    a = np.array(rows)
+        a[:, 2 * i] = x * p[2] - p[0]
+        a[:, 2 * i + 1] = y * p[2] - p[1]
     _, _, vt = np.linalg.svd(a)
-    h = vt[-1]
-    if abs(h[3]) < 1e-12 * np.linalg.norm(h):
+    h = vt[:, -1]
+    if np.any(np.abs(h[:, 3]) < 1e-12 * np.linalg.norm(h, axis=1)):
         raise VisionError("rays are parallel: the point is at infinity")
-    return h[:3] / h[3]
+    return h[:, :3] / h[:, 3:4]
 
 
 def reprojection_error_px(left: PinholeCamera, uv_left, right: PinholeCamera, uv_right,

@@ -10,7 +10,8 @@ import pytest
 from cbl.vision.contour import fundamental
 from cbl.vision.moments import AXIS_SCALE, ELLIPSE_SCALE, ellipse_of_mask
 from cbl.vision.segment import blob_mask, largest_component
-from cbl.vision.triangulate import PinholeCamera, triangulate
+from cbl.vision.errors import VisionError
+from cbl.vision.triangulate import PinholeCamera, triangulate, triangulate_many
 
 
 def _look(name, eye, target, k):
@@ -37,6 +38,21 @@ def test_triangulation_recovers_points_from_exact_projections():
         p = np.array([0.3, -0.4, 0.75]) + rng.uniform([0, 0, 0], [0.6, 0.8, 0.4])
         est = triangulate(LEFT, LEFT.project(p), RIGHT, RIGHT.project(p))
         assert np.linalg.norm(est - p) < 1e-9
+
+
+def test_many_pairs_triangulate_as_each_pair_alone_bit_for_bit():
+    """An outline's pairs at once (one stacked SVD) give each pair's own point exactly, so an
+    outline's features are the same as one point at a time; a pair of parallel rays is refused."""
+    rng = np.random.default_rng(5)
+    p = np.array([0.3, -0.4, 0.75]) + rng.uniform([0, 0, 0], [0.6, 0.8, 0.4], (300, 3))
+    uv_l = np.array([LEFT.project(x) for x in p]) + rng.normal(0, 0.5, (300, 2))
+    uv_r = np.array([RIGHT.project(x) for x in p]) + rng.normal(0, 0.5, (300, 2))
+    many = triangulate_many(LEFT, uv_l, RIGHT, uv_r)
+    assert many.shape == (300, 3)
+    assert np.array_equal(many, np.array([triangulate(LEFT, a, RIGHT, b) for a, b in zip(uv_l, uv_r)]))
+    beside = _look("cam_r", (0.06, -0.1, 1.28), (0.55, -0.2, 0.85), K)  # LEFT's orientation, 0.2 m aside
+    with pytest.raises(VisionError, match="parallel"):  # the same pixel in both: no disparity
+        triangulate_many(LEFT, uv_l[:2], beside, uv_l[:2])
 
 
 def test_triangulation_error_is_bounded_by_the_disparity_resolution():
