@@ -172,12 +172,16 @@ class HeldStereoVision(StereoVision):
         return out
 
     def features(self, left: str = "cam_l", right: str = "cam_r"):
-        """As :meth:`StereoVision.features`, computed once per frame actually used."""
+        """As :meth:`StereoVision.features`, computed once per frame actually used (a held
+        clean frame is used for several frame times). Each entry keeps its frame's views
+        alive: keyed by ``id()`` alone, a frame freed when the next replaced it lent its
+        address to a later one, which then read the older frame's features."""
         views = self.views()
         cache = self.__dict__.setdefault("_by_views", {})
         key = (id(views), left, right)
-        if key not in cache:
+        hit = cache.get(key)
+        if hit is None or hit[0] is not views:
             if len(cache) > 8:
                 cache.clear()
-            cache[key] = super().features(left, right)
-        return cache[key]
+            hit = cache[key] = (views, super().features(left, right))
+        return hit[1]
