@@ -64,9 +64,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sweep", action="store_true", help="the floor sweep instead: a theta x kappa grid, no learning")
     p.add_argument("--grid", type=int, nargs=2, default=(7, 5), metavar=("THETAS", "KAPPAS"))
     p.add_argument("--per-cell", type=int, default=3, help="sweep trials per cell (default 3)")
-    p.add_argument("--at", type=float, nargs=2, action="append", metavar=("THETA", "KAPPA"),
-                   help="sweep these reach parameters instead of a grid (repeatable): re-runs of chosen "
+    p.add_argument("--at", type=float, nargs="+", action="append", metavar="VALUE",
+                   help="sweep these reach parameters instead of a grid (repeatable): the reach's values in "
+                        "order (THETA KAPPA, or KAPPA for the position-only pmaj3), re-runs of chosen "
                         "instantiations, --per-cell times each")
+    p.add_argument("--reach", metavar="KEY",
+                   help="the reach template a sweep runs (default the schema's first), e.g. pmaj3 of S_lrgecc")
     p.add_argument("--reruns", metavar="SWEEP_DIR", nargs="+", default=[],
                    help="judge the estimates of a run that showed several presentations against the re-runs "
                         "in these sweep folders (made with --sweep --at)")
@@ -123,6 +126,8 @@ def run(args) -> int:
             raise UsageError(f"--reruns {folder}: no {RESULTS_FILE} there")
     if args.at and not args.sweep:
         raise UsageError("--at names sweep points: use it with --sweep")
+    if args.reach and not args.sweep:
+        raise UsageError("--reach names the reach a sweep runs: use it with --sweep")
     if args.redraw:
         if not (out / RESULTS_FILE).exists():
             raise UsageError(f"{out}: no {RESULTS_FILE} to draw from")
@@ -146,7 +151,8 @@ def run(args) -> int:
         learning = dict(schema_name=args.schema_name, curiosity_k=args.curiosity_k)
         if args.sweep:
             results = run_sweep(schema, runner, out, n_theta=args.grid[0], n_kappa=args.grid[1],
-                                per_cell=args.per_cell, cells=args.cells, points=args.at, **common)
+                                per_cell=args.per_cell, cells=args.cells, points=args.at, reach=args.reach,
+                                **common)
         else:
             modes = ([] if args.no_schema else ["schema"]) + \
                 [m for m in ("greedy", "curiosity", "random", "flat") if getattr(args, m)]

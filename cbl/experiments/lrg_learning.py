@@ -50,7 +50,7 @@ from cbl.experiments.lrg_process import Grade, RobotProcess, Runner
 from cbl.experiments.work import Trials, WorkItem
 from cbl.fileio import write_atomic
 from cbl.learning.flat import FlatConfig, FlatSarsaLearner, FlatSnapshot
-from cbl.learning.instantiation import Action
+from cbl.learning.instantiation import Action, Instantiation
 from cbl.learning.learner import LearnerConfig, SchemaLearner
 from cbl.learning.outcome import graded_outcome
 from cbl.learning.schema import AbstractSchema
@@ -131,6 +131,7 @@ class LrgResults(BaseModel):
     schema_name: str | None = None   # None: the schema of ``contacts`` (S_lrg, S_lrg2)
     curiosity_k: int = 3             # eq. 8.1's look-back [trials], for mode curiosity
     present: str = "towel_roll:standing"  # what trial t shows: entry t mod n (cbl.experiments.presentation)
+    reach: str | None = None         # the reach template a sweep runs (None: the schema's first)
     records: list[LrgRecord] = []
 
     def of(self, mode: str) -> list[LrgRecord]:
@@ -176,6 +177,7 @@ class LrgItem(NamedTuple):
     trials: int = 0
     theta: float | None = None
     kappa: float | None = None
+    reach: str | None = None   # a sweep trial's reach template (None: the schema's first)
 
 
 class _ExperimentRecords(BaseModel):
@@ -233,21 +235,21 @@ class LrgTrials(Trials):
 
 def _results(out: Path, seed: int, experiments: int, trials: int, contacts: int, grade: str,
              resume: bool, schema_name: str | None = None, curiosity_k: int = 3,
-             present: str = "towel_roll:standing") -> LrgResults:
+             present: str = "towel_roll:standing", reach: str | None = None) -> LrgResults:
     """The folder's results so far (with every learning experiment's own records merged), or
     new ones; a folder made with other settings is refused."""
     if not (out / RESULTS_FILE).exists():
         return LrgResults(seed=seed, experiments=experiments, trials=trials, contacts=contacts, grade=grade,
-                          schema_name=schema_name, curiosity_k=curiosity_k, present=present)
+                          schema_name=schema_name, curiosity_k=curiosity_k, present=present, reach=reach)
     results = load_results(out)
     if not resume:
         raise UsageError(f"{out} holds results ({len(results.records)} trials): --resume continues them, "
                          f"or choose another --out")
     stored = {"seed": results.seed, "contacts": results.contacts, "grade": results.grade,
               "schema": results.schema_name, "curiosity look-back": results.curiosity_k,
-              "presentation": results.present}
+              "presentation": results.present, "reach": results.reach}
     asked = {"seed": seed, "contacts": contacts, "grade": grade, "schema": schema_name,
-             "curiosity look-back": curiosity_k, "presentation": present}
+             "curiosity look-back": curiosity_k, "presentation": present, "reach": reach}
     diff = [f"{k} {stored[k]} there, {asked[k]} here" for k in stored if stored[k] != asked[k]]
     if diff:
         raise UsageError(f"{out}: cannot resume: it was made with other settings ({'; '.join(diff)})")
@@ -397,17 +399,48 @@ def _flat(schema, process, kept: _ExperimentRecords, path: Path, e: int, trials:
         progress(_line(r))
 
 
-def sweep_grid(schema: AbstractSchema, n_theta: int, n_kappa: int) -> list[tuple[float, float]]:
-    """(theta, kappa) over an even grid of the reach's ranges, theta-major."""
-    reach = schema.instantiations[REACH][0]
-    (th, ka) = reach.parameters
-    return [(float(t), float(k)) for t in np.linspace(th.low, th.high, n_theta)
-            for k in np.linspace(ka.low, ka.high, n_kappa)]
+SWEPT = ("theta", "kappa")  # the reach parameters a sweep item carries
+
+
+def sweep_reach(schema: AbstractSchema, key: str | None = None) -> Instantiation:
+    """The reach template a sweep runs: ``key``, or the schema's first reach. Its parameters
+    must be among :data:`SWEPT`."""
+    reaches = schema.instantiations[REACH]
+    template = reaches[0] if key is None else next((t for t in reaches if t.key == key), None)
+    if template is None:
+        raise UsageError(f"the schema has no reach {key!r}; its reaches are {', '.join(t.key for t in reaches)}")
+    if odd := [q.name for q in template.parameters if q.name not in SWEPT]:
+        raise UsageError(f"reach {template.key}: a sweep sets {' and '.join(SWEPT)}, not {', '.join(odd)}")
+    return template
+
+
+def sweep_point(template: Instantiation, values: Sequence[float]) -> tuple[float | None, float | None]:
+    """(theta, kappa) of one point given as ``template``'s parameter values in order (None for
+    a parameter it does not have), each checked against its range."""
+    names = [q.name for q in template.parameters]
+    if len(values) != len(names):
+        raise UsageError(f"reach {template.key} has {len(names)} parameter(s) ({' '.join(n.upper() for n in names)}): "
+                         f"--at {' '.join(f'{v:g}' for v in values)} gives {len(values)}")
+    for q, v in zip(template.parameters, values):
+        if not q.low - 1e-9 <= v <= q.high + 1e-9:
+            raise UsageError(f"reach {template.key}: {q.name} {v:g} is outside [{q.low:g}, {q.high:g}]")
+    by = dict(zip(names, (float(v) for v in values)))
+    return by.get("theta"), by.get("kappa")
+
+
+def sweep_grid(template: Instantiation, n_theta: int, n_kappa: int) -> list[tuple[float | None, float | None]]:
+    """(theta, kappa) over an even grid of the reach's ranges, theta-major (None for a parameter
+    the reach does not have: a position-only reach sweeps kappa alone)."""
+    axes = {q.name: np.linspace(q.low, q.high, n) for q, n in
+            ((q, n_theta if q.name == "theta" else n_kappa) for q in template.parameters)}
+    thetas = axes.get("theta", [None])
+    kappas = axes.get("kappa", [None])
+    return [(None if t is None else float(t), None if k is None else float(k)) for t in thetas for k in kappas]
 
 
 def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Path, *, n_theta: int, n_kappa: int,
               per_cell: int, seed: int, cells: Sequence[int] | None = None, contacts: int = 3,
-              points: Sequence[tuple[float, float]] | None = None,
+              points: Sequence[Sequence[float]] | None = None, reach: str | None = None,
               grade: Grade = "initial", resume: bool = False, backend: Backend | None = None,
               progress: Callable[[str], None] = _silent, present: str = "towel_roll:standing") -> LrgResults:
     """The floor: every grid cell's reach (or only the cells numbered in ``cells``, theta-major
@@ -415,16 +448,22 @@ def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Pa
     "experiment" cell index, "trial" its repeat; the roll's jitter is seeded from them. Each
     trial is a work item for ``backend``: every cell's first repeat is queued before any
     second one, so a stopped sweep has covered the grid as evenly as it could. With ``points``
-    ((theta, kappa) pairs) those are the cells instead of the grid: the re-runs of chosen
-    instantiations (section 7.4's check of the estimates)."""
+    (each the reach's parameter values in order: theta, kappa for the position-and-orientation
+    reaches, kappa for the position-only one) those are the cells instead of the grid: the
+    re-runs of chosen instantiations (section 7.4's check of the estimates). ``reach`` names
+    the reach template (default the schema's first)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    grid = [(float(t), float(k)) for t, k in points] if points else sweep_grid(schema, n_theta, n_kappa)
-    results = _results(out, seed, len(grid), per_cell, contacts, grade, resume, present=present)
+    template = sweep_reach(schema, reach)
+    grid = [sweep_point(template, p) for p in points] if points else sweep_grid(template, n_theta, n_kappa)
+    results = _results(out, seed, len(grid), per_cell, contacts, grade, resume, present=present, reach=reach)
     _save(out, results)
     done = {(r.mode, r.experiment, r.trial) for r in results.records}
+    if cells is not None and (bad := [c for c in cells if not 0 <= c < len(grid)]):
+        raise UsageError(f"--cells {' '.join(map(str, bad))}: the sweep has cells 0-{len(grid) - 1}")
     order = list(range(len(grid)) if cells is None else cells)
-    items = [WorkItem(f"sweep-{cell}-{rep}", seed, LrgItem("sweep", cell, rep, theta=grid[cell][0], kappa=grid[cell][1]))
+    items = [WorkItem(f"sweep-{cell}-{rep}", seed, LrgItem("sweep", cell, rep, theta=grid[cell][0], kappa=grid[cell][1],
+                                                           reach=reach))
              for rep in range(per_cell) for cell in order if ("sweep", cell, rep) not in done]
     lrg = LrgTrials(schema.model_dump_json(), make_runner, str(out), seed, grade)
     return _run_items(lrg, items, results, out, backend, progress)
@@ -432,16 +471,17 @@ def run_sweep(schema: AbstractSchema, make_runner: Callable[[], Runner], out: Pa
 
 def _sweep_trial(schema: AbstractSchema, process: RobotProcess, p: LrgItem) -> LrgRecord:
     """One sweep trial: the schema's chain with the reach at (theta, kappa), no learning."""
-    reach = schema.instantiations[REACH][0]
-    chain = [(cls, schema.instantiations[cls][0]) for cls in (schema.policy[schema.bits(s)] for s in schema.chain()
-                                                            if not schema.is_absorbing(s))]
+    reach = sweep_reach(schema, p.reach)
+    at = {"theta": p.theta, "kappa": p.kappa}
+    chain = [(cls, reach if cls == REACH else schema.instantiations[cls][0])
+             for cls in (schema.policy[schema.bits(s)] for s in schema.chain() if not schema.is_absorbing(s))]
     t0 = time.perf_counter()
     state, fault, outcome = process.start(p.experiment, p.trial).state, False, 0.0
     states = [schema.bits(state)]
     res = None
     for cls, template in chain:
         # the reach at the cell; any other action's parameters at their ranges' middles
-        values = (p.theta, p.kappa) if template.key == reach.key else \
+        values = tuple(at[q.name] for q in template.parameters) if template.key == reach.key else \
             tuple((q.low + q.high) / 2 for q in template.parameters)
         res = process.execute(Action(cls, template.key, values))
         states.append(schema.bits(res.state))
@@ -456,7 +496,7 @@ def _sweep_trial(schema: AbstractSchema, process: RobotProcess, p: LrgItem) -> L
             break
     absorbed = res is not None and schema.is_absorbing(res.state) and not fault
     return _measured(process, "sweep", p.experiment, p.trial, instantiation=reach.key,
-                     parameters={"theta": p.theta, "kappa": p.kappa}, states=states,
+                     parameters={q.name: at[q.name] for q in reach.parameters}, states=states,
                      grasped=absorbed, outcome=outcome, success=None if fault else outcome if absorbed else 0.0,
                      physics_fault=fault, wall_s=time.perf_counter() - t0)
 
@@ -492,13 +532,19 @@ def sweep_cells(records: Sequence[LrgRecord]) -> list[dict]:
     rows = []
     for cell, rs in sorted(cells.items()):
         vals = [r.initial_moment_residual_nm for r in rs if r.initial_moment_residual_nm is not None and not r.physics_fault]
-        rows.append({"cell": cell, "theta": rs[0].parameters["theta"], "kappa": rs[0].parameters["kappa"],
+        rows.append({"cell": cell, "theta": rs[0].parameters.get("theta"), "kappa": rs[0].parameters.get("kappa"),
                      "trials": len(rs), "grasped": sum(r.grasped for r in rs),
                      "faults": sum(r.physics_fault for r in rs),
                      "median_initial_moment_residual_nm": float(np.median(vals)) if vals else None,
                      "mean_angle_deg": float(np.mean([r.angle_deg for r in rs if r.angle_deg is not None]))
                      if any(r.angle_deg is not None for r in rs) else None})
     return rows
+
+
+def cell_text(cell: dict, digits: int = 3) -> str:
+    """"theta T rad kappa K" of a sweep cell, kappa alone for a position-only reach."""
+    theta = "" if cell["theta"] is None else f"theta {cell['theta']:.{digits}f} rad "
+    return f"{theta}kappa {cell['kappa']:.2f}"
 
 
 def best_cells(sweep: LrgResults) -> list[tuple[str, dict]]:
@@ -536,7 +582,7 @@ def draw_figures(results: LrgResults, out: Path, sweep: LrgResults | None = None
             ax.plot(xs, [float(np.median(per[i - 1])) for i in xs], marker="o", ms=3, label=mode)
         for (which, cell), style in zip(best_cells(sweep) if sweep is not None else [], ("--", ":")):
             ax.axhline(cell["median_initial_moment_residual_nm"], color="grey", ls=style, lw=1,
-                       label=f"sweep, theta {cell['theta']:.2f} kappa {cell['kappa']:.2f}"
+                       label=f"sweep, {cell_text(cell, 2)}"
                              f"{' (held)' if 2 * cell['grasped'] >= cell['trials'] else ''}")
         ax.set_yscale("log")
         ax.set_xlabel("trial")
@@ -619,7 +665,7 @@ def summary(results: LrgResults) -> str:
         lines.append(f"sweep: {len(cells)} cells, {sum(c['trials'] for c in cells)} trials, "
                      f"{sum(c['grasped'] for c in cells)} grasped, {sum(c['faults'] for c in cells)} physics faults")
         for _, best in best_cells(results)[:1]:
-            lines.append(f"sweep best cell: theta {best['theta']:.3f} rad kappa {best['kappa']:.2f}: median initial "
+            lines.append(f"sweep best cell: {cell_text(best)}: median initial "
                          f"moment residual {best['median_initial_moment_residual_nm']:.4g} N m")
     return "\n".join(lines)
 

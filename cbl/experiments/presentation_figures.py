@@ -116,7 +116,7 @@ def learner_grids(out: Path, results, mode: str = "schema", reach: str | None = 
                 continue
             grid = success_grid(learner, key, "kappa", "theta", np.mean(contexts, axis=0), n=n)
             points = [(r.parameters["kappa"], r.parameters["theta"], r.success or 0.0) for r in mine
-                      if "kappa" in r.parameters]
+                      if r.instantiation == key]
             out_grids.setdefault(e, []).append(
                 PresentationGrid(shown, grid.xs, grid.ys, grid.values, 1, len(mine), points, learner=e))
     return out_grids
@@ -207,8 +207,8 @@ def rerun_acceptance(grids: Sequence[PresentationGrid], reruns) -> str:
     by = {g.shown: g for g in grids}
     cells: dict[tuple, list[float]] = {}
     for r in reruns.of("sweep"):
-        if r.physics_fault or r.shown not in by:
-            continue
+        if r.physics_fault or r.shown not in by or "theta" not in r.parameters:
+            continue   # a position-only reach's re-run has no point on a (kappa, theta) grid
         cells.setdefault((r.shown, r.parameters["theta"], r.parameters["kappa"]), []).append(r.success or 0.0)
     lines = []
     for (shown, theta, kappa), vals in sorted(cells.items()):

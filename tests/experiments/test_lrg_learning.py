@@ -10,7 +10,7 @@ from cbl.cli.main import main
 from cbl.errors import UsageError
 from cbl.experiments.backend import ProcessPool
 from cbl.experiments.lrg_learning import (RESULTS_FILE, acceptance, draw_figures, load_results, run_learning,
-                                          run_sweep, sweep_cells, sweep_grid, summary)
+                                          run_sweep, sweep_cells, sweep_grid, sweep_reach, summary)
 from cbl.learning.from_cbl import load_schema
 from tests.learning.test_robot_process import FakeRunner, initial_residual
 
@@ -106,7 +106,7 @@ def test_figures_are_drawn_and_redrawn_from_the_json(run, capsys):
 def test_the_sweep_runs_the_cells_asked_for_and_finds_the_fake_floor(schema, tmp_path):
     """A 7 x 5 sweep of three cells runs just those, and its best cell is theta 0, where the fake's
     residual is lowest."""
-    grid = sweep_grid(schema, 7, 5)
+    grid = sweep_grid(sweep_reach(schema), 7, 5)
     assert len(grid) == 35 and grid[0] == (0.0, 0.0) and grid[-1] == pytest.approx((math.pi / 2, 1.0))
     results = run_sweep(schema, FakeRunner, tmp_path, n_theta=7, n_kappa=5, per_cell=2, seed=0, cells=[32, 2, 17])
     assert sorted((r.experiment, r.trial) for r in results.records) == [(c, t) for c in (2, 17, 32) for t in (0, 1)]
@@ -161,7 +161,7 @@ def test_acceptance_also_judges_against_the_best_cell_whose_grasps_held(schema, 
     sweep = run_sweep(schema, Slips, tmp_path / "s", n_theta=7, n_kappa=5, per_cell=1, seed=0, cells=[2, 12, 30])
     text = acceptance(learned, sweep)
     assert "the sweep's best cell theta 0.000 rad kappa 0.50" in text and "(held 0 of 1)" in text
-    theta = sweep_grid(schema, 7, 5)[12][0]
+    theta = sweep_grid(sweep_reach(schema), 7, 5)[12][0]
     assert (f"the best cell whose grasps held in at least half its trials theta {theta:.3f} rad kappa 0.50, "
             f"{initial_residual(theta):.4g} N m (held 1 of 1)") in text
     (tmp_path / "f").mkdir()
@@ -224,3 +224,48 @@ def test_a_baseline_that_never_reaches_the_level_says_so():
 
     text = learning_curve(_curve_results(lambda t: 0.001, lambda t: 0.02))
     assert "random: reaches the schema learner's level never within 26 trials" in text
+
+
+class PositionOnly(FakeRunner):
+    """S_lrgecc on the fake: its position-only reach (pmaj3, template lrg_reachpos3) leaves the
+    contacts as the orientation reach at theta 0 would; the context adds the eccentricity."""
+
+    def read(self, sensor):
+        return (1.0,) if sensor == "sigma_ecc(cam_l, cam_r)" else super().read(sensor)
+
+    def run(self, name, values):
+        if name == "lrg_reachpos3":
+            return super().run(self.reach, {"theta": 0.0, **values})
+        return super().run(name, values)
+
+
+def test_a_sweep_of_the_position_only_reach_sets_kappa_alone(tmp_path):
+    """``--reach pmaj3`` sweeps S_lrgecc's position-only reach: its grid and points are kappa
+    alone, its records say which reach ran, and points or reaches it does not have are refused."""
+    ecc = load_schema("schemas/localize_reach_grasp.cbl", "S_lrgecc")
+    pmaj3 = sweep_reach(ecc, "pmaj3")
+    assert [q.name for q in pmaj3.parameters] == ["kappa"]
+    assert sweep_grid(pmaj3, 7, 5) == [(None, k) for k in (0.0, 0.25, 0.5, 0.75, 1.0)]
+    res = run_sweep(ecc, PositionOnly, tmp_path / "s", n_theta=7, n_kappa=5, per_cell=2, seed=0,
+                    points=[[0.4]], reach="pmaj3")
+    assert [(r.instantiation, r.parameters, r.grasped) for r in res.records] == [("pmaj3", {"kappa": 0.4}, True)] * 2
+    assert res.reach == "pmaj3" and "sweep best cell: kappa 0.40: median initial" in summary(res)
+    with pytest.raises(UsageError, match=r"reach pmaj3 has 1 parameter\(s\) \(KAPPA\): --at 1.2 0.4 gives 2"):
+        run_sweep(ecc, PositionOnly, tmp_path / "t", n_theta=7, n_kappa=5, per_cell=1, seed=0,
+                  points=[[1.2, 0.4]], reach="pmaj3")
+    with pytest.raises(UsageError, match=r"kappa 1.5 is outside \[0, 1\]"):
+        run_sweep(ecc, PositionOnly, tmp_path / "t", n_theta=7, n_kappa=5, per_cell=1, seed=0,
+                  points=[[1.5]], reach="pmaj3")
+    with pytest.raises(UsageError, match="no reach 'pmaj'; its reaches are pmaj3, rmaj3_pmaj"):
+        sweep_reach(ecc, "pmaj")
+    with pytest.raises(UsageError, match="reach pmaj3 there, rmaj3_pmaj here"):
+        run_sweep(ecc, PositionOnly, tmp_path / "s", n_theta=7, n_kappa=5, per_cell=2, seed=0,
+                  points=[[1.2, 0.4]], reach="rmaj3_pmaj", resume=True)
+    with pytest.raises(UsageError, match="the sweep has cells 0-4"):
+        run_sweep(ecc, PositionOnly, tmp_path / "u", n_theta=7, n_kappa=5, per_cell=1, seed=0, cells=[7],
+                  reach="pmaj3")
+
+
+def test_reach_without_sweep_is_a_usage_error(capsys, tmp_path):
+    assert main(["experiment", "lrg-learning", "--reach", "pmaj3", "--out", str(tmp_path)]) == 2
+    assert "--reach names the reach a sweep runs: use it with --sweep" in capsys.readouterr().err
