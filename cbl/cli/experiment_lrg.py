@@ -17,6 +17,7 @@ from cbl.errors import UsageError
 from cbl.experiments.lrg_learning import (LEARNING_MODES, RESULTS_FILE, acceptance, draw_figures, gather,
                                           learning_curve, records_table, run_learning, run_sweep, summary)
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
+from cbl.experiments.eccentricity_figures import draw_ecc, ecc_acceptance, mean_estimates, reach_estimates
 from cbl.experiments.exploration_acceptance import Evaluation, evaluation_from_sweep, exploration_acceptance
 from cbl.experiments.lrg_process import SimRunner
 from cbl.experiments.presentation import parse_schedule
@@ -114,6 +115,18 @@ def _evaluations(folders: list[tuple[str, Path]], results) -> dict[str, Evaluati
     return out
 
 
+def _judge(per_learner: dict, mean, texts) -> None:
+    """Print ``texts`` (a function of one learner's or the mean's estimates, giving lines) for the
+    mean and, with several learners, for each: a mean over a learner that found the optimum and
+    one that did not halves the first's estimate."""
+    judged = [(f"mean of {len(per_learner)} learner(s)", mean)]
+    if len(per_learner) > 1:
+        judged += [(f"learner {e}", per_learner[e]) for e in sorted(per_learner)]
+    for who, estimates in judged:
+        if text := "\n".join(t for t in texts(estimates) if t):
+            print(f"{who}:\n" + "\n".join(f"  {line}" for line in text.splitlines()))
+
+
 def _say(line: str) -> None:
     print(line, file=sys.stderr, flush=True)
 
@@ -175,18 +188,16 @@ def run(args) -> int:
                 print(acceptance(results, sweep, mode))
     if text := exploration_acceptance(results, _evaluations(evaluate, results)):
         print(text)
+    reruns = [gather(Path(folder)) for folder in args.reruns]
     if per_learner := learner_grids(out, results):
         grids = mean_grids(per_learner)
         files.append(draw_presentations(grids, out, per_learner=per_learner))
-        reruns = [gather(Path(folder)) for folder in args.reruns]
-        judged = [(f"mean of {len(per_learner)} learners", grids)]
-        if len(per_learner) > 1:
-            judged += [(f"learner {e}", per_learner[e]) for e in sorted(per_learner)]
-        for who, gs in judged:
-            text = "\n".join(t for t in [cg_acceptance(gs, results.contacts),
-                                          *(rerun_acceptance(gs, r) for r in reruns)] if t)
-            if text:
-                print(f"{who}:\n" + "\n".join(f"  {line}" for line in text.splitlines()))
+        _judge(per_learner, grids, lambda gs: [cg_acceptance(gs, results.contacts),
+                                               *(rerun_acceptance(gs, r) for r in reruns)])
+    if per_reach := reach_estimates(out, results):   # section 7.4.1: a round and an eccentric object
+        means = mean_estimates(per_reach)
+        files += draw_ecc(means, out)
+        _judge(per_reach, means, lambda xs: [ecc_acceptance(xs, reruns)])
     if results.of("schema"):
         print(learning_curve(results))
     print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")

@@ -108,7 +108,10 @@ def learner_grids(out: Path, results, mode: str = "schema", reach: str | None = 
         if not (folder / "learner.json").exists():
             continue
         learner = load_learner(folder)   # read back once: it replays its experience
-        key = reach or next(t.key for t in learner.schema.instantiations["reach"])
+        key = reach or next((t.key for t in learner.schema.instantiations["reach"]
+                             if {"kappa", "theta"} <= {q.name for q in t.parameters}), None)
+        if key is None:
+            return {}
         for shown in shows:
             mine = [r for r in records if r.experiment == e and r.shown == shown]
             contexts = [r.context for r in mine if r.context is not None]
