@@ -15,6 +15,7 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 import re
 import stat
@@ -195,6 +196,18 @@ def json_depth_error(text: str, max_depth: int = MAX_JSON_DEPTH) -> tuple[int, i
 
 def _refuse_constant(name: str):
     raise ValueError(f"{name} is not a JSON number")
+
+
+def finite_json(value):
+    """``value`` with every non-finite float replaced by None, so that it dumps as JSON (NaN and
+    Infinity are not JSON, and :func:`parse_user_json` refuses them)."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: finite_json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [finite_json(v) for v in value]
+    return value
 
 
 def parse_user_json(text: str, path: str | Path, max_depth: int = MAX_JSON_DEPTH):

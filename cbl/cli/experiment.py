@@ -9,7 +9,7 @@ import math
 import sys
 from pathlib import Path
 
-from cbl.cli import experiment_hold, experiment_lrg
+from cbl.cli import experiment_generalize, experiment_hold, experiment_lrg
 from cbl.cli.common import write_atomic
 from cbl.errors import UsageError
 from cbl.experiments.grasp import SCENES, plot_orientations, plot_residuals, run_experiment
@@ -35,6 +35,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     add_sweep_arguments(g)
     experiment_hold.add_parser(sub)
     experiment_lrg.add_parser(sub)
+    experiment_generalize.add_parser(sub)
 
 
 def run(args) -> int:
@@ -43,6 +44,8 @@ def run(args) -> int:
         return experiment_hold.run(args)
     if args.experiment == "lrg-learning":
         return experiment_lrg.run(args)
+    if args.experiment == "generalize":
+        return experiment_generalize.run(args)
     if args.trials < 1:
         raise UsageError(f"--trials must be at least 1, got {args.trials}")
     if not 0 < args.max_tilt_deg <= 90:

@@ -28,6 +28,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 from cbl.cli.common import write_atomic
+from cbl.fileio import finite_json
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.errors import CblError, UsageError
 from cbl.experiments.progress import progress_for
@@ -160,7 +161,8 @@ def run(args) -> int:
            "measurements": [r.to_dict() for r in rows], "summary": summary}
 
     out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "vision_measure.json", json.dumps(doc, indent=1))
+    # a feature the survey could not measure, or Appendix B does not give, is null
+    write_atomic(out / "vision_measure.json", json.dumps(finite_json(doc), indent=1, allow_nan=False))
     plot(summary, out / "vision_measure.png")
     print(f"wrote {out / 'vision_measure.json'} and {out / 'vision_measure.png'}",
           file=sys.stderr)
