@@ -211,3 +211,31 @@ schema S_lrgecc {
         <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
         until opposed3 timeout 6 then pi_sgx|(r1, r2, r3) until grasped3 timeout 20
 }
+
+# S_lrght2g (section 7.5): S_lrght2 conditioned on the coarse features alone, (sigma_ecc,
+# sigma_len, sigma_phi), Euclidean, each scaled by its range over the object library (the
+# largest minus the smallest mean the survey measured: experiments/generalization/plan.json),
+# so that what is learned on five training objects carries to objects near them in that space.
+schema S_lrght2g {
+    classes track, reach, grasp, hold, transport  # R_lrg in bit order (eq. 7.21)
+    policy 00000 -> track, 00001 -> reach, 00011 -> grasp, 00111 -> hold, 01111 -> transport
+    absorbing 11111
+    context eccentricity = sigma_ecc(cam_l, cam_r) scale 2.883
+    context length = sigma_len(cam_l, cam_r) scale 0.255
+    context elevation = sigma_phi(cam_l, cam_r) scale 1.571
+    track <- pi_t|pan_tilt(sigma_cent2(cam_l)) until tracked timeout 5
+    reach <- rmaj2_pmaj: pi_rmaj2|(r1, r23)(theta)
+        <| pi_pmaj|({r1, r23})(kappa)
+        <| pi_open|right_hand
+        until converged timeout 10 with theta in [0, pi / 2], kappa in [0, 1]
+    grasp <- close_slide2:
+        pi_gm|(r1, r2, r3)(sigma_p(r1) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r1)),
+        sigma_p(r2) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r2)),
+        sigma_p(r3) + 0.3 * (sigma_cent3(cam_l, cam_r) - sigma_p(r3)))
+        <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
+        until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
+    hold <- squeeze2: pi_gf|(r1, r23) for 1
+    transport <- lift2: pi_carry|(r1, r23)(lift_from + 0.015 * up) until converged timeout 3
+        then pi_carry|(r1, r23)(lift_from + h * up) until converged while held timeout 6
+        then pi_carry|(r1, r23)(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
+}

@@ -61,6 +61,12 @@ class ObjectFeatures(BaseModel):
     role: str                  # "training", "test" or "excluded"
     reason: str = ""           # why excluded
 
+    @property
+    def presentation(self) -> str:
+        """``OBJECT:POSE`` as the experiment shows it: lying where the survey saw its major
+        axis within 45 degrees of horizontal (the library places it so), else standing."""
+        return f"{self.name}:{'lying' if self.elevation_rad < math.pi / 4 else 'standing'}"
+
 
 class GeneralizationPlan(BaseModel):
     """``plan.json``: the lists and the scaling, written before any training."""
@@ -75,6 +81,11 @@ class GeneralizationPlan(BaseModel):
     training: list[str]
     test: list[str]
     objects: list[ObjectFeatures]
+
+    def present(self, names: Sequence[str]) -> str:
+        """The ``--present`` schedule of ``names``, in that order."""
+        by = {o.name: o for o in self.objects}
+        return ",".join(by[n].presentation for n in names)
 
 
 def measured_means(survey: dict) -> dict[str, tuple[dict[str, float], int]]:
@@ -182,7 +193,7 @@ def draw_fig_7_15(plan: GeneralizationPlan, out: Path) -> Path:
 def describe(plan: GeneralizationPlan) -> Sequence[str]:
     """Printed summary lines."""
     excluded = [o for o in plan.objects if o.role == "excluded"]
-    return [f"training ({len(plan.training)}): {', '.join(plan.training)}",
+    return [f"training ({len(plan.training)}): {', '.join(plan.training)}; learned with --present {plan.present(plan.training)}",
             f"test ({len(plan.test)}): {', '.join(plan.test)}",
             f"excluded ({len(excluded)}): " + "; ".join(f"{o.name} ({o.reason})" for o in excluded),
             "scale (largest minus smallest mean): " + ", ".join(f"{k} {v:.4g}" for k, v in plan.scale.items())]

@@ -358,19 +358,28 @@ def _experiment(schema: AbstractSchema, process: RobotProcess, p: LrgItem, out: 
         rec = learner.run_trial(process)
         if rec.trial in done:
             continue
-        reach = next((a for a in rec.actions if a.cls == REACH), None)
-        grasp = next((a for a in rec.actions if a.cls == graded), None)
         context = None if rec.context is None else tuple(rec.context)
-        keep(_measured(process, p.mode, p.experiment, rec.trial, instantiation=reach.key if reach else None,
-                       parameters=reach.parameters if reach else {}, grasp=grasp.key if grasp else None,
-                       estimates=learner.best_by_key(context, graded) if several else {},
-                       context=rec.context, states=rec.states,
-                       grasped=bool(int(rec.states[-1], 2) >> schema.classes.index(graded) & 1) and rec.physics_fault is None,
-                       outcome=grasp.outcome if grasp else 0.0,
-                       success=None if rec.physics_fault is not None else
-                       float(np.prod([a.outcome for a in rec.actions])) if rec.reached_absorbing else 0.0,
-                       physics_fault=rec.physics_fault is not None, wall_s=rec.wall_s))
+        keep(trial_record(schema, process, p.mode, p.experiment, rec,
+                          estimates=learner.best_by_key(context, graded) if several else {}))
     return kept.records
+
+
+def trial_record(schema: AbstractSchema, process: RobotProcess, mode: str, experiment: int, rec,
+                 estimates: dict[str, float] | None = None) -> LrgRecord:
+    """The :class:`LrgRecord` of a learner's trial ``rec`` (a :class:`TrialRecord`) on ``process``:
+    its reach and grasp, what the process measured, and its success (the product of its actions'
+    outcomes when it reached the absorbing state, None after a physics fault)."""
+    graded = grasp_class(schema)
+    reach = next((a for a in rec.actions if a.cls == REACH), None)
+    grasp = next((a for a in rec.actions if a.cls == graded), None)
+    return _measured(process, mode, experiment, rec.trial, instantiation=reach.key if reach else None,
+                     parameters=reach.parameters if reach else {}, grasp=grasp.key if grasp else None,
+                     estimates=estimates or {}, context=rec.context, states=rec.states,
+                     grasped=bool(int(rec.states[-1], 2) >> schema.classes.index(graded) & 1) and rec.physics_fault is None,
+                     outcome=grasp.outcome if grasp else 0.0,
+                     success=None if rec.physics_fault is not None else
+                     float(np.prod([a.outcome for a in rec.actions])) if rec.reached_absorbing else 0.0,
+                     physics_fault=rec.physics_fault is not None, wall_s=rec.wall_s)
 
 
 def _flat(schema, process, kept: _ExperimentRecords, path: Path, e: int, trials: int, seed: int,

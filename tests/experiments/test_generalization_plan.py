@@ -58,12 +58,14 @@ def test_generalize_plan_writes_the_plan_and_fig_7_15(tmp_path, capsys):
     plan = GeneralizationPlan.model_validate_json((tmp_path / "plan.json").read_text())
     assert plan.training[0] == "butter_cracker_box" and (tmp_path / "fig_7_15.png").read_bytes()[:4] == b"\x89PNG"
     out = capsys.readouterr().out
-    assert out.startswith("training (5): butter_cracker_box") and "| butter_cracker_box | training |" in out
+    assert out.startswith("training (5): butter_cracker_box") and "--present butter_cracker_box:lying,grocery_19:standing" in out and "| butter_cracker_box | training |" in out
 
 
-def test_generalize_says_what_is_not_built_and_locates_a_bad_survey(tmp_path, capsys):
-    assert main(["experiment", "generalize", "--out", str(tmp_path)]) == 2
-    assert "only --plan is built" in capsys.readouterr().err
+def test_generalize_asks_what_to_do_and_locates_a_bad_survey(tmp_path, capsys):
+    with pytest.raises(SystemExit) as stop:   # argparse's usage error
+        main(["experiment", "generalize", "--out", str(tmp_path)])
+    assert stop.value.code == 2
+    assert "one of the arguments --plan --test --redraw is required" in capsys.readouterr().err
     bad = tmp_path / "s.json"
     bad.write_text('{"measurements": [1, 2,]}')
     assert main(["experiment", "generalize", "--plan", "--measured", str(bad), "--out", str(tmp_path)]) == 2
