@@ -119,7 +119,8 @@ def _judge(per_learner: dict, mean, texts) -> None:
     """Print ``texts`` (a function of one learner's or the mean's estimates, giving lines) for the
     mean and, with several learners, for each: a mean over a learner that found the optimum and
     one that did not halves the first's estimate."""
-    judged = [(f"mean of {len(per_learner)} learner(s)", mean)]
+    n = len(per_learner)
+    judged = [(f"mean of {n} learner{'s' if n > 1 else ''}", mean)]
     if len(per_learner) > 1:
         judged += [(f"learner {e}", per_learner[e]) for e in sorted(per_learner)]
     for who, estimates in judged:

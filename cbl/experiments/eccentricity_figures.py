@@ -31,8 +31,8 @@ import numpy as np
 
 from cbl.experiments.figures import write_fig
 from cbl.experiments.presentation import parse_schedule
-from cbl.experiments.presentation_figures import presentations
-from cbl.learning.view import load_learner, success_curve, success_grid
+from cbl.experiments.presentation_figures import presentation_contexts
+from cbl.learning.view import success_curve, success_grid
 from cbl.vision.placement import truth_of
 from cbl.world.objects import get_object
 
@@ -95,39 +95,23 @@ def reach_estimates(out: Path, results, mode: str = "schema", n: int = 21) -> di
     """Each experiment's estimates per presentation and reach type, by experiment (empty unless
     the run shows several presentations and the schema has both a position-only reach and a
     position-and-orientation one)."""
-    records = [r for r in results.of(mode) if not r.physics_fault]
-    shows = presentations(records)
-    if len(shows) < 2:
-        return {}
     out_estimates: dict[int, list[ReachEstimate]] = {}
-    for e in sorted({r.experiment for r in records}):
-        folder = Path(out) / mode / f"exp{e}"
-        if not (folder / "learner.json").exists():
-            continue
-        learner = load_learner(folder)
+    for e, learner, shown, mine, context in presentation_contexts(out, results, mode):
         kinds = {t.key: {q.name for q in t.parameters} for t in learner.schema.instantiations["reach"]}
         if {"kappa"} not in kinds.values() or {"kappa", "theta"} not in kinds.values():
             return {}
-        for shown in shows:
-            mine = [r for r in records if r.experiment == e and r.shown == shown]
-            contexts = [r.context for r in mine if r.context is not None]
-            if not contexts:
+        for key, names in kinds.items():
+            points = tuple((r.parameters["kappa"], r.parameters.get("theta"), r.success or 0.0)
+                           for r in mine if r.instantiation == key)
+            if names == {"kappa"}:
+                c = success_curve(learner, key, "kappa", context, n=2 * n - 1)
+                est = ReachEstimate(shown, key, POSITION, c.xs, np.array([]), c.values[None, :], e, len(points), points)
+            elif names == {"kappa", "theta"}:
+                g = success_grid(learner, key, "kappa", "theta", context, n=n)
+                est = ReachEstimate(shown, key, POSITION_AND_ORIENTATION, g.xs, g.ys, g.values, e, len(points), points)
+            else:
                 continue
-            context = np.mean(contexts, axis=0)
-            for key, names in kinds.items():
-                points = tuple((r.parameters["kappa"], r.parameters.get("theta"), r.success or 0.0)
-                               for r in mine if r.instantiation == key)
-                if names == {"kappa"}:
-                    c = success_curve(learner, key, "kappa", context, n=2 * n - 1)
-                    est = ReachEstimate(shown, key, POSITION, c.xs, np.array([]), c.values[None, :], e, len(points),
-                                        points)
-                elif names == {"kappa", "theta"}:
-                    g = success_grid(learner, key, "kappa", "theta", context, n=n)
-                    est = ReachEstimate(shown, key, POSITION_AND_ORIENTATION, g.xs, g.ys, g.values, e, len(points),
-                                        points)
-                else:
-                    continue
-                out_estimates.setdefault(e, []).append(est)
+            out_estimates.setdefault(e, []).append(est)
     return out_estimates
 
 

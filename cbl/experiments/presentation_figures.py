@@ -94,34 +94,43 @@ def presentations(records: Sequence) -> list[str]:
     return list(dict.fromkeys(r.shown for r in records if r.shown is not None))
 
 
-def learner_grids(out: Path, results, mode: str = "schema", reach: str | None = None,
-                  n: int = 21) -> dict[int, list[PresentationGrid]]:
-    """Each experiment's :class:`PresentationGrid` per presentation it showed, by experiment
-    (empty when the run shows one presentation or has no such experiments)."""
+def presentation_contexts(out: Path, results, mode: str = "schema"):
+    """For each experiment of ``mode`` with a learner and each presentation its trials showed:
+    (experiment, its learner read back once, the presentation, that presentation's trials
+    without a physics fault, the mean of their contexts). Nothing when the run shows one
+    presentation."""
     records = [r for r in results.of(mode) if not r.physics_fault]
     shows = presentations(records)
     if len(shows) < 2:
-        return {}
-    out_grids: dict[int, list[PresentationGrid]] = {}
+        return
     for e in sorted({r.experiment for r in records}):
         folder = Path(out) / mode / f"exp{e}"
         if not (folder / "learner.json").exists():
             continue
-        learner = load_learner(folder)   # read back once: it replays its experience
+        learner = load_learner(folder)   # it replays its experience: once per experiment
+        for shown in shows:
+            mine = [r for r in records if r.experiment == e and r.shown == shown]
+            contexts = [r.context for r in mine if r.context is not None]
+            if contexts:
+                yield e, learner, shown, mine, np.mean(contexts, axis=0)
+
+
+def learner_grids(out: Path, results, mode: str = "schema", reach: str | None = None,
+                  n: int = 21) -> dict[int, list[PresentationGrid]]:
+    """Each experiment's :class:`PresentationGrid` per presentation it showed, by experiment
+    (empty when the run shows one presentation, has no such experiments, or its schema has no
+    reach over theta and kappa)."""
+    out_grids: dict[int, list[PresentationGrid]] = {}
+    for e, learner, shown, mine, context in presentation_contexts(out, results, mode):
         key = reach or next((t.key for t in learner.schema.instantiations["reach"]
                              if {"kappa", "theta"} <= {q.name for q in t.parameters}), None)
         if key is None:
             return {}
-        for shown in shows:
-            mine = [r for r in records if r.experiment == e and r.shown == shown]
-            contexts = [r.context for r in mine if r.context is not None]
-            if not contexts:
-                continue
-            grid = success_grid(learner, key, "kappa", "theta", np.mean(contexts, axis=0), n=n)
-            points = [(r.parameters["kappa"], r.parameters["theta"], r.success or 0.0) for r in mine
-                      if r.instantiation == key]
-            out_grids.setdefault(e, []).append(
-                PresentationGrid(shown, grid.xs, grid.ys, grid.values, 1, len(mine), points, learner=e))
+        grid = success_grid(learner, key, "kappa", "theta", context, n=n)
+        points = [(r.parameters["kappa"], r.parameters["theta"], r.success or 0.0) for r in mine
+                  if r.instantiation == key]
+        out_grids.setdefault(e, []).append(
+            PresentationGrid(shown, grid.xs, grid.ys, grid.values, 1, len(mine), points, learner=e))
     return out_grids
 
 

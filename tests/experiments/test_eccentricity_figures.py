@@ -103,5 +103,5 @@ def test_redraw_draws_fig_7_6_and_7_7_and_judges_the_run(run, capsys):
     assert main(["experiment", "lrg-learning", "--redraw", "--out", str(out)]) == 0
     text = capsys.readouterr().out
     assert (out / "fig_7_6.png").exists() and (out / "fig_7_7.png").exists()
-    assert "mean of 1 learner(s):\n" in text and "  towel_roll:standing: position and orientation best" in text
+    assert "mean of 1 learner:\n" in text and "  towel_roll:standing: position and orientation best" in text
     assert np.isfinite(gather(out).records[0].outcome)

@@ -150,7 +150,7 @@ def test_redraw_judges_the_mean_and_each_learner(tmp_path, capsys):
     assert main(["experiment", "lrg-learning", "--redraw", "--out", str(out)]) == 0
     text = capsys.readouterr().out
     heads = [line for line in text.splitlines() if line.endswith(":") and not line.startswith(" ")]
-    assert heads == ["mean of 2 learner(s):", "learner 0:", "learner 1:"]
+    assert heads == ["mean of 2 learners:", "learner 0:", "learner 1:"]
     assert text.count("  butter_cracker_box:lying: best estimate near the centre") == 3
 
 
