@@ -165,7 +165,8 @@ class Program:
             scene_path: str = "", seed: int = 0, interrupted=None, hooks: Hooks | None = None,
             on_step=None) -> RunResult:
         """Run the steps on ``robot`` in order; a failed step ends the program unless
-        ``hooks.go_on`` says otherwise. ``hooks`` see every step and cycle. ``on_step`` is called
+        ``hooks.go_on`` says otherwise. A KeyboardInterrupt (Ctrl-C, SIGTERM) during a step ends
+        the program with that step interrupted when ``interrupted`` is given, else it propagates. ``hooks`` see every step and cycle. ``on_step`` is called
         with the result so far (status ``running``) after each step that is not the last one run,
         so a caller can store it before the next step starts."""
         executor = Executor(robot, self.settings, self.objectives)
@@ -197,6 +198,12 @@ class Program:
             except PhysicsFault as exc:
                 outcome = StepOutcome(Status.PHYSICS_FAULT, False, 0, 0.0, 0.0, str(exc))
             except KeyboardInterrupt:
+                # A caller that watches for interruption (``interrupted``: `cbl run`) gets the
+                # interrupted step in its result; any other (an experiment running many
+                # programs) gets the interrupt, so that Ctrl-C or SIGTERM stops it, not just
+                # the step that was running.
+                if interrupted is None:
+                    raise
                 outcome = StepOutcome(Status.INTERRUPTED, False, 0, 0.0, 0.0, "interrupted (Ctrl-C)")
             if f is not None:   # the step's last cycle ended it before its on_cycle
                 f.update(robot.time_s, ls.index)
