@@ -20,7 +20,8 @@ def foreground_mask(rgb: np.ndarray, background_rgb: np.ndarray,
     if rgb.shape != background_rgb.shape:
         raise ValueError(f"image {rgb.shape} and background {background_rgb.shape} differ")
     diff = np.abs(rgb.astype(np.int16) - background_rgb.astype(np.int16))
-    return diff.max(axis=2) > threshold
+    # the largest of the channels, pairwise: a reduction over a last axis of 3 is five times slower
+    return np.maximum(np.maximum(diff[..., 0], diff[..., 1]), diff[..., 2]) > threshold
 
 
 def _runs(mask: np.ndarray) -> list[tuple[int, int, int]]:

@@ -9,7 +9,7 @@ import pytest
 
 from cbl.vision.contour import fundamental
 from cbl.vision.moments import AXIS_SCALE, ELLIPSE_SCALE, ellipse_of_mask
-from cbl.vision.segment import blob_mask, largest_component
+from cbl.vision.segment import blob_mask, foreground_mask, largest_component
 from cbl.vision.errors import VisionError
 from cbl.vision.triangulate import PinholeCamera, triangulate, triangulate_many
 
@@ -120,3 +120,14 @@ def test_blob_mask_is_none_when_image_equals_background():
     """An image identical to its background has no blob."""
     img = np.full((24, 32, 3), 100, dtype=np.uint8)
     assert blob_mask(img, img.copy()) is None
+
+
+def test_a_pixel_is_foreground_when_any_channel_differs_by_more_than_the_threshold():
+    """Against the definition pixel by pixel, at and around the threshold."""
+    rng = np.random.default_rng(6)
+    bg = rng.integers(0, 256, (24, 32, 3), dtype=np.uint8)
+    img = np.clip(bg.astype(int) + rng.integers(-14, 15, bg.shape), 0, 255).astype(np.uint8)
+    want = np.array([[max(abs(int(a) - int(b)) for a, b in zip(img[v, u], bg[v, u])) > 12 for u in range(32)]
+                     for v in range(24)])
+    got = foreground_mask(img, bg, 12)
+    assert got.dtype == bool and np.array_equal(got, want) and 0 < got.sum() < got.size
