@@ -67,8 +67,8 @@ def test_a_file_with_errors_raises_with_its_diagnostics(tmp_path):
 
 
 def test_asking_for_a_missing_schema_names_the_ones_there():
-    """load_schema with an unknown name, or without a name in a file of six, says which exist."""
-    with pytest.raises(SchemaSourceError, match="declares no schema S_x .it declares S_lrg, S_lrg2, S_lrg23, S_lrght, S_lrght2, S_lrgecc"):
+    """load_schema with an unknown name, or without a name in a file of seven, says which exist."""
+    with pytest.raises(SchemaSourceError, match="declares no schema S_x .it declares S_lrg, S_lrg2, S_lrg23, S_lrght, S_lrght2, S_lrgecc, S_lrght2g"):
         load_schema(LRG, "S_x")
-    with pytest.raises(SchemaSourceError, match="declares 6 schemas"):
+    with pytest.raises(SchemaSourceError, match="declares 7 schemas"):
         load_schema(LRG)

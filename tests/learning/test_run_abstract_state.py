@@ -73,7 +73,7 @@ def test_a_program_without_a_member_never_sets_the_bit():
 
 @pytest.mark.parametrize("spec, needle", [
     ("S_nope", "the program declares no schema S_nope (its schemas: none)"),
-    ("schemas/localize_reach_grasp.cbl:S_nope", "declares no schema S_nope (its schemas: S_lrg, S_lrg2, S_lrg23, S_lrgecc, S_lrght, S_lrght2)"),
+    ("schemas/localize_reach_grasp.cbl:S_nope", "declares no schema S_nope (its schemas: S_lrg, S_lrg2, S_lrg23, S_lrgecc, S_lrght, S_lrght2, S_lrght2g)"),
     ("nowhere.cbl:S_lrg", "no file nowhere.cbl"),
 ])
 def test_a_bad_schema_option_is_a_usage_error(spec, needle, tmp_path, capsys):
