@@ -70,6 +70,11 @@ class ReachEstimate:
     def best(self) -> float:
         return float(self.values.max())
 
+    @property
+    def flat(self) -> bool:
+        """The same estimate everywhere: no instantiation is best."""
+        return float(self.values.max() - self.values.min()) < 1e-9
+
     def best_at(self) -> dict[str, float]:
         """The best instantiation's parameters: the middle of the cells sharing the best value."""
         rows, cols = np.nonzero(self.values >= self.best - 1e-9)
@@ -141,7 +146,8 @@ def ecc_acceptance(estimates: Sequence[ReachEstimate], reruns: Sequence = ()) ->
         if po is None or p is None:
             continue
         gap = po.best - p.best
-        where = "; ".join(f"{x.kind} best {x.best:.3f} at " + ", ".join(f"{k} {v:.3f}" for k, v in sorted(x.best_at().items()))
+        where = "; ".join((f"{x.kind} flat at {x.best:.3f}" if x.flat else
+                           f"{x.kind} best {x.best:.3f} at " + ", ".join(f"{k} {v:.3f}" for k, v in sorted(x.best_at().items())))
                           + f" ({x.trials} trials)" for x in (po, p))
         if is_round(shown):
             verdict = f"round: within {ROUND_WITHIN} ({'met' if abs(gap) <= ROUND_WITHIN else 'not met'})"

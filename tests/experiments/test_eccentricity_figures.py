@@ -105,3 +105,14 @@ def test_redraw_draws_fig_7_6_and_7_7_and_judges_the_run(run, capsys):
     assert (out / "fig_7_6.png").exists() and (out / "fig_7_7.png").exists()
     assert "mean of 1 learner:\n" in text and "  towel_roll:standing: position and orientation best" in text
     assert np.isfinite(gather(out).records[0].outcome)
+
+
+def test_a_flat_estimate_names_no_best_instantiation():
+    from cbl.experiments.eccentricity_figures import ReachEstimate
+
+    flat = [ReachEstimate("plastic_ball:standing", "rmaj3_pmaj", POSITION_AND_ORIENTATION, np.linspace(0, 1, 3),
+                          np.linspace(0, 1.5, 2), np.zeros((2, 3)), None, 4),
+            ReachEstimate("plastic_ball:standing", "pmaj3", POSITION, np.linspace(0, 1, 3), np.array([]),
+                          np.zeros((1, 3)), None, 2)]
+    assert ecc_acceptance(flat).startswith("plastic_ball:standing: position and orientation flat at 0.000 (4 trials); "
+                                           "position flat at 0.000 (2 trials)")
