@@ -49,7 +49,8 @@ def run_once(tree: Path, kind: str, args: list[str], out: Path) -> tuple[list[fl
         raise SystemExit(f"{tree}: no per-trial lines in the output\n{(proc.stdout + proc.stderr)[-2000:]}")
     walls = [float(WALL[kind].search(ln).group(1)) for ln in lines]
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return walls, cpu, [WALL[kind].sub("", ln) for ln in lines]
+    # the outcome of each trial, by trial: workers finish them in any order ("[k/n] " is the order)
+    return walls, cpu, sorted(re.sub(r"^\[\d+/\d+\] ", "", WALL[kind].sub("", ln)) for ln in lines)
 
 
 def main() -> None:
