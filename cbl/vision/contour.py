@@ -38,23 +38,29 @@ def row_edges(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return rows + 0.5, first.astype(float), last + 1.0
 
 
-def _edges_on_line(mask: np.ndarray, line: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-    """Left and right blob edges (u, v) along an image line a u + b v + c = 0, or None."""
-    a, b, c = line
-    if abs(b) < 1e-9:
-        return None
+def edges_on_lines(mask: np.ndarray, lines: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Where each image line a u + b v + c = 0 (rows of ``lines``) crosses the blob: its first
+    and last blob pixel along u, as (keep, left (N, 2), right (N, 2)) [px], the left edge of the
+    first pixel and the right edge of the last; ``keep`` False where a line misses the blob or
+    is nearly vertical (|b| < 1e-9). All lines at once, each sampled at every column's centre."""
+    a, b, c = (lines[:, i] for i in range(3))
+    usable = np.abs(b) >= 1e-9
     h, w = mask.shape
     u = np.arange(w) + 0.5
-    v = -(a * u + c) / b
-    rows = np.floor(v).astype(int)
-    ok = (rows >= 0) & (rows < h)
-    hit = np.zeros(w, dtype=bool)
-    hit[ok] = mask[rows[ok], np.arange(w)[ok]]
-    cols = np.nonzero(hit)[0]
-    if cols.size == 0:
-        return None
-    u0, u1 = float(cols[0]), float(cols[-1] + 1)
-    return np.array([u0, -(a * u0 + c) / b]), np.array([u1, -(a * u1 + c) / b])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        v = -(a[:, None] * u[None, :] + c[:, None]) / b[:, None]
+    ok = usable[:, None] & np.isfinite(v) & (v >= 0) & (v < h)
+    rows = np.where(ok, np.floor(np.where(ok, v, 0.0)), 0).astype(int)
+    cols = np.broadcast_to(np.arange(w), v.shape)
+    hit = np.zeros(v.shape, dtype=bool)
+    hit[ok] = mask[rows[ok], cols[ok]]
+    keep = hit.any(axis=1)
+    first = hit.argmax(axis=1).astype(float)
+    last = (w - hit[:, ::-1].argmax(axis=1)).astype(float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        left = np.column_stack([first, -(a * first + c) / b])
+        right = np.column_stack([last, -(a * last + c) / b])
+    return keep, left, right
 
 
 MAX_EDGE_SLOPE = 1.0  # |du/dv| of an outline usable for matching: steeper than 45 degrees
@@ -74,16 +80,16 @@ def contour_points(left: PinholeCamera, mask_l: np.ndarray, right: PinholeCamera
     if vs.size < 3:
         return np.zeros((0, 3))
     slopes = (np.abs(np.gradient(u_first, vs)), np.abs(np.gradient(u_last, vs)))
-    seen_l, seen_r = [], []
-    for i, (v, ul, ur) in enumerate(zip(vs, u_first, u_last)):
-        for side, u in ((0, ul), (1, ur)):
-            if slopes[side][i] > max_slope:
-                continue
-            edges = _edges_on_line(mask_r, f @ np.array([u, v, 1.0]))
-            if edges is None:
-                continue
-            seen_l.append((u, v))
-            seen_r.append(edges[side])
-    if not seen_l:
+    # each left-image row's edges whose outline is not too steep, in row order, left edge first
+    picks = [(u, v, side) for i, (v, ul, ur) in enumerate(zip(vs, u_first, u_last))
+             for side, u in ((0, ul), (1, ur)) if slopes[side][i] <= max_slope]
+    if not picks:
         return np.zeros((0, 3))
-    return triangulate_many(left, np.array(seen_l), right, np.array(seen_r))
+    seen_l = np.array([(u, v) for u, v, _ in picks])
+    lines = np.array([f @ np.array([u, v, 1.0]) for u, v, _ in picks])   # epipolar lines in the right image
+    keep, first, last = edges_on_lines(mask_r, lines)
+    seen_r = np.where(np.array([side for *_, side in picks])[:, None] == 0, first, last)
+    if not keep.any():
+        return np.zeros((0, 3))
+    seen_l, seen_r = seen_l[keep], seen_r[keep]
+    return triangulate_many(left, seen_l, right, seen_r)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from cbl.vision.contour import fundamental
+from cbl.vision.contour import edges_on_lines, fundamental
 from cbl.vision.moments import AXIS_SCALE, ELLIPSE_SCALE, ellipse_of_mask
 from cbl.vision.segment import blob_mask, foreground_mask, largest_component
 from cbl.vision.errors import VisionError
@@ -131,3 +131,14 @@ def test_a_pixel_is_foreground_when_any_channel_differs_by_more_than_the_thresho
                      for v in range(24)])
     got = foreground_mask(img, bg, 12)
     assert got.dtype == bool and np.array_equal(got, want) and 0 < got.sum() < got.size
+
+
+def test_lines_cross_the_blob_at_its_first_and_last_pixels():
+    """Three lines at once: one along row 5 of a blob over columns 3-7, one that passes above
+    it, and a vertical one (b = 0), which is not sampled along u."""
+    mask = np.zeros((10, 12), dtype=bool)
+    mask[4:7, 3:8] = True
+    lines = np.array([[0.0, 1.0, -5.5], [0.0, 1.0, -1.5], [1.0, 0.0, -5.0]])   # v = 5.5, v = 1.5, u = 5
+    keep, left, right = edges_on_lines(mask, lines)
+    assert keep.tolist() == [True, False, False]
+    assert left[0].tolist() == [3.0, 5.5] and right[0].tolist() == [8.0, 5.5]
