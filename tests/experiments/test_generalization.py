@@ -138,3 +138,18 @@ def test_the_command_tests_and_redraws(tested, capsys):
     assert (out / "fig_7_12.png").exists()
     assert main(["experiment", "generalize", "--test", "--out", str(out)]) == 2
     assert "--test needs --training DIR" in capsys.readouterr().err
+
+
+def test_the_test_phase_gives_the_same_records_on_two_workers(tested, schema, tmp_path):
+    """Each test trial is its own work item: two worker processes record what one process did
+    (apart from wall time), and a resumed phase runs nothing again."""
+    from cbl.experiments.backend import ProcessPool
+
+    train, _, one = tested
+    two = run_test_phase(schema, Objects, train / "schema" / "exp0", TEST, tmp_path / "two", per_object=6, seed=1,
+                         backend=ProcessPool(2))
+    strip = lambda rs: sorted((r.model_dump(exclude={"wall_s"}) for r in rs), key=repr)  # noqa: E731
+    assert strip(one.records) == strip(two.records)
+    again = run_test_phase(schema, Objects, train / "schema" / "exp0", TEST, tmp_path / "two", per_object=6, seed=1,
+                           resume=True)
+    assert [r.wall_s for r in again.records] == [r.wall_s for r in two.records]
