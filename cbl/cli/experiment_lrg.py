@@ -193,8 +193,9 @@ def run(args) -> int:
     if per_learner := learner_grids(out, results):
         grids = mean_grids(per_learner)
         files.append(draw_presentations(grids, out, per_learner=per_learner))
-        _judge(per_learner, grids, lambda gs: [cg_acceptance(gs, results.contacts),
-                                               *(rerun_acceptance(gs, r) for r in reruns)])
+        # section 7.4.2's acceptance and its re-runs, for a run that showed an object lying and standing
+        _judge(per_learner, grids, lambda gs: [t, *(rerun_acceptance(gs, r) for r in reruns)]
+               if (t := cg_acceptance(gs, results.contacts)) else [])
     if per_reach := reach_estimates(out, results):   # section 7.4.1: a round and an eccentric object
         means = mean_estimates(per_reach)
         files += draw_ecc(means, out)
