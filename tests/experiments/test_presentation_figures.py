@@ -152,6 +152,7 @@ def test_redraw_judges_the_mean_and_each_learner(tmp_path, capsys):
     heads = [line for line in text.splitlines() if line.endswith(":") and not line.startswith(" ")]
     assert heads == ["mean of 2 learners:", "learner 0:", "learner 1:"]
     assert text.count("  butter_cracker_box:lying: best estimate near the centre") == 3
+    assert "learning curve" not in text   # section 7.3's, for a run of one presentation
 
 
 def test_a_plateau_peaks_at_its_middle_and_a_flat_grid_has_no_peak():
