@@ -18,7 +18,7 @@ many trials the cell has.
 
 from __future__ import annotations
 
-from collections import defaultdict
+from collections import Counter, defaultdict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
@@ -121,7 +121,12 @@ def curiosity_acceptance(curious: Sequence, random: Sequence, trials: int,
     means = {m: {k: estimate_by_trial(rs, k, trials)[0] for k in keys} for m, rs in (("curiosity", curious), ("random", random))}
     (a, b), (c, d) = WINDOWS
     first = max(keys, key=lambda k: window_mean(means["curiosity"][k], a, b))
-    lines = [f"curiosity against random ({len(_experiments(curious))} and {len(_experiments(random))} experiments):"]
+    def count(rs) -> str:   # a stopped experiment counts in the trials it reached
+        per = Counter(r.experiment for r in rs)
+        partial = sum(1 for n in per.values() if n < trials)
+        return f"{len(per)}" + (f" ({partial} partial)" if partial else "")
+
+    lines = [f"curiosity against random ({count(curious)} and {count(random)} experiments):"]
     faster = True
     for key, (lo, hi) in ((first, (a, b)), *((k, (c, d)) for k in keys if k != first)):
         cur, rnd = window_mean(means["curiosity"][key], lo, hi), window_mean(means["random"][key], lo, hi)

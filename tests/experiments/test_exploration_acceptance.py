@@ -79,3 +79,9 @@ def test_the_acceptance_names_what_the_run_has():
     text = exploration_acceptance(results, {})
     assert "greedy" not in text and "curiosity against random" in text
     assert "no separate evaluation" in text
+
+
+def test_the_heading_says_how_many_experiments_stopped_short():
+    partial = [r for r in _rising("random", 0.02, experiments=3) if r.experiment < 2 or r.trial < 11]
+    lines = curiosity_acceptance(_rising("curiosity", 0.06), partial, 40, EVALUATED)
+    assert lines[0] == "curiosity against random (2 and 3 (1 partial) experiments):"
