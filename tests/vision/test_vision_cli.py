@@ -7,6 +7,7 @@ import json
 import subprocess
 import sys
 
+from cbl.fileio import parse_user_json
 from tests.cli import cbl
 
 
@@ -21,6 +22,9 @@ def test_measure_writes_table_json_and_png(tmp_path):
     assert "towel_roll" in proc.stdout and "[1/1] towel_roll" in proc.stderr
     doc = json.loads((tmp_path / "vision_measure.json").read_text())
     assert doc["measurements"][0]["centroid_error_m"] < 0.01
+    # JSON, so that a user's reader takes it: the towel roll has no Appendix B row, which is null
+    assert parse_user_json((tmp_path / "vision_measure.json").read_text(), "v.json") == doc
+    assert doc["measurements"][0]["appendix_eccentricity"] is None
     assert (tmp_path / "vision_measure.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
