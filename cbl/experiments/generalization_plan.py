@@ -13,9 +13,11 @@ Graspable with one hand and two contacts (r1 against r23), from the object's geo
   the open hand's (``pi_open``, each finger motor at 0.7 rad) 17.3 cm between the r1 and r23
   tip centres, less the two 1 cm tip radii and 1 cm each side for the tips to pass the object
   on the way down;
-- its weight is at most what friction holds under the squeeze the lift of section 7.4.2
-  measured: 2 mu F >= m g with F = :data:`SQUEEZE_N` and mu the object's friction (the
-  fingertips' is 1, and PyBullet multiplies the two).
+- its weight is at most what friction holds under the hold's squeeze: 2 mu F >= m g, mu the
+  object's friction (the fingertips' is 1, and PyBullet multiplies the two) and F the grasp force
+  controller's pull toward the contacts' centroid (eq. 5.5), kappa_gf times the tip centres'
+  distance from it, half the grasp's width plus the tip radius, with the object's kappa_gf
+  (:func:`cbl.experiments.lrg_process.hold_kappa_gf`: the box's 120 N/m unless measured).
 
 Training objects (:func:`choose_training`): the lying butter cracker box, then, four times, the
 graspable object farthest from those chosen in the scaled (eccentricity, length) plane (ties by
@@ -34,12 +36,13 @@ from pydantic import BaseModel, ConfigDict
 
 from cbl.errors import UsageError
 from cbl.experiments.figures import write_fig
+from cbl.experiments.lrg_process import hold_kappa_gf
 from cbl.world.objects import get_object
 
 SCHEMA_VERSION = 1
 FEATURES = ("eccentricity", "length_m", "elevation_rad")   # sigma_ecc, sigma_len, sigma_phi
-OPEN_SPAN_M = 0.173 - 2 * 0.010 - 2 * 0.010
-SQUEEZE_N = 5.3        # the box's squeeze before its lift (experiments/conditioning/README.md)
+TIP_RADIUS_M = 0.010
+OPEN_SPAN_M = 0.173 - 2 * TIP_RADIUS_M - 2 * 0.010
 GRAVITY_M_S2 = 9.81
 FIRST_TRAINING = "butter_cracker_box"
 TRAINING_COUNT = 5
@@ -77,7 +80,6 @@ class GeneralizationPlan(BaseModel):
     measured_from: str
     scale: dict[str, float]    # per feature: the library's largest minus smallest mean
     open_span_m: float
-    squeeze_n: float
     training: list[str]
     test: list[str]
     objects: list[ObjectFeatures]
@@ -103,13 +105,15 @@ def exclusion(name: str) -> tuple[float, str]:
     spec = get_object(name)
     sizes = {"sphere": lambda d: (2 * d[0],), "cylinder": lambda d: (2 * d[0], d[1])}.get(spec.shape, tuple)
     smallest = float(min(sizes(spec.dims)))
-    holdable = 2 * spec.friction * SQUEEZE_N / GRAVITY_M_S2
+    kappa = hold_kappa_gf(name)
+    squeeze = kappa * (smallest / 2 + TIP_RADIUS_M)
+    holdable = 2 * spec.friction * squeeze / GRAVITY_M_S2
     if smallest > OPEN_SPAN_M:
         return smallest, (f"{smallest * 100:.1f} cm across, wider than the open hand passes "
                           f"({OPEN_SPAN_M * 100:.1f} cm)")
     if spec.mass_kg > holdable:
-        return smallest, (f"{spec.mass_kg:.2f} kg, heavier than a {SQUEEZE_N:g} N squeeze holds with friction "
-                          f"{spec.friction:g} ({holdable:.2f} kg)")
+        return smallest, (f"{spec.mass_kg:.2f} kg, heavier than its {squeeze:.1f} N squeeze ({kappa:g} N/m) holds "
+                          f"with friction {spec.friction:g} ({holdable:.2f} kg)")
     return smallest, ""
 
 
@@ -151,7 +155,7 @@ def make_plan(survey: dict, measured_from: str) -> GeneralizationPlan:
         objects.append(ObjectFeatures(name=name, poses=n, smallest_m=smallest, mass_kg=spec.mass_kg,
                                       friction=spec.friction, role=role, reason=why, **v))
     return GeneralizationPlan(measured_from=measured_from, scale=scale, open_span_m=OPEN_SPAN_M,
-                              squeeze_n=SQUEEZE_N, training=training, test=test, objects=objects)
+                              training=training, test=test, objects=objects)
 
 
 def plan_table(plan: GeneralizationPlan) -> str:

@@ -122,6 +122,15 @@ HOLDING = {"lrg_hold2": {},
            "lrg_lift2": {"held": Override(low_error=HOLD_THRESHOLD_N), "pi_carry.phi_p": Override(gain=2.0)}}
 KAPPA_GF = {"towel_roll": OBJECTS["towel_roll"].kappa_gf_n_per_m,
             "butter_cracker_box": OBJECTS["cracker_box"].kappa_gf_n_per_m}
+# An object without a measured gain is squeezed as the box is: the runtime's default (20 N/m)
+# held grasps of four grocery items that all dropped in the lift (section 7.5's first training
+# trials), as the box's did at that gain.
+DEFAULT_HOLD_KAPPA_GF = OBJECTS["cracker_box"].kappa_gf_n_per_m
+
+
+def hold_kappa_gf(name: str) -> float:
+    """The grasp force gain [N/m] of eq. 5.5 that the holding templates squeeze ``name`` with."""
+    return KAPPA_GF.get(name, DEFAULT_HOLD_KAPPA_GF)
 CLOSE_STEP, GRASP_STEP = GRASPS["lrg_grasp3"].close_step, GRASPS["lrg_grasp3"].grasp_step
 MOMENT_TERM, FORCE_TERM = GRASPS["lrg_grasp3"].moment_term, GRASPS["lrg_grasp3"].force_term
 # What grades the grasp (the error the outcome 1 / (1 + e / e0) reads, see RobotProcess).
@@ -375,7 +384,7 @@ class SimRunner:
         s = self.robot.settings
         if template not in HOLDING:
             return s
-        kappa_gf = KAPPA_GF.get(self.shown.object, s.kappa_gf)
+        kappa_gf = hold_kappa_gf(self.shown.object)
         if kappa_gf != s.kappa_gf:
             s = self.robot.settings = s.model_copy(update={"kappa_gf": kappa_gf})
         return s.model_copy(update={"overrides": {**s.overrides, **HOLDING[template]}})

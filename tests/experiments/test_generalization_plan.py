@@ -33,7 +33,9 @@ def test_one_hand_cannot_pass_a_ball_wider_than_its_open_span_nor_hold_the_heavy
     assert exclusion("towel_roll") == (pytest.approx(0.10), "")
     smallest, why = exclusion("plastic_ball")
     assert smallest == pytest.approx(0.16) and smallest > OPEN_SPAN_M and "wider than the open hand passes (13.3 cm)" in why
-    assert "1.10 kg, heavier than a 5.3 N squeeze holds with friction 0.5 (0.54 kg)" in exclusion("detergent_bottle")[1]
+    # the box's 120 N/m pulls each tip centre, 3.5 + 1 cm from the centroid, with 5.4 N
+    assert "1.10 kg, heavier than its 5.4 N squeeze (120 N/m) holds with friction 0.5 (0.55 kg)" in \
+        exclusion("detergent_bottle")[1]
 
 
 def test_training_objects_are_chosen_farthest_first_from_the_box():
@@ -47,8 +49,9 @@ def test_the_library_plan_fixes_five_training_objects_and_every_other_graspable_
     plan = make_plan(json.load(open(SURVEY)), SURVEY)
     roles = {o.name: o.role for o in plan.objects}
     assert plan.training[0] == "butter_cracker_box" and len(plan.training) == 5
-    assert {n for n, r in roles.items() if r == "excluded"} == {"beach_ball", "plastic_ball", "detergent_bottle"}
-    assert sorted(plan.test) == sorted(n for n, r in roles.items() if r == "test") and len(plan.test) == 23
+    assert {n for n, r in roles.items() if r == "excluded"} == {"beach_ball", "plastic_ball", "detergent_bottle",
+                                                                  "grocery_11"}
+    assert sorted(plan.test) == sorted(n for n, r in roles.items() if r == "test") and len(plan.test) == 22
     assert not set(plan.training) & set(plan.test)
     assert all(s > 0 for s in plan.scale.values()) and plan.scale["elevation_rad"] == pytest.approx(math.pi / 2, abs=0.05)
 
@@ -75,3 +78,10 @@ def test_generalize_asks_what_to_do_and_locates_a_bad_survey(tmp_path, capsys):
 def test_non_finite_numbers_dump_as_null():
     assert json.dumps(finite_json({"a": [1.0, math.nan, {"b": math.inf}], "c": "x"}), allow_nan=False) == \
         '{"a": [1.0, null, {"b": null}], "c": "x"}'
+
+
+def test_an_object_without_a_measured_grasp_force_gain_is_squeezed_as_the_box_is():
+    from cbl.experiments.lrg_process import hold_kappa_gf
+
+    assert (hold_kappa_gf("towel_roll"), hold_kappa_gf("butter_cracker_box"), hold_kappa_gf("grocery_14")) == \
+        (60.0, 120.0, 120.0)
