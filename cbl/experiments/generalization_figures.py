@@ -48,7 +48,10 @@ def mean_interval(values: Sequence[float]) -> Interval:
         return Interval(math.nan, math.nan, math.nan, 0)
     if v.size == 1:
         return Interval(float(v[0]), math.nan, math.nan, 1)
-    low, high = stats.t.interval(CONFIDENCE, v.size - 1, loc=float(v.mean()), scale=float(stats.sem(v)))
+    sem = float(stats.sem(v))
+    if sem == 0.0:   # every value the same: the interval is that value
+        return Interval(float(v[0]), float(v[0]), float(v[0]), int(v.size))
+    low, high = stats.t.interval(CONFIDENCE, v.size - 1, loc=float(v.mean()), scale=sem)
     return Interval(float(v.mean()), float(low), float(high), int(v.size))
 
 

@@ -12,7 +12,8 @@ import pytest
 from cbl.cli.main import main
 from cbl.errors import UsageError
 from cbl.experiments.generalization import GeneralizationResults, load_results, run_test_phase
-from cbl.experiments.generalization_figures import acceptance, compare, comparisons, draw, mean_interval, table_7_1
+from cbl.experiments.generalization_figures import (Interval, acceptance, compare, comparisons, draw, mean_interval,
+                                                     table_7_1)
 from cbl.experiments.lrg_learning import LrgRecord, run_learning
 from cbl.experiments.presentation import Shown, shown_in
 from cbl.learning.from_cbl import load_schema
@@ -112,6 +113,7 @@ def test_the_comparison_takes_t_intervals_wilson_intervals_and_welch_s_test():
     assert (c.t, c.p) == pytest.approx((want.statistic, want.pvalue))
     assert c.lift_with.mean == 0.75 and c.lift_with.n == 4 and 0 < c.lift_with.low < 0.75 < c.lift_with.high <= 1
     assert math.isnan(mean_interval([0.1]).low) and mean_interval([]).n == 0
+    assert mean_interval([0.002] * 3) == Interval(0.002, 0.002, 0.002, 3)   # no spread, no warning
 
 
 def test_the_acceptance_counts_a_tie_as_no_improvement(tmp_path):
