@@ -60,7 +60,7 @@ from cbl.runtime.sensors.contact import remembered_normal, touching_average
 HELD_NORMAL_COS = math.cos(math.radians(20.0))
 
 
-@dataclass
+@dataclass(slots=True)
 class Record:
     """One primitive in one cycle.
 
@@ -83,26 +83,33 @@ class Evaluator:
     def __init__(self, settings):
         self.settings = settings
         self._constant: dict = {}  # per-plan constants: constant references, constant Jacobians' inverses
-        self._keep: list = []  # the nodes keyed by id() in _constant, kept alive
+        self._keep: list = []  # the nodes keyed by id() in _constant and _fixed, kept alive
+        self._fixed: dict = {}  # id(primitive) -> its reference when the same every cycle
         # guarded force terms: id -> (last cycle's time, item -> held unit normal); see held_unit
         self._held: dict[int, tuple[float, dict]] = {}
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
+        fixed = self._fixed.get(id(p))
+        if fixed is not None:  # a constant or the neutral reference, made once per plan
+            return fixed
         if p.reference is None:
             if p.neutral is None:
                 return np.zeros_like(x)
-            v = self._constant.get(id(p))
-            if v is None:  # the middle of the joint ranges, the same every cycle
-                v = self._constant[id(p)] = np.asarray(p.neutral, float)
-                v.setflags(write=False)
-                self._keep.append(p)
-            return v
-        v = self._ref(p.reference, cycle, p, x, records)
-        if isinstance(v, (R.Candidates, R.Flat)):
-            v = v.nearest(x, p.potential.difference)  # eq. 3.5: nearest member of the set
-        v = np.asarray(v, float)
-        return np.full_like(x, float(v[0])) if v.size == 1 and x.size > 1 else v
+            v = np.asarray(p.neutral, float)  # the middle of the joint ranges
+        else:
+            v = self._ref(p.reference, cycle, p, x, records)
+            if isinstance(v, (R.Candidates, R.Flat)):
+                v = v.nearest(x, p.potential.difference)  # eq. 3.5: nearest member of the set
+            v = np.asarray(v, float)
+            v = np.full_like(x, float(v[0])) if v.size == 1 and x.size > 1 else v
+            if not isinstance(p.reference, R.RefConst):
+                return v
+        v = np.array(v, float)
+        v.setflags(write=False)
+        self._fixed[id(p)] = v
+        self._keep.append(p)  # keyed by id(): kept alive for the plan's life
+        return v
 
     def _ref(self, node, cycle, p, x, records):
         if isinstance(node, R.RefConst):
@@ -149,10 +156,10 @@ class Evaluator:
     def _has_value(p: PlanPrimitive, cycle) -> bool:
         """Whether the primitive's sensor has a value now (a residual over a contact that
         touches nothing has none)."""
-        key = ("has_value", p.sensor.text)
-        has = cycle.cache.get(key)
+        sensor = p.sensor
+        has = cycle.cache.get(sensor.has_value_key)
         if has is None:
-            has = cycle.cache[key] = bool(p.sensor.impl.has_value(cycle, p.sensor.resources))
+            has = cycle.cache[sensor.has_value_key] = bool(sensor.impl.has_value(cycle, sensor.resources))
         return has
 
     def _magnitude(self, p: PlanPrimitive, cycle, e: np.ndarray) -> float:
@@ -166,7 +173,7 @@ class Evaluator:
         ref = self.reference(p, cycle, x, records)
         e = p.potential.difference(ref, x)
         grad = p.potential.gradient(e, p.gain)
-        shared = self.member_shares(p, cycle, mask, ref)
+        shared = self.member_shares(p, cycle, mask, ref) if p.shares_members else None
         j = None  # a force shared among members, in the direction null space, needs no J
         if shared is None or p.null_space == "task":
             j = p.effector.jacobian(cycle)
@@ -212,10 +219,9 @@ class Evaluator:
         the other stays off the surface: measured on the towel roll, r3 never touched). With
         members sharing by their weights, every member presses and the net is the reference.
         None when no resource is virtual or the transforms have no members."""
-        eff, sen = p.effector, p.sensor
-        if not sen.impl.per_member or p.inverse != "transpose" \
-                or all(len(r.leaves) == 1 for r in eff.resources):
+        if not p.shares_members:
             return None
+        eff, sen = p.effector, p.sensor
         blocks = eff.impl.member_blocks(cycle, eff.resources)
         if blocks is None:
             return None

@@ -14,6 +14,7 @@ controller that cannot run, gravity without an object) happen here, before any s
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -54,6 +55,7 @@ class BoundSensor:
 
     def __post_init__(self):
         object.__setattr__(self, "_key", ("sensor", self.text))
+        object.__setattr__(self, "has_value_key", ("has_value", self.text))
 
     def read(self, cycle) -> np.ndarray:
         """The value this cycle, read at most once per cycle (terms share sensors)."""
@@ -129,6 +131,14 @@ class PlanPrimitive:
     @property
     def actuated(self) -> bool:
         return self.effector is not None and self.effector.impl.actuated
+
+    @functools.cached_property
+    def shares_members(self) -> bool:
+        """Whether a force is shared among a virtual contact's members
+        (:meth:`cbl.runtime.compose.Evaluator.member_shares`): a per-member sensor, the
+        transpose, and a resource with several members; decided once per plan."""
+        return bool(self.effector is not None and self.sensor.impl.per_member and self.inverse == "transpose"
+                    and any(len(r.leaves) > 1 for r in self.effector.resources))
 
 
 @dataclass(frozen=True, eq=False)

@@ -168,6 +168,7 @@ class Cycle:
         self.readings = readings
         self.time_s = time_s
         self.cache: dict = {}
+        self._s = None  # the coupling S: no clutch changes within a cycle
 
     @functools.cached_property
     def q_act(self) -> np.ndarray:
@@ -202,6 +203,9 @@ class Cycle:
             r = self.robot
             full = r.pin.getFrameJacobian(r.kin.model, r.kin.data, self._fid(frame),
                                           r.pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-            j = full @ r.coupling()
+            s = self._s
+            if s is None:
+                s = self._s = r.coupling()
+            j = full @ s
             self.cache[key] = j
         return j
