@@ -157,6 +157,8 @@ class Evaluator:
         """Whether the primitive's sensor has a value now (a residual over a contact that
         touches nothing has none)."""
         sensor = p.sensor
+        if sensor.always_has_value:
+            return True
         has = cycle.cache.get(sensor.has_value_key)
         if has is None:
             has = cycle.cache[sensor.has_value_key] = bool(sensor.impl.has_value(cycle, sensor.resources))

@@ -29,6 +29,7 @@ from cbl.robot.params import default_params
 from cbl.runtime import references as R
 from cbl.runtime.registry import Registry, default_registry
 from cbl.runtime.resources import BoundResource, bind_resource
+from cbl.runtime.sensors.base import Sensor
 from cbl.runtime.settings import Settings
 
 
@@ -56,6 +57,8 @@ class BoundSensor:
     def __post_init__(self):
         object.__setattr__(self, "_key", ("sensor", self.text))
         object.__setattr__(self, "has_value_key", ("has_value", self.text))
+        # a sensor that keeps Sensor's has_value always has one: no per-cycle test
+        object.__setattr__(self, "always_has_value", type(self.impl).has_value is Sensor.has_value)
 
     def read(self, cycle) -> np.ndarray:
         """The value this cycle, read at most once per cycle (terms share sensors)."""
