@@ -89,3 +89,25 @@ def test_project_out_removes_the_row_space_that_the_svd_keeps():
         x = rng.normal(size=n)
         v = row_space(rows, 1e-5)
         assert np.allclose(project_out(rows, x, 1e-5), x - v @ (v.T @ x), atol=1e-9)
+
+
+def test_project_out_keeps_the_svd_truncation_near_the_threshold():
+    """Rows with a singular value just over or under the threshold (times the largest when that
+    exceeds 1) give the SVD's projection: the one-inverse shortcut for full-rank rows is taken only
+    when every singular value is kept, and the eigendecomposition decides the rest. Near the
+    threshold R R^T has a condition number near 1e10, so the Gram forms agree with the SVD to
+    about 1e-6, while a wrong decision would differ by the whole component along that direction
+    (order 1)."""
+    rng = np.random.default_rng(23)
+    q, _ = np.linalg.qr(rng.normal(size=(26, 26)))
+    for k in (2, 3, 6):
+        for largest in (0.5, 1.0, 100.0):
+            for factor in (0.5, 0.99, 1.01, 2.0, 1e3):
+                s = np.full(k, largest)
+                s[-1] = factor * 1e-5 * max(1.0, largest)
+                u, _ = np.linalg.qr(rng.normal(size=(k, k)))
+                rows = u @ (s[:, None] * q[:k])
+                x = rng.normal(size=26)
+                v = row_space(rows, 1e-5)
+                assert v.shape[1] == (k if factor > 1 else k - 1)
+                assert np.allclose(project_out(rows, x, 1e-5), x - v @ (v.T @ x), atol=1e-5)
