@@ -108,13 +108,16 @@ def project_out(rows: np.ndarray, x: np.ndarray, threshold: float) -> np.ndarray
         if not w > floor * floor:
             return x
         return x - rows[0] * (float(rows[0] @ x) / w)
-    floor = threshold * max(1.0, math.sqrt(max(float(gram.trace()), 0.0)))
+    flat = rows.reshape(-1)
+    floor2 = threshold * threshold * max(1.0, float(flat @ flat))  # trace(G) = |R|_F^2
     try:
         inv = np.linalg.inv(gram)
     except np.linalg.LinAlgError:
         inv = None
-    if inv is not None and math.sqrt(float((inv * inv).sum())) * floor * floor < 1.0:
-        return x - rows.T @ (inv @ (rows @ x))
+    if inv is not None:
+        f = inv.reshape(-1)
+        if float(f @ f) * floor2 * floor2 < 1.0:  # |G^-1|_F floor^2 < 1; False for NaN
+            return x - rows.T @ (inv @ (rows @ x))
     w, u = np.linalg.eigh(gram)
     floor = threshold * max(1.0, math.sqrt(max(float(w[-1]), 0.0)))
     keep = w > floor * floor

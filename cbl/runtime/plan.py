@@ -29,7 +29,8 @@ from cbl.robot.params import default_params
 from cbl.runtime import references as R
 from cbl.runtime.registry import Registry, default_registry
 from cbl.runtime.resources import BoundResource, bind_resource
-from cbl.runtime.sensors.base import Sensor
+from cbl.runtime.effectors.base import EachEffector
+from cbl.runtime.sensors.base import EachSensor, Sensor
 from cbl.runtime.settings import Settings
 
 
@@ -59,14 +60,29 @@ class BoundSensor:
         object.__setattr__(self, "has_value_key", ("has_value", self.text))
         # a sensor that keeps Sensor's has_value always has one: no per-cycle test
         object.__setattr__(self, "always_has_value", type(self.impl).has_value is Sensor.has_value)
+        # one physical resource of a per-resource sensor: its leaf is the whole value
+        object.__setattr__(self, "_leaf", _single_leaf(self.impl, EachSensor, "read", self.resources))
 
     def read(self, cycle) -> np.ndarray:
         """The value this cycle, read at most once per cycle (terms share sensors)."""
         value = cycle.cache.get(self._key)
         if value is None:
+            if self._leaf is not None:  # EachSensor.read's copy of its one item
+                value = cycle.cache[self._key] = np.array(self.impl.leaf(cycle, self._leaf), float)
+                return value
             raw = self.impl.combine(cycle, self.inputs) if self.inputs else self.impl.read(cycle, self.resources)
             value = cycle.cache[self._key] = np.asarray(raw, float)
         return value
+
+
+def _single_leaf(impl, base: type, method: str, resources) -> str | None:
+    """The one physical resource's name when ``impl`` keeps ``base``'s stacking ``method`` and
+    is bound to a single resource with a single member; else None."""
+    if not isinstance(impl, base) or getattr(type(impl), method) is not getattr(base, method):
+        return None
+    if len(resources) != 1 or len(resources[0].leaves) != 1:
+        return None
+    return resources[0].leaves[0][0]
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,6 +97,7 @@ class BoundEffector:
 
     def __post_init__(self):
         object.__setattr__(self, "_key", ("effector", self.text))
+        object.__setattr__(self, "_leaf", _single_leaf(self.impl, EachEffector, "jacobian", self.resources))
 
     def jacobian(self, cycle) -> np.ndarray:
         """The Jacobian this cycle, computed at most once per cycle (terms share effectors), or
@@ -93,7 +110,8 @@ class BoundEffector:
             return value
         value = cycle.cache.get(self._key)
         if value is None:
-            value = cycle.cache[self._key] = np.asarray(self.impl.jacobian(cycle, self.resources), float)
+            raw = self.impl.leaf(cycle, self._leaf) if self._leaf is not None else self.impl.jacobian(cycle, self.resources)
+            value = cycle.cache[self._key] = np.asarray(raw, float)
         return value
 
 
