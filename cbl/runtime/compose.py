@@ -164,10 +164,6 @@ class Evaluator:
             has = cycle.cache[sensor.has_value_key] = bool(sensor.impl.has_value(cycle, sensor.resources))
         return has
 
-    def _magnitude(self, p: PlanPrimitive, cycle, e: np.ndarray) -> float:
-        """|e| for the objective's track, NaN when the sensor has no value."""
-        return norm(e) if self._has_value(p, cycle) else float("nan")
-
     # -- outputs -------------------------------------------------------------------------------
     def primitive(self, p: PlanPrimitive, cycle, mask, records: dict):
         """nabla_y phi = tau^+ nabla_x phi(x_ref - sigma) (eq. 3.5); returns it and tau."""
@@ -195,7 +191,8 @@ class Evaluator:
             raise RuntimeFailure(f"controller {p.text} produced a non-finite gradient (objective "
                                  f"{p.ident})", p.span, code="non-finite",
                                  hint="a sensor returned NaN or a reference is degenerate")
-        records[id(p)] = (p, Record(self._magnitude(p, cycle, e), n, n))
+        error = norm(e) if p.sensor.always_has_value or self._has_value(p, cycle) else math.nan
+        records[id(p)] = (p, Record(error, n, n))
         if p.null_space == "direction":
             return y, self.direction_rows(p, cycle, mask, ref)
         if p.null_space == "gradient":
