@@ -87,38 +87,16 @@ def null_space_projector(rows: np.ndarray, n: int, threshold: float) -> np.ndarr
 def project_out(rows: np.ndarray, x: np.ndarray, threshold: float) -> np.ndarray:
     """N(R) x (eq. 3.31) without forming N: x minus its component in the row space of R.
 
-    The row space is that of :func:`row_space`: the singular values over ``threshold`` times
-    max(1, the largest). Both are read from the Gram matrix G = R R^T, whose eigenvalues are the
-    squared singular values. When every one is kept, N(R) x = x - R^T G^-1 R x, one small
-    inverse; that is certain when 1 / |G^-1|_F (a lower bound on the smallest eigenvalue)
-    exceeds the squared threshold scaled by trace(G) (an upper bound on the largest), which is
-    the case for the rows of a control loop away from a singularity. Otherwise the
-    eigendecomposition of G decides which directions to keep: an eigenvalue w and its
-    eigenvector u give the right singular vector R^T u / sqrt(w).
+    The row space is that of :func:`row_space` (singular values over ``threshold`` times
+    max(1, the largest)), found from the eigendecomposition of R R^T: an eigenvalue w is a
+    squared singular value, and R^T u / sqrt(w) the right singular vector of its eigenvector u.
 
     >>> project_out(np.array([[1.0, 0.0, 0.0]]), np.array([1.0, 2.0, 3.0]), 1e-9).tolist()
     [0.0, 2.0, 3.0]
     """
     if rows.size == 0:
         return x
-    gram = rows @ rows.T
-    if gram.shape[0] == 1:  # one row: its squared norm is the one eigenvalue
-        w = float(gram[0, 0])
-        floor = threshold * max(1.0, math.sqrt(max(w, 0.0)))
-        if not w > floor * floor:
-            return x
-        return x - rows[0] * (float(rows[0] @ x) / w)
-    flat = rows.reshape(-1)
-    floor2 = threshold * threshold * max(1.0, float(flat @ flat))  # trace(G) = |R|_F^2
-    try:
-        inv = np.linalg.inv(gram)
-    except np.linalg.LinAlgError:
-        inv = None
-    if inv is not None:
-        f = inv.reshape(-1)
-        if float(f @ f) * floor2 * floor2 < 1.0:  # |G^-1|_F floor^2 < 1; False for NaN
-            return x - rows.T @ (inv @ (rows @ x))
-    w, u = np.linalg.eigh(gram)
+    w, u = np.linalg.eigh(rows @ rows.T)
     floor = threshold * max(1.0, math.sqrt(max(float(w[-1]), 0.0)))
     keep = w > floor * floor
     if not keep.any():

@@ -197,30 +197,15 @@ class Cycle:
 
     def jacobian(self, frame: str) -> np.ndarray:
         """6 x 26 actuated Jacobian J S of a frame (linear rows first, world axes)."""
-        return np.vstack([self.linear_jacobian(frame), self.angular_jacobian(frame)])
-
-    def linear_jacobian(self, frame: str) -> np.ndarray:
-        """The 3 x 26 linear rows of :meth:`jacobian`: how the frame's origin moves [m/rad]."""
-        return self._half(frame, 0)
-
-    def angular_jacobian(self, frame: str) -> np.ndarray:
-        """The 3 x 26 angular rows of :meth:`jacobian`: how the frame turns [rad/rad]."""
-        return self._half(frame, 1)
-
-    def _half(self, frame: str, half: int) -> np.ndarray:
-        """Rows 3 half to 3 half + 2 of J S, multiplied by S only when a transform asks for them
-        (a position effector uses no angular rows): Pinocchio's 6 x 34 frame Jacobian is taken
-        once per frame and cycle, the coupling S once per cycle."""
-        key = ("J", frame, half)
+        key = ("J", frame)
         j = self.cache.get(key)
         if j is None:
             r = self.robot
-            full = self.cache.get(("J", frame))
-            if full is None:
-                full = self.cache[("J", frame)] = r.pin.getFrameJacobian(
-                    r.kin.model, r.kin.data, self._fid(frame), r.pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+            full = r.pin.getFrameJacobian(r.kin.model, r.kin.data, self._fid(frame),
+                                          r.pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
             s = self._s
             if s is None:
                 s = self._s = r.coupling()
-            j = self.cache[key] = full[3 * half:3 * half + 3] @ s
+            j = full @ s
+            self.cache[key] = j
         return j

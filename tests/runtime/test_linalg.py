@@ -93,9 +93,8 @@ def test_project_out_removes_the_row_space_that_the_svd_keeps():
 
 def test_project_out_keeps_the_svd_truncation_near_the_threshold():
     """Rows with a singular value just over or under the threshold (times the largest when that
-    exceeds 1) give the SVD's projection: the one-inverse shortcut for full-rank rows is taken only
-    when every singular value is kept, and the eigendecomposition decides the rest. Near the
-    threshold R R^T has a condition number near 1e10, so the Gram forms agree with the SVD to
+    exceeds 1) give the SVD's projection: the eigenvalues of R R^T keep the same directions. Near
+    the threshold R R^T has a condition number near 1e10, so the Gram form agrees with the SVD to
     about 1e-6, while a wrong decision would differ by the whole component along that direction
     (order 1)."""
     rng = np.random.default_rng(23)

@@ -28,7 +28,7 @@ class ForceJacobian(EachEffector):
     inverse, null_space = "transpose", "direction"
 
     def leaf(self, cycle, name):
-        return cycle.linear_jacobian(contact_frame(name)) / cycle.robot.stiffness
+        return cycle.jacobian(contact_frame(name))[:3] / cycle.robot.stiffness
 
     def constraint_jacobian(self, cycle, resources):
         """J per contact (unscaled): the rows that move each contact along its force."""
@@ -52,7 +52,7 @@ class MomentJacobian(EachEffector):
     inverse, null_space = "transpose", "gradient"
 
     def leaf(self, cycle, name):
-        return cycle.angular_jacobian(contact_frame(name)) / cycle.robot.stiffness
+        return cycle.jacobian(contact_frame(name))[3:] / cycle.robot.stiffness
 
 
 def rigid_motions(points: list[np.ndarray]) -> np.ndarray:

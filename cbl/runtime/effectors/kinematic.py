@@ -20,7 +20,7 @@ class PositionJacobian(EachEffector):
     kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
-        return cycle.linear_jacobian(contact_frame(name))
+        return cycle.jacobian(contact_frame(name))[:3]
 
 
 @implements("tau_r")
@@ -30,7 +30,7 @@ class OrientationJacobian(EachEffector):
     kinds = frozenset({"contact"})
 
     def leaf(self, cycle, name):
-        return cycle.angular_jacobian(contact_frame(name))
+        return cycle.jacobian(contact_frame(name))[3:]
 
 
 @implements("tau_k", "3.26")
@@ -70,7 +70,7 @@ class HeadImageJacobian(Effector):
             camera, joints = HEAD_RESOURCES[r.name]
             frame = CAMERAS[camera]
             rot = cycle.frame_rotation(frame)
-            w_cam = rot.T @ cycle.angular_jacobian(frame)
+            w_cam = rot.T @ cycle.jacobian(frame)[3:]
             j = np.zeros((2, cycle.robot.n))
             cols = [cycle.robot.dof_index[d] for d in joints]
             j[0, cols] = f * w_cam[1, cols]
