@@ -667,6 +667,7 @@ def summary(results: LrgResults) -> str:
             lines.append(f"  exp {e}: {len(mine)} trials, {sum(r.grasped for r in mine)} grasped; trials "
                          f"{late0 + 1}-{results.trials} median {med(late_e)} N m (n={len(late_e)}), "
                          f"median theta {med(theta_e)} rad")
+        lines += presentation_summary(rs)
     if text := exploration_summary(results):
         lines.append(text)
     if results.of("sweep"):
@@ -677,6 +678,38 @@ def summary(results: LrgResults) -> str:
             lines.append(f"sweep best cell: {cell_text(best)}: median initial "
                          f"moment residual {best['median_initial_moment_residual_nm']:.4g} N m")
     return "\n".join(lines)
+
+
+def presentation_summary(records: list[LrgRecord], last: int = 10) -> list[str]:
+    """Lines per presentation of a run that shows more than one (``--present``): its trials, the
+    grasps that held, the trials that succeeded (success > 0: every action did, the lift too
+    where the schema has one) and the mean success, over all its trials and over its last
+    ``last`` trial indices (late in the run). Empty for a run of one presentation.
+
+    >>> r = lambda t, shown, ok: LrgRecord(mode="schema", experiment=0, trial=t, instantiation="i", parameters={}, grasp=None,
+    ...     estimates={}, context=[], initial_moment_residual_nm=None, final_force_residual=None, final_moment_residual_nm=None,
+    ...     angle_deg=None, states=[], grasped=ok, outcome=float(ok), physics_fault=False, roll_xy_m=[0.0, 0.0],
+    ...     shown=shown, success=float(ok), wall_s=1.0, steps=[])
+    >>> print("\\n".join(presentation_summary([r(0, "box:lying", True), r(1, "roll:standing", False), r(2, "box:lying", False)], last=1)))
+      box:lying: 2 trials, 1 grasped, 1 succeeded, mean success 0.500; its last 1: 0 succeeded, mean 0.000
+      roll:standing: 1 trials, 0 grasped, 0 succeeded, mean success 0.000; its last 1: 0 succeeded, mean 0.000
+    """
+    first: dict[str, int] = {}
+    for r in sorted(records, key=lambda r: r.trial):
+        if r.shown is not None:
+            first.setdefault(r.shown, r.trial)
+    if len(first) < 2:
+        return []
+    lines = []
+    for shown in sorted(first, key=first.get):
+        mine = [r for r in records if r.shown == shown]
+        indices = sorted({r.trial for r in mine})[-last:]
+        tail = [r for r in mine if r.trial >= indices[0]]
+        lines.append(f"  {shown}: {len(mine)} trials, {sum(r.grasped for r in mine)} grasped, "
+                     f"{sum(r.success > 0 for r in mine)} succeeded, mean success "
+                     f"{sum(r.success for r in mine) / len(mine):.3f}; its last {len(indices)}: "
+                     f"{sum(r.success > 0 for r in tail)} succeeded, mean {sum(r.success for r in tail) / len(tail):.3f}")
+    return lines
 
 
 def acceptance(results: LrgResults, sweep: LrgResults, mode: str = "schema") -> str:

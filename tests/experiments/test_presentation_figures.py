@@ -166,3 +166,21 @@ def test_a_plateau_peaks_at_its_middle_and_a_flat_grid_has_no_peak():
     assert "peak 1.000 at theta 1.250, kappa 0.00 (the middle of theta 1.000-1.500, kappa 0.00-0.00)" in lying
     assert "0.321 rad from perpendicular (not met)" in lying
     assert standing.endswith("flat at 0.000: no peak (not met)")
+
+
+def test_summary_counts_each_presentation_from_its_records(run):
+    """The run's summary has a line per presentation whose trials, grasps and successes are its
+    records' counts, over all its trials and its last ten."""
+    from cbl.experiments.lrg_learning import summary
+
+    _, results = run
+    text = summary(results)
+    rs = results.of("schema")
+    for pose in ("lying", "standing"):
+        mine = [r for r in rs if r.shown == f"butter_cracker_box:{pose}"]
+        tail = sorted(mine, key=lambda r: r.trial)[-10:]
+        line = next(x for x in text.splitlines() if x.strip().startswith(f"butter_cracker_box:{pose}:"))
+        assert (f"{len(mine)} trials, {sum(r.grasped for r in mine)} grasped, "
+                f"{sum(r.success > 0 for r in mine)} succeeded") in line
+        assert f"its last 10: {sum(r.success > 0 for r in tail)} succeeded" in line
+    assert any(r.success > 0 for r in rs if r.shown.endswith("lying"))
