@@ -47,6 +47,8 @@ def add_parser(sub) -> None:
     p.add_argument("--plan-file", default=PLAN, metavar="FILE", help=f"--test: the plan (default {PLAN})")
     p.add_argument("--training", metavar="DIR",
                    help="--test: the training run's learner folder, e.g. runs/train/schema/exp0")
+    p.add_argument("--partial-training", action="store_true",
+                   help="--test: accept a training run that stopped short of its planned trials")
     p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE", help=f"the schema's file (default {SCHEMA_FILE})")
     p.add_argument("--schema-name", default=SCHEMA_NAME, metavar="NAME", help=f"default {SCHEMA_NAME}")
     p.add_argument("--per-object", type=int, default=8, metavar="N",
@@ -105,5 +107,6 @@ def run(args) -> int:
         raise UsageError(f"{args.plan_file}: not a plan of `cbl experiment generalize --plan`: {exc}") from None
     results = run_test_phase(schema, functools.partial(SimRunner, seed=args.seed), Path(args.training),
                              plan.present(plan.test).split(","), out, per_object=args.per_object, seed=args.seed,
-                             backend=sweep_backend(args), resume=args.resume, progress=progress_for(sys.stderr))
+                             backend=sweep_backend(args), resume=args.resume, progress=progress_for(sys.stderr),
+                             partial_training=args.partial_training)
     return _judge(results, out)

@@ -18,6 +18,7 @@ training experience.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,7 +28,8 @@ from pydantic import BaseModel, ConfigDict
 
 from cbl.errors import UsageError
 from cbl.experiments.backend import Backend
-from cbl.experiments.lrg_learning import LrgRecord, trial_record
+from cbl.experiments.lrg_learning import RECORDS_FILE, LrgRecord, trial_record
+from cbl.experiments.lrg_learning import RESULTS_FILE as LRG_RESULTS_FILE
 from cbl.experiments.lrg_process import Grade, RobotProcess
 from cbl.experiments.presentation import parse_schedule
 from cbl.experiments.progress import Progress
@@ -117,9 +119,12 @@ class GeneralizationTrials(Trials):
 
 def run_test_phase(schema: AbstractSchema, make_runner: Callable, training: Path, test: Sequence[str], out: Path, *,
                    per_object: int, seed: int, grade: Grade = "initial", backend: Backend | None = None,
-                   resume: bool = False, progress: Progress | None = None) -> GeneralizationResults:
+                   resume: bool = False, progress: Progress | None = None,
+                   partial_training: bool = False) -> GeneralizationResults:
     """Every presentation of ``test`` ``per_object`` times in each mode; each trial recorded in
-    ``out/trials/`` as it ends (``resume`` keeps those), the whole in ``out/generalization.json``."""
+    ``out/trials/`` as it ends (``resume`` keeps those), the whole in ``out/generalization.json``.
+    A training run that stopped short of its planned trials is refused unless
+    ``partial_training``."""
     training = Path(training)
     if not (training / RUN_FILE).exists():
         raise UsageError(f"--training {training}: no {RUN_FILE}: not a learner's folder (a learning run's "
@@ -127,6 +132,11 @@ def run_test_phase(schema: AbstractSchema, make_runner: Callable, training: Path
     trained = load_learner(training)
     if trained.schema.model_dump() != schema.model_dump():
         raise UsageError(f"--training {training}: its learner learned {trained.schema.name}, not {schema.name}")
+    progress_of = training_progress(training)
+    if progress_of is not None and progress_of[0] < progress_of[1] and not partial_training:
+        raise UsageError(f"--training {training}: its learning run stopped at {progress_of[0]} of {progress_of[1]} "
+                         f"trials; finish it with the same `cbl experiment lrg-learning` command and --resume, "
+                         f"or pass --partial-training to test the experience as it is")
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     items = [WorkItem(f"{mode}-{i:02d}-{k}", seed, TestItem(mode, shown, i, k))
@@ -140,6 +150,21 @@ def run_test_phase(schema: AbstractSchema, make_runner: Callable, training: Path
                                     records=records)
     write_atomic(out / RESULTS_FILE, results.model_dump_json(indent=1) + "\n")
     return results
+
+
+def training_progress(training: Path) -> tuple[int, int] | None:
+    """(trials recorded, trials planned) of the learning experiment whose learner folder is
+    ``training`` (``RUN/MODE/expK``), from its records and its run's ``lrg_learning.json``; None
+    when the folder is not inside a learning run's output folder."""
+    records, run = training / RECORDS_FILE, training.parent.parent / LRG_RESULTS_FILE
+    if not (records.exists() and run.exists()):
+        return None
+    try:
+        planned = int(json.loads(run.read_text(encoding="utf-8"))["trials"])
+        done = len(json.loads(records.read_text(encoding="utf-8"))["records"])
+    except (ValueError, KeyError, TypeError):
+        return None
+    return done, planned
 
 
 def load_results(out: Path) -> GeneralizationResults:

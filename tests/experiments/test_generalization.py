@@ -95,6 +95,27 @@ def test_a_test_phase_needs_a_learner_of_the_same_schema(tested, tmp_path):
                        per_object=2, seed=0)
 
 
+def test_a_training_run_that_stopped_short_is_refused_unless_asked_for(tested, schema, tmp_path):
+    """A learner whose learning run recorded fewer trials than it planned (a killed run) is not
+    tested by mistake: the test phase refuses it with the counts, and runs on it with
+    partial_training."""
+    import json
+    import shutil
+
+    train, _, _ = tested
+    short = tmp_path / "train"
+    shutil.copytree(train, short)
+    path = short / "schema" / "exp0" / "lrg_records.json"
+    kept = json.loads(path.read_text())
+    kept["records"] = kept["records"][:25]
+    path.write_text(json.dumps(kept))
+    with pytest.raises(UsageError, match="stopped at 25 of 40 trials.*--partial-training"):
+        run_test_phase(schema, Objects, short / "schema" / "exp0", TEST, tmp_path / "out", per_object=2, seed=0)
+    results = run_test_phase(schema, Objects, short / "schema" / "exp0", TEST, tmp_path / "out", per_object=2, seed=0,
+                             partial_training=True)
+    assert len(results.records) == 2 * 2 * len(TEST)
+
+
 def _record(mode, shown, k, residual, lifted):
     return LrgRecord(mode=mode, experiment=0, trial=k, shown=shown, initial_moment_residual_nm=residual,
                      success=1.0 if lifted else 0.0)
