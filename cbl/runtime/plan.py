@@ -27,9 +27,9 @@ from cbl.robot import names
 from cbl.robot.coupling import actuated_dofs
 from cbl.robot.params import default_params
 from cbl.runtime import references as R
+from cbl.runtime.effectors.base import EachEffector
 from cbl.runtime.registry import Registry, default_registry
 from cbl.runtime.resources import BoundResource, bind_resource
-from cbl.runtime.effectors.base import EachEffector
 from cbl.runtime.sensors.base import EachSensor, Sensor
 from cbl.runtime.settings import Settings
 
