@@ -105,7 +105,9 @@ class GeneralizationTrials(Trials):
         process = RobotProcess(schema, self.make_runner(schedule=parse_schedule(p.shown)), self.grade)
         try:
             rec = learner.run_greedy(process, p.index * self.per_object + p.k)
-            return trial_record(schema, process, p.mode, p.index, rec).model_copy(update={"trial": p.k, "shown": p.shown})
+            # the process keeps its measures under the learner's experiment; the record names the object
+            r = trial_record(schema, process, p.mode, learner.config.experiment, rec)
+            return r.model_copy(update={"experiment": p.index, "trial": p.k, "shown": p.shown})
         finally:
             process.close()
 

@@ -76,6 +76,10 @@ def test_every_test_object_runs_with_and_without_experience_at_paired_places(tes
     assert sorted((r.mode, r.shown, r.trial) for r in results.records) == \
         sorted((m, s, k) for m in ("with", "without") for s in TEST for k in range(6))
     assert {r.shown: r.experiment for r in results.records} == {TEST[0]: 0, TEST[1]: 1}
+    # every record carries what the process measured in its own trial, whichever object it was
+    assert all(r.steps and r.roll_xy_m is not None for r in results.records)
+    grasped = [r for r in results.records if r.grasped]
+    assert grasped and all(r.initial_moment_residual_nm is not None for r in grasped)
     assert load_results(out).model_dump() == results.model_dump()
 
 
