@@ -144,7 +144,8 @@ def run_test_phase(schema: AbstractSchema, make_runner: Callable, training: Path
     items = [WorkItem(f"{mode}-{i:02d}-{k}", seed, TestItem(mode, shown, i, k))
              for i, shown in enumerate(test) for k in range(per_object) for mode in MODES]
     work = GeneralizationTrials(schema.model_dump_json(), make_runner, str(training.resolve()), seed, per_object, grade)
-    parameters = {"schema": schema.name, "training": str(training.resolve()), "test": list(test),
+    # the training folder as seen from here, so that a phase resumes from any checkout's root
+    parameters = {"schema": schema.name, "training": _as_seen(training), "test": list(test),
                   "per_object": per_object, "seed": seed, "grade": grade}
     records = run_sweep(work, items, backend=backend, out=out, parameters=parameters, resume=resume,
                         progress=progress)
@@ -152,6 +153,15 @@ def run_test_phase(schema: AbstractSchema, make_runner: Callable, training: Path
                                     records=records)
     write_atomic(out / RESULTS_FILE, results.model_dump_json(indent=1) + "\n")
     return results
+
+
+def _as_seen(path: Path) -> str:
+    """``path`` relative to the working directory when it lies under it, else absolute."""
+    full = path.resolve()
+    try:
+        return full.relative_to(Path.cwd().resolve()).as_posix()
+    except ValueError:
+        return str(full)
 
 
 def training_progress(training: Path) -> tuple[int, int] | None:
