@@ -200,7 +200,7 @@ def run(args) -> int:
         means = mean_estimates(per_reach)
         files += draw_ecc(means, out)
         _judge(per_reach, means, lambda xs: [ecc_acceptance(xs, reruns)])
-    if results.of("schema") and "," not in results.present:   # section 7.3's curve, for one presentation
+    if results.of("schema") and len(parse_schedule(results.present)) == 1:   # section 7.3's curve, one presentation
         print(learning_curve(results))
     print(f"results in {out / RESULTS_FILE}; figures {', '.join(str(f) for f in files) or 'none'}")
     return 0

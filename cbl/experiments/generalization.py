@@ -18,7 +18,6 @@ training experience.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -28,8 +27,9 @@ from pydantic import BaseModel, ConfigDict
 
 from cbl.errors import UsageError
 from cbl.experiments.backend import Backend
-from cbl.experiments.lrg_learning import RECORDS_FILE, LrgRecord, trial_record
+from cbl.experiments.lrg_learning import RECORDS_FILE, LrgRecord, experiment_records, trial_record
 from cbl.experiments.lrg_learning import RESULTS_FILE as LRG_RESULTS_FILE
+from cbl.experiments.lrg_learning import load_results as load_lrg_results
 from cbl.experiments.lrg_process import Grade, RobotProcess
 from cbl.experiments.presentation import parse_schedule
 from cbl.experiments.progress import Progress
@@ -168,15 +168,13 @@ def training_progress(training: Path) -> tuple[int, int] | None:
     """(trials recorded, trials planned) of the learning experiment whose learner folder is
     ``training`` (``RUN/MODE/expK``), from its records and its run's ``lrg_learning.json``; None
     when the folder is not inside a learning run's output folder."""
-    records, run = training / RECORDS_FILE, training.parent.parent / LRG_RESULTS_FILE
-    if not (records.exists() and run.exists()):
+    run = training.parent.parent
+    if not ((training / RECORDS_FILE).exists() and (run / LRG_RESULTS_FILE).exists()):
         return None
     try:
-        planned = int(json.loads(run.read_text(encoding="utf-8"))["trials"])
-        done = len(json.loads(records.read_text(encoding="utf-8"))["records"])
-    except (ValueError, KeyError, TypeError):
+        return len(experiment_records(training)), load_lrg_results(run).trials
+    except ValueError:   # pydantic's ValidationError: not files of a learning run
         return None
-    return done, planned
 
 
 def load_results(out: Path) -> GeneralizationResults:

@@ -258,9 +258,13 @@ def _results(out: Path, seed: int, experiments: int, trials: int, contacts: int,
     return results
 
 
+def experiment_records(folder: Path) -> list[LrgRecord]:
+    """The records a learning experiment's folder (``MODE/expK``) holds so far."""
+    return _ExperimentRecords.model_validate_json((Path(folder) / RECORDS_FILE).read_text(encoding="utf-8")).records
+
+
 def _folder_records(out: Path) -> list[LrgRecord]:
-    return [r for f in sorted(out.glob("*/exp*/" + RECORDS_FILE))
-            for r in _ExperimentRecords.model_validate_json(f.read_text(encoding="utf-8")).records]
+    return [r for f in sorted(out.glob("*/exp*/" + RECORDS_FILE)) for r in experiment_records(f.parent)]
 
 
 def _merge(results: LrgResults, records: Sequence[LrgRecord]) -> None:
