@@ -1,6 +1,8 @@
-# Controller 2 of Table 5.5, the right hand's rotation grasp against gravity (eq. 4.41), under
-# controller 1 (the left hand holding the ball against gravity), from the right hand touching the
-# ball at its upper right (scenes/beach_ball_side.json) after its guarded move (controller 12).
+# Controller 2 of Table 5.5, the right hand's rotation grasp against gravity (eq. 4.41), in the
+# null space of the grasp force controller (controller 5: regrasping while holding, eq. 5.11),
+# from the right hand beside the ball (scenes/beach_ball_side.json) after its guarded move
+# (controller 12). The rotation grasp turns both hands about the ball's centre, the ball between
+# them (tau_rc), until the right hand is under it.
 use dexter
 scene "../scenes/beach_ball_side.json"
 
@@ -9,10 +11,10 @@ const f_r = [0.0, 1.0, 0.0]
 # kappa_gm of the contact bits: phi_fmin compares magnitudes, so only its length counts (the
 # thesis's kappa_gm * unit(sigma_f) vanishes with the force and would set the bit with no contact)
 const kappa_contact = [0.0, 0.0, 0.5]
-const x_l = [0.4, 0.15, 1.5]  # Table 5.6's "arbitrary" reference positions, above the ball
-const x_r = [0.4, -0.15, 1.5]
-const x_obj = [0.4, 0.1, 1.22]
-const x_down = [0.4, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
+const x_l = [0.5, 0.15, 1.53]  # Table 5.6's "arbitrary" reference positions, above the ball
+const x_r = [0.5, -0.15, 1.53]
+const x_obj = [0.5, 0.1, 1.25]
+const x_down = [0.5, 0.0, 1.25]  # the right hand's guarded move: down toward the ball's centre
 
 objective contact_left = phi_fmin^sigma_f(left)(kappa_contact)
 objective contact_right = phi_fmin^sigma_f(right)(kappa_contact)
@@ -27,4 +29,5 @@ objective at_obj = phi_p^sigma_p({left, right})(x_obj)
 objective held = phi_f^sigma_fi(left, right)(sigma_c(left, right))
 
 run pi_gm|(right)(x_down) until contact_right timeout 5
-run pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav) until grasp_rg timeout 10
+run pi_gf|(left, right) until held timeout 5
+run pi_rgtheta|(right)^(right, grav) <| pi_gf|(left, right) until grasp_rg timeout 20

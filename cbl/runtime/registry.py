@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from cbl.errors import VocabularyMismatch
-from cbl.runtime.effectors import force, grasp, kinematic as effector_kinematic  # noqa: F401 - register
+from cbl.runtime.effectors import carry, force, grasp, kinematic as effector_kinematic  # noqa: F401 - register
 from cbl.runtime.effectors.base import Effector
 from cbl.runtime.implements import IMPLEMENTED
 from cbl.runtime.potentials import quadratic, threshold  # noqa: F401 - registers the potentials

@@ -73,6 +73,9 @@ sensor sigma_len(camera, camera) -> Scalar            # length 2 |maj3| [m]
 effector tau_p(contact+) : Position each -> Joint     # position Jacobians
 effector tau_p(head) : ImagePosition -> Joint         # image Jacobian of the pan-tilt unit
 effector tau_r(contact+) : Orientation each -> Joint
+# the hands turned about the held object's centre of mass, the object and the other hand on it
+# carried along: the rotation grasp's effector (section 4.4.2)
+effector tau_rc(contact+) : Orientation each -> Joint
 effector tau_f(contact+) : Force each -> Joint        # K_j^-1 J
 effector tau_m(contact+) : Moment each -> Joint
 effector tau_k(joints+) : Posture -> Joint            # joint selection
@@ -105,8 +108,9 @@ def pi_gx|T^S = phi_mr|tau_mrx(T)^sigma_mr(S) <| phi_fr|tau_frx(T)^sigma_fr(S)
 def pi_sgx|T^S = pi_s|T(pi_gx|T^S)
 # Grasp controller in orientation space (eq. 4.40).
 def pi_gtheta|T^S = phi_mr|tau_mrr(T)^sigma_mr(S) <| phi_fr|tau_frr(T)^sigma_fr(S)
-# Rotation grasp controller (eq. 4.41).
-def pi_rgtheta|T^S = phi_r|tau_r(T)^sigma_r(T)(pi_gtheta|T^S)
+# Rotation grasp controller (eq. 4.41). The thesis writes tau_r; its text (section 4.4.2) has the
+# controlled contact "rotate ... (and the entire object along with it)", which is tau_rc.
+def pi_rgtheta|T^S = phi_r|tau_rc(T)^sigma_r(T)(pi_gtheta|T^S)
 # Grasp force controller (eq. 5.8).
 def pi_gf|M = phi_f|tau_gf(M)^sigma_f(M)(sigma_c(M))
 # Transport (eq. 5.9): move the contacts while the grasp force controller holds.

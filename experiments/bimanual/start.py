@@ -23,7 +23,13 @@ from cbl.robot.kinematics import Kinematics
 from cbl.robot.transforms import rot_z
 
 ROOT = Path(__file__).resolve().parents[2]
-CENTRE = (0.40, 0.0, 1.22)  # ball centre [m]: the left wrist 4.7 cm clear of the table and torso
+# Ball centre [m]. The rotation grasp carries each hand round the ball (section 4.4.2), so each arm
+# must reach its own side and underneath the ball continuously, and the right hand its top (the
+# held start). An IK survey over centres (x 0.30-0.65, z 0.95-1.40, y = 0; palm facing the centre
+# every 15 degrees, warm-started along the arc) found: x <= 0.425 breaks the arcs at the elbow's
+# limit (j4; at the former centre (0.40, 0, 1.22) the right hand stops at 50 degrees, the left at
+# 310); the top is out of reach for z >= 1.30; z 1.20 leaves the lower hand 2 cm above the table.
+CENTRE = (0.50, 0.0, 1.25)
 # IK seeds of the arms (found by a search over palm yaws and random seeds for the largest
 # clearance between the arms' links 3-7, the torso and the table): the elbows out to the sides.
 SEEDS = {"left": (-1.135, 1.382, 0.218, 2.197, -1.052, 1.55, 0.194),
@@ -32,12 +38,10 @@ LEFT = HandPlacement("left", PALM_UP @ rot_z(math.pi / 4), 0.6, 0.45, 1.0, 0.000
 RIGHT = HandPlacement("right", PALM_DOWN @ rot_z(math.pi / 4), 0.6, 0.45, 1.0, 0.003)
 
 
-# The right hand at 150 degrees around the ball (upper right), touching it: the start of the
-# rotation-grasp test (controller 2 under controller 1). At 90 degrees, beside the ball, the
-# right arm has no solution (the best palm error is 0.13 m + rad), at 120 degrees only one 0.05
-# rad inside its limits.
-SIDE_RIGHT = HandPlacement("right", facing_centre(150.0, 3 * math.pi / 2), 0.6, 0.45, 1.0, 0.002)
-SIDE_SEED = (2.365, 1.064, 0.295, 2.131, -0.965, 1.303, -2.385)
+# The right hand beside the ball (90 degrees around it), touching it: Table 5.7's second state,
+# where the right hand's rotation grasp starts. Seed from the survey's arc at this centre.
+SIDE_RIGHT = HandPlacement("right", facing_centre(90.0, 3 * math.pi / 4), 0.6, 0.45, 1.0, 0.0)
+SIDE_SEED = (2.5337, 0.6635, -0.8504, 2.7011, -0.5569, -0.6238, 0.117)
 
 
 def write_scene(name: str, hands, description: str) -> bool:
@@ -70,7 +74,7 @@ def main() -> int:
                        "reach the start state 10000001111.")
     side = write_scene("beach_ball_side.json", [(LEFT, SEEDS["left"]), (SIDE_RIGHT, SIDE_SEED)],
                        "The 36 cm beach ball of thesis section 5.5 resting on the open, palm-up left hand, the right "
-                       "hand touching it at 150 degrees around it in the frontal plane (upper right): the start of the "
+                       "hand touching it beside it (90 degrees around it in the frontal plane): the start of the "
                        "rotation grasp of the right hand.")
     return 0 if held and side else 1
 

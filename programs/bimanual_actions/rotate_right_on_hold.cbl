@@ -8,10 +8,10 @@ const f_r = [0.0, 1.0, 0.0]
 # kappa_gm of the contact bits: phi_fmin compares magnitudes, so only its length counts (the
 # thesis's kappa_gm * unit(sigma_f) vanishes with the force and would set the bit with no contact)
 const kappa_contact = [0.0, 0.0, 0.5]
-const x_l = [0.4, 0.15, 1.5]  # Table 5.6's "arbitrary" reference positions, above the ball
-const x_r = [0.4, -0.15, 1.5]
-const x_obj = [0.4, 0.1, 1.22]
-const x_down = [0.4, 0.0, 1.22]  # the right hand's guarded move: down toward the ball's centre
+const x_l = [0.5, 0.15, 1.53]  # Table 5.6's "arbitrary" reference positions, above the ball
+const x_r = [0.5, -0.15, 1.53]
+const x_obj = [0.5, 0.1, 1.25]
+const x_down = [0.5, 0.0, 1.25]  # the right hand's guarded move: down toward the ball's centre
 
 objective contact_left = phi_fmin^sigma_f(left)(kappa_contact)
 objective contact_right = phi_fmin^sigma_f(right)(kappa_contact)

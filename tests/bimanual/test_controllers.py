@@ -56,7 +56,7 @@ def test_object_reach_moves_the_held_ball_to_its_target():
     s = run_session(PROGRAMS / "bimanual_reach.cbl")
     step = s.step("at_obj")
     assert step.status == "objective-holds"
-    assert np.linalg.norm(np.array(step.ball_m) - np.array([0.40, 0.10, 1.22])) < 0.02
+    assert np.linalg.norm(np.array(step.ball_m) - np.array([0.50, 0.10, 1.25])) < 0.02
     assert np.linalg.norm(np.array(s.step("held").ball_m) - np.array(step.ball_m)) > 0.08
 
 
@@ -67,7 +67,7 @@ def test_right_reach_leaves_the_ball_on_the_left_hand():
     s = run_session(PROGRAMS / "bimanual_reach_right.cbl")
     step = s.step("at_right")
     assert step.status == "objective-holds"
-    assert np.linalg.norm(np.array(step.right_m) - np.array([0.40, -0.15, 1.50])) < 0.01
+    assert np.linalg.norm(np.array(step.right_m) - np.array([0.50, -0.15, 1.53])) < 0.01
     assert np.linalg.norm(np.array(step.ball_m) - np.array(s.step("held").ball_m)) < 0.01
     assert step.state == "00100001001"  # at_right, grasp_lg, contact_left; the right hand off the ball
 
@@ -82,3 +82,18 @@ def test_slide_to_position_takes_the_right_hand_to_the_side_of_the_ball():
     assert after.status == "objective-holds" and after.state == "00001001011"
     assert before.hand_angle_deg("right") > 170 and after.hand_angle_deg("right") < 120
     assert np.linalg.norm(np.array(after.ball_m) - np.array(before.ball_m)) < 0.02
+
+
+@pytest.mark.sim
+def test_rotation_grasp_carries_the_ball_until_the_right_hand_is_under_it():
+    """Controller 2 under controller 5 (eq. 5.11): from the right hand beside the ball, the rotation
+    grasp turns both hands about the ball's centre (tau_rc, section 4.4.2), so the ball turns with
+    them: the right hand ends under the ball, the left beside it, the ball still held."""
+    s = run_session(PROGRAMS / "bimanual_rotate.cbl")
+    before, after = s.step("held"), s.step("grasp_rg")
+    assert abs(before.hand_angle_deg("right") - 90) < 10 and abs(before.hand_angle_deg("left")) < 10
+    assert abs(after.hand_angle_deg("right")) < 15 and abs(after.hand_angle_deg("left") + 90) < 15
+    turned = np.array(after.ball_rotation) @ np.array(before.ball_rotation).T
+    assert abs(np.degrees(np.arctan2(turned[2, 1], turned[1, 1])) - 90) < 20  # about world x
+    assert after.force_left_n > 0.5 and after.force_right_n > 0.5  # both hands still on it
+    assert np.linalg.norm(np.array(after.ball_m) - np.array(before.ball_m)) < 0.05

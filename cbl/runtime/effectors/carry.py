@@ -1,0 +1,84 @@
+"""The rotation grasp's effector: turning the controlled hands about the held object's centre of
+mass, the object and every other hand on it carried along (section 4.4.2).
+
+The thesis's rotation grasp "should rotate the controllable contact resource (and the entire
+object along with it) so that the wrench residual between gravity and the controlled contact
+resource tends toward zero", assuming "the opposing contact is fixtured to the object". The
+orientation Jacobian ``tau_r`` turns a hand about its own frame, which barely moves where its
+tips touch the object (measured on the beach ball: 1.9 degrees in 10 s, the hand then off the
+ball; experiments/bimanual/README.md). ``tau_rc`` carries the hand round the object instead.
+
+For a rotation w of the object about its centre of mass c (eq. 4.35), a hand whose palm is at p
+moves with the twist A w = (w x (p - c), w). Every hand with a fingertip on the object moves so
+(the fixtured opposing contact), the controlled hands and the others alike. With J the stacked
+6-row palm Jacobians of those hands and G = (J J^T + lambda^2 I)^-1, the rows
+
+    M = (A^T G A)^-1 A^T G J
+
+are the ones whose damped pseudo-inverse gives J^T G A w: the joint motion that carries the hands
+round c (the damped least-squares solution of J qdot = A w), rather than one that turns them
+about their palms with their translation left to the minimum norm. A superior's task null space
+would remove M's rows, which move every hand on the object: a rotation grasp above a slide of
+the other hand (controller 7 under controller 1) would lock the sliding hand. As a superior it
+leaves the null space of its gradient instead, one row, as the grasp controllers it is made of
+do (eq. 4.19): its subordinates may do anything that does not raise its residual.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cbl.robot import names
+from cbl.robot.resources import CONTACTS
+from cbl.runtime.effectors.base import Effector
+from cbl.runtime.implements import implements
+from cbl.runtime.linalg import skew
+from cbl.runtime.sensors.contact import touching_average
+from cbl.runtime.sensors.residual import held_object_com
+
+
+def _sides(resource) -> list[str]:
+    """The hands a resource's members belong to, in order."""
+    out: list[str] = []
+    for leaf, _ in resource.leaves:
+        side = CONTACTS[leaf][0]
+        if side not in out:
+            out.append(side)
+    return out
+
+
+def _touching_sides(cycle) -> list[str]:
+    """Hands with at least one fingertip touching something (the load cells do not say what;
+    in the bimanual scenes nothing else is within a hand's reach of the ball)."""
+    return [side for side in names.SIDES
+            if any(CONTACTS[c][0] == side and cycle.readings[c].estimate is not None for c in CONTACTS)]
+
+
+def carried_rows(j: np.ndarray, a: np.ndarray, damping: float) -> np.ndarray:
+    """M = (A^T G A)^-1 A^T G J with G = (J J^T + damping^2 I)^-1: the rows whose damped
+    pseudo-inverse maps a rotation w to J^T G A w, the joint motion giving the twists A w."""
+    g_a = np.linalg.solve(j @ j.T + damping ** 2 * np.eye(j.shape[0]), a)
+    return np.linalg.solve(a.T @ g_a, g_a.T @ j)
+
+
+@implements("tau_rc", "4.41")
+class CarriedRotation(Effector):
+    """tau_rc(contact+): Orientation -> Joint, one 3 x 26 block per resource: its hands and every
+    other hand touching the object turned together about the object's centre of mass."""
+
+    kinds = frozenset({"contact"})
+    null_space = "gradient"
+
+    def block(self, cycle, resource) -> np.ndarray:
+        point = touching_average(cycle, resource)[0]
+        c = held_object_com(cycle, [point])
+        sides = _sides(resource)
+        sides += [s for s in _touching_sides(cycle) if s not in sides]
+        j = np.vstack([cycle.jacobian(names.palm_link(s)) for s in sides])
+        a = np.vstack([np.vstack([-skew(cycle.frame_position(names.palm_link(s)) - c), np.eye(3)])
+                       for s in sides])
+        return carried_rows(j, a, cycle.robot.settings.damping)
+
+    def jacobian(self, cycle, resources):
+        blocks = [self.block(cycle, r) for r in resources]
+        return blocks[0] if len(blocks) == 1 else np.vstack(blocks)

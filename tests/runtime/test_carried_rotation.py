@@ -1,0 +1,37 @@
+"""tau_rc's rows (section 4.4.2): their pseudo-inverse carries the hands round the object's centre."""
+
+import numpy as np
+
+from cbl.runtime.effectors.carry import carried_rows
+from cbl.runtime.linalg import damped_solve, skew
+
+
+def _twists(palms, c):
+    return np.vstack([np.vstack([-skew(p - c), np.eye(3)]) for p in palms])
+
+
+def test_pseudo_inverse_of_the_rows_gives_the_carrying_motion():
+    rng = np.random.default_rng(3)
+    j = np.zeros((12, 26))
+    j[:6, :7] = rng.normal(size=(6, 7))  # left palm: left arm
+    j[6:, 7:14] = rng.normal(size=(6, 7))  # right palm: right arm
+    c = np.array([0.65, 0.0, 1.35])
+    a = _twists([c + [0, 0, -0.2], c + [0, -0.2, 0]], c)
+    w = np.array([0.3, -0.1, 0.05])
+    m = carried_rows(j, a, 0.0)
+    qdot = np.linalg.pinv(m) @ w
+    np.testing.assert_allclose(j @ qdot, a @ w, atol=1e-10)  # both palms move as if fixed to the object
+    # the palm below moves along w x (p - c): a rotation about x takes it toward +y
+    np.testing.assert_allclose((j @ qdot)[:3], np.cross(w, [0, 0, -0.2]), atol=1e-10)
+    # damped as the runtime inverts it, the twist stays within a few percent
+    damped = damped_solve(carried_rows(j, a, 0.02), w, 0.02, 1e-6)
+    assert np.linalg.norm(j @ damped - a @ w) < 0.05 * np.linalg.norm(a @ w)
+
+
+def test_turning_about_the_palm_itself_is_pure_rotation():
+    rng = np.random.default_rng(4)
+    j = rng.normal(size=(6, 26))
+    a = _twists([np.zeros(3)], np.zeros(3))
+    w = np.array([0.0, 0.2, 0.0])
+    qdot = np.linalg.pinv(carried_rows(j, a, 0.0)) @ w
+    np.testing.assert_allclose(j @ qdot, np.concatenate([np.zeros(3), w]), atol=1e-10)
