@@ -174,9 +174,8 @@ class Evaluator:
         shared = self.member_shares(p, cycle, mask, ref) if p.shares_members else None
         j = None  # a force shared among members, in the direction null space, needs no J
         if shared is None or p.null_space == "task":
-            j = p.effector.jacobian(cycle)
-            if mask is not None and p.actuated:
-                j = j * mask
+            j = p.effector.masked_jacobian(cycle, mask) if mask is not None and p.actuated \
+                else p.effector.jacobian(cycle)
         if shared is not None:
             y = shared
         elif p.inverse == "transpose":

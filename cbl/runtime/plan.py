@@ -114,6 +114,13 @@ class BoundEffector:
             value = cycle.cache[self._key] = np.asarray(raw, float)
         return value
 
+    def masked_jacobian(self, cycle, mask: np.ndarray) -> np.ndarray:
+        """The Jacobian with the DOFs where ``mask`` is 0 locked: the free one's columns zeroed,
+        or, for an effector whose rows depend on which DOFs move (``mask_aware``), its own."""
+        if self.impl.mask_aware:
+            return np.asarray(self.impl.masked_jacobian(cycle, self.resources, mask), float)
+        return self.jacobian(cycle) * mask
+
 
 @dataclass(frozen=True, eq=False)
 class PlanPrimitive:

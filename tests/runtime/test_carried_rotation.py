@@ -35,3 +35,22 @@ def test_turning_about_the_palm_itself_is_pure_rotation():
     w = np.array([0.0, 0.2, 0.0])
     qdot = np.linalg.pinv(carried_rows(j, a, 0.0)) @ w
     np.testing.assert_allclose(j @ qdot, np.concatenate([np.zeros(3), w]), atol=1e-10)
+
+
+def test_a_locked_joint_leaves_the_carrying_motion_of_the_others():
+    """Rows made with a DOF locked still carry the palms (the other six joints of the arm make
+    the twist); the free rows with that column zeroed do not."""
+    rng = np.random.default_rng(5)
+    j = np.zeros((12, 26))
+    j[:6, :7] = rng.normal(size=(6, 7))
+    j[6:, 7:14] = rng.normal(size=(6, 7))
+    c = np.zeros(3)
+    a = _twists([c + [0, 0, -0.2], c + [0, -0.2, 0]], c)
+    w = np.array([0.2, 0.0, 0.0])
+    mask = np.ones(26)
+    mask[9] = 0.0  # the right arm's third joint at its limit
+    qdot = np.linalg.pinv(carried_rows(j * mask, a, 0.0)) @ w
+    assert qdot[9] == 0.0
+    np.testing.assert_allclose(j @ qdot, a @ w, atol=1e-10)
+    zeroed = np.linalg.pinv(carried_rows(j, a, 0.0) * mask) @ w
+    assert np.linalg.norm(j @ zeroed - a @ w) > 0.1 * np.linalg.norm(a @ w)

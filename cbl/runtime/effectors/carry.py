@@ -64,21 +64,32 @@ def carried_rows(j: np.ndarray, a: np.ndarray, damping: float) -> np.ndarray:
 @implements("tau_rc", "4.41")
 class CarriedRotation(Effector):
     """tau_rc(contact+): Orientation -> Joint, one 3 x 26 block per resource: its hands and every
-    other hand touching the object turned together about the object's centre of mass."""
+    other hand touching the object turned together about the object's centre of mass.
+
+    A DOF the executor locks at its limit leaves the rows made from the remaining DOFs (the
+    carrying motion they can still make), not the free rows with a column zeroed: those would
+    no longer carry the hand round the ball (measured: the right arm's j3 at its limit, the hand
+    slid 40 degrees over the ball in 0.6 s and let it fall)."""
 
     kinds = frozenset({"contact"})
     null_space = "gradient"
+    mask_aware = True
 
-    def block(self, cycle, resource) -> np.ndarray:
+    def block(self, cycle, resource, mask=None) -> np.ndarray:
         point = touching_average(cycle, resource)[0]
         c = held_object_com(cycle, [point])
         sides = _sides(resource)
         sides += [s for s in _touching_sides(cycle) if s not in sides]
         j = np.vstack([cycle.jacobian(names.palm_link(s)) for s in sides])
+        if mask is not None:
+            j = j * mask
         a = np.vstack([np.vstack([-skew(cycle.frame_position(names.palm_link(s)) - c), np.eye(3)])
                        for s in sides])
         return carried_rows(j, a, cycle.robot.settings.damping)
 
     def jacobian(self, cycle, resources):
-        blocks = [self.block(cycle, r) for r in resources]
+        return self.masked_jacobian(cycle, resources, None)
+
+    def masked_jacobian(self, cycle, resources, mask):
+        blocks = [self.block(cycle, r, mask) for r in resources]
         return blocks[0] if len(blocks) == 1 else np.vstack(blocks)
