@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cbl.bimanual.mdp import ACTIONS, BimanualEnv
+from cbl.bimanual.mdp import ACTIONS, BimanualEnv, rotation_text
 from cbl.bimanual.sim_backend import SimBackend
 from cbl.fileio import write_atomic
 from cbl.runtime.result import RunResult
@@ -48,7 +48,7 @@ def explore(trials: int, out: Path, seed: int = 0, max_steps: int = 15, progress
                 done = terminated or truncated
                 if progress:
                     progress(f"trial {t + 1}: {ACTIONS[action].name} -> {info['state']}"
-                             f" (rotation {info['rotation_deg']:+.1f} deg{', reward' if reward else ''}"
+                             f" (rotation {rotation_text(info)}{', reward' if reward else ''}"
                              f"{', physics fault' if info['physics_fault'] else ''})")
             parts += [s.result for s in backend.sessions[first:]]
             write_atomic(out / f"trial_{t + 1:03d}.json", join_results(parts, f"trial {t + 1}").model_dump_json(indent=1))

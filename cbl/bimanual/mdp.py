@@ -15,8 +15,11 @@ toward the trial's 15. A physics fault (the simulator's watchdog) ends the trial
 Reward (section 5.5.3): 1 for a transition into the start state 10000001111 whose net rotation
 of the ball since the last time the start state was entered is positive about the axis
 perpendicular to Dexter's frontal plane (world x), by at least ``min_rotation_deg``; else 0. The
-rotation is the ball's true pose (``info["rotation_deg"]``): the thesis measured it from the
-contacts' displacement on the ball, which is not built here.
+rotation is measured as the thesis measured it, from the displacement of the contacts of the
+hands an action holds the ball with (:mod:`cbl.bimanual.contact_rotation`; ``info["rotation_deg"]``,
+None once an action since that entry had no measurement), and reported beside the ball's true
+pose (``info["true_rotation_deg"]``). A backend that measures no contacts (the transition model)
+reports its own rotation as the measurement.
 
 Two backends run the actions: :class:`SimBackend` on the simulated Dexter through the checked
 programs, and :class:`ModelBackend`, a transition model learned from executions (counts of
@@ -54,6 +57,12 @@ class Action:
 
     name: str
     superior: str
+    slides: tuple[str, ...] = ()  # hands the action moves over the ball (no rotation measurement)
+
+    @property
+    def held(self) -> tuple[str, ...]:
+        """The hands the action holds the ball with: their contacts turn with it."""
+        return tuple(side for side in ("left", "right") if side not in self.slides)
 
     @property
     def path(self) -> Path:
@@ -68,18 +77,18 @@ class Action:
 
 
 ACTIONS: tuple[Action, ...] = (
-    Action("slide_right", "held"),
-    Action("slide_left", "held"),
+    Action("slide_right", "held", ("right",)),
+    Action("slide_left", "held", ("left",)),
     Action("rotate_right_on_left", "grasp_lg"),
     Action("rotate_left_on_right", "grasp_rg"),
     Action("rotate_left_on_hold", "held"),
     Action("rotate_right_on_hold", "held"),
-    Action("grasp_left_macro", "grasp_rg"),
-    Action("grasp_right_macro", "grasp_lg"),
+    Action("grasp_left_macro", "grasp_rg", ("left",)),
+    Action("grasp_right_macro", "grasp_lg", ("right",)),
     # the slides under the other hand's grasp against gravity: on the simulator the slide under
     # pi_gf moves the ball with both hands instead (experiments/bimanual/README.md)
-    Action("slide_right_on_left", "grasp_lg"),
-    Action("slide_left_on_right", "grasp_rg"),
+    Action("slide_right_on_left", "grasp_lg", ("right",)),
+    Action("slide_left_on_right", "grasp_rg", ("left",)),
 )
 # Table 5.7: the learned gait, four actions per rotation.
 TABLE_5_7 = ("slide_right", "rotate_right_on_left", "grasp_left_macro", "rotate_left_on_hold")
@@ -93,6 +102,12 @@ def action_mask(bits: str) -> np.ndarray:
     """
     held = holding_of(bits)
     return np.array([1 if a.superior in held else 0 for a in ACTIONS], dtype=np.int8)
+
+
+def rotation_text(info: dict) -> str:
+    """``info``'s rotations for a progress line: the contacts' measurement and the true pose's."""
+    measured = "not measured" if info["rotation_deg"] is None else f"{info['rotation_deg']:+.1f} deg"
+    return f"{measured} (true {info['true_rotation_deg']:+.1f} deg)"
 
 
 def observation(bits: str) -> np.ndarray:
@@ -119,12 +134,14 @@ def rotation_about_x_deg(r_from: np.ndarray, r_to: np.ndarray) -> float:
 @dataclass(frozen=True)
 class Outcome:
     """What an action did: the new state, the ball's orientation after it (3x3), whether the
-    simulation faulted, and the action's step statuses."""
+    simulation faulted, the action's step statuses, and the ball's rotation about x [deg] as the
+    held hands' contacts measured it (None: not measured; :mod:`cbl.bimanual.contact_rotation`)."""
 
     state: str
     ball_rotation: np.ndarray
     physics_fault: bool = False
     statuses: tuple[str, ...] = ()
+    contact_rotation_deg: float | None = None
 
 
 class Backend(ABC):
@@ -148,13 +165,15 @@ class Experience:
         self.rotations: dict[tuple[str, int, str], list[float]] = defaultdict(list)
         self.faults: list[tuple[str, int]] = []
 
-    def add(self, state: str, action: int, outcome: Outcome, rotation_deg: float) -> None:
-        """Record one transition, or one fault."""
+    def add(self, state: str, action: int, outcome: Outcome, rotation_deg: float | None) -> None:
+        """Record one transition with its measured rotation (None: counted, no rotation kept),
+        or one fault."""
         if outcome.physics_fault:
             self.faults.append((state, action))
             return
         self.counts[(state, action)][outcome.state] += 1
-        self.rotations[(state, action, outcome.state)].append(rotation_deg)
+        if rotation_deg is not None:
+            self.rotations[(state, action, outcome.state)].append(rotation_deg)
 
     def successors(self, state: str, action: int) -> Counter:
         """Next states seen after ``action`` from ``state``, with counts."""
@@ -208,23 +227,27 @@ class ModelBackend(Backend):
         return Outcome(START, np.eye(3))
 
     def act(self, action: int) -> Outcome:
+        before = self.angle_deg
         nexts = self.experience.successors(self.state, action)
         if nexts:
             states = sorted(nexts)
             p = np.array([nexts[s] for s in states], float)
             nxt = states[int(self.rng.choice(len(states), p=p / p.sum()))]
-            self.angle_deg += float(np.mean(self.experience.rotations[(self.state, action, nxt)]))
+            seen = self.experience.rotations.get((self.state, action, nxt))
+            self.angle_deg += float(np.mean(seen)) if seen else 0.0  # never measured: no turn
             self.state = nxt
         a = math.radians(self.angle_deg)
         rot = np.array([[1, 0, 0], [0, math.cos(a), -math.sin(a)], [0, math.sin(a), math.cos(a)]])
-        return Outcome(self.state, rot)
+        return Outcome(self.state, rot, contact_rotation_deg=self.angle_deg - before)
 
 
 class BimanualEnv(gym.Env):
     """The MDP as a ``gymnasium.Env``: ``Discrete(len(ACTIONS))`` actions,
     ``MultiBinary(11)`` observations (Table 5.6, CONTACT LEFT first); ``info`` carries the
     state string, ``action_mask``, ``rotation_deg`` (net rotation about world x since the last
-    entry into the start state), ``masked`` and ``physics_fault``.
+    entry into the start state, as the contacts measured it; None if some action since had no
+    measurement), ``true_rotation_deg`` (the same from the ball's true pose), ``masked`` and
+    ``physics_fault``.
 
     Args:
         backend: a :class:`SimBackend` or :class:`ModelBackend`.
@@ -244,17 +267,19 @@ class BimanualEnv(gym.Env):
         self.state = START
         self._ref = np.eye(3)
         self._last = np.eye(3)
+        self._net: float | None = 0.0  # measured rotation since the last entry into the start
         self._steps = 0
 
     def _info(self, masked: bool = False, fault: bool = False) -> dict:
-        return {"state": self.state, "action_mask": action_mask(self.state),
-                "rotation_deg": rotation_about_x_deg(self._ref, self._last), "masked": masked,
+        return {"state": self.state, "action_mask": action_mask(self.state), "rotation_deg": self._net,
+                "true_rotation_deg": rotation_about_x_deg(self._ref, self._last), "masked": masked,
                 "physics_fault": fault}
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
         out = self.backend.reset(seed)
         self.state, self._ref, self._last, self._steps = out.state, out.ball_rotation, out.ball_rotation, 0
+        self._net = 0.0
         return observation(self.state), self._info()
 
     def step(self, action):
@@ -265,15 +290,16 @@ class BimanualEnv(gym.Env):
             return observation(self.state), 0.0, False, truncated, self._info(masked=True)
         before = self.state
         out = self.backend.act(action)
-        rotation = rotation_about_x_deg(self._last, out.ball_rotation)
-        self.experience.add(before, action, out, rotation)
+        measured = out.contact_rotation_deg
+        self.experience.add(before, action, out, measured)
         if out.physics_fault:
             return observation(self.state), 0.0, False, True, self._info(fault=True)
         self.state, self._last = out.state, out.ball_rotation
+        self._net = None if self._net is None or measured is None else self._net + measured
         info = self._info()
         reward, terminated = 0.0, False
         if self.state == START and before != START:
-            if info["rotation_deg"] >= self.min_rotation_deg:
+            if info["rotation_deg"] is not None and info["rotation_deg"] >= self.min_rotation_deg:
                 reward, terminated = 1.0, True
-            self._ref = self._last  # the rotation is counted from each entry into the start
+            self._ref, self._net = self._last, 0.0  # counted from each entry into the start
         return observation(self.state), reward, terminated, truncated, info

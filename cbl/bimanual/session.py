@@ -2,7 +2,8 @@
 
 The harness reads the program's named objectives and steps, never step positions: after every
 step it records the step's name, status, the Table 5.6 state (:mod:`cbl.bimanual.state`), the
-ball's true position and rotation, and each hand's contact force.
+ball's true position and rotation, each hand's contact force, and the located contacts from
+which :mod:`cbl.bimanual.contact_rotation` measures the ball's rotation as the thesis did.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cbl.bimanual.contact_rotation import ContactView, view_of
 from cbl.bimanual.state import NAMES, read_state
 from cbl.compiler.bind import bind, load_template
 from cbl.errors import CblError
@@ -44,6 +46,7 @@ class StepRecord:
     left_m: list[float]
     right_m: list[float]
     simulated_s: float
+    contacts: ContactView | None = None
 
     def hand_angle_deg(self, side: str) -> float:
         """Where a hand's fingertip centroid is around the ball, in the frontal (y, z) plane [deg]:
@@ -104,7 +107,7 @@ class _Recorder(Hooks):
         self.session.steps.append(StepRecord(step.index, step.name, step.controller_text, str(outcome.status),
                                              read_state(executor), [float(v) for v in pos],
                                              matrix_from_quat(quat).tolist(), fl, fr, left, right,
-                                             outcome.simulated_s))
+                                             outcome.simulated_s, view_of(cycle, HANDS)))
 
 
 def load_program(program: str | Path, *, binds: dict | None = None, settings_path: Path = SETTINGS):

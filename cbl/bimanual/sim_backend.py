@@ -7,8 +7,10 @@ ball 1e-9 m elsewhere after the same action), and a trial must not depend on the
 
 from __future__ import annotations
 
+from cbl.bimanual.contact_rotation import contact_rotation_deg
 from cbl.bimanual.mdp import ACTIONS, ROOT, Backend, Outcome
 from cbl.bimanual.session import BALL, load_program, run_on
+from cbl.world.objects import get_object
 from cbl.bimanual.state import read_state
 from cbl.robot.transforms import matrix_from_quat
 from cbl.runtime.endings import Status
@@ -16,6 +18,7 @@ from cbl.runtime.state import Robot
 from cbl.sim.scene_world import SceneWorld
 
 START_PROGRAM = ROOT / "programs" / "bimanual_start.cbl"
+BALL_RADIUS_M = get_object("beach_ball").dims[0]
 
 
 class SimBackend(Backend):
@@ -33,6 +36,7 @@ class SimBackend(Backend):
         self.scene_world = None
         self.robot = None
         self.start_session = None
+        self.view = None  # the located contacts when the last action (or the start) ended
         self.sessions = []
 
     def _ball(self):
@@ -44,6 +48,7 @@ class SimBackend(Backend):
         self.scene_world = SceneWorld(self.scene, seed=world_seed)
         self.robot = Robot(self.scene_world, self.start.settings)
         self.start_session = run_on(self.robot, self.start, "start", world_seed, self.progress)
+        self.view = self.start_session.steps[-1].contacts
         return Outcome(self.start_session.steps[-1].state, self._ball())
 
     def act(self, action: int) -> Outcome:
@@ -52,7 +57,12 @@ class SimBackend(Backend):
         statuses = tuple(s.status for s in session.steps)
         fault = any(s == str(Status.PHYSICS_FAULT) for s in statuses)
         state = session.steps[-1].state if session.steps else read_state(self.actions[action].executor)
-        return Outcome(state, self._ball(), fault, statuses)
+        measured = None
+        if session.steps:
+            after = session.steps[-1].contacts
+            measured = contact_rotation_deg(self.view, after, ACTIONS[action].held, BALL_RADIUS_M)
+            self.view = after
+        return Outcome(state, self._ball(), fault, statuses, measured)
 
     def close(self) -> None:
         """Disconnect the simulator (if a world is up)."""

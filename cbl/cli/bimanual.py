@@ -19,7 +19,7 @@ from pathlib import Path
 
 from cbl.bimanual.explore import explore
 from cbl.bimanual.gait import plot_curves, run_experiment, summarise, to_json
-from cbl.bimanual.mdp import ACTIONS, TABLE_5_7, BimanualEnv, Experience
+from cbl.bimanual.mdp import ACTIONS, TABLE_5_7, BimanualEnv, Experience, rotation_text
 from cbl.bimanual.session import SETTINGS, run_session
 from cbl.bimanual.sim_backend import SimBackend
 from cbl.bimanual.search import known_model, shortest_sequence
@@ -142,7 +142,7 @@ def _execute(args) -> int:
                 status = "masked" if info["masked"] else ", ".join(backend.sessions[-1].steps[i].status
                                                                   for i in range(len(backend.sessions[-1].steps)))
                 print(f"cycle {cycle}: {name} -> {info['state']} ({status}); rotation since the start state "
-                      f"{info['rotation_deg']:+.1f} deg{'; rewarded' if reward else ''}")
+                      f"{rotation_text(info)}{'; rewarded' if reward else ''}")
                 if info["masked"] or info["physics_fault"]:
                     print("the gait cannot go on: the next action's superior does not hold"
                           if info["masked"] else "physics fault")

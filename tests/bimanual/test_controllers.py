@@ -5,7 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from cbl.bimanual.contact_rotation import contact_rotation_deg
+from cbl.bimanual.mdp import rotation_about_x_deg
 from cbl.bimanual.session import ROOT, run_session
+from cbl.bimanual.sim_backend import BALL_RADIUS_M
 from cbl.bimanual.state import START
 
 PROGRAMS = ROOT / "programs"
@@ -15,6 +18,18 @@ PROGRAMS = ROOT / "programs"
 def hold():
     """The held start followed by the 2 s hold (bimanual_hold.cbl)."""
     return run_session(PROGRAMS / "bimanual_hold.cbl")
+
+
+@pytest.fixture(scope="module")
+def slide():
+    """Controller 7 under controller 1 from the held start (bimanual_slide.cbl)."""
+    return run_session(PROGRAMS / "bimanual_slide.cbl")
+
+
+@pytest.fixture(scope="module")
+def rotate():
+    """Controller 2 under controller 5 from the right hand beside the ball (bimanual_rotate.cbl)."""
+    return run_session(PROGRAMS / "bimanual_rotate.cbl")
 
 
 @pytest.mark.sim
@@ -73,11 +88,11 @@ def test_right_reach_leaves_the_ball_on_the_left_hand():
 
 
 @pytest.mark.sim
-def test_slide_to_position_takes_the_right_hand_to_the_side_of_the_ball():
+def test_slide_to_position_takes_the_right_hand_to_the_side_of_the_ball(slide):
     """Controller 7 (eq. 5.14) under controller 1 slides the right hand from the top of the ball
     until its contact normal is perpendicular to gravity, while the left hand holds the ball:
     Table 5.7's second state, 00001001011."""
-    s = run_session(PROGRAMS / "bimanual_slide.cbl")
+    s = slide
     before, after = s.step("held"), s.step("perp_right")
     assert after.status == "objective-holds" and after.state == "00001001011"
     assert before.hand_angle_deg("right") > 170 and after.hand_angle_deg("right") < 120
@@ -85,11 +100,11 @@ def test_slide_to_position_takes_the_right_hand_to_the_side_of_the_ball():
 
 
 @pytest.mark.sim
-def test_rotation_grasp_carries_the_ball_until_the_right_hand_is_under_it():
+def test_rotation_grasp_carries_the_ball_until_the_right_hand_is_under_it(rotate):
     """Controller 2 under controller 5 (eq. 5.11): from the right hand beside the ball, the rotation
     grasp turns both hands about the ball's centre (tau_rc, section 4.4.2), so the ball turns with
     them: the right hand ends under the ball, the left beside it, the ball still held."""
-    s = run_session(PROGRAMS / "bimanual_rotate.cbl")
+    s = rotate
     before, after = s.step("held"), s.step("grasp_rg")
     assert abs(before.hand_angle_deg("right") - 90) < 10 and abs(before.hand_angle_deg("left")) < 10
     assert abs(after.hand_angle_deg("right")) < 15 and abs(after.hand_angle_deg("left") + 90) < 15
@@ -97,3 +112,16 @@ def test_rotation_grasp_carries_the_ball_until_the_right_hand_is_under_it():
     assert abs(np.degrees(np.arctan2(turned[2, 1], turned[1, 1])) - 90) < 20  # about world x
     assert after.force_left_n > 0.5 and after.force_right_n > 0.5  # both hands still on it
     assert np.linalg.norm(np.array(after.ball_m) - np.array(before.ball_m)) < 0.05
+
+
+@pytest.mark.sim
+def test_contacts_measure_the_carried_rotation_and_the_slide(rotate, slide):
+    """The rotation measured from the held hands' contacts (section 5.5.3) agrees with the ball's
+    true pose: the carried rotation within 15 degrees, the slide (the ball kept still) within 2;
+    the ball's centre from the contacts within 5 mm."""
+    for s, end, held, tolerance in ((rotate, "grasp_rg", ("left", "right"), 15), (slide, "perp_right", ("left",), 2)):
+        a, b = s.step("held"), s.step(end)
+        true = rotation_about_x_deg(np.array(a.ball_rotation), np.array(b.ball_rotation))
+        measured = contact_rotation_deg(a.contacts, b.contacts, held, BALL_RADIUS_M)
+        assert measured is not None and abs(measured - true) < tolerance, (end, measured, true)
+        assert np.linalg.norm(b.contacts.centre_m(BALL_RADIUS_M) - np.array(b.ball_m)) < 0.005
