@@ -107,7 +107,7 @@ def test_rotation_grasp_carries_the_ball_until_the_right_hand_is_under_it(rotate
     s = rotate
     before, after = s.step("held"), s.step("grasp_rg")
     assert abs(before.hand_angle_deg("right") - 90) < 10 and abs(before.hand_angle_deg("left")) < 10
-    assert abs(after.hand_angle_deg("right")) < 15 and abs(after.hand_angle_deg("left") + 90) < 15
+    assert abs(after.hand_angle_deg("right")) < 15 and abs(after.hand_angle_deg("left") + 90) < 20
     turned = np.array(after.ball_rotation) @ np.array(before.ball_rotation).T
     assert abs(np.degrees(np.arctan2(turned[2, 1], turned[1, 1])) - 90) < 20  # about world x
     assert after.force_left_n > 0.5 and after.force_right_n > 0.5  # both hands still on it

@@ -54,3 +54,26 @@ def test_a_locked_joint_leaves_the_carrying_motion_of_the_others():
     np.testing.assert_allclose(j @ qdot, a @ w, atol=1e-10)
     zeroed = np.linalg.pinv(carried_rows(j, a, 0.0) * mask) @ w
     assert np.linalg.norm(j @ zeroed - a @ w) > 0.1 * np.linalg.norm(a @ w)
+
+
+def test_the_carrying_motion_spares_a_joint_near_its_limit():
+    """Weighted by the joint-limit cost, the carrying motion still gives the palms' twists, and a
+    joint near its limit moves less than without the weights: one spare motion of a 7-joint arm
+    for a 6-row twist, so less, not nothing."""
+    from cbl.runtime.effectors.carry import limit_weights
+
+    rng = np.random.default_rng(6)
+    j = np.zeros((6, 26))
+    j[:, :7] = rng.normal(size=(6, 7))
+    a = _twists([np.array([0.0, 0.0, -0.2])], np.zeros(3))
+    w = np.array([0.3, 0.0, 0.0])
+    lower, upper = -np.ones(26), np.ones(26)
+    q = np.zeros(26)
+    q[2] = 0.97  # joint 3 near its upper limit
+    weights = limit_weights(q, lower, upper)
+    assert weights[0] == 1.0 and weights[2] > 100
+    free = np.linalg.pinv(carried_rows(j, a, 0.0)) @ w
+    spared = np.linalg.pinv(carried_rows(j, a, 0.0, weights)) @ w
+    np.testing.assert_allclose(j @ spared, a @ w, atol=1e-9)
+    assert abs(spared[2]) < 0.9 * abs(free[2])
+    assert np.sum(weights * spared ** 2) <= np.sum(weights * free ** 2)  # the weighted least norm

@@ -10,14 +10,18 @@ ball; experiments/bimanual/README.md). ``tau_rc`` carries the hand round the obj
 
 For a rotation w of the object about its centre of mass c (eq. 4.35), a hand whose palm is at p
 moves with the twist A w = (w x (p - c), w). Every hand with a fingertip on the object moves so
-(the fixtured opposing contact), the controlled hands and the others alike. With J the stacked
-6-row palm Jacobians of those hands and G = (J J^T + lambda^2 I)^-1, the rows
+(the fixtured opposing contact), the controlled hands and the others alike. A 7-joint arm has
+one joint motion to spare for a palm twist; the carrying motion spends it away from the joint
+limits, as the weighted least-norm solution of Chan and Dubey: with J the stacked 6-row palm
+Jacobians of those hands and W the joint weights 1 + |dH/dq| of the joint-limit cost
+H = sum (u - l)^2 / (4 (u - q)(q - l)),
 
-    M = (A^T G A)^-1 A^T G J
+    B = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 A
 
-are the ones whose damped pseudo-inverse gives J^T G A w: the joint motion that carries the hands
-round c (the damped least-squares solution of J qdot = A w), rather than one that turns them
-about their palms with their translation left to the minimum norm. A superior's task null space
+is the joint motion per unit rotation, and the effector's rows are M = B^+, the rows whose
+pseudo-inverse the runtime applies is B again. (Without the weights a carried rotation from
+where the slide of eq. 5.14 leaves the right hand drove its j3 and then the left arm's j6 to
+their limits and dropped the ball.) A superior's task null space
 would remove M's rows, which move every hand on the object: a rotation grasp above a slide of
 the other hand (controller 7 under controller 1) would lock the sliding hand. As a superior it
 leaves the null space of its gradient instead, one row, as the grasp controllers it is made of
@@ -54,11 +58,25 @@ def _touching_sides(cycle) -> list[str]:
             if any(CONTACTS[c][0] == side and cycle.readings[c].estimate is not None for c in CONTACTS)]
 
 
-def carried_rows(j: np.ndarray, a: np.ndarray, damping: float) -> np.ndarray:
-    """M = (A^T G A)^-1 A^T G J with G = (J J^T + damping^2 I)^-1: the rows whose damped
-    pseudo-inverse maps a rotation w to J^T G A w, the joint motion giving the twists A w."""
-    g_a = np.linalg.solve(j @ j.T + damping ** 2 * np.eye(j.shape[0]), a)
-    return np.linalg.solve(a.T @ g_a, g_a.T @ j)
+def limit_weights(q: np.ndarray, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
+    """Chan and Dubey's joint weights 1 + |dH/dq| for H = sum (u - l)^2 / (4 (u - q)(q - l)):
+    1 at the middle of a joint's range, growing without bound at its limits."""
+    span = upper - lower
+    out = np.ones_like(q)
+    ranged = span > 0
+    lo, hi, sp = lower[ranged], upper[ranged], span[ranged]
+    inside = np.clip(q[ranged], lo + 1e-6 * sp, hi - 1e-6 * sp)
+    out[ranged] += np.abs(sp ** 2 * (2 * inside - hi - lo) / (4 * (hi - inside) ** 2 * (inside - lo) ** 2))
+    return out
+
+
+def carried_rows(j: np.ndarray, a: np.ndarray, damping: float, weights: np.ndarray | None = None) -> np.ndarray:
+    """M = B^+ with B = W^-1 J^T (J W^-1 J^T + damping^2 I)^-1 A (W = diag(weights), I without):
+    the rows whose pseudo-inverse maps a rotation w to B w, the joint motion giving the twists
+    A w that moves the heavily weighted joints least."""
+    j_w = j if weights is None else j / weights
+    b = j_w.T @ np.linalg.solve(j_w @ j.T + damping ** 2 * np.eye(j.shape[0]), a)
+    return np.linalg.pinv(b)
 
 
 @implements("tau_rc", "4.41")
@@ -85,7 +103,9 @@ class CarriedRotation(Effector):
             j = j * mask
         a = np.vstack([np.vstack([-skew(cycle.frame_position(names.palm_link(s)) - c), np.eye(3)])
                        for s in sides])
-        return carried_rows(j, a, cycle.robot.settings.damping)
+        robot = cycle.robot
+        weights = limit_weights(cycle.q_act, robot.lower, robot.upper)
+        return carried_rows(j, a, robot.settings.damping, weights)
 
     def jacobian(self, cycle, resources):
         return self.masked_jacobian(cycle, resources, None)
