@@ -25,4 +25,4 @@ objective at_right = phi_p^sigma_p(right)(x_r)
 objective at_obj = phi_p^sigma_p({left, right})(x_obj)
 objective held = phi_f^sigma_fi(left, right)(sigma_c(left, right))
 
-run pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav) until grasp_rg timeout 10
+run pi_rgtheta|(right)^(right, grav) <| pi_rgtheta|(left)^(left, grav) until grasp_rg timeout 40
