@@ -51,6 +51,7 @@ class Track:
     low_error: float
     tolerance: float
     running: bool = False
+    takes_frames: bool = False  # evaluating it idle once took a camera frame
     error: float = float("nan")
     gradient: float = float("nan")
     rate: float = 0.0

@@ -33,6 +33,7 @@ from cbl.runtime.endings import Cycle, Ending, Status, conditions_of, first_endi
 from cbl.runtime.limits import limit_blocked
 from cbl.runtime.linalg import norm
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
+from cbl.runtime.sensors.vision import frames_taken
 
 
 def plan_primitives(node) -> list[PlanPrimitive]:
@@ -62,10 +63,12 @@ def plan_primitives(node) -> list[PlanPrimitive]:
     return out
 
 
-def idle_every(settings) -> int:
+def idle_every(settings, period_s: float | None = None) -> int:
     """Control cycles from one update of the idle objectives (neither run nor watched by the
-    step) to the next, ``Settings.idle_objective_period_s`` in cycles; 1 is every cycle."""
-    return max(1, round(settings.idle_objective_period_s / settings.control_period_s))
+    step) to the next, ``Settings.idle_objective_period_s`` (or ``period_s``) in cycles; 1 is
+    every cycle."""
+    period = settings.idle_objective_period_s if period_s is None else period_s
+    return max(1, round(period / settings.control_period_s))
 
 
 @dataclass
@@ -140,17 +143,21 @@ class Executor:
         return np.clip(targets + step, robot.lower, robot.upper) - targets
 
     def observe(self, cycle, records: dict, idle: bool = True, watched: frozenset = frozenset(),
-                busy: bool = True) -> None:
+                busy: bool = True, idle_view: bool | None = None) -> None:
         """Update the objectives' tracks from this cycle's records (or a probe): with ``busy``
         those the step runs or watches (``watched``: its ``until`` and ``while`` objectives),
-        with ``idle`` the others (see ``Settings.idle_objective_period_s``)."""
+        with ``idle`` the others, except those whose evaluation takes camera frames, which
+        ``idle_view`` decides (``idle`` if None; see ``Settings.idle_objective_period_s`` and
+        ``idle_view_period_s``)."""
         by_ident = {p.ident: rec for p, rec in records.values()}
         probe_records: dict = {}
         settle = self.settings.settling_window_s
+        idle_view = idle if idle_view is None else idle_view
         for track, probe in zip(self.tracks, self.probes):
             is_idle = not track.running and track.ident not in watched
-            if not (idle if is_idle else busy):
+            if not ((idle_view if track.takes_frames else idle) if is_idle else busy):
                 continue
+            frames = frames_taken(self.robot) if is_idle and not track.takes_frames else None
             rec = by_ident.get(track.ident) if track.running else None
             if rec is not None:
                 track.update(cycle.time_s, rec.error, rec.gradient, settle)
@@ -162,6 +169,9 @@ class Executor:
                     # not hold; it must not end the step that is running something else.
                     track.update(cycle.time_s, float("nan"), None, settle)
                     continue
+                finally:
+                    if frames is not None and frames_taken(self.robot) != frames:
+                        track.takes_frames = True
                 track.update(cycle.time_s, norm(e), None, settle)
 
     def run_step(self, node, until: list[str] | None, timeout_s: float, interrupted=None,
@@ -203,7 +213,7 @@ class Executor:
 
         self._last_controller = controller
         watched = frozenset((until or []) + (holding or [])) | self.every_cycle
-        every = idle_every(s)
+        every, view_every = idle_every(s), idle_every(s, s.idle_view_period_s)
         latched = robot.world.watchdog.fault
         if latched is not None:  # a blow-up in an earlier step: nothing here can run
             return StepOutcome(Status.PHYSICS_FAULT, False, 0, 0.0, 0.0, _fault_text(latched), latched)
@@ -213,8 +223,8 @@ class Executor:
             records: dict = {}
             ramp = min(1.0, (robot.time_s - t0 + s.control_period_s) / ramp_s) if ramp_s > 0 else 1.0
             dq = self.joint_command(node, cycle, records, ramp)
-            idle = cycles % every == 0
-            self.observe(cycle, records, idle, watched)
+            idle, idle_view = cycles % every == 0, cycles % view_every == 0
+            self.observe(cycle, records, idle, watched, idle_view=idle_view)
             self.cycle_cost_s.append(time.perf_counter() - c0)
             cycles += 1
             # The end conditions read only running and watched objectives.
@@ -222,8 +232,8 @@ class Executor:
             if ending is None and interrupted is not None and interrupted():
                 ending = Ending(Status.INTERRUPTED, "interrupted (Ctrl-C)")
             if ending is not None:
-                if not idle:  # the idle objectives as the step leaves them
-                    self.observe(cycle, records, True, watched, busy=False)
+                if not (idle and idle_view):  # the idle objectives as the step leaves them
+                    self.observe(cycle, records, not idle, watched, busy=False, idle_view=not idle_view)
                 return outcome(ending)
             robot.command(dq)
             try:

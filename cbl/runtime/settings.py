@@ -121,6 +121,9 @@ class Settings(_Model):
             every cycle: its error and state bit are read at the step's end, and evaluating
             it (a nested grasp reference, a stereo view) cost as much as the running
             controller. 0 tracks it every cycle [s].
+        idle_view_period_s: the same for an idle objective whose evaluation takes camera
+            frames (a stereo frame costs about 30 ms of CPU; the vision holds one for 0.1 s):
+            it is tracked this often and on the step's last cycle [s].
         null_space: ``auto`` (see :mod:`cbl.runtime.compose`), ``gradient`` (eq. 3.30-3.31)
             or ``task`` (null space of the superiors' effector Jacobians).
         max_joint_speed_rad_s: a joint command faster than this is scaled down as a whole.
@@ -151,6 +154,7 @@ class Settings(_Model):
     contact_memory_s: float = Field(default=0.5, ge=0)
     contact_threshold_n: float = Field(default=0.25, ge=0)
     idle_objective_period_s: float = Field(default=0.05, ge=0)
+    idle_view_period_s: float = Field(default=0.5, ge=0)
     potentials: dict[str, PotentialGains] = Field(default_factory=_potentials)
     output_tolerance: dict[str, Positive] = Field(default_factory=_tolerances)
     overrides: dict[str, Override] = Field(default_factory=dict)

@@ -66,3 +66,17 @@ def test_idle_schedule_in_control_cycles():
     assert idle_every(Settings(idle_objective_period_s=0)) == 1
     assert idle_every(Settings(idle_objective_period_s=0.001)) == 1
     assert idle_every(Settings(control_period_s=0.01, idle_objective_period_s=0.05)) == 5
+
+
+def test_an_idle_objective_that_takes_frames_keeps_the_view_period():
+    """Once an idle objective's evaluation has taken a camera frame it is tracked only on
+    idle_view cycles; the others keep the idle period (the flag is the executor's record of
+    what the evaluation did, set here as a frame-taking probe would set it)."""
+    executor = _executor()
+    watched, idle = executor.objective("watched")[0], executor.objective("idle")[0]
+    idle.takes_frames = True
+    executor.observe(_Cycle(0.05), {}, True, frozenset({watched.ident}), idle_view=False)
+    assert idle.times == []
+    executor.observe(_Cycle(0.5), {}, True, frozenset({watched.ident}), idle_view=True)
+    assert idle.times == [0.5]
+    assert idle_every(Settings(), Settings().idle_view_period_s) == 100

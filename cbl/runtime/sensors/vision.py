@@ -51,6 +51,12 @@ def vision_of(robot, period_s: float = FRAME_PERIOD_S):
     return v
 
 
+def frames_taken(robot) -> int:
+    """Stereo frames the robot's held vision has taken so far (0 before it is first used)."""
+    v = _VISION.get(robot) if robot is not None else None
+    return v.frames if v is not None else 0
+
+
 def _failure(text: str, exc: VisionError) -> RuntimeFailure:
     if isinstance(exc, NoBlobError):
         return SensorUnavailable(f"{text}: no blob in {exc.camera}: {exc.reason}", code="no-blob",
