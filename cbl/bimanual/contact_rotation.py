@@ -23,8 +23,6 @@ from typing import Sequence
 
 import numpy as np
 
-SIDES = ("left", "right")
-
 
 @dataclass(frozen=True)
 class ContactView:

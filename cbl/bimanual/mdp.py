@@ -44,6 +44,7 @@ from cbl.bimanual.state import NAMES, START, holding_of
 from cbl.compiler.bind import load_template
 from cbl.compiler.format import fmt
 from cbl.fileio import write_atomic
+from cbl.robot import names
 
 ROOT = Path(__file__).resolve().parents[2]
 ACTION_DIR = ROOT / "programs" / "bimanual_actions"
@@ -62,7 +63,7 @@ class Action:
     @property
     def held(self) -> tuple[str, ...]:
         """The hands the action holds the ball with: their contacts turn with it."""
-        return tuple(side for side in ("left", "right") if side not in self.slides)
+        return tuple(side for side in names.SIDES if side not in self.slides)
 
     @property
     def path(self) -> Path:

@@ -27,7 +27,7 @@ from cbl.robot import names
 from cbl.robot.coupling import actuated_dofs
 from cbl.robot.params import default_params
 from cbl.runtime import references as R
-from cbl.runtime.effectors.base import EachEffector
+from cbl.runtime.effectors.base import EachEffector, Effector
 from cbl.runtime.registry import Registry, default_registry
 from cbl.runtime.resources import BoundResource, bind_resource
 from cbl.runtime.sensors.base import EachSensor, Sensor
@@ -98,6 +98,8 @@ class BoundEffector:
     def __post_init__(self):
         object.__setattr__(self, "_key", ("effector", self.text))
         object.__setattr__(self, "_leaf", _single_leaf(self.impl, EachEffector, "jacobian", self.resources))
+        # an effector that makes its own rows for locked DOFs (else: the cached free rows times the mask)
+        object.__setattr__(self, "_own_mask", type(self.impl).masked_jacobian is not Effector.masked_jacobian)
 
     def jacobian(self, cycle) -> np.ndarray:
         """The Jacobian this cycle, computed at most once per cycle (terms share effectors), or
@@ -116,8 +118,8 @@ class BoundEffector:
 
     def masked_jacobian(self, cycle, mask: np.ndarray) -> np.ndarray:
         """The Jacobian with the DOFs where ``mask`` is 0 locked: the free one's columns zeroed,
-        or, for an effector whose rows depend on which DOFs move (``mask_aware``), its own."""
-        if self.impl.mask_aware:
+        or, for an effector whose rows depend on which DOFs move, its own."""
+        if self._own_mask:
             return np.asarray(self.impl.masked_jacobian(cycle, self.resources, mask), float)
         return self.jacobian(cycle) * mask
 

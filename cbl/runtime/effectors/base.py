@@ -26,9 +26,6 @@ class Effector(ABC):
     null_space: ClassVar[str] = "task"
     actuated: ClassVar[bool] = True  # columns are the actuated DOFs
     constant: ClassVar[bool] = False  # the Jacobian never changes (its inverse is kept)
-    # The rows depend on which DOFs may move, so a locked DOF is given to :meth:`masked_jacobian`
-    # instead of zeroing its column of the free Jacobian.
-    mask_aware: ClassVar[bool] = False
 
     def check(self, resources: tuple[BoundResource, ...], context) -> None:
         """Plan-time check; raise :class:`cbl.errors.RuntimeFailure` to refuse."""
@@ -38,7 +35,8 @@ class Effector(ABC):
         """rows (count * dim of the domain) x columns (output space)."""
 
     def masked_jacobian(self, cycle, resources: tuple[BoundResource, ...], mask: np.ndarray) -> np.ndarray:
-        """The Jacobian with the DOFs where ``mask`` is 0 locked (only if ``mask_aware``)."""
+        """The Jacobian with the DOFs where ``mask`` is 0 locked: the free one's columns zeroed.
+        An effector whose rows depend on which DOFs may move overrides it."""
         return self.jacobian(cycle, resources) * mask
 
     def member_blocks(self, cycle, resources: tuple[BoundResource, ...]) -> list | None:

@@ -18,14 +18,14 @@ H = sum (u - l)^2 / (4 (u - q)(q - l)),
 
     B = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 A
 
-is the joint motion per unit rotation, and the effector's rows are M = B^+, the rows whose
-pseudo-inverse the runtime applies is B again. (Without the weights a carried rotation from
-where the slide of eq. 5.14 leaves the right hand drove its j3 and then the left arm's j6 to
-their limits and dropped the ball.) A superior's task null space
-would remove M's rows, which move every hand on the object: a rotation grasp above a slide of
-the other hand (controller 7 under controller 1) would lock the sliding hand. As a superior it
-leaves the null space of its gradient instead, one row, as the grasp controllers it is made of
-do (eq. 4.19): its subordinates may do anything that does not raise its residual.
+is the joint motion per unit rotation; the effector's rows are M = B^+, whose pseudo-inverse,
+which the runtime applies, is B again. (Without the weights a carried rotation from where the
+slide of eq. 5.14 leaves the right hand drove its j3 and then the left arm's j6 to their limits
+and dropped the ball.) A superior's task null space would remove M's rows, which move every
+hand on the object: a rotation grasp above a slide of the other hand (controller 7 under
+controller 1) would lock the sliding hand. As a superior it leaves the null space of its
+gradient instead, one row, as the grasp controllers it is made of do (eq. 4.19): its
+subordinates may do anything that does not raise its residual.
 """
 
 from __future__ import annotations
@@ -91,7 +91,6 @@ class CarriedRotation(Effector):
 
     kinds = frozenset({"contact"})
     null_space = "gradient"
-    mask_aware = True
 
     def block(self, cycle, resource, mask=None) -> np.ndarray:
         point = touching_average(cycle, resource)[0]
