@@ -72,6 +72,7 @@ def run(args) -> int:
         result = check_source(text, path)
         # what run would refuse at start-up: the scene file, resources the robot lacks
         result.diagnostics += preflight(result, path).diagnostics
+        sources.update(result.sources)  # the files it uses, for their diagnostics' excerpts
         diagnostics += result.diagnostics
         oks.append((path, result.diagnostics, ""))
         if args.dump and result.ok:

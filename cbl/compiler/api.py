@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from cbl.compiler import ast, refs
+from cbl.compiler import ast, refs, used_files
 from cbl.compiler.check import CheckResult, Ctx, non_finite_numbers
 from cbl.compiler.diagnostics import Diagnostic, error, sort_key
 from cbl.compiler.expand import expand
@@ -41,31 +41,43 @@ def _internal(exc: Exception, path: str) -> Diagnostic:
                  ast.Span(path, 1, 1, 1, 2), "please report it with the input that caused it")
 
 
-def _check_source(text: str, path: str) -> CheckResult:
+def _check_source(text: str, path: str, using: tuple[str, ...] = ()) -> CheckResult:
     text = text.removeprefix("\ufeff")
     module, syntax, broken = parse_recovering(text, path)
-    result = _check_module(module, path)
+    result = _check_module(module, path, using)
     if not syntax:
         return result
     # The statements that parsed are checked too; names their broken neighbours declare are
     # not reported again as unknown.
     quoted = tuple(f"'{n}'" for n in broken)
     kept = [d for d in result.diagnostics if not (d.code == "unknown-name" and any(q in d.message for q in quoted))]
-    return CheckResult(None, result.scope, sorted(syntax + kept, key=sort_key))
+    return CheckResult(None, result.scope, sorted(syntax + kept, key=sort_key), sources=result.sources)
 
 
 def check_parsed(module: ast.Module) -> CheckResult:
-    """Check a parsed module (its ``use`` lines name the vocabularies in scope)."""
+    """Check a parsed module (its ``use`` lines name the vocabularies and files in scope)."""
     return _check_module(module, module.path)
 
 
-def _check_module(module: ast.Module, path: str) -> CheckResult:
-    vocab, diags = module_vocabulary(module)
-    return check_module(module, vocab, {path}, diags)
+def _check_module(module: ast.Module, path: str, using: tuple[str, ...] = ()) -> CheckResult:
+    vocab, diags, used = module_vocabulary(module, using + (path,))
+    result = check_module(module, vocab, {path}, diags)
+    if used:
+        # the used files' objectives first, in their order: the program's state bits (eq. 3.39)
+        result.objectives = {n: t for u in used for n, t in u.result.objectives.items()} | result.objectives
+        result.classes = {n: c for u in used for n, c in u.result.classes.items()} | result.classes
+        for u in used:
+            result.sources[u.path] = u.text
+            result.sources.update(u.result.sources)
+    if using:  # this module is a used file
+        result.diagnostics = sorted(result.diagnostics + used_files.program_only(module), key=sort_key)
+    return result
 
 
-def module_vocabulary(module: ast.Module):
-    """The scope a module's ``use`` lines bring in, and a diagnostic for each unknown one."""
+def module_vocabulary(module: ast.Module, using: tuple[str, ...] = ()):
+    """The scope a module's ``use`` lines bring in, a diagnostic for each unknown vocabulary or
+    unusable file, and the used files (:mod:`cbl.compiler.used_files`); ``using`` is the chain
+    of files that led here (for the cycle check)."""
     diags: list[Diagnostic] = []
     uses = []
     vocabularies = available()
@@ -76,7 +88,32 @@ def module_vocabulary(module: ast.Module):
             else:
                 diags.append(error("unknown-name", f"unknown vocabulary '{st.name}'", st.span,
                                    did_you_mean(st.name, vocabularies) or f"available: {', '.join(vocabularies)}"))
-    return load_scope(tuple(uses)), diags
+    scope = load_scope(tuple(uses))
+    files = [st for st in module.statements if isinstance(st, ast.UseFile)]
+    used: list[used_files.Used] = []
+    if not files:
+        return scope, diags, used
+    scope = scope.child()
+    chain = [str(Path(p).resolve()) if not p.startswith("<") else p for p in using]
+    for st in files:
+        text, path, bad = used_files.read(st, module.path, decode_source)
+        if bad is not None:
+            diags.append(bad)
+            continue
+        if str(Path(path).resolve()) in chain:
+            diags.append(used_files.cycle_error(st, list(using), path))
+            continue
+        result = _check_source(text, path, using)
+        errors = [d for d in result.diagnostics if d.is_error]
+        if errors:
+            diags.append(used_files.failed(st, path, len(errors)))
+            diags.extend(errors)
+            # nothing of it joins the scope; its text is kept to show its errors
+            used.append(used_files.Used(path, CheckResult(None, None, [], sources=result.sources), text))
+            continue
+        diags.extend(used_files.merge(scope, result.scope, st))
+        used.append(used_files.Used(path, result, text))
+    return scope, diags, used
 
 
 def decode_source(data: bytes, path: str) -> tuple[str | None, Diagnostic | None]:

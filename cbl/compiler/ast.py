@@ -206,6 +206,14 @@ class Use:
 
 
 @dataclass(frozen=True, slots=True)
+class UseFile:
+    """``use "path.cbl"``: the declarations of another file, relative to this file's folder."""
+
+    path: str
+    span: Span = _span()
+
+
+@dataclass(frozen=True, slots=True)
 class SceneDecl:
     path: str
     span: Span = _span()
@@ -482,7 +490,7 @@ class SchemaDecl:
         return tuple(e for e in self.entries if isinstance(e, kind))
 
 
-Statement = Union[Use, SceneDecl, ConstDecl, ContactDecl, DefDecl, ClassDecl, ObjectiveDecl,
+Statement = Union[Use, UseFile, SceneDecl, ConstDecl, ContactDecl, DefDecl, ClassDecl, ObjectiveDecl,
                   RunStep, KindDecl, SpaceDecl, ResourceDecl, SetDecl, PotentialDecl, SensorDecl,
                   EffectorDecl, SchemaDecl]
 

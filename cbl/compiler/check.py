@@ -70,6 +70,7 @@ class CheckResult:
     classes: dict = field(default_factory=dict)
     scene: str | None = None
     schemas: dict = field(default_factory=dict)  # name -> TypedSchema (cbl.compiler.schema_check)
+    sources: dict[str, str] = field(default_factory=dict)  # texts of the files it uses (used_files.py)
 
     @property
     def ok(self) -> bool:

@@ -269,6 +269,14 @@ EXPLANATIONS: dict[str, Explanation] = {
         "regular file (a device such as /dev/zero, a pipe). The other files are still checked; the exit "
         "status is 2.",
         "cbl check missing.cbl", "Name an existing regular file.", example_kind="command"),
+    "used-file": Explanation(
+        "A file named by 'use \"file.cbl\"' that cannot lend its declarations: it has errors of its own (they are "
+        "shown with the using file's), it uses, directly or through others, the file that uses it, or it holds a "
+        "statement that belongs to one program (a run step, a scene, a schema). A used file holds declarations "
+        "only and is checked on its own, so it means the same in every program that uses it.",
+        'use dexter\nuse "example.cbl"\n',
+        "Fix the used file's errors, break the cycle, or move the program's own statements into the program.",
+        "use dexter\n"),
     "usage": Explanation(
         "A command line that cbl cannot act on: no files and no --expr, an unknown --explain code. With "
         "--format json it is reported as a diagnostic like the others; the exit status is 2.",

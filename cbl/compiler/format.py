@@ -107,7 +107,7 @@ def _is_statement(node) -> bool:
     return type(node).__name__ in _STATEMENT_NAMES
 
 
-_STATEMENT_NAMES = {"Use", "SceneDecl", "ConstDecl", "ContactDecl", "DefDecl", "ClassDecl",
+_STATEMENT_NAMES = {"Use", "UseFile", "SceneDecl", "ConstDecl", "ContactDecl", "DefDecl", "ClassDecl",
                     "ObjectiveDecl", "RunStep", "KindDecl", "SpaceDecl", "ResourceDecl", "SetDecl",
                     "PotentialDecl", "SensorDecl", "EffectorDecl", "SchemaDecl"}
 
@@ -229,6 +229,8 @@ class _Printer:
         k = type(st).__name__
         if k == "Use":
             return f"use {st.name}"
+        if k == "UseFile":
+            return f'use "{st.path}"'
         if k == "SceneDecl":
             return f'scene "{st.path}"'
         if k == "ConstDecl":

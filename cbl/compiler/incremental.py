@@ -187,6 +187,8 @@ class IncrementalChecker:
             now = {chunk for _, _, chunk in parts}
             self._pieces = {t: p for t, p in self._pieces.items() if t in now}
             self._closures = {t: c for t, c in self._closures.items() if t in now}
+        if any(isinstance(st, ast.UseFile) for st in statements):
+            return check_source(text, self.path)  # a used file can change under an unchanged text
         module = ast.Module(self.path, tuple(statements), text)
         keys = self._keys(module, owner)
         result = self._run(module, keys, reuse=bool(self._by_place))
@@ -255,7 +257,7 @@ class IncrementalChecker:
     def _run(self, module: ast.Module, keys, reuse: bool) -> CheckResult:
         """check_module, with each statement pass run per statement where results are not kept."""
         path = self.path
-        vocab, diags = module_vocabulary(module)
+        vocab, diags, _ = module_vocabulary(module)  # no used files here (_check)
         scope = vocab.child()
         declare(module, scope, diags)
         ctx = Ctx(scope, diags, {path})

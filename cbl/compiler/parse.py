@@ -177,6 +177,9 @@ class _ToAst(Transformer):
     def use_decl(self, meta, c):
         return ast.Use(str(c[0]), self._s(meta))
 
+    def use_file(self, meta, c):
+        return ast.UseFile(str(c[0])[1:-1], self._s(meta))
+
     def scene_decl(self, meta, c):
         return ast.SceneDecl(str(c[0])[1:-1], self._s(meta))
 

@@ -215,6 +215,8 @@ class Analysis:
             source = Path(vocab_file(span.file)).read_text(encoding="utf-8")
         elif span.file in (self.path, "<input>"):
             source = self.text
+        elif self.result is not None and span.file in self.result.sources:  # a used file's
+            source = self.result.sources[span.file]
         else:
             return ""
         lines = source.split("\n")

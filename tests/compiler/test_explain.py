@@ -30,7 +30,9 @@ def test_every_registered_code_has_an_explanation():
 
 def _codes(text: str, tmp_path) -> list[str]:
     """The codes `cbl check` gives a program (front end and preflight), as a file in tmp_path."""
-    path = str(tmp_path / "example.cbl")
+    path = tmp_path / "example.cbl"
+    path.write_text(text)  # on disk: a program may use "example.cbl", itself
+    path = str(path)
     result = check_source(text, path)
     return [d.code for d in result.diagnostics + preflight(result, path).diagnostics]
 

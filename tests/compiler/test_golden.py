@@ -39,11 +39,12 @@ def _update(path: Path, text: str, diagnostics) -> None:
 def test_golden(path: Path):
     """Each golden file yields exactly the diagnostics annotated on its lines."""
     text = path.read_text(encoding="utf-8")
-    result = check_source(text, path.name)
+    result = check_source(text, str(path))  # the path: a use "file" is relative to its folder
+    own = [d for d in result.diagnostics if d.span.file == str(path)]  # not a used file's own
     if os.environ.get("CBL_UPDATE_GOLDEN"):
-        _update(path, text, result.diagnostics)
+        _update(path, text, own)
         pytest.skip("golden file updated")
-    got = [(d.span.line, d.severity, d.code, d.message) for d in result.diagnostics]
+    got = [(d.span.line, d.severity, d.code, d.message) for d in own]
     expected = _expected(text)
     assert sorted((l, s, c) for l, s, c, _ in got) == sorted((l, s, c) for l, s, c, _ in expected), \
         "\n".join(f"{l}: {s}[{c}] {m}" for l, s, c, m in got)

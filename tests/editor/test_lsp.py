@@ -199,3 +199,21 @@ async def test_garbage_never_takes_the_server_down(client: LanguageClient, tmp_p
             text_document=types.TextDocumentIdentifier(uri=uri), position=types.Position(line=line, character=ch)))
     good = _open(client, PROGRAM)
     assert list(await _diagnostics(client, good)) == []
+
+
+@pytest.mark.asyncio
+async def test_definition_and_hover_reach_into_a_used_file(client: LanguageClient):
+    """On a bimanual program, a constant and an objective declared in the file it uses
+    (use "bimanual_state.cbl") jump to that file and hover with their declaration."""
+    path = ROOT / "programs" / "bimanual_hold.cbl"
+    text = path.read_text()
+    uri = _open(client, path)
+    assert list(await _diagnostics(client, uri)) == []
+    state = (ROOT / "programs" / "bimanual_state.cbl").read_text().split("\n")
+    loc = await client.text_document_definition_async(types.DefinitionParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "(x_down)", 1)))
+    assert loc.uri.endswith("programs/bimanual_state.cbl")
+    assert state[loc.range.start.line].startswith("const x_down")
+    h = await client.text_document_hover_async(types.HoverParams(
+        text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "until held", 7)))
+    assert "phi_f^sigma_fi(left, right)" in h.contents.value

@@ -1,0 +1,2 @@
+# Uses the file that uses it.
+use "../uses.cbl"
