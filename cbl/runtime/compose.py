@@ -49,7 +49,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from cbl.errors import RuntimeFailure
+from cbl.runtime import guarded
 from cbl.runtime import references as R
+from cbl.runtime.guarded import single_tips
 from cbl.runtime.linalg import damped_solve, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 from cbl.runtime.sensors.contact import remembered_normal, touching_average
@@ -87,6 +89,9 @@ class Evaluator:
         self._fixed: dict = {}  # id(primitive) -> its reference when the same every cycle
         # guarded force terms: id -> (last cycle's time, item -> held unit normal); see held_unit
         self._held: dict[int, tuple[float, dict]] = {}
+        # the contacts of guarded terms that struck this cycle (first touch since the term
+        # started): the executor stops the arm where each struck (Executor.joint_command)
+        self.struck: set[str] = set()
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -178,6 +183,10 @@ class Evaluator:
                 else p.effector.jacobian(cycle)
         if shared is not None:
             y = shared
+        elif p.inverse == "transpose" and id(p) in self._held and single_tips(p):  # eq. 5.13
+            s = self.settings
+            y = guarded.force_output(cycle, p, mask, j, grad, ref, s.guarded_reapproach_m_s,
+                                     s.damping, s.singular_value_threshold)
         elif p.inverse == "transpose":
             y = j.T @ grad
         elif p.effector.impl.constant and (mask is None or not p.actuated):
@@ -316,7 +325,8 @@ class Evaluator:
         t = cycle.time_s
         seen, held = self._held.get(id(p), (None, {}))
         if seen is None or t < seen or t - seen > 1.5 * self.settings.control_period_s:
-            held = {}  # a new step, or the term resumed after a break
+            held, seen = {}, None  # a new step, or the term resumed after a break
+        running = seen is not None and t > seen  # not the term's first cycle, nor this cycle again
         self._held[id(p)] = (t, held)
         resources = node.args[0].sensor.resources
         items = np.asarray(v, float).reshape(-1, 3).copy()
@@ -327,6 +337,8 @@ class Evaluator:
                 n = touching_average(cycle, r)[1]
                 size = float(np.linalg.norm(n))
                 if size > 1e-9 and (i not in held or float(held[i] @ n) >= HELD_NORMAL_COS * size):
+                    if i not in held and running and len(r.leaves) == 1:
+                        self.struck.add(r.leaves[0][0])
                     held[i] = n / size
             elif i in held:
                 items[i] = held[i]
@@ -346,17 +358,22 @@ class Evaluator:
         thr = self.settings.singular_value_threshold
         last = len(node.terms) - 1
         total = rows = None
+        tips: list[np.ndarray] = []  # the tips of guarded force terms above (guarded.cap_speed)
         for i, term in enumerate(node.terms):
             y, blocked = self.output(term, cycle, mask, records)
             if rows is None:
                 total = y + 0.0  # 0 + y, as a sum started from zeros (-0.0 becomes 0.0)
             else:
                 c = project_out(rows, y, thr)
+                if tips:
+                    c = guarded.cap_speed(c, tips, self.settings.guarded_approach_m_s)
                 if isinstance(term, PlanPrimitive):
                     records[id(term)][1].gradient = norm(c)
                 total = total + c
             if i < last:
                 rows = blocked if rows is None else np.concatenate((rows, blocked))
+                if isinstance(term, PlanPrimitive) and id(term) in self._held and single_tips(term):
+                    tips += guarded.tip_jacobians(cycle, term, mask)
         return total, None
 
 

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cbl.errors import PhysicsFault, SensorUnavailable
+from cbl.robot.resources import contact_frame
 from cbl.runtime import references as R
 from cbl.runtime.compose import Evaluator
 from cbl.runtime.convergence import Track
@@ -125,8 +126,10 @@ class Executor:
         s, robot = self.settings, self.robot
         dt = s.control_period_s * ramp
         mask = np.ones(robot.n)
-        targets = robot.targets()
+        now = robot.targets()
+        targets = now
         step = np.zeros(robot.n)
+        self.evaluator.struck.clear()
         for _ in range(4):
             records.clear()
             # No mask until a DOF is locked: J * 1 is J, so the first pass skips the products.
@@ -140,7 +143,9 @@ class Executor:
             if not out.any():
                 break
             mask[out] = 0.0
-        return np.clip(targets + step, robot.lower, robot.upper) - targets
+        if self.evaluator.struck:
+            targets = stopped_where_struck(cycle, now, self.evaluator.struck)
+        return np.clip(targets + step, robot.lower, robot.upper) - now
 
     def observe(self, cycle, records: dict, idle: bool = True, watched: frozenset = frozenset(),
                 busy: bool = True, idle_view: bool | None = None) -> None:
@@ -243,6 +248,19 @@ class Executor:
                                    time.perf_counter() - wall0, _fault_text(exc), exc)
             if on_cycle is not None:
                 on_cycle()
+
+
+def stopped_where_struck(cycle, targets: np.ndarray, struck: set[str]) -> np.ndarray:
+    """The servo targets with the arm joints that move a struck contact (a guarded tip's first
+    touch, eq. 5.13) set to where those joints are: the move stops where the tip struck. The
+    servo's targets lead a moving arm (measured: 1-2 cm at the tip at 0.1-0.45 m/s), and that
+    lead, held against the surface, pressed the tip for 40 ms after the strike (36 N, and
+    6.7 N still 50 ms after it) until the force term had taken it back."""
+    robot = cycle.robot
+    moves = np.zeros(robot.n, bool)
+    for name in struck:
+        moves |= np.abs(cycle.jacobian(contact_frame(name))[:3]).max(axis=0) > 0.0
+    return np.where(moves & robot.arm, cycle.q_act, targets)
 
 
 def _fault_text(exc: PhysicsFault) -> str:

@@ -135,6 +135,10 @@ class Settings(_Model):
         contact_threshold_n: a load cell reading under this force is "no contact" [N]. A
             fingertip moving through air reads up to 0.15 N (its inertia, measured during a
             guarded move), which at 0.1 N counted as touching 3 cm from the towel roll.
+        guarded_approach_m_s: under a guarded force term (eq. 5.13) the position term moves no
+            fingertip faster than this; 0 leaves it unbounded [m/s] (:mod:`cbl.runtime.guarded`).
+        guarded_reapproach_m_s: a guarded tip that touched and left the surface comes back at
+            this speed; 0 leaves it to the force term's own rate [m/s].
     """
 
     schema_version: int = SCHEMA_VERSION
@@ -153,6 +157,8 @@ class Settings(_Model):
     kappa_gf: float = Field(default=20.0, gt=0)
     contact_memory_s: float = Field(default=0.5, ge=0)
     contact_threshold_n: float = Field(default=0.25, ge=0)
+    guarded_approach_m_s: float = Field(default=0.1, ge=0)
+    guarded_reapproach_m_s: float = Field(default=0.005, ge=0)
     idle_objective_period_s: float = Field(default=0.05, ge=0)
     idle_view_period_s: float = Field(default=0.5, ge=0)
     potentials: dict[str, PotentialGains] = Field(default_factory=_potentials)

@@ -1,5 +1,6 @@
 """The guarded move (eq. 5.13) on the simulated table: the position term aimed 25 cm below the
-table top must not press the fingertips past kappa_gm once they have touched."""
+table top must not press the fingertips past kappa_gm once they have touched
+(cbl/runtime/guarded.py)."""
 
 from __future__ import annotations
 
@@ -25,23 +26,24 @@ KAPPA_GM_N = 0.5  # the prelude's kappa_gm
 PROGRAM = Path(__file__).with_name("data") / "guarded_table.cbl"
 
 
-@pytest.fixture(scope="module")
-def pressed():
-    """Run the guarded move with the runtime's default settings; return per-cycle simulated
-    time and each tip's load-cell force magnitude [s, N]."""
+@pytest.fixture(scope="module", params=[0.05, 0.12], ids=["5cm", "12cm"])
+def pressed(request):
+    """Run the guarded move with the runtime's default settings from ``request.param`` above
+    the table; return per-cycle simulated time and each tip's load-cell force magnitude [s, N],
+    and the step's status."""
     scene = load_scene("scenes/empty.json")
     sw = SceneWorld(scene, grasp_params())
     try:
         robot = Robot(sw)
         top = robot.params.layout.table_top_z_m
         centre = np.array([0.5, -0.15, 0.0])
-        q, err = solve_start(robot.kin, robot.params, StartPose(0.0, 0.0, (0.0, 0.0), top + 0.05), centre)
+        q, err = solve_start(robot.kin, robot.params, StartPose(0.0, 0.0, (0.0, 0.0), top + request.param), centre)
         assert err < 1e-4
         sw.world.set_joint_positions({n: float(q[robot.kin.index(n)]) for n in sw.world.movable_joints})
         sw.servo.hold_current()
         sw.world.step(100)
         tips = [robot.kin.frame_pose(q, contact_frame(n)).position for n in NAMES]
-        below = [t - np.array([0.0, 0.0, 0.30]) for t in tips]  # 25 cm under the table top
+        below = [t - np.array([0.0, 0.0, request.param + 0.25]) for t in tips]  # 25 cm under the top
         program = Program(bind(load_template(PROGRAM), points("gm", NAMES, below)), robot.settings, scene)
         ex = Executor(robot, program.settings, program.objectives)
         log = []
@@ -52,27 +54,30 @@ def pressed():
 
         (step,) = program.steps
         outcome = ex.run_step(step.plan, None, step.timeout_s, on_cycle=record)
-        return np.array(log), str(outcome.status)
+        return np.array(log), str(outcome.status), request.param
     finally:
         sw.close()
 
 
 @pytest.mark.sim
-def test_guarded_move_holds_each_touching_tip_near_kappa_gm(pressed):
-    """Every tip strikes the table (the impact is not bounded: the arm arrives at 1 rad/s); from
-    100 ms after its first contact its force stays under 8 kappa_gm with a median under
-    2 kappa_gm, and the step converges with every tip within phi_f's low error (0.15 N) of
-    kappa_gm. Measured: impacts 35-37 N, at most 6.7 N 50 ms after contact and 3.6 N from
-    100 ms (tips striking again after bouncing off), medians 0.01-0.72 N, 0.50 N each at the
-    end; with the normals located during the rebound kept, one tip stayed off the table
-    (median 0 N) and the step stalled."""
-    log, status = pressed
-    assert status == "converged"
+def test_guarded_move_keeps_each_tip_under_twice_kappa_gm_from_50_ms_after_contact(pressed):
+    """Every tip strikes the table; from 50 ms after its first contact to the end of the step
+    its force stays at or under 2 kappa_gm, and the step ends with every tip within phi_f's low
+    error (0.15 N) of kappa_gm; from 5 cm (issue 13's case) the step converges. Measured: impact
+    peaks 1.4-11.0 N (5 cm) and 8.1-11.2 N (12 cm), at most 0.63 and 0.67 N from 50 ms, every
+    tip 0.50-0.51 N at the end; 5 cm converges in 1.9 s, 12 cm reaches its 5 s limit with the
+    tips at kappa_gm (the position term, aimed under the table, never reaches a low error).
+    Before cbl/runtime/guarded.py: impacts 35-37 N (5 cm) and 34-39 N (12 cm), 6.7 and 13.6 N
+    50 ms after contact, and from 12 cm one tip never held (0.01 N) while another pressed
+    0.99 N."""
+    log, status, height = pressed
     t = log[:, 0]
     for k in range(len(NAMES)):
         f = log[:, k + 1]
         touched = np.nonzero(f > 0.25)[0]
         assert len(touched), f"{NAMES[k]} never touched the table"
-        after = f[t >= t[touched[0]] + 0.1]
-        assert after.max() <= 8 * KAPPA_GM_N and np.median(after) <= 2 * KAPPA_GM_N
+        after = f[t >= t[touched[0]] + 0.05]
+        assert after.max() <= 2 * KAPPA_GM_N, f"{NAMES[k]}: {after.max():.2f} N"
     assert np.abs(log[-1, 1:] - KAPPA_GM_N).max() <= 0.15
+    if height == 0.05:
+        assert status == "converged"
