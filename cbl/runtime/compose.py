@@ -304,7 +304,16 @@ class Evaluator:
         """``unit(sigma_f(M))`` (eq. 5.13's guarded move) for a term that runs on: an item whose
         load cell reads under the contact threshold takes the located contact normal it last had
         above it since the term started, a normal that jumped more than 20 deg from the kept one
-        left out (``HELD_NORMAL_COS``); none if it has not touched.
+        left out (``HELD_NORMAL_COS``); none if it has not touched. A single fingertip that has
+        touched takes that normal while it touches too, instead of its force's direction.
+
+        While touching: friction tilts a tip's force off the surface normal, within its cone,
+        and with the force's own direction as the reference the transpose of the tips' errors,
+        summed over the arm joints they share, cancelled with the forces unequal (measured on
+        the table, 8 starts 3-12 cm high: 2 stalled with one tip at 0.26-0.30 N and another at
+        0.68 N). Along the normal, which friction does not tilt, all 8 converge with every tip
+        within 0.08 N of kappa_gm. A virtual contact keeps its force's direction: its
+        members share the force (``member_shares``), and their averaged normal is none of theirs.
 
         A tip that strikes a surface bounces off, and its load cell then reads nothing. With no
         direction the force term asked for no force and its direction row
@@ -340,6 +349,8 @@ class Evaluator:
                     if i not in held and running and len(r.leaves) == 1:
                         self.struck.add(r.leaves[0][0])
                     held[i] = n / size
+                if i in held and len(r.leaves) == 1:
+                    items[i] = held[i]  # along the surface's normal, not friction's tilt of it
             elif i in held:
                 items[i] = held[i]
         return items.reshape(-1)

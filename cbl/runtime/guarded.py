@@ -1,7 +1,9 @@
 """The guarded move with several fingertips (eq. 5.13): ``pi_gm|M(x)``, a position term toward x
 subject to the force term ``kappa_gm * unit(sigma_f(M))``, must not press a tip past kappa_gm.
 
-Three rules, each measured on the table (tests/grasp/test_guarded_move.py: the right hand palm
+Three rules here and two in the evaluator and the executor (a touching tip presses along its
+located normal, ``Evaluator.held_unit``; the arm stops where a tip strikes,
+``cbl.runtime.execute.stopped_where_struck``), each measured on the table (tests/grasp/test_guarded_move.py: the right hand palm
 down, its three tips aimed 25 cm under the table top):
 
 * **Touching tips first** (:func:`force_output`). The force term maps every tip's force error

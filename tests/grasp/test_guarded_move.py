@@ -62,14 +62,12 @@ def pressed(request):
 @pytest.mark.sim
 def test_guarded_move_keeps_each_tip_under_twice_kappa_gm_from_50_ms_after_contact(pressed):
     """Every tip strikes the table; from 50 ms after its first contact to the end of the step
-    its force stays at or under 2 kappa_gm, and the step ends with every tip within phi_f's low
-    error (0.15 N) of kappa_gm; from 5 cm (issue 13's case) the step converges. Measured: impact
-    peaks 1.4-11.0 N (5 cm) and 8.1-11.2 N (12 cm), at most 0.63 and 0.67 N from 50 ms, every
-    tip 0.50-0.51 N at the end; 5 cm converges in 1.9 s, 12 cm reaches its 5 s limit with the
-    tips at kappa_gm (the position term, aimed under the table, never reaches a low error).
-    Before cbl/runtime/guarded.py: impacts 35-37 N (5 cm) and 34-39 N (12 cm), 6.7 and 13.6 N
-    50 ms after contact, and from 12 cm one tip never held (0.01 N) while another pressed
-    0.99 N."""
+    its force stays at or under 2 kappa_gm, and the step converges with every tip within phi_f's
+    low error (0.15 N) of kappa_gm. Measured: impact peaks 1.4-11.0 N (5 cm, issue 13's case)
+    and 7.1-11.2 N (12 cm), at most 0.62 and 0.88 N from 50 ms, every tip at 0.46-0.54 N at
+    the end, converged after 2.4 and 3.6 s. Before cbl/runtime/guarded.py: impacts 35-37 N
+    (5 cm) and 34-39 N (12 cm), 6.7 and 13.6 N 50 ms after contact, and from 12 cm the step
+    stalled with one tip never holding (0.01 N) while another pressed 0.99 N."""
     log, status, height = pressed
     t = log[:, 0]
     for k in range(len(NAMES)):
@@ -79,5 +77,4 @@ def test_guarded_move_keeps_each_tip_under_twice_kappa_gm_from_50_ms_after_conta
         after = f[t >= t[touched[0]] + 0.05]
         assert after.max() <= 2 * KAPPA_GM_N, f"{NAMES[k]}: {after.max():.2f} N"
     assert np.abs(log[-1, 1:] - KAPPA_GM_N).max() <= 0.15
-    if height == 0.05:
-        assert status == "converged"
+    assert status == "converged", f"from {height * 100:.0f} cm: {status}"
