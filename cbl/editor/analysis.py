@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
-from cbl.compiler import ast
+from cbl.compiler import ast, used_files
 from cbl.compiler.api import check_source
 from cbl.compiler.check import CheckResult
 from cbl.compiler.expand import expand
@@ -144,6 +144,32 @@ class Analysis:
     @property
     def diagnostics(self):
         return self.result.diagnostics
+
+    def document_diagnostics(self) -> list[tuple[object, list]]:
+        """This document's diagnostics, each with the diagnostics in other files that belong to
+        it: a used file's own errors (``use "file.cbl"``, cbl/compiler/used_files.py) go with
+        the error at the ``use`` line that names the file (any left over with the first such
+        error), not into this document at their own lines."""
+        mine = (self.path, "<input>")
+        own = [d for d in self.diagnostics if d.span.file in mine]
+        elsewhere = [d for d in self.diagnostics if d.span.file not in mine]
+        uses = {}
+        module = self.result.module
+        for st in module.statements if module is not None else ():
+            if isinstance(st, ast.UseFile):
+                uses[(st.span.line, st.span.column)] = str(used_files.resolve(st, self.path))
+        out, first = [], None
+        for d in own:
+            path = uses.get((d.span.line, d.span.column)) if d.code == "used-file" else None
+            related = [e for e in elsewhere if path is not None and e.span.file == path]
+            out.append((d, related))
+            if path is not None and first is None:
+                first = len(out) - 1
+        claimed = {id(e) for _, rel in out for e in rel}
+        rest = [e for e in elsewhere if id(e) not in claimed]
+        if rest and first is not None:
+            out[first] = (out[first][0], out[first][1] + rest)
+        return out
 
     @property
     def scope(self):

@@ -62,11 +62,16 @@ def lsp_range(line: int, column: int, end_line: int, end_column: int) -> types.R
     return types.Range(start=start, end=end)
 
 
-def to_lsp_diagnostic(d, uri: str) -> types.Diagnostic:
-    """One of the checker's diagnostics, with its code, range, help and labels."""
+def to_lsp_diagnostic(d, uri: str, elsewhere=()) -> types.Diagnostic:
+    """One of the checker's diagnostics, with its code, range, help and labels, and the
+    diagnostics in other files that belong to it (``Analysis.document_diagnostics``) as
+    related information."""
     s = d.span
     message = d.message + (f"\nhelp: {d.hint}" if getattr(d, "hint", None) else "")
-    related = []
+    related = [types.DiagnosticRelatedInformation(
+        location=types.Location(uri=path_to_uri(e.span.file),
+                                range=lsp_range(e.span.line, e.span.column, e.span.end_line, e.span.end_column)),
+        message=f"{e.severity}[{e.code}]: {e.message}") for e in elsewhere]
     for label in getattr(d, "labels", ()) or ():
         ls = label.span
         related.append(types.DiagnosticRelatedInformation(
@@ -118,7 +123,7 @@ class CblLanguageServer(LanguageServer):
     def publish(self, uri: str) -> None:
         analysis = self.analyse(uri)
         self.text_document_publish_diagnostics(types.PublishDiagnosticsParams(
-            uri=uri, diagnostics=[to_lsp_diagnostic(d, uri) for d in analysis.diagnostics]))
+            uri=uri, diagnostics=[to_lsp_diagnostic(d, uri, rel) for d, rel in analysis.document_diagnostics()]))
 
     def schedule(self, uri: str) -> None:
         """Re-check ``uri`` once the user has paused for ``DEBOUNCE_S``."""

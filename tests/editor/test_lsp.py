@@ -217,3 +217,20 @@ async def test_definition_and_hover_reach_into_a_used_file(client: LanguageClien
     h = await client.text_document_hover_async(types.HoverParams(
         text_document=types.TextDocumentIdentifier(uri=uri), position=_pos(text, "until held", 7)))
     assert "phi_f^sigma_fi(left, right)" in h.contents.value
+
+
+@pytest.mark.asyncio
+async def test_a_used_files_errors_are_shown_at_the_use_line_not_in_this_document(client: LanguageClient, tmp_path):
+    """The used file's own error is related information of the error at the use line (with
+    its file and line), not a diagnostic of this document at the used file's line."""
+    (tmp_path / "state.cbl").write_text("use dexter\nconst x_bad = [0.5, 0.15]\n"
+                                        "objective at_bad = phi_p^sigma_p(left)(x_bad)\n")
+    path = tmp_path / "program.cbl"
+    text = 'use dexter\nuse "state.cbl"\n'
+    path.write_text(text)
+    uri = _open(client, path)
+    diags = list(await _diagnostics(client, uri))
+    assert [(d.range.start.line, d.code) for d in diags] == [(1, "used-file")]
+    (related,) = diags[0].related_information
+    assert related.location.uri.endswith("state.cbl") and related.location.range.start.line == 2
+    assert "reference-mismatch" in related.message
