@@ -20,6 +20,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 from cbl.experiments.backend import Backend
+from cbl.experiments.checkout import CHECKOUT
 from cbl.experiments.grasp_trial import TrialOutcome, run_trial
 from cbl.experiments.progress import Progress
 from cbl.experiments.runner import run_sweep
@@ -188,7 +189,7 @@ class GraspTrials(Trials):
 
 
 def run_experiment(object_name: str, contacts: int, trials: int, seed: int, max_tilt_rad: float,
-                   progress: Progress | None = None, root: Path = Path("."), approach: str | None = None, *,
+                   progress: Progress | None = None, root: Path = CHECKOUT, approach: str | None = None, *,
                    backend: Backend | None = None, out: Path | None = None,
                    resume: bool = False) -> GraspExperiment:
     """Run the trials through the trial runner (:func:`cbl.experiments.runner.run_sweep`) on

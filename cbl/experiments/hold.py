@@ -49,6 +49,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 from cbl.errors import UsageError
+from cbl.experiments.checkout import CHECKOUT
 from cbl.experiments.start_pose import StartPose, grasp_params, solve_start
 from cbl.experiments.templates import points, program
 from cbl.robot.resources import contact_frame
@@ -325,7 +326,7 @@ def with_threshold(settings: Settings, threshold_n: float) -> Settings:
 
 
 def run_hold(object_name: str, offset_m: float = 0.0, seed: int = 0, settings=None,
-             threshold_n: float = HOLD_THRESHOLD_N, root: Path = Path("."), progress=None) -> HoldResult:
+             threshold_n: float = HOLD_THRESHOLD_N, root: Path = CHECKOUT, progress=None) -> HoldResult:
     """Run one grasp-hold-lift trial and measure it (raises UsageError on bad arguments)."""
     setup = check_args(object_name, offset_m)
     settings = with_threshold(settings or default_settings(object_name), threshold_n)

@@ -70,3 +70,12 @@ def test_vision_trial_in_a_worker_process_then_resumed(tmp_path):
     assert "1 of 1 items finished" in again.stdout and "] trial 0000" not in again.stdout
     assert _without_wall(json.loads((tmp_path / "vision_trials.json").read_text())) == _without_wall(done)
     assert [t["seed"] for t in done["trials"]] == [0]
+
+
+@pytest.mark.sim
+def test_grasp_experiment_finds_its_scene_from_another_folder(tmp_path):
+    """Run from a folder with no scenes/, one grasp trial still loads the towel roll's scene
+    from the checkout (it used to look for ./scenes/towel_roll.json) and records the trial."""
+    r = cbl_here("experiment", "grasp", "--trials", "1", "--workers", "1", "--out", tmp_path / "out", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "out" / "trials" / "0000.json").exists() and "SceneError" not in r.stderr
