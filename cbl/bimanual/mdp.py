@@ -2,7 +2,8 @@
 
 States are Table 5.6's bit vectors (:mod:`cbl.bimanual.state`); actions are the controllers of
 Table 5.5 run in the null space of one of the three force-closure controllers (controllers 5, 1
-and 2), each a checked program in ``programs/bimanual_actions/``. For the rotation gait the two
+and 2), and controller 5 on its own (the hold), each a checked program in
+``programs/bimanual_actions/``. For the rotation gait the two
 macro actions of section 5.5.3 replace their constituents, which are not actions of their own.
 
 An action whose superior's grasp does not hold in the current state (no hold to run under) is
@@ -54,11 +55,18 @@ MAX_STEPS = 15  # controllers per trial (section 5.5.3)
 @dataclass(frozen=True)
 class Action:
     """One action: its program in ``programs/bimanual_actions/`` and the Table 5.6 bit of the
-    force-closure controller it runs under (controller 5: held; 1: grasp_lg; 2: grasp_rg)."""
+    force-closure controller it runs under (controller 5: held; 1: grasp_lg; 2: grasp_rg), or
+    None for the force-closure controller run on its own, which needs the bits ``requires``."""
 
     name: str
-    superior: str
+    superior: str | None
     slides: tuple[str, ...] = ()  # hands the action moves over the ball (no rotation measurement)
+    requires: tuple[str, ...] = ()
+
+    @property
+    def needs(self) -> tuple[str, ...]:
+        """The bits that must be set for the action to run (its mask)."""
+        return (self.superior,) if self.superior is not None else self.requires
 
     @property
     def held(self) -> tuple[str, ...]:
@@ -90,19 +98,23 @@ ACTIONS: tuple[Action, ...] = (
     # pi_gf moves the ball with both hands instead (experiments/bimanual/README.md)
     Action("slide_right_on_left", "grasp_lg", ("right",)),
     Action("slide_left_on_right", "grasp_rg", ("left",)),
+    # controller 5 alone, from both hands on the ball: the hold the rotation grasps under pi_gf
+    # need after a slide under controller 1 or 2, which leaves no HOLD bit
+    Action("hold", None, requires=("contact_left", "contact_right")),
 )
 # Table 5.7: the learned gait, four actions per rotation.
 TABLE_5_7 = ("slide_right", "rotate_right_on_left", "grasp_left_macro", "rotate_left_on_hold")
 
 
 def action_mask(bits: str) -> np.ndarray:
-    """1 for each action whose superior's bit is set in ``bits``.
+    """1 for each action whose superior's bit (or, run on its own, whose required bits) is set
+    in ``bits``.
 
     >>> action_mask(START).tolist()
-    [1, 1, 1, 0, 1, 1, 0, 1, 1, 0]
+    [1, 1, 1, 0, 1, 1, 0, 1, 1, 0, 1]
     """
     held = holding_of(bits)
-    return np.array([1 if a.superior in held else 0 for a in ACTIONS], dtype=np.int8)
+    return np.array([1 if all(b in held for b in a.needs) else 0 for a in ACTIONS], dtype=np.int8)
 
 
 def rotation_text(info: dict) -> str:

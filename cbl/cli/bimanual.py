@@ -7,7 +7,7 @@ them as Fig. 5.4); ``path`` prints the shortest controller sequence between two 
 breadth-first search (section 5.4) over Table 5.7's known transitions or a learned
 ``experience.json``; ``gait`` runs the rotation-gait learning experiment (section 5.5.3) on such
 a transition model, for Dyna-Q with SARSA(lambda) backups and the model-free baselines, and
-writes ``gait.json`` and Fig. 5.6; ``execute`` runs Table 5.7's gait on the simulated Dexter for
+writes ``gait.json`` and Fig. 5.6; ``execute`` runs Table 5.7's gait (or ``--actions``) on the simulated Dexter for
 some cycles and prints each step's state and the ball's rotation.
 """
 
@@ -53,9 +53,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--algorithms", nargs="+", default=["dyna", "sarsa", "q"], choices=["dyna", "sarsa", "q"])
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--out", default="runs/bimanual_gait", metavar="DIR")
-    x = sub.add_parser("execute", help="run Table 5.7's gait on the simulated Dexter")
+    x = sub.add_parser("execute", help="run Table 5.7's gait (or another) on the simulated Dexter")
     x.add_argument("--cycles", type=int, default=4)
     x.add_argument("--seed", type=int, default=0)
+    x.add_argument("--actions", default=",".join(TABLE_5_7), metavar="NAME,...",
+                   help="the gait, the MDP's action names in order (default: Table 5.7's)")
 
 
 def run(args) -> int:
@@ -131,13 +133,18 @@ def _execute(args) -> int:
     if args.cycles < 1:
         raise UsageError("--cycles is at least 1")
     index = {a.name: i for i, a in enumerate(ACTIONS)}
+    gait = [n.strip() for n in args.actions.split(",") if n.strip()]
+    unknown = [n for n in gait if n not in index]
+    if unknown or not gait:
+        raise UsageError(f"--actions: {'no action given' if not gait else 'unknown action ' + ', '.join(unknown)}; "
+                         f"the actions are {', '.join(index)}")
     backend = SimBackend(seed=args.seed)
-    env = BimanualEnv(backend, max_steps=len(TABLE_5_7) * args.cycles)
+    env = BimanualEnv(backend, max_steps=len(gait) * args.cycles)
     try:
         _, info = env.reset(seed=args.seed)
         print(f"start {info['state']}")
         for cycle in range(1, args.cycles + 1):
-            for name in TABLE_5_7:
+            for name in gait:
                 _, reward, terminated, truncated, info = env.step(index[name])
                 status = "masked" if info["masked"] else ", ".join(backend.sessions[-1].steps[i].status
                                                                   for i in range(len(backend.sessions[-1].steps)))

@@ -105,12 +105,15 @@ def test_bfs_prefers_the_shorter_of_two_routes():
 
 
 def test_mask_follows_the_superiors():
-    """Each action is allowed exactly when its force-closure superior's bit is set."""
-    for state in TABLE_5_7_STATES:
+    """Each action is allowed exactly when its force-closure superior's bit is set; the hold,
+    controller 5 on its own, when both hands touch the ball."""
+    for state in TABLE_5_7_STATES + ("00001001011", "00000000001"):
         mask = action_mask(state)
         bits = state[::-1]
-        named = {"held": bits[10], "grasp_lg": bits[3], "grasp_rg": bits[4]}
-        assert mask.tolist() == [int(named[a.superior]) for a in ACTIONS]
+        named = {"held": bits[10], "grasp_lg": bits[3], "grasp_rg": bits[4],
+                 "contact_left": bits[0], "contact_right": bits[1]}
+        assert mask.tolist() == [int(all(named[b] == "1" for b in a.needs)) for a in ACTIONS]
+    assert action_mask("00001001011")[INDEX["hold"]] == 1 and action_mask("00000000001")[INDEX["hold"]] == 0
 
 
 @pytest.mark.slow

@@ -72,3 +72,21 @@ def test_cli_run_prints_the_eleven_bits_after_every_step():
     assert r.returncode == 0, r.stderr
     lines = [line for line in r.stdout.splitlines() if line.startswith("step ")]
     assert len(lines) == 3 and f"completed: {START} " in lines[-1]
+
+
+@pytest.mark.sim
+def test_the_hold_sets_held_after_the_slide_under_controller_1():
+    """The slide under the left hand's grasp against gravity leaves 00001001011, where no HOLD
+    bit is set and the rotation grasps under pi_gf are masked; the hold (controller 5 on its
+    own) sets HOLD and unmasks them. Measured: 00001001011, then 10000001011."""
+    backend = SimBackend(seed=0)
+    env = BimanualEnv(backend)
+    try:
+        env.reset(seed=0)
+        _, _, _, _, info = env.step(INDEX["slide_right_on_left"])
+        assert info["state"] == "00001001011"
+        assert info["action_mask"][INDEX["rotate_right_on_hold"]] == 0 and info["action_mask"][INDEX["hold"]] == 1
+        _, _, _, _, info = env.step(INDEX["hold"])
+        assert info["state"][0] == "1" and info["action_mask"][INDEX["rotate_right_on_hold"]] == 1
+    finally:
+        backend.close()
