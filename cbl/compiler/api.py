@@ -95,7 +95,12 @@ def module_vocabulary(module: ast.Module, using: tuple[str, ...] = ()):
         return scope, diags, used
     scope = scope.child()
     chain = [str(Path(p).resolve()) if not p.startswith("<") else p for p in using]
+    seen: dict[str, ast.UseFile] = {}
     for st in files:
+        first = seen.setdefault(str(used_files.resolve(st, module.path).resolve()), st)
+        if first is not st:
+            diags.append(used_files.used_again(st, first))
+            continue
         text, path, bad = used_files.read(st, module.path, decode_source)
         if bad is not None:
             diags.append(bad)

@@ -51,7 +51,7 @@ CODES: dict[str, str] = {
     "bind": "a value bound from Python to a constant the program does not declare, or of another shape",
     "encoding": "a file that is not UTF-8 text",
     "io": "a file that cannot be read (missing, a directory, no permission)",
-    "used-file": "a used file (use \"file.cbl\") with errors, that uses itself, or that runs steps (cbl/compiler/used_files.py)",
+    "used-file": "a used file (use \"file.cbl\") with errors, that uses itself, that runs steps, or used twice (cbl/compiler/used_files.py)",
     "usage": "a command line that cbl cannot act on",
     "too-deep": "an expression nested deeper than the front end's limit (cbl.compiler.depth.LIMIT)",
     "schema-structure": "a schema entry missing, repeated or naming what is not there (classes, absorbing, start, graded)",

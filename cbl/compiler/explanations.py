@@ -273,7 +273,8 @@ EXPLANATIONS: dict[str, Explanation] = {
         "A file named by 'use \"file.cbl\"' that cannot lend its declarations: it has errors of its own (they are "
         "shown with the using file's), it uses, directly or through others, the file that uses it, or it holds a "
         "statement that belongs to one program (a run step, a scene, a schema). A used file holds declarations "
-        "only and is checked on its own, so it means the same in every program that uses it.",
+        "only and is checked on its own, so it means the same in every program that uses it. Using one file "
+        "twice is a warning: the second line adds nothing.",
         'use dexter\nuse "example.cbl"\n',
         "Fix the used file's errors, break the cycle, or move the program's own statements into the program.",
         "use dexter\n"),

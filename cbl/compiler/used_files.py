@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cbl.compiler import ast
-from cbl.compiler.diagnostics import Diagnostic, Label, error
+from cbl.compiler.diagnostics import Diagnostic, Label, error, warning
 from cbl.compiler.names import Scope
 from cbl.fileio import FileReadError, read_user_bytes
 
@@ -112,3 +112,9 @@ def cycle_error(use: ast.UseFile, chain: list[str], again: str) -> Diagnostic:
 def failed(use: ast.UseFile, path: str, n: int) -> Diagnostic:
     return error("used-file", f"{use.path!r} has {n} error{'s' if n > 1 else ''}", use.span,
                  f"fix {path} (cbl check {path}); its errors are shown with this file's")
+
+
+def used_again(use: ast.UseFile, first: ast.UseFile) -> Diagnostic:
+    """A warning at a second ``use`` of one file: it adds nothing."""
+    return warning("used-file", f"{use.path!r} is used already", use.span, "remove this line",
+                   labels=(Label(first.span, "first used here"),))

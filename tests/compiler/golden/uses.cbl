@@ -7,6 +7,7 @@ use "used/state.cbl"
 run pi_reach|(left)(x_l) until at_left timeout 5
 run pi_gm|(left)(x_l) until contact_left timeout 5
 
+use "used/state.cbl"  # W: used-file 'used/state.cbl' is used already
 use "used/missing.cbl"  # E: io cannot use 'used/missing.cbl': no such file
 use "used/again.cbl"  # E: duplicate 'x_l' is declared in both
 use "used/program_only.cbl"  # E: used-file 'used/program_only.cbl' has 2 errors
