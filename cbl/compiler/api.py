@@ -94,18 +94,20 @@ def module_vocabulary(module: ast.Module, using: tuple[str, ...] = ()):
     if not files:
         return scope, diags, used
     scope = scope.child()
-    chain = [str(Path(p).resolve()) if not p.startswith("<") else p for p in using]
+    chain = {used_files.key(p) for p in using}
     seen: dict[str, ast.UseFile] = {}
     for st in files:
-        first = seen.setdefault(str(used_files.resolve(st, module.path).resolve()), st)
+        file = used_files.resolve(st, module.path)
+        path = str(file)
+        first = seen.setdefault(used_files.key(file), st)
         if first is not st:
             diags.append(used_files.used_again(st, first))
             continue
-        text, path, bad = used_files.read(st, module.path, decode_source)
+        text, bad = used_files.read(st, file, module.path, decode_source)
         if bad is not None:
             diags.append(bad)
             continue
-        if str(Path(path).resolve()) in chain:
+        if used_files.key(file) in chain:
             diags.append(used_files.cycle_error(st, list(using), path))
             continue
         result = _check_source(text, path, using)

@@ -50,6 +50,11 @@ def resolve(use: ast.UseFile, module_path: str) -> Path:
     return Path(module_path).parent / p
 
 
+def key(path: str | Path) -> str:
+    """One name per file, however a path spells it (``<stdin>`` and other pseudo-files as they are)."""
+    return str(path) if str(path).startswith("<") else str(Path(path).resolve())
+
+
 def program_only(module: ast.Module) -> list[Diagnostic]:
     """An error at each statement a used file cannot hold."""
     return [error("used-file", f"a used file holds declarations only; this statement {what}", st.span,
@@ -85,26 +90,24 @@ def merge(scope: Scope, used: Scope, use: ast.UseFile) -> list[Diagnostic]:
     return diags
 
 
-def read(use: ast.UseFile, module_path: str, decode) -> tuple[str | None, str, Diagnostic | None]:
-    """(text, path) of the used file, or a located ``io`` / ``encoding`` error at the ``use``
-    line (``decode`` is the front end's bytes-to-text rule)."""
-    path = resolve(use, module_path)
+def read(use: ast.UseFile, path: Path, module_path: str, decode) -> tuple[str | None, Diagnostic | None]:
+    """The text of the used file at ``path`` (:func:`resolve`), or a located ``io`` /
+    ``encoding`` error at the ``use`` line (``decode`` is the front end's bytes-to-text rule)."""
     try:
         data = read_user_bytes(path)
     except FileReadError as exc:
-        return None, str(path), error("io", f"cannot use {use.path!r}: {exc.reason}", use.span,
-                                      f"the path is relative to the folder of {module_path}")
+        return None, error("io", f"cannot use {use.path!r}: {exc.reason}", use.span,
+                           f"the path is relative to the folder of {module_path}")
     text, bad = decode(data, str(path))
     if bad is not None:
-        return None, str(path), error("encoding", f"cannot use {use.path!r}: {bad.message}", use.span,
-                                      bad.hint or "save the file as UTF-8")
-    return text, str(path), None
+        return None, error("encoding", f"cannot use {use.path!r}: {bad.message}", use.span,
+                           bad.hint or "save the file as UTF-8")
+    return text, None
 
 
 def cycle_error(use: ast.UseFile, chain: list[str], again: str) -> Diagnostic:
     """``chain``: the files from the first use to ``again``, the file reached a second time."""
-    keys = [str(Path(p).resolve()) if not p.startswith("<") else p for p in chain]
-    chain = chain[keys.index(str(Path(again).resolve())):] + [again]
+    chain = chain[[key(p) for p in chain].index(key(again)):] + [again]
     return error("used-file", f"{use.path!r} uses itself: {' -> '.join(chain)}", use.span,
                  "a used file cannot use, directly or through others, the file that uses it")
 
