@@ -51,7 +51,7 @@ import numpy as np
 from cbl.errors import RuntimeFailure
 from cbl.runtime import guarded
 from cbl.runtime import references as R
-from cbl.runtime.guarded import single_tips
+from cbl.runtime.effectors.base import kinematic_members
 from cbl.runtime.linalg import damped_solve, norm, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 from cbl.runtime.sensors.contact import remembered_normal, touching_average
@@ -183,7 +183,7 @@ class Evaluator:
                 else p.effector.jacobian(cycle)
         if shared is not None:
             y = shared
-        elif p.inverse == "transpose" and id(p) in self._held and single_tips(p):  # eq. 5.13
+        elif p.inverse == "transpose" and self.guards_tips(p):  # eq. 5.13
             s = self.settings
             y = guarded.force_output(cycle, p, mask, j, grad, ref, s.guarded_reapproach_m_s,
                                      s.damping, s.singular_value_threshold)
@@ -281,10 +281,7 @@ class Evaluator:
         100 ms after first contact, re-strikes after bounces of up to 3.6 N, and every tip at
         0.50 N at the end, tests/grasp/test_guarded_move.py)."""
         eff = p.effector
-        blocks = eff.impl.member_jacobians(cycle, eff.resources)
-        if blocks is None:
-            kin = np.asarray(eff.impl.constraint_jacobian(cycle, eff.resources), float)
-            blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
+        blocks = kinematic_members(eff.impl, cycle, eff.resources)
         items = np.asarray(ref, float).reshape(-1, 3)
         guarded = id(p) in self._held  # held_unit has evaluated this term's reference
         rows = []
@@ -299,6 +296,11 @@ class Evaluator:
                         j = j * mask
                     rows.append(j if guarded else u_l @ j)
         return np.vstack(rows) if rows else np.zeros((1, cycle.robot.n))
+
+    def guards_tips(self, p: PlanPrimitive) -> bool:
+        """Whether ``p`` is a guarded force term (:meth:`held_unit` evaluated its reference) over
+        single fingertips: the terms :mod:`cbl.runtime.guarded`'s rules apply to."""
+        return id(p) in self._held and guarded.single_tips(p)
 
     def held_unit(self, p: PlanPrimitive, node: R.RefOp, cycle, v: np.ndarray) -> np.ndarray:
         """``unit(sigma_f(M))`` (eq. 5.13's guarded move) for a term that runs on: an item whose
@@ -383,7 +385,7 @@ class Evaluator:
                 total = total + c
             if i < last:
                 rows = blocked if rows is None else np.concatenate((rows, blocked))
-                if isinstance(term, PlanPrimitive) and id(term) in self._held and single_tips(term):
+                if isinstance(term, PlanPrimitive) and self.guards_tips(term):
                     tips += guarded.tip_jacobians(cycle, term, mask)
         return total, None
 

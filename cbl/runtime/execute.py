@@ -26,10 +26,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from cbl.errors import PhysicsFault, SensorUnavailable
-from cbl.robot.resources import contact_frame
 from cbl.runtime import references as R
 from cbl.runtime.compose import Evaluator
 from cbl.runtime.convergence import Track
+from cbl.runtime.effectors.kinematic import PositionJacobian
 from cbl.runtime.endings import Cycle, Ending, Status, conditions_of, first_ending
 from cbl.runtime.limits import limit_blocked
 from cbl.runtime.linalg import norm
@@ -256,10 +256,10 @@ def stopped_where_struck(cycle, targets: np.ndarray, struck: set[str]) -> np.nda
     servo's targets lead a moving arm (measured: 1-2 cm at the tip at 0.1-0.45 m/s), and that
     lead, held against the surface, pressed the tip for 40 ms after the strike (36 N, and
     6.7 N still 50 ms after it) until the force term had taken it back."""
-    robot = cycle.robot
+    robot, tip = cycle.robot, PositionJacobian()
     moves = np.zeros(robot.n, bool)
     for name in struck:
-        moves |= np.abs(cycle.jacobian(contact_frame(name))[:3]).max(axis=0) > 0.0
+        moves |= np.abs(tip.leaf(cycle, name)).max(axis=0) > 0.0
     return np.where(moves & robot.arm, cycle.q_act, targets)
 
 

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cbl.robot.resources import contact_frame
+from cbl.runtime.effectors.base import kinematic_members
 from cbl.runtime.linalg import damped_solve, norm, project_out
 from cbl.runtime.sensors.contact import touching_average
 
@@ -43,12 +43,10 @@ def single_tips(p) -> bool:
 
 
 def tip_jacobians(cycle, p, mask) -> list[np.ndarray]:
-    """Each tip's position Jacobian (3 x n), masked by the locked DOFs."""
-    out = []
-    for r in p.effector.resources:
-        j = cycle.jacobian(contact_frame(r.leaves[0][0]))[:3]
-        out.append(j * mask if mask is not None and p.actuated else j)
-    return out
+    """Each tip's position Jacobian (3 x n), masked by the locked DOFs: the rows
+    ``Evaluator.direction_rows`` blocks for a guarded term."""
+    blocks = kinematic_members(p.effector.impl, cycle, p.effector.resources)
+    return [leaves[0] * mask if mask is not None and p.actuated else leaves[0] for leaves in blocks]
 
 
 def force_output(cycle, p, mask, j: np.ndarray, grad: np.ndarray, ref: np.ndarray,

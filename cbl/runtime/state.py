@@ -17,7 +17,7 @@ import numpy as np
 
 from cbl.errors import SimulationError
 from cbl.robot.coupling import _driven, actuated_dofs, actuated_from_full, coupling_matrix
-from cbl.robot.names import SIDES, arm_joint
+from cbl.robot.names import SIDES, arm_joints
 from cbl.robot.resources import CONTACTS
 from cbl.runtime.settings import Settings
 from cbl.sim.loadcell import LoadCells
@@ -45,7 +45,7 @@ class Robot:
         self.cells = LoadCells(self.world, threshold_n=self.settings.contact_threshold_n)
         self.dofs: tuple[str, ...] = actuated_dofs()
         self.n = len(self.dofs)
-        arm = {arm_joint(side, i + 1) for side in SIDES for i in range(7)}
+        arm = {j for side in SIDES for j in arm_joints(side)}
         self.arm = np.array([d in arm for d in self.dofs])  # the arms' joints among the DOFs
         self.dof_index = {d: i for i, d in enumerate(self.dofs)}
         self._pin_of_movable = np.array([self.kin.index(n) for n in self.world.movable_joints])

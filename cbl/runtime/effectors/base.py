@@ -56,6 +56,17 @@ class Effector(ABC):
         return self.jacobian(cycle, resources)
 
 
+def kinematic_members(effector: Effector, cycle, resources: tuple[BoundResource, ...]) -> list:
+    """Per resource, the kinematic Jacobian (3 x n) of each physical member: the effector's
+    :meth:`~Effector.member_jacobians`, or its :meth:`~Effector.constraint_jacobian` cut into one
+    3-row block per resource."""
+    blocks = effector.member_jacobians(cycle, resources)
+    if blocks is None:
+        kin = np.asarray(effector.constraint_jacobian(cycle, resources), float)
+        blocks = [[kin[3 * i:3 * i + 3]] for i in range(kin.shape[0] // 3)]
+    return blocks
+
+
 class EachEffector(Effector):
     """Rows stacked one block per resource; a virtual contact's block is the weighted average
     of its members' blocks (eq. 4.33-4.34)."""
