@@ -41,13 +41,14 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from cbl import CHECKOUT
 from cbl.bimanual.state import NAMES, START, holding_of
 from cbl.compiler.bind import load_template
 from cbl.compiler.format import fmt
 from cbl.fileio import write_atomic
 from cbl.robot import names
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = CHECKOUT
 ACTION_DIR = ROOT / "programs" / "bimanual_actions"
 MAX_STEPS = 15  # controllers per trial (section 5.5.3)
 

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cbl import CHECKOUT
 from cbl.bimanual.contact_rotation import ContactView, view_of
 from cbl.bimanual.state import NAMES, read_state
 from cbl.compiler.bind import bind, load_template
@@ -25,7 +26,7 @@ from cbl.runtime.settings import load_settings
 from cbl.runtime.state import Robot
 from cbl.sim.scene_world import SceneWorld
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = CHECKOUT
 BALL = "ball"
 SETTINGS = ROOT / "programs" / "bimanual.settings.json"
 

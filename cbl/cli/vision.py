@@ -27,6 +27,7 @@ import sys
 from dataclasses import asdict
 from pathlib import Path
 
+from cbl import CHECKOUT
 from cbl.cli.common import write_atomic
 from cbl.fileio import finite_json
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
@@ -173,7 +174,7 @@ def run_trials(args) -> int:
     """``cbl vision trials``: localize-reach-grasp at seeded towel-roll positions."""
     if args.n < 1:
         raise UsageError("-n must be at least 1")
-    default = Path(__file__).resolve().parents[2] / "programs" / "localize_reach_grasp.cbl"
+    default = CHECKOUT / "programs" / "localize_reach_grasp.cbl"
     path = Path(args.program) if args.program else default
     try:
         text = path.read_text(encoding="utf-8")

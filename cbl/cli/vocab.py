@@ -14,11 +14,12 @@ import json
 import sys
 from pathlib import Path
 
+from cbl import CHECKOUT
 from cbl.compiler.format import fmt
 from cbl.compiler.vocabulary import load_scope
 from cbl.runtime.registry import check_vocabulary
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = CHECKOUT
 
 
 def add_arguments(parser) -> None:

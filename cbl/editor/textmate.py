@@ -14,14 +14,14 @@ from __future__ import annotations
 import json
 import re
 import sys
-from pathlib import Path
 
+from cbl import CHECKOUT
 from cbl.compiler import ast
 from cbl.compiler.names import BUILTIN_CONSTANTS, BUILTIN_FUNCTIONS
 from cbl.compiler.vocab_files import available, vocab_module
 from cbl.editor.keywords import grammar_keywords
 
-GRAMMAR_PATH = Path(__file__).resolve().parents[2] / "editors" / "vscode" / "syntaxes" / "cbl.tmLanguage.json"
+GRAMMAR_PATH = CHECKOUT / "editors" / "vscode" / "syntaxes" / "cbl.tmLanguage.json"
 
 # Keywords that start a declaration or a step, and the rest (clauses and flags).
 _DECLARATION = ("use", "scene", "const", "contact", "def", "class", "objective", "kind", "space",

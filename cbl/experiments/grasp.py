@@ -19,8 +19,8 @@ from typing import ClassVar, NamedTuple
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from cbl import CHECKOUT
 from cbl.experiments.backend import Backend
-from cbl.experiments.checkout import CHECKOUT
 from cbl.experiments.grasp_trial import TrialOutcome, run_trial
 from cbl.experiments.progress import Progress
 from cbl.experiments.runner import run_sweep

@@ -48,8 +48,8 @@ from pathlib import Path
 import numpy as np
 from pydantic import BaseModel, ConfigDict
 
+from cbl import CHECKOUT
 from cbl.errors import UsageError
-from cbl.experiments.checkout import CHECKOUT
 from cbl.experiments.start_pose import StartPose, grasp_params, solve_start
 from cbl.experiments.templates import points, program
 from cbl.robot.resources import contact_frame
