@@ -103,6 +103,7 @@ ACTIONS: tuple[Action, ...] = (
     # need after a slide under controller 1 or 2, which leaves no HOLD bit
     Action("hold", None, requires=("contact_left", "contact_right")),
 )
+ACTION_INDEX = {a.name: i for i, a in enumerate(ACTIONS)}  # an action's number by its name
 # Table 5.7: the learned gait, four actions per rotation.
 TABLE_5_7 = ("slide_right", "rotate_right_on_left", "grasp_left_macro", "rotate_left_on_hold")
 
@@ -206,7 +207,7 @@ class Experience:
         """Read :meth:`to_json`'s record back (raises ValueError on an unknown action or schema)."""
         if data.get("schema_version") != 1:
             raise ValueError("an experience file has schema_version 1")
-        index = {a.name: i for i, a in enumerate(ACTIONS)}
+        index = ACTION_INDEX
         exp = cls()
         for t in data["transitions"]:
             if t["action"] not in index:

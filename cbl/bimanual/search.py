@@ -8,7 +8,7 @@ from collections import deque
 
 import numpy as np
 
-from cbl.bimanual.mdp import ACTIONS, TABLE_5_7, Experience, Outcome
+from cbl.bimanual.mdp import ACTION_INDEX, ACTIONS, TABLE_5_7, Experience, Outcome
 from cbl.bimanual.state import START, holding_of
 
 # Table 5.7's states, read: the first is printed with ten bits (1000001111); the eleven-bit start
@@ -20,7 +20,7 @@ def known_model() -> Experience:
     """The transitions of Table 5.7 as a known model, each seen once; the cycle's rotation is the
     thesis's "approximately 90 degrees", put on the transition that closes it."""
     exp = Experience()
-    index = {a.name: i for i, a in enumerate(ACTIONS)}
+    index = ACTION_INDEX
     states = TABLE_5_7_STATES + (START,)
     for k, name in enumerate(TABLE_5_7):
         exp.add(states[k], index[name], Outcome(states[k + 1], np.eye(3)), 90.0 if k == len(TABLE_5_7) - 1 else 0.0)

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from cbl.bimanual.explore import explore
 from cbl.bimanual.gait import plot_curves, run_experiment, summarise, to_json
-from cbl.bimanual.mdp import ACTIONS, TABLE_5_7, BimanualEnv, Experience, rotation_text
+from cbl.bimanual.mdp import ACTION_INDEX, ACTIONS, TABLE_5_7, BimanualEnv, Experience, rotation_text
 from cbl.bimanual.session import SETTINGS, run_session
 from cbl.bimanual.sim_backend import SimBackend
 from cbl.bimanual.search import known_model, shortest_sequence
@@ -132,7 +132,7 @@ def _execute(args) -> int:
 
     if args.cycles < 1:
         raise UsageError("--cycles is at least 1")
-    index = {a.name: i for i, a in enumerate(ACTIONS)}
+    index = ACTION_INDEX
     gait = [n.strip() for n in args.actions.split(",") if n.strip()]
     unknown = [n for n in gait if n not in index]
     if unknown or not gait:

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from cbl.bimanual.mdp import ACTIONS, TABLE_5_7, BimanualEnv, Experience, ModelBackend, Outcome, action_mask
+from cbl.bimanual.mdp import ACTION_INDEX, ACTIONS, TABLE_5_7, BimanualEnv, Experience, ModelBackend, Outcome, action_mask
 from cbl.bimanual.search import TABLE_5_7_STATES, known_model, shortest_sequence
 from cbl.bimanual.state import START
 
-INDEX = {a.name: i for i, a in enumerate(ACTIONS)}
+INDEX = ACTION_INDEX
 
 
 def gait_env(**kw) -> BimanualEnv:

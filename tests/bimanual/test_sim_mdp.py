@@ -10,14 +10,14 @@ import sys
 import numpy as np
 import pytest
 
-from cbl.bimanual.mdp import ACTIONS, BimanualEnv, Experience
+from cbl.bimanual.mdp import ACTION_INDEX, ACTIONS, BimanualEnv, Experience
 from cbl.bimanual.session import ROOT
 from cbl.bimanual.sim_backend import SimBackend
 from cbl.bimanual.state import START
 from cbl.graph.transitions import transition_graph
 from cbl.runtime.result import RunResult
 
-INDEX = {a.name: i for i, a in enumerate(ACTIONS)}
+INDEX = ACTION_INDEX
 
 
 @pytest.mark.sim
