@@ -10,7 +10,7 @@ import sys
 import numpy as np
 import pytest
 
-from cbl.bimanual.mdp import ACTION_INDEX, ACTIONS, BimanualEnv, Experience
+from cbl.bimanual.mdp import ACTION_INDEX, BimanualEnv, Experience
 from cbl.bimanual.session import ROOT
 from cbl.bimanual.sim_backend import SimBackend
 from cbl.bimanual.state import START
