@@ -1,6 +1,6 @@
 """``cbl experiment grasp``: the grasp experiments of thesis section 4.5 (see
 :mod:`cbl.experiments.grasp`), and ``cbl experiment hold``: grasp, hold and lift (see
-:mod:`cbl.cli.experiment_hold`). Progress on stderr; results in ``--out``."""
+:mod:`cbl.cli.experiment_hold`), and the others each in its own ``cbl.cli.experiment_*``. Progress on stderr; results in ``--out``."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import math
 import sys
 from pathlib import Path
 
-from cbl.cli import experiment_generalize, experiment_hold, experiment_lrg
+from cbl.cli import experiment_generalize, experiment_hold, experiment_lrg, experiment_transport
 from cbl.cli.common import write_atomic
 from cbl.errors import UsageError
 from cbl.experiments.grasp import SCENES, plot_orientations, plot_residuals, run_experiment
@@ -36,6 +36,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     experiment_hold.add_parser(sub)
     experiment_lrg.add_parser(sub)
     experiment_generalize.add_parser(sub)
+    experiment_transport.add_parser(sub)
 
 
 def run(args) -> int:
@@ -46,6 +47,8 @@ def run(args) -> int:
         return experiment_lrg.run(args)
     if args.experiment == "generalize":
         return experiment_generalize.run(args)
+    if args.experiment == "transport":
+        return experiment_transport.run(args)
     if args.trials < 1:
         raise UsageError(f"--trials must be at least 1, got {args.trials}")
     if not 0 < args.max_tilt_deg <= 90:
