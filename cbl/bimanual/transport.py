@@ -144,12 +144,20 @@ def attempt(grasp_name: str, goal_y: float, seed: int) -> Attempt:
 class SuccessModel:
     """P(success | goal, grasp): the distance-weighted average (weights 1/d) of the outcomes of
     the two experiences of that grasp nearest the goal (section 5.5.4); an experience at the goal
-    itself decides alone. A grasp with no experience estimates ``prior``."""
+    itself decides alone. A grasp with no experience estimates ``prior``.
+
+    With ``radius_m`` (the optimistic estimate) only those of the two within ``radius_m`` of the
+    goal count, and the prior counts as an experience at ``radius_m`` would (weight 1/radius):
+    a goal far from every experience of a grasp estimates the prior, one near a failure close to
+    0. The thesis's estimate (no radius) borrows the nearest experiences however far they are: one
+    early failure of a grasp at the far end of the line makes that grasp look hopeless everywhere,
+    and greedy choice never tries it again where it would succeed.
+    """
 
     K = 2
 
-    def __init__(self, prior: float = 1.0, min_distance_m: float = 1e-6):
-        self.prior, self.min_distance_m = prior, min_distance_m
+    def __init__(self, prior: float = 1.0, radius_m: float | None = None, min_distance_m: float = 1e-6):
+        self.prior, self.radius_m, self.min_distance_m = prior, radius_m, min_distance_m
         self.data: dict[str, list[tuple[float, float]]] = {n: [] for n in GRASP_NAMES}
 
     def add(self, grasp_name: str, goal_y: float, success: bool) -> None:
@@ -169,7 +177,11 @@ class SuccessModel:
         nearest = np.argsort(d, axis=1, kind="stable")[:, : self.K]
         dn = np.take_along_axis(d, nearest, axis=1)
         w = 1.0 / np.maximum(dn, self.min_distance_m)
-        return (w * outcome[nearest]).sum(axis=1) / w.sum(axis=1)
+        if self.radius_m is None:
+            return (w * outcome[nearest]).sum(axis=1) / w.sum(axis=1)
+        w = w * (dn <= self.radius_m)
+        prior_w = 1.0 / self.radius_m
+        return ((w * outcome[nearest]).sum(axis=1) + prior_w * self.prior) / (w.sum(axis=1) + prior_w)
 
 
 class Trial(BaseModel):
@@ -206,11 +218,13 @@ def choose(model: SuccessModel, goal_y: float, rng: np.random.Generator) -> tupl
 
 def learn(seed: int, trials: int, span: tuple[float, float],
           run: Callable[[str, float, int], Attempt] = attempt,
-          on_trial: Callable[[Trial], None] | None = None, done: Sequence[Trial] = ()) -> list[Trial]:
+          on_trial: Callable[[Trial], None] | None = None, done: Sequence[Trial] = (),
+          radius_m: float | None = None) -> list[Trial]:
     """The learning experiment: ``trials`` trials in order, each choosing greedily from the
-    experience of those before it. ``done`` are trials already run (a resumed experiment): they
-    are replayed into the model, not run again. ``on_trial`` is told of each new trial."""
-    model = SuccessModel()
+    experience of those before it (:class:`SuccessModel` with ``radius_m``). ``done`` are trials
+    already run (a resumed experiment): they are replayed into the model, not run again.
+    ``on_trial`` is told of each new trial."""
+    model = SuccessModel(radius_m=radius_m)
     rng = np.random.default_rng(np.random.SeedSequence([seed, 1]))
     out: list[Trial] = []
     for i, y in enumerate(goals(seed, trials, span), start=1):
@@ -229,9 +243,9 @@ def learn(seed: int, trials: int, span: tuple[float, float],
     return out
 
 
-def model_of(trials: Sequence[Trial]) -> SuccessModel:
+def model_of(trials: Sequence[Trial], radius_m: float | None = None) -> SuccessModel:
     """The success model after ``trials``."""
-    m = SuccessModel()
+    m = SuccessModel(radius_m=radius_m)
     for t in trials:
         m.add(t.chosen, t.goal_y_m, t.attempt.success)
     return m

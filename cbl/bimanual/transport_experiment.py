@@ -67,6 +67,7 @@ class LearnParams(NamedTuple):
     trials: int
     span: tuple[float, float]
     folder: str  # where each trial is written as it ends
+    radius_m: float | None  # the optimistic estimate's radius, or None for the thesis's
 
 
 def _trial_path(folder: Path, index: int) -> Path:
@@ -87,7 +88,7 @@ class TransportLearning(Trials):
         done = []
         while _trial_path(folder, len(done) + 1).exists():
             done.append(Trial.model_validate_json(_trial_path(folder, len(done) + 1).read_text()))
-        trials = learn(item.seed, item.params.trials, tuple(item.params.span), done=done,
+        trials = learn(item.seed, item.params.trials, tuple(item.params.span), done=done, radius_m=item.params.radius_m,
                        on_trial=lambda t: write_atomic(_trial_path(folder, t.index), t.model_dump_json(indent=1)))
         return Experiment(seed=item.seed, trials=trials)
 
@@ -119,6 +120,7 @@ class TransportResult(BaseModel):
     """What ``transport.json`` holds."""
 
     survey_step_m: float
+    radius_m: float | None  # the optimistic estimate's radius, None for the thesis's estimate
     spans: list[GraspSpan]
     span_m: tuple[float, float]
     experiments: list[Experiment]
@@ -171,38 +173,51 @@ def evaluate(experiment: Experiment, baseline: dict[tuple[int, int, str], Attemp
                       random_success=float(np.mean(rand)), chosen_y_m=chosen)
 
 
+def estimate_name(radius_m: float | None) -> str:
+    """Names the estimate in the output's file and folder names: ``nearest`` (the thesis's) or
+    ``optimistic_R``."""
+    return "nearest" if radius_m is None else f"optimistic_{radius_m:g}"
+
+
 def run_transport(*, seed: int, experiments: int, trials: int, step: float, first: int, out: Path,
-                  backend: Backend, resume: bool, progress: Progress) -> TransportResult:
-    """The three sweeps, their records under ``out``."""
+                  backend: Backend, resume: bool, progress: Progress, radius_m: float | None = None) -> TransportResult:
+    """The three sweeps, their records under ``out``: ``survey/``, and per estimate
+    ``experiments_NAME/``, ``learning_NAME/`` and ``baseline_NAME/`` (:func:`estimate_name`), so
+    that a run with the other estimate and ``resume`` reuses the survey."""
+    name = estimate_name(radius_m)
     items = survey_items(seed, step)
     survey = run_sweep(TransportAttempts(), items, backend=backend, out=out, resume=resume, progress=progress,
                        records="survey", parameters={"seed": seed, "step": step})
     spans = spans_of(survey)
     span = reachable_span(spans)
     seeds = [seed + k for k in range(experiments)]
-    learning_items = [WorkItem(f"seed_{s}", s, LearnParams(trials, span, str(out / "learning" / f"seed_{s}")))
+    learning_items = [WorkItem(f"seed_{s}", s, LearnParams(trials, span, str(out / f"learning_{name}" / f"seed_{s}"),
+                                                           radius_m))
                       for s in seeds]
     runs = run_sweep(TransportLearning(), learning_items, backend=backend, out=out, resume=resume,
-                     progress=progress, records="experiments",
-                     parameters={"seed": seed, "experiments": experiments, "trials": trials, "span": span})
+                     progress=progress, records=f"experiments_{name}",
+                     parameters={"seed": seed, "experiments": experiments, "trials": trials, "span": span,
+                                 "radius_m": radius_m})
     base_items = [WorkItem(f"baseline_s{e.seed}_t{t.index:02d}_{g}", trial_seed(e.seed, t.index),
                            AttemptParams(g, t.goal_y_m))
                   for e in runs for t in e.trials if first <= t.index for g in GRASP_NAMES if g != t.chosen]
     base = run_sweep(TransportAttempts(), base_items, backend=backend, out=out, resume=resume, progress=progress,
-                     records="baseline", parameters={"seed": seed, "experiments": experiments, "trials": trials,
-                                                     "first": first})
+                     records=f"baseline_{name}", parameters={"seed": seed, "experiments": experiments,
+                                                             "trials": trials, "first": first, "radius_m": radius_m})
     keyed = {}
     for item, a in zip(base_items, base):
         s, t = item.id.split("_")[1:3]
         keyed[(int(s[1:]), int(t[1:]), a.grasp)] = a
     evals = [evaluate(e, keyed, first, trials) for e in runs]
-    return TransportResult(survey_step_m=step, spans=spans, span_m=span, experiments=runs, evaluations=evals,
+    return TransportResult(survey_step_m=step, radius_m=radius_m, spans=spans, span_m=span, experiments=runs, evaluations=evals,
                            baseline=base, survey=survey)
 
 
 def describe(result: TransportResult) -> list[str]:
     """The report: each grasp's span, and per experiment the evaluated trials against random."""
-    lines = [f"goals drawn over y {result.span_m[0]:+.2f} .. {result.span_m[1]:+.2f} m (the span some grasp "
+    estimate = ("the thesis's estimate (the two nearest experiences)" if result.radius_m is None else
+                f"the optimistic estimate (the two nearest within {result.radius_m:g} m, else the prior)")
+    lines = [f"{estimate}; goals drawn over y {result.span_m[0]:+.2f} .. {result.span_m[1]:+.2f} m (the span some grasp "
              f"reached in the survey, every {result.survey_step_m:g} m)"]
     for s in result.spans:
         reached = ", ".join(f"{y:+.2f}" for y in s.reached_y_m) or "none"
@@ -226,7 +241,7 @@ def plot_fig_5_8(result: TransportResult) -> bytes:
     import matplotlib.pyplot as plt
 
     e = result.experiments[0]
-    model = model_of(e.trials)
+    model = model_of(e.trials, result.radius_m)
     ys = np.linspace(result.span_m[0], result.span_m[1], 400)
     fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
     for ax, g in zip(axes, GRASPS):
@@ -243,7 +258,8 @@ def plot_fig_5_8(result: TransportResult) -> bytes:
         ax.set_title(f"({'abc'[GRASPS.index(g)]}) {g.label}", fontsize=10)
         ax.legend(fontsize=7, loc="center right")
     axes[-1].set_xlabel("goal y [m] (+y: Dexter's left)")
-    fig.suptitle(f"Fig. 5.8: transport success by grasp and goal (seed {e.seed}, {len(e.trials)} trials)")
+    fig.suptitle(f"Fig. 5.8: transport success by grasp and goal ({estimate_name(result.radius_m)} estimate, "
+                 f"seed {e.seed}, {len(e.trials)} trials)", fontsize=10)
     fig.tight_layout()
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=110)
@@ -252,6 +268,8 @@ def plot_fig_5_8(result: TransportResult) -> bytes:
 
 
 def write_results(result: TransportResult, out: Path) -> None:
-    """``transport.json`` and ``fig_5_8.png`` in ``out``, each written atomically."""
-    write_atomic(out / "transport.json", json.dumps(result.model_dump(mode="json"), indent=1) + "\n")
-    write_atomic(out / "fig_5_8.png", plot_fig_5_8(result))
+    """``transport_NAME.json`` and ``fig_5_8_NAME.png`` in ``out`` (:func:`estimate_name`), each
+    written atomically."""
+    name = estimate_name(result.radius_m)
+    write_atomic(out / f"transport_{name}.json", json.dumps(result.model_dump(mode="json"), indent=1) + "\n")
+    write_atomic(out / f"fig_5_8_{name}.png", plot_fig_5_8(result))
