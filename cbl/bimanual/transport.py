@@ -19,6 +19,7 @@ The sweeps that run attempts on many processes and the figure are in
 
 from __future__ import annotations
 
+import hashlib
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -39,6 +40,7 @@ LINE_X_M, LINE_Z_M = 0.50, 1.25
 # 1-4 cm off its hand's fingertip centroid (it rolls a little on an open palm), so the reach's
 # own 2 cm on the contacts leaves the ball up to about 5 cm off the goal.
 GOAL_TOLERANCE_M = 0.05
+REACH = "at_goal"  # the objective every transport program's reach runs until, its last step
 
 
 @dataclass(frozen=True)
@@ -80,7 +82,9 @@ class Attempt(BaseModel):
         statuses: every step's ending.
         states: Table 5.6's state after every step.
         ball_m: the ball's true centre at the end [m].
-        ball_error_m: its distance from the goal [m].
+        reach_error_m: the reach's objective ``at_goal`` when the program ended [m] (None: no
+            value, or the program ended before the reach).
+        ball_error_m: the ball's distance from the goal [m].
         physics_fault: the simulator's watchdog stopped the run.
         simulated_s, wall_s: the run's simulated and wall time [s].
     """
@@ -95,10 +99,23 @@ class Attempt(BaseModel):
     statuses: list[str]
     states: list[str]
     ball_m: list[float]
+    reach_error_m: float | None
     ball_error_m: float
     physics_fault: bool
     simulated_s: float
     wall_s: float
+
+
+def programs_digest() -> str:
+    """A digest of everything the attempts' outcomes depend on outside the code: the transport
+    programs and settings, the state file they use and the scene. A sweep stores it so that a
+    resume after any of them changed is refused instead of mixing old and new outcomes."""
+    files = sorted(PROGRAMS.glob("*")) + [CHECKOUT / "programs" / "bimanual_state.cbl",
+                                          CHECKOUT / "scenes" / "beach_ball_held.json"]
+    h = hashlib.sha256()
+    for f in files:
+        h.update(f.name.encode() + b"\0" + f.read_bytes() + b"\0")
+    return h.hexdigest()[:16]
 
 
 def goal_of(y: float) -> list[float]:
@@ -106,15 +123,34 @@ def goal_of(y: float) -> list[float]:
     return [LINE_X_M, float(y), LINE_Z_M]
 
 
-def judge(g: Grasp, statuses: Sequence[str], final_state: str, error_m: float) -> str:
-    """Why a transport failed, or "" for a success: every step of the program (the re-grasp and
-    the reach) ended with its objective holding, the grasp's hands still touch the ball, and the
-    ball's true centre is within :data:`GOAL_TOLERANCE_M` of the goal (the thesis: "if the
-    controller converged without reaching the goal position, the trial was considered a
-    failure")."""
-    failed = next((i for i, s in enumerate(statuses) if s not in SUCCESS), None)
+def judge(g: Grasp, statuses: Sequence[str], final_state: str, reach: tuple[float | None, float] | None,
+          error_m: float) -> str:
+    """Why a transport failed, or "" for a success (the thesis: "if the controller converged
+    without reaching the goal position, the trial was considered a failure").
+
+    Args:
+        statuses: every step's ending, the reach's last.
+        reach: the reach's objective (``at_goal``) when the program ended: (error, its low-error
+            threshold) [m], error None with no value; None if the program ended before the reach.
+        error_m: the ball's true distance from the goal [m].
+
+    A success: every step of the re-grasp ended with its objective holding; the reach ended at
+    its goal, its objective under the low-error threshold (transport.settings.json: 2 cm) when
+    the step ended, converged there or still creeping toward it when its time was up (under the
+    right hand's rotation grasp the reach's last centimetre goes at about 1 mm/s, measured, and
+    an objective converges only on a still gradient); the grasp's hands still touch the ball
+    (Table 5.6's contact bits); and the ball's true centre is within :data:`GOAL_TOLERANCE_M` of
+    the goal.
+    """
+    if reach is None:
+        return f"the program ended at step {len(statuses)} ({statuses[-1]}), before the reach"
+    failed = next((i for i, s in enumerate(statuses[:-1]) if s not in SUCCESS), None)
     if failed is not None:
-        return f"step {failed + 1} ended {statuses[failed]}"
+        return f"step {failed + 1} (the re-grasp) ended {statuses[failed]}"
+    reach_error, threshold = reach
+    if reach_error is None or reach_error > threshold:
+        where = "no value" if reach_error is None else f"{100 * reach_error:.1f} cm off"
+        return f"the reach ended {statuses[-1]} short of its goal ({where})"
     lost = [h for h in g.hands if final_state[_CONTACT_BIT[h]] != "1"]
     if lost:
         return f"the {' and '.join(lost)} hand no longer touches the ball"
@@ -133,9 +169,14 @@ def attempt(grasp_name: str, goal_y: float, seed: int) -> Attempt:
     ball = session.steps[-1].ball_m
     error = float(np.linalg.norm(np.subtract(ball, goal_of(goal_y))))
     fault = str(Status.PHYSICS_FAULT) in statuses
-    reason = judge(g, statuses, states[-1], error)
+    last = session.result.steps[-1]
+    reach = None
+    if session.steps[-1].name == REACH:
+        reach = next((o.error, o.low_error_threshold) for o in last.objectives if o.name == REACH)
+    reason = judge(g, statuses, states[-1], reach, error)
     return Attempt(grasp=grasp_name, goal_y_m=float(goal_y), seed=seed, success=not reason,
                    reason=reason, statuses=statuses, states=states, ball_m=ball,
+                   reach_error_m=None if reach is None else reach[0],
                    ball_error_m=error, physics_fault=fault,
                    simulated_s=float(sum(s.simulated_s for s in session.steps)),
                    wall_s=time.perf_counter() - wall0)

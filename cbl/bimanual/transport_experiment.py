@@ -24,7 +24,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict
 
 from cbl.bimanual.transport import (GRASPS, GRASP_NAMES, Attempt, Trial, attempt, grasp, learn, model_of,
-                                    trial_seed)
+                                    programs_digest, trial_seed)
 from cbl.errors import CblError
 from cbl.experiments.backend import Backend
 from cbl.experiments.progress import Progress
@@ -185,9 +185,10 @@ def run_transport(*, seed: int, experiments: int, trials: int, step: float, firs
     ``experiments_NAME/``, ``learning_NAME/`` and ``baseline_NAME/`` (:func:`estimate_name`), so
     that a run with the other estimate and ``resume`` reuses the survey."""
     name = estimate_name(radius_m)
+    digest = programs_digest()
     items = survey_items(seed, step)
     survey = run_sweep(TransportAttempts(), items, backend=backend, out=out, resume=resume, progress=progress,
-                       records="survey", parameters={"seed": seed, "step": step})
+                       records="survey", parameters={"seed": seed, "step": step, "programs": digest})
     spans = spans_of(survey)
     span = reachable_span(spans)
     seeds = [seed + k for k in range(experiments)]
@@ -197,13 +198,14 @@ def run_transport(*, seed: int, experiments: int, trials: int, step: float, firs
     runs = run_sweep(TransportLearning(), learning_items, backend=backend, out=out, resume=resume,
                      progress=progress, records=f"experiments_{name}",
                      parameters={"seed": seed, "experiments": experiments, "trials": trials, "span": span,
-                                 "radius_m": radius_m})
+                                 "radius_m": radius_m, "programs": digest})
     base_items = [WorkItem(f"baseline_s{e.seed}_t{t.index:02d}_{g}", trial_seed(e.seed, t.index),
                            AttemptParams(g, t.goal_y_m))
                   for e in runs for t in e.trials if first <= t.index for g in GRASP_NAMES if g != t.chosen]
     base = run_sweep(TransportAttempts(), base_items, backend=backend, out=out, resume=resume, progress=progress,
                      records=f"baseline_{name}", parameters={"seed": seed, "experiments": experiments,
-                                                             "trials": trials, "first": first, "radius_m": radius_m})
+                                                             "trials": trials, "first": first, "radius_m": radius_m,
+                                                             "programs": digest})
     keyed = {}
     for item, a in zip(base_items, base):
         s, t = item.id.split("_")[1:3]

@@ -16,5 +16,6 @@ run pi_gf|(left, right) until held timeout 5
 # the macro action
 run phi_p|tau_p(right)^sigma_p(right)(x_r) <| pi_rgtheta|(left)^(left, grav) until at_right
     timeout 10
-# the transport
+# the transport: judged by at_goal's error when the step ends, on its objective or its timeout
+# (cbl/bimanual/transport.py, judge)
 run pi_carry|(left)(x_goal - lift) <| pi_rgtheta|(left)^(left, grav) until at_goal timeout 20

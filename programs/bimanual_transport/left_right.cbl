@@ -13,5 +13,6 @@ objective at_goal = phi_p^sigma_p({left, right})(x_goal)
 # the held start (bimanual_start.cbl): controllers 12 and 5
 run pi_gm|(right)(x_down) until contact_right timeout 5
 run pi_gf|(left, right) until held timeout 5
-# the transport
+# the transport: judged by at_goal's error when the step ends, on its objective or its timeout
+# (cbl/bimanual/transport.py, judge)
 run pi_carry|({left, right})(x_goal) <| pi_gf|(left, right) until at_goal timeout 20

@@ -20,5 +20,6 @@ run pi_gf|(left, right) until held timeout 5
 run pi_rgtheta|(right)^(right, grav) <| pi_gf|(left, right) until grasp_rg timeout 40
 # ... and the left hand leaves, slowly (the default gain rolls the ball off the right hand)
 run pi_carry|(left)(x_l) <| pi_rgtheta|(right)^(right, grav) until at_left timeout 20
-# the transport
+# the transport: judged by at_goal's error when the step ends, on its objective or its timeout
+# (cbl/bimanual/transport.py, judge)
 run pi_carry|(right)(x_goal - lift) <| pi_rgtheta|(right)^(right, grav) until at_goal timeout 20

@@ -49,8 +49,8 @@ def test_a_reader_that_goes_away_is_no_internal_error(tmp_path):
 
 
 def test_check_shipped_programs_ok():
-    """Every shipped program and schema checks clean: `path: OK` and exit 0."""
-    files = sorted(str(p.relative_to(ROOT)) for p in list((ROOT / "programs").glob("*.cbl")) +
+    """Every shipped program (the MDP's actions and the transport programs in their folders too) and schema checks clean: `path: OK` and exit 0."""
+    files = sorted(str(p.relative_to(ROOT)) for p in list((ROOT / "programs").rglob("*.cbl")) +
                    list((ROOT / "schemas").glob("*.cbl")))
     r = cbl("check", *files)
     assert r.returncode == 0, r.stdout + r.stderr
@@ -157,7 +157,7 @@ def test_check_does_not_import_the_simulator():
 
 def test_shipped_files_are_canonical():
     """Programs, schemas and vocabulary files are in `cbl fmt` canonical form."""
-    files = [str(p) for d in ("programs", "schemas", "cbl/vocab") for p in sorted((ROOT / d).glob("*.cbl"))]
+    files = [str(p) for d in ("programs", "schemas", "cbl/vocab") for p in sorted((ROOT / d).rglob("*.cbl"))]
     r = cbl("fmt", "--check", *files)
     assert r.returncode == 0, r.stdout
 

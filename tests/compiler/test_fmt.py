@@ -17,7 +17,7 @@ from tests.cli import cbl
 from tests.compiler.strategies import top_level
 
 ROOT = Path(__file__).resolve().parents[2]
-SHIPPED = sorted(p for d in ("programs", "schemas", "cbl/vocab") for p in (ROOT / d).glob("*.cbl"))
+SHIPPED = sorted(p for d in ("programs", "schemas", "cbl/vocab") for p in (ROOT / d).rglob("*.cbl"))
 SETTINGS = settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 

@@ -89,12 +89,13 @@ def test_fmt_keeps_a_use_line_and_round_trips():
 
 
 def test_the_shipped_bimanual_programs_share_one_state_file():
-    """Every bimanual program and MDP action uses programs/bimanual_state.cbl and declares none
+    """Every bimanual program, MDP action and transport program uses programs/bimanual_state.cbl and declares none
     of its objectives itself (one copy of Table 5.6)."""
     state = check_file(ROOT / "programs" / "bimanual_state.cbl")
-    files = [p for p in [*(ROOT / "programs").glob("bimanual_*.cbl"), *(ROOT / "programs" / "bimanual_actions").glob("*.cbl")]
+    files = [p for p in [*(ROOT / "programs").glob("bimanual_*.cbl"), *(ROOT / "programs" / "bimanual_actions").glob("*.cbl"),
+                         *(ROOT / "programs" / "bimanual_transport").glob("*_*.cbl")]
              if p.name != "bimanual_state.cbl"]
-    assert len(files) >= 18
+    assert len(files) >= 21
     for p in files:
         module = parse(p.read_text(), str(p))
         assert any(type(st).__name__ == "UseFile" and st.path.endswith("bimanual_state.cbl") for st in module.statements), p
