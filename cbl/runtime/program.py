@@ -247,10 +247,23 @@ class Program:
                          abstract_state=None if f is None or not f.changes else f.bits(),
                          abstract_states=None if f is None else [AbstractStateChange(**c._asdict()) for c in f.changes])
 
+    @staticmethod
+    def _named_tracks(executor: Executor, ls: LoweredStep) -> list:
+        """The tracks of the objective the step is named for (its ``until``), if it names one."""
+        if not (ls.name and ls.until):
+            return []
+        try:
+            return executor.objective(ls.name)
+        except KeyError:   # named for a defined controller, not an objective
+            return []
+
     def _step_result(self, ls: LoweredStep, outcome, executor: Executor, plot_dir) -> StepResult:
         idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ()) + list(ls.holding or ())
         idents = list(dict.fromkeys(idents))
-        tracks = [executor.track(i) for i in idents]
+        # Two objectives of one definition share an ident; the step's own (the one it runs until)
+        # names it here, not whichever the program declared first.
+        named = {t.ident: t for t in self._named_tracks(executor, ls)}
+        tracks = [named.get(i) or executor.track(i) for i in idents]
         objectives = [ObjectiveResult(name=t.name, error=None if math.isnan(t.error) else float(t.error), low_error_threshold=t.low_error,
                                       converged=t.converged, low_error=bool(t.low)) for t in tracks]
         plot = None
