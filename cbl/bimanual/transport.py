@@ -172,7 +172,8 @@ def attempt(grasp_name: str, goal_y: float, seed: int) -> Attempt:
     last = session.result.steps[-1]
     reach = None
     if session.steps[-1].name == REACH:
-        reach = next((o.error, o.low_error_threshold) for o in last.objectives if o.name == REACH)
+        found = [o for o in last.objectives if o.name == REACH]
+        reach = (found[0].error, found[0].low_error_threshold) if found else (None, 0.0)
     reason = judge(g, statuses, states[-1], reach, error)
     return Attempt(grasp=grasp_name, goal_y_m=float(goal_y), seed=seed, success=not reason,
                    reason=reason, statuses=statuses, states=states, ball_m=ball,

@@ -248,23 +248,22 @@ class Program:
                          abstract_states=None if f is None else [AbstractStateChange(**c._asdict()) for c in f.changes])
 
     @staticmethod
-    def _named_tracks(executor: Executor, ls: LoweredStep) -> list:
-        """The tracks of the objective the step is named for (its ``until``), if it names one."""
-        if not (ls.name and ls.until):
-            return []
-        try:
-            return executor.objective(ls.name)
-        except KeyError:   # named for a defined controller, not an objective
-            return []
+    def _until_names(ls: LoweredStep) -> dict[str, str]:
+        """ident -> name of the objective the step runs ``until``, when it names one: two
+        objectives of one definition are one track (one state bit, named for the first declared),
+        and the step's result names it for the one the step was written with."""
+        source = ls.step.source.until
+        if ls.until is None or not isinstance(source, ast.Name):
+            return {}
+        n = len(ls.until)
+        return {ident: source.name if n == 1 else f"{source.name}[{i + 1}]" for i, ident in enumerate(ls.until)}
 
     def _step_result(self, ls: LoweredStep, outcome, executor: Executor, plot_dir) -> StepResult:
         idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ()) + list(ls.holding or ())
         idents = list(dict.fromkeys(idents))
-        # Two objectives of one definition share an ident; the step's own (the one it runs until)
-        # names it here, not whichever the program declared first.
-        named = {t.ident: t for t in self._named_tracks(executor, ls)}
-        tracks = [named.get(i) or executor.track(i) for i in idents]
-        objectives = [ObjectiveResult(name=t.name, error=None if math.isnan(t.error) else float(t.error), low_error_threshold=t.low_error,
+        tracks = [executor.track(i) for i in idents]
+        named = self._until_names(ls)
+        objectives = [ObjectiveResult(name=named.get(t.ident, t.name), error=None if math.isnan(t.error) else float(t.error), low_error_threshold=t.low_error,
                                       converged=t.converged, low_error=bool(t.low)) for t in tracks]
         plot = None
         if plot_dir is not None and tracks and tracks[0].times:
