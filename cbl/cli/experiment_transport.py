@@ -10,6 +10,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+from cbl.bimanual.transport_experiment import describe, run_transport, write_results
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.errors import UsageError
 from cbl.experiments.progress import progress_for
@@ -35,8 +36,6 @@ def add_parser(sub) -> None:
 
 def run(args) -> int:
     """Run the experiment; exit 2 on bad usage."""
-    from cbl.bimanual.transport_experiment import describe, run_transport, write_results
-
     if args.trials < 1 or args.experiments < 1:
         raise UsageError("--trials and --experiments must be at least 1")
     if not 0 < args.survey_step <= 0.8:
