@@ -248,21 +248,27 @@ class Program:
                          abstract_states=None if f is None else [AbstractStateChange(**c._asdict()) for c in f.changes])
 
     @staticmethod
-    def _until_names(ls: LoweredStep) -> dict[str, str]:
-        """ident -> name of the objective the step runs ``until``, when it names one: two
-        objectives of one definition are one track (one state bit, named for the first declared),
-        and the step's result names it for the one the step was written with."""
+    def _until_names(executor: Executor, ls: LoweredStep) -> dict[str, str]:
+        """ident -> name for the objective the step runs ``until`` when no track bears its name:
+        an objective of the same definition as one declared before it shares that one's track
+        (one state bit, named for the first), and the step's result then names it as the step
+        was written. An objective with a track of its own, or one term of it, keeps the names
+        it has."""
         source = ls.step.source.until
         if ls.until is None or not isinstance(source, ast.Name):
             return {}
-        n = len(ls.until)
-        return {ident: source.name if n == 1 else f"{source.name}[{i + 1}]" for i, ident in enumerate(ls.until)}
+        try:
+            executor.objective(source.name)
+            return {}
+        except KeyError:
+            n = len(ls.until)
+            return {ident: source.name if n == 1 else f"{source.name}[{i + 1}]" for i, ident in enumerate(ls.until)}
 
     def _step_result(self, ls: LoweredStep, outcome, executor: Executor, plot_dir) -> StepResult:
         idents = [p.ident for p in plan_primitives(ls.plan)] + list(ls.until or ()) + list(ls.holding or ())
         idents = list(dict.fromkeys(idents))
         tracks = [executor.track(i) for i in idents]
-        named = self._until_names(ls)
+        named = self._until_names(executor, ls)
         objectives = [ObjectiveResult(name=named.get(t.ident, t.name), error=None if math.isnan(t.error) else float(t.error), low_error_threshold=t.low_error,
                                       converged=t.converged, low_error=bool(t.low)) for t in tracks]
         plot = None
