@@ -30,6 +30,7 @@ from pydantic import BaseModel, ConfigDict
 
 from cbl import CHECKOUT
 from cbl.bimanual.session import run_session
+from cbl.learning.knn import neighbour_mean
 from cbl.runtime.endings import SUCCESS, Status
 
 PROGRAMS = CHECKOUT / "programs" / "bimanual_transport"
@@ -215,15 +216,10 @@ class SuccessModel:
         at = np.array([y for y, _ in seen])
         outcome = np.array([o for _, o in seen])
         d = np.abs(ys[:, None] - at[None, :])
-        # a stable sort: of experiences equally near, the earlier counts (reproducible)
-        nearest = np.argsort(d, axis=1, kind="stable")[:, : self.K]
-        dn = np.take_along_axis(d, nearest, axis=1)
-        w = 1.0 / np.maximum(dn, self.min_distance_m)
-        if self.radius_m is None:
-            return (w * outcome[nearest]).sum(axis=1) / w.sum(axis=1)
-        w = w * (dn <= self.radius_m)
-        prior_w = 1.0 / self.radius_m
-        return ((w * outcome[nearest]).sum(axis=1) + prior_w * self.prior) / (w.sum(axis=1) + prior_w)
+        optimistic = self.radius_m is not None
+        return neighbour_mean(d, outcome, self.K, inverse_distance=True, min_distance=self.min_distance_m,
+                              prior=self.prior, prior_weight=1.0 / self.radius_m if optimistic else 0.0,
+                              near=d <= self.radius_m if optimistic else None)
 
 
 class Trial(BaseModel):

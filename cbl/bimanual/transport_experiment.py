@@ -199,17 +199,16 @@ def run_transport(*, seed: int, experiments: int, trials: int, step: float, firs
                      progress=progress, records=f"experiments_{name}",
                      parameters={"seed": seed, "experiments": experiments, "trials": trials, "span": span,
                                  "radius_m": radius_m, "programs": digest})
-    base_items = [WorkItem(f"baseline_s{e.seed}_t{t.index:02d}_{g}", trial_seed(e.seed, t.index),
-                           AttemptParams(g, t.goal_y_m))
-                  for e in runs for t in e.trials if first <= t.index for g in GRASP_NAMES if g != t.chosen]
+    keys = [(e.seed, t.index, g) for e in runs for t in e.trials if first <= t.index for g in GRASP_NAMES
+            if g != t.chosen]
+    goal_of_trial = {(e.seed, t.index): t.goal_y_m for e in runs for t in e.trials}
+    base_items = [WorkItem(f"baseline_s{s}_t{i:02d}_{g}", trial_seed(s, i), AttemptParams(g, goal_of_trial[(s, i)]))
+                  for s, i, g in keys]
     base = run_sweep(TransportAttempts(), base_items, backend=backend, out=out, resume=resume, progress=progress,
                      records=f"baseline_{name}", parameters={"seed": seed, "experiments": experiments,
                                                              "trials": trials, "first": first, "radius_m": radius_m,
                                                              "programs": digest})
-    keyed = {}
-    for item, a in zip(base_items, base):
-        s, t = item.id.split("_")[1:3]
-        keyed[(int(s[1:]), int(t[1:]), a.grasp)] = a
+    keyed = dict(zip(keys, base))
     evals = [evaluate(e, keyed, first, trials) for e in runs]
     return TransportResult(survey_step_m=step, radius_m=radius_m, spans=spans, span_m=span, experiments=runs, evaluations=evals,
                            baseline=base, survey=survey)

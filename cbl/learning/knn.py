@@ -209,14 +209,25 @@ class KnnEstimator:
             if data is None:
                 continue
             full, without = self._distances(group, self._queries(context, [pairs[i] for i in rows]))
-            k = min(cfg.k, full.shape[1])
-            # A stable sort: ties in distance go to the earlier experience, so estimates are reproducible.
-            nearest = np.argsort(full, axis=1, kind="stable")[:, :k]
-            d = np.take_along_axis(full, nearest, axis=1)
-            w = np.ones_like(d) if cfg.weighting == "uniform" else 1.0 / np.maximum(d, cfg.min_distance)
-            if radius is not None:   # a neighbour beyond the radius weighs 0
-                w = w * (np.take_along_axis(without, nearest, axis=1) <= radius)
-            total = w.sum(axis=1) + prior_weight
-            mean = ((w * data[1][nearest]).sum(axis=1) + prior_weight * cfg.prior) / np.where(total > 0.0, total, 1.0)
-            out[rows] = np.where(total > 0.0, mean, cfg.prior)
+            out[rows] = neighbour_mean(full, data[1], cfg.k, inverse_distance=cfg.weighting != "uniform",
+                                       min_distance=cfg.min_distance, prior=cfg.prior, prior_weight=prior_weight,
+                                       near=None if radius is None else without <= radius)
         return out
+
+
+def neighbour_mean(d: np.ndarray, outcomes: np.ndarray, k: int, *, inverse_distance: bool, min_distance: float,
+                   prior: float, prior_weight: float = 0.0, near: np.ndarray | None = None) -> np.ndarray:
+    """Per row of ``d`` (queries x experiences), the weighted mean of the outcomes of the ``k``
+    nearest experiences: weights 1/max(d, ``min_distance``) with ``inverse_distance``, else 1; a
+    neighbour where ``near`` (same shape as ``d``) is False weighs 0; ``prior`` counts with
+    ``prior_weight``; a row with no weight at all estimates ``prior``."""
+    k = min(k, d.shape[1])
+    # A stable sort: ties in distance go to the earlier experience, so estimates are reproducible.
+    nearest = np.argsort(d, axis=1, kind="stable")[:, :k]
+    dn = np.take_along_axis(d, nearest, axis=1)
+    w = 1.0 / np.maximum(dn, min_distance) if inverse_distance else np.ones_like(dn)
+    if near is not None:
+        w = w * np.take_along_axis(near, nearest, axis=1)
+    total = w.sum(axis=1) + prior_weight
+    mean = ((w * outcomes[nearest]).sum(axis=1) + prior_weight * prior) / np.where(total > 0.0, total, 1.0)
+    return np.where(total > 0.0, mean, prior)
