@@ -1,6 +1,6 @@
 """Cost of one held stereo frame (what the runtime's vision sensors read at 10 Hz) with windows
 around the last blobs against whole-image renders, on the towel roll while the right arm moves
-(so every frame needs a new self-filtered background). A benchmark, not a timed test.
+(the robot's pixels change every frame). A benchmark, not a timed test.
 
     .venv/bin/python benchmarks/held_vision_bench.py
 

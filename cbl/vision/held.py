@@ -7,28 +7,33 @@ sensors read (:mod:`cbl.runtime.sensors.vision`):
   by default) and held in between, since rendering and segmenting both cameras costs far more
   wall time than a 5 ms control cycle. A frame is re-taken when simulated time goes back (a
   reset).
-* **Self-filter.** The background is the robot at its measured joint angles with the objects
-  hidden (:class:`~cbl.vision.background.BackgroundCache` ``self_filter``), so a moving arm
-  is never foreground.
+* **Self-filter.** The background is the table alone at the head's pose (objects and robot
+  hidden, :meth:`~cbl.vision.background.BackgroundCache.robot_free`) with the image's own
+  pixels wherever the image shows the robot, so a moving arm is never foreground. Which pixels
+  show the robot is known from its self-model (:func:`robot_pixels`: the render's labels for
+  the robot's body, the pixels where the robot at its measured joint angles is the nearest
+  surface; a real robot gets them from a render of its self-model and its depth), so no
+  second render of the robot is needed. No object's label is read.
 * **Self-occlusion.** Where the hand is in front of the object its pixels drop out of the blob,
   and the blob's outline there is the hand's, not the object's: centroid and axes from such a
-  frame are wrong (a reach would chase its own hand). The robot's pixels are known from its
-  self-model alone (:func:`robot_mask`: the self-filtered background against a render of the
-  table without the robot). When, in either camera, they come within ``margin_px`` of the
-  fresh blob or of the last clean frame's blob, the frame is *occluded*: the sensors keep
-  reporting the last clean frame (an earlier real measurement, not a prediction) and
-  :attr:`HeldStereoVision.occluded_frames` counts it. A clean frame is held only at the head
-  pose it was taken at (its image positions mean nothing at another). An object knocked over while the hand
-  occludes it is therefore not seen to move until the hand leaves; a first frame that is
-  already occluded is used as it is (there is nothing cleaner to hold).
+  frame are wrong (a reach would chase its own hand). When, in either camera, the robot's
+  pixels come within ``margin_px`` of the fresh blob or of the last clean frame's blob, the
+  frame is *occluded*: the sensors keep reporting the last clean frame (an earlier real
+  measurement, not a prediction) and :attr:`HeldStereoVision.occluded_frames` counts it. A
+  clean frame is held only at the head pose it was taken at (its image positions mean nothing
+  at another). An object knocked over while the hand occludes it is therefore not seen to move
+  until the hand leaves; a first frame that is already occluded is used as it is (there is
+  nothing cleaner to hold). A hand wholly hidden behind the object leaves the blob whole and
+  does not occlude it.
 """
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from cbl.vision.background import BackgroundCache, _head_key
-from cbl.vision.segment import DEFAULT_THRESHOLD, foreground_mask
 from cbl.sim.camera import StereoHead
 from cbl.vision.sensors import NoBlob, StereoVision, measure_view
 
@@ -37,12 +42,18 @@ MARGIN_PX = 3
 REGION_MARGIN_PX = 24  # window around the last blobs rendered for the next frame [px]
 
 
-def robot_mask(background: BackgroundCache, camera: str,
-               threshold: int = DEFAULT_THRESHOLD, region=None) -> np.ndarray:
-    """(H, W) bool: pixels of ``camera`` showing the robot's own links, from its self-model
-    (within ``region`` only, if given)."""
-    return foreground_mask(background.image(camera, region).rgb,
-                           background.robot_free(camera, region).rgb, threshold)
+def robot_pixels(world, image) -> np.ndarray:
+    """(H, W) bool: the pixels where ``image`` shows the robot's own links (outside a window
+    render's region, none)."""
+    return image.segmentation == world.robot_id
+
+
+def self_filtered(image, table, robot: np.ndarray):
+    """The background of ``image``: the ``table`` alone (objects and robot hidden, the same
+    window), with the image's own colours where it shows the ``robot``."""
+    rgb = table.rgb.copy()
+    rgb[robot] = image.rgb[robot]
+    return dataclasses.replace(table, rgb=rgb)
 
 
 def blob_region(masks: list[np.ndarray], margin_px: int) -> tuple[int, int, int, int] | None:
@@ -99,7 +110,7 @@ class HeldStereoVision(StereoVision):
     def __init__(self, world, period_s: float = FRAME_PERIOD_S, margin_px: int = MARGIN_PX,
                  window_margin_px: int | None = REGION_MARGIN_PX):
         head = StereoHead(world)
-        super().__init__(world, head, BackgroundCache(head, self_filter=True, max_images=8))
+        super().__init__(world, head, BackgroundCache(head, max_images=8))
         self.period_s = period_s
         self.margin_px = margin_px
         self.window_margin_px = window_margin_px
@@ -108,6 +119,7 @@ class HeldStereoVision(StereoVision):
         self.occluded_frames = 0  # of which the last clean frame was kept instead
         self._clean: dict | None = None
         self._clean_head: tuple | None = None
+        self._robot: dict[str, np.ndarray] = {}  # the robot's pixels in the last fresh views
 
     def _state_key(self):
         t = self.world.time_s
@@ -120,7 +132,7 @@ class HeldStereoVision(StereoVision):
     def occluded(self, views: dict) -> bool:
         """Whether the robot's pixels come near the blob (fresh or last clean) in any camera."""
         for cam, view in views.items():
-            near = dilate(robot_mask(self.background, cam, region=view.image.region), self.margin_px)
+            near = dilate(self._robot[cam], self.margin_px)
             if view.mask is not None and (near & view.mask).any():
                 return True
             clean = self._clean[cam].mask if self._clean is not None else None
@@ -150,10 +162,11 @@ class HeldStereoVision(StereoVision):
 
     def _measure(self) -> dict:
         """Both cameras' fresh views. Where the last frames had a blob, only a window around
-        it (and the last clean one) is rendered, image and background alike: the blob, the
-        robot pixels near it and the border test are all the frame needs, at a tenth of the
-        cost. A blob missing from its window or reaching the window's edge may lie outside
-        it: that camera is rendered whole."""
+        it (and the last clean one) is rendered: the blob, the robot pixels near it and the
+        border test are all the frame needs, at a tenth of the cost (the table's background
+        is rendered whole once per head pose and cut to the window). A blob missing from its
+        window or reaching the window's edge may lie outside it: that camera is rendered
+        whole."""
         out = {}
         for cam in ("cam_l", "cam_r"):
             masks = [v[cam].mask for v in (self._views, self._clean)
@@ -161,15 +174,20 @@ class HeldStereoVision(StereoVision):
             region = blob_region(masks, self.window_margin_px) if self.window_margin_px is not None else None
             view = None
             if region is not None:
-                view = measure_view(cam, self.head.render(cam, region),
-                                    self.background.image(cam, region), axis_scale=self.axis_scale)
+                view = self._view(cam, region)
                 if reaches_region_edge(view.mask, region):
                     view = None
             if view is None:
-                view = measure_view(cam, self.head.render(cam), self.background.image(cam),
-                                    axis_scale=self.axis_scale)
+                view = self._view(cam, None)
             out[cam] = view
         return out
+
+    def _view(self, cam: str, region):
+        """One camera's fresh view (only ``region`` of it, if given); keeps its robot pixels."""
+        image = self.head.render(cam, region)
+        robot = self._robot[cam] = robot_pixels(self.world, image)
+        background = self_filtered(image, self.background.robot_free(cam, region), robot)
+        return measure_view(cam, image, background, axis_scale=self.axis_scale)
 
     def features(self, left: str = "cam_l", right: str = "cam_r"):
         """As :meth:`StereoVision.features`, computed once per frame actually used (a held

@@ -1,10 +1,11 @@
 """Vision sensors of section 7.1.1 (eq. 7.2-7.7) over the simulated stereo head, via
 :mod:`cbl.vision`: background subtraction, blob moments, stereo outline triangulation.
 
-Nothing here reads the simulator's segmentation or an object's true pose: each measurement
-renders both cameras, subtracts an empty-scene render of the robot at its measured joint angles
-(:class:`cbl.vision.background.BackgroundCache` with ``self_filter``, so the moving arms are
-background) and measures the largest blob.
+Nothing here reads an object's segmentation labels or true pose: each measurement renders both
+cameras, subtracts the empty table at the head's pose with the robot's own pixels taken as
+background (:mod:`cbl.vision.held`: the render's labels for the robot's body, where it is the
+nearest surface, which a real robot knows from its self-model at its measured joint angles and
+its depth; so the moving arms are background) and measures the largest blob.
 
 Frame rate. Rendering and segmenting both cameras costs ~0.1-0.2 s of wall time, while the
 runtime's control cycle is 5 ms. One measurement is therefore *held* for ``FRAME_PERIOD_S``
