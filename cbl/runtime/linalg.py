@@ -13,6 +13,44 @@ import math
 
 import numpy as np
 
+try:
+    # numpy's own LAPACK gufuncs, called without np.linalg's argument checks and error-state
+    # context (5 of a 3 x 3 solve's 6 us, 5 of an eigendecomposition's 9): the same routines,
+    # so the same bits. A non-finite result goes through np.linalg, which raises as it always did.
+    from numpy.linalg import _umath_linalg as _lapack
+
+    _lapack.solve1, _lapack.solve, _lapack.eigh_lo  # noqa: B018 - all present, or the public functions
+except (ImportError, AttributeError):  # pragma: no cover - another numpy's layout
+    _lapack = None
+
+
+def solve_pd(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a^-1 b for a positive definite float matrix (a damped Gram matrix, never singular) and
+    a vector or matrix b, as ``np.linalg.solve`` computes it.
+
+    >>> solve_pd(np.array([[2.0, 0.0], [0.0, 4.0]]), np.array([1.0, 1.0])).tolist()
+    [0.5, 0.25]
+    """
+    if _lapack is not None:
+        x = (_lapack.solve1 if b.ndim == 1 else _lapack.solve)(a, b, signature="dd->d")
+        if math.isfinite(float(np.add.reduce(x, axis=None))):
+            return x
+    return np.linalg.solve(a, b)
+
+
+def eigh(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues (ascending) and eigenvectors of a symmetric float matrix, as
+    ``np.linalg.eigh`` computes them (from its lower triangle).
+
+    >>> eigh(np.array([[2.0, 0.0], [0.0, 1.0]]))[0].tolist()
+    [1.0, 2.0]
+    """
+    if _lapack is not None:
+        w, v = _lapack.eigh_lo(a, signature="d->dd")
+        if math.isfinite(float(w[0]) + float(w[-1])):  # a NaN anywhere is NaN everywhere
+            return w, v
+    return np.linalg.eigh(a)
+
 
 def norm(v: np.ndarray) -> float:
     """|v| of a float vector, as ``np.linalg.norm`` computes it (sqrt of v . v), without its
@@ -64,7 +102,7 @@ def damped_solve(j: np.ndarray, g: np.ndarray, damping: float, threshold: float)
         return damped_pinv(j, damping, threshold) @ g
     gram = j @ j.T
     gram.flat[::gram.shape[0] + 1] += damping * damping
-    return j.T @ np.linalg.solve(gram, g)
+    return j.T @ solve_pd(gram, g)
 
 
 def row_space(rows: np.ndarray, threshold: float) -> np.ndarray:
@@ -96,7 +134,7 @@ def project_out(rows: np.ndarray, x: np.ndarray, threshold: float) -> np.ndarray
     """
     if rows.size == 0:
         return x
-    w, u = np.linalg.eigh(rows @ rows.T)
+    w, u = eigh(rows @ rows.T)
     floor = threshold * max(1.0, math.sqrt(max(float(w[-1]), 0.0)))
     keep = w > floor * floor
     if not keep.any():

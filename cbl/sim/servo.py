@@ -111,6 +111,9 @@ class JointServo:
                         if d not in self._fingers and d not in self._spreads}
         self._dof_limits = self._actuated_limits()
         self._index_arrays()
+        # counts every change of a finger's clutch, so that what depends on the clutches (the
+        # coupling S) is remade only after one
+        self.clutch_changes = 0
         self.hold_current()
         world.add_pre_step(self._apply, stateful=self)
 
@@ -152,6 +155,7 @@ class JointServo:
             self.target[d] = float(q[a])
         self._set_arrays(self.target, self.target)
         self._tracks = {d: _FingerTrack(FingerClutch()) for d in self._fingers}
+        self.clutch_changes += 1
 
     def _set_arrays(self, target: Mapping[str, float], reference: Mapping[str, float]) -> None:
         self._tgt = np.array([target[d] for d in self._order])
@@ -227,10 +231,12 @@ class JointServo:
             if track.clutch.broken:
                 if m_ref[k] < track.clutch.proximal_hold_rad - 1e-3:
                     track.clutch, track.stuck_s = FingerClutch(), 0.0
+                    self.clutch_changes += 1
             elif pushing[k] >= limit and abs(speed[k]) < 0.05 and off_stop[k]:
                 track.stuck_s += dt
                 if track.stuck_s >= self.breakaway_time_s:
                     track.clutch = FingerClutch(True, q_prox[k])
+                    self.clutch_changes += 1
             else:
                 track.stuck_s = 0.0
         tau += self.kin.gravity_torques(q_pin)[self._pin_order]
@@ -251,3 +257,4 @@ class JointServo:
         self.target = dict(target)
         self._set_arrays(target, reference)
         self._tracks = {d: _FingerTrack(c, s) for d, (c, s) in tracks.items()}
+        self.clutch_changes += 1
