@@ -13,6 +13,7 @@ import functools
 import sys
 from pathlib import Path
 
+from cbl import CHECKOUT
 from cbl.errors import UsageError
 from cbl.experiments.lrg_learning import (LEARNING_MODES, RESULTS_FILE, acceptance, draw_figures, gather,
                                           learning_curve, records_table, run_learning, run_sweep, summary)
@@ -25,7 +26,8 @@ from cbl.experiments.presentation_figures import (cg_acceptance, draw_presentati
                                                 rerun_acceptance)
 from cbl.learning.from_cbl import SchemaSourceError, load_schema
 
-SCHEMA_FILE = "schemas/localize_reach_grasp.cbl"
+# the checkout's, so that the command runs from any folder
+SCHEMA_FILE = str(CHECKOUT / "schemas" / "localize_reach_grasp.cbl")
 # The schema of each opposition: r1, r2, r3 (section 7.3) or r1 against r23.
 SCHEMA_OF_CONTACTS = {3: "S_lrg", 2: "S_lrg2"}
 
@@ -40,7 +42,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--trials", type=int, default=26, help="trials per experiment (default 26)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", metavar="DIR", help="output folder (default runs/lrg_learning)")
-    p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE", help="the file declaring S_lrg and S_lrg2")
+    p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE", help="the file declaring S_lrg and S_lrg2 (default: the checkout's schemas/localize_reach_grasp.cbl)")
     p.add_argument("--contacts", type=int, default=3, choices=(2, 3),
                    help="three contacts r1, r2, r3 (S_lrg, section 7.3; default) or r1 against r23 (S_lrg2)")
     p.add_argument("--schema-name", metavar="NAME",
