@@ -194,19 +194,28 @@ class JointServo:
         m = r[self._finger_cols]
         ref[self._prox_rows] = np.where(broken, np.minimum(m, hold), m)
         ref[self._dist_rows] = self.ratio * m
-        return np.clip(ref, self.lower, self.upper)
+        return np.minimum(np.maximum(ref, self.lower), self.upper)  # np.clip's result, without its wrapper
+
+    def _clutch_arrays(self) -> tuple[list, np.ndarray, np.ndarray]:
+        """The fingers' tracks in the servo's finger order, whether each clutch is broken away
+        and where each holds its proximal joint: remade only after a clutch changes."""
+        cached = self.__dict__.get("_clutch_cache")
+        if cached is None or cached[0] != self.clutch_changes:
+            tracks = [self._tracks[d] for d in self._finger_names]
+            cached = self._clutch_cache = (self.clutch_changes, tracks,
+                                           np.array([t.clutch.broken for t in tracks]),
+                                           np.array([t.clutch.proximal_hold_rad for t in tracks]))
+        return cached[1], cached[2], cached[3]
 
     def _apply(self) -> None:
         dt = self.world.timestep_s
         step = self.finger_rate * dt
         lim = self._rate_limited  # fingers and spread move at a bounded speed, the rest at once
-        self._ref = np.where(lim, self._ref + np.clip(self._tgt - self._ref, -step, step), self._tgt)
+        self._ref = np.where(lim, self._ref + np.minimum(np.maximum(self._tgt - self._ref, -step), step), self._tgt)
         q, dq = self.world.joint_state()
         q_pin = np.zeros(self.kin.nq)
         q_pin[self._pin_order] = q
-        tracks = [self._tracks[d] for d in self._finger_names]
-        broken = np.array([t.clutch.broken for t in tracks])
-        hold = np.array([t.clutch.proximal_hold_rad for t in tracks])
+        tracks, broken, hold = self._clutch_arrays()
         ref = self._joint_reference(q, broken, hold)
         kp, kd, effort = self.kp.copy(), self.kd.copy(), self.effort.copy()
         if self.arm_damping_ratio > 0:
@@ -216,7 +225,7 @@ class JointServo:
         if broken.any():
             prox = self._prox_rows[broken]
             kp[prox], kd[prox], effort[prox] = self.hold_gains.kp, self.hold_gains.kd, self.hold_effort
-        tau = np.clip(kp * (ref - q) - kd * dq, -effort, effort)
+        tau = np.minimum(np.maximum(kp * (ref - q) - kd * dq, -effort), effort)
         prox = self._prox_rows
         limit = self.breakaway_torque
         pushing = tau[prox].tolist()
