@@ -18,4 +18,4 @@ run phi_p|tau_p(right)^sigma_p(right)(x_r) <| pi_rgtheta|(left)^(left, grav) unt
     timeout 10
 # the transport: judged by at_goal's error when the step ends, on its objective or its timeout
 # (cbl/bimanual/transport.py, judge)
-run pi_carry|(left)(x_goal - lift) <| pi_rgtheta|(left)^(left, grav) until at_goal timeout 20
+run pi_carry_left(x_goal - lift) <| pi_rgtheta|(left)^(left, grav) until at_goal timeout 20

@@ -22,4 +22,4 @@ run pi_rgtheta|(right)^(right, grav) <| pi_gf|(left, right) until grasp_rg timeo
 run pi_carry|(left)(x_l) <| pi_rgtheta|(right)^(right, grav) until at_left timeout 20
 # the transport: judged by at_goal's error when the step ends, on its objective or its timeout
 # (cbl/bimanual/transport.py, judge)
-run pi_carry|(right)(x_goal - lift) <| pi_rgtheta|(right)^(right, grav) until at_goal timeout 20
+run pi_carry_right(x_goal - lift) <| pi_rgtheta|(right)^(right, grav) until at_goal timeout 20

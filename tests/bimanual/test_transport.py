@@ -148,12 +148,13 @@ def test_survey_spans_and_the_random_baseline():
 @pytest.mark.sim
 def test_the_left_hand_carries_the_ball_and_both_hands_lose_it_far_to_the_left():
     """On the simulator: the left hand alone, after the right hand leaves the ball to it, carries
-    the ball 20 cm to the left within 5 cm (and it still rests on that hand); both hands holding
-    it cannot take it 50 cm to the left: the right hand comes off the ball; they take it 10 cm."""
-    left = attempt("left_gravity", 0.2, seed=0)
+    the ball 40 cm to the left within 5 cm (and it still rests on that hand: carried by its
+    centroid alone, the palm tilted and the ball ended 5.4 cm off); both hands holding it cannot
+    take it 50 cm to the left: the right hand comes off the ball; they take it 10 cm."""
+    left = attempt("left_gravity", 0.4, seed=0)
     assert left.success, left.reason
     assert left.states[2][-1] == "1" and left.states[2][-4] == "1"   # the re-grasp: CONTACT LEFT, GRASP LEFT/GRAV
-    assert abs(left.ball_m[1] - 0.2) < 0.05 and left.ball_m[2] > 1.15 and not left.physics_fault
+    assert abs(left.ball_m[1] - 0.4) < 0.05 and left.ball_m[2] > 1.15 and not left.physics_fault
     both = attempt("left_right", 0.5, seed=0)
     assert not both.success and "right hand no longer touches" in both.reason
     # at y 0.1 the goal is Table 5.6's x_obj: at_goal and at_obj are one objective, and the
