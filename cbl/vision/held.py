@@ -164,8 +164,8 @@ class HeldStereoVision(StereoVision):
         """Both cameras' fresh views. Where the last frames had a blob, only a window around
         it (and the last clean one) is rendered: the blob, the robot pixels near it and the
         border test are all the frame needs, at a tenth of the cost (the table's background
-        is rendered whole once per head pose and cut to the window). A blob missing from its
-        window or reaching the window's edge may lie outside it: that camera is rendered
+        too: :meth:`~cbl.vision.background.BackgroundCache.robot_free`). A blob missing from
+        its window or reaching the window's edge may lie outside it: that camera is rendered
         whole."""
         out = {}
         for cam in ("cam_l", "cam_r"):
