@@ -15,8 +15,9 @@ import numpy as np
 
 try:
     # numpy's own LAPACK gufuncs, called without np.linalg's argument checks and error-state
-    # context (5 of a 3 x 3 solve's 6 us, 5 of an eigendecomposition's 9): the same routines,
-    # so the same bits. A non-finite result goes through np.linalg, which raises as it always did.
+    # context (4.6 of a 3 x 3 solve's 6.4 us, 3.5 of a 6 x 6 eigendecomposition's 8.2): the same
+    # routines, so the same bits. A non-finite result goes through np.linalg, which raises as it
+    # always did.
     from numpy.linalg import _umath_linalg as _lapack
 
     _lapack.solve1, _lapack.solve, _lapack.eigh_lo  # noqa: B018 - all present, or the public functions
