@@ -18,8 +18,8 @@ import functools
 import sys
 from pathlib import Path
 
-from cbl import CHECKOUT
 from cbl.cli.common import write_atomic
+from cbl.cli.experiment_lrg import SCHEMA_FILE
 from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.errors import UsageError
 from cbl.experiments.generalization import load_results, run_test_phase
@@ -32,8 +32,7 @@ from cbl.learning.from_cbl import SchemaSourceError, load_schema
 
 SURVEY = "experiments/vision_measure/library/vision_measure.json"
 PLAN = "experiments/generalization/plan.json"
-# the checkout's schema file, so that the command runs from any folder
-SCHEMA_FILE, SCHEMA_NAME = str(CHECKOUT / "schemas" / "localize_reach_grasp.cbl"), "S_lrght2g"
+SCHEMA_NAME = "S_lrght2g"
 
 
 def add_parser(sub) -> None:
@@ -51,7 +50,8 @@ def add_parser(sub) -> None:
                    help="--test: the training run's learner folder, e.g. runs/train/schema/exp0")
     p.add_argument("--partial-training", action="store_true",
                    help="--test: accept a training run that stopped short of its planned trials")
-    p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE", help="the schema's file (default: the checkout's schemas/localize_reach_grasp.cbl)")
+    p.add_argument("--schema", default=SCHEMA_FILE, metavar="FILE",
+                   help="the schema's file (default: the checkout's schemas/localize_reach_grasp.cbl)")
     p.add_argument("--schema-name", default=SCHEMA_NAME, metavar="NAME", help=f"default {SCHEMA_NAME}")
     p.add_argument("--per-object", type=int, default=8, metavar="N",
                    help="--test: trials per object with experience, and as many without (default 8)")

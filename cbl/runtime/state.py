@@ -66,7 +66,6 @@ class Robot:
         row = {n: i for i, n in enumerate(self.world.movable_joints)}
 
         self.stiffness = np.array([self.servo.kp[row[_driven(d)[0][0]]] for d in self.dofs])
-        self._clutch_key = None
         self._clutch_changes = -1
         self._s = None
 
@@ -78,11 +77,7 @@ class Robot:
         """S (34 x 26) for the current clutch states, recomputed only when a clutch changes."""
         changes = self.servo.clutch_changes
         if changes != self._clutch_changes:
-            clutches = self.servo.clutches()
-            key = tuple(c.broken for c in clutches.values())  # the servo's fixed finger order
-            if key != self._clutch_key:
-                self._s = coupling_matrix(self.kin.joint_names, clutches, self.dofs, self.params)
-                self._clutch_key = key
+            self._s = coupling_matrix(self.kin.joint_names, self.servo.clutches(), self.dofs, self.params)
             self._clutch_changes = changes
         return self._s
 

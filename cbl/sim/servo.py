@@ -42,6 +42,12 @@ class _FingerTrack:
     stuck_s: float = 0.0
 
 
+
+def _clip(x: np.ndarray, lo, hi) -> np.ndarray:
+    """np.clip's result (for floats, NaN and signed zeros alike) without its wrapper's cost, a
+    few microseconds at every physics step."""
+    return np.minimum(np.maximum(x, lo), hi)
+
 class JointServo:
     """PD servo on every actuated DOF of a :class:`~cbl.sim.world.World`.
 
@@ -112,8 +118,9 @@ class JointServo:
         self._dof_limits = self._actuated_limits()
         self._index_arrays()
         # counts every change of a finger's clutch, so that what depends on the clutches (the
-        # coupling S) is remade only after one
+        # coupling S, _clutch_arrays) is remade only after one
         self.clutch_changes = 0
+        self._clutch_cache = None
         self.hold_current()
         world.add_pre_step(self._apply, stateful=self)
 
@@ -194,12 +201,12 @@ class JointServo:
         m = r[self._finger_cols]
         ref[self._prox_rows] = np.where(broken, np.minimum(m, hold), m)
         ref[self._dist_rows] = self.ratio * m
-        return np.minimum(np.maximum(ref, self.lower), self.upper)  # np.clip's result, without its wrapper
+        return _clip(ref, self.lower, self.upper)
 
     def _clutch_arrays(self) -> tuple[list, np.ndarray, np.ndarray]:
         """The fingers' tracks in the servo's finger order, whether each clutch is broken away
         and where each holds its proximal joint: remade only after a clutch changes."""
-        cached = self.__dict__.get("_clutch_cache")
+        cached = self._clutch_cache
         if cached is None or cached[0] != self.clutch_changes:
             tracks = [self._tracks[d] for d in self._finger_names]
             cached = self._clutch_cache = (self.clutch_changes, tracks,
@@ -211,7 +218,7 @@ class JointServo:
         dt = self.world.timestep_s
         step = self.finger_rate * dt
         lim = self._rate_limited  # fingers and spread move at a bounded speed, the rest at once
-        self._ref = np.where(lim, self._ref + np.minimum(np.maximum(self._tgt - self._ref, -step), step), self._tgt)
+        self._ref = np.where(lim, self._ref + _clip(self._tgt - self._ref, -step, step), self._tgt)
         q, dq = self.world.joint_state()
         q_pin = np.zeros(self.kin.nq)
         q_pin[self._pin_order] = q
@@ -225,7 +232,7 @@ class JointServo:
         if broken.any():
             prox = self._prox_rows[broken]
             kp[prox], kd[prox], effort[prox] = self.hold_gains.kp, self.hold_gains.kd, self.hold_effort
-        tau = np.minimum(np.maximum(kp * (ref - q) - kd * dq, -effort), effort)
+        tau = _clip(kp * (ref - q) - kd * dq, -effort, effort)
         prox = self._prox_rows
         limit = self.breakaway_torque
         pushing = tau[prox].tolist()

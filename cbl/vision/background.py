@@ -54,7 +54,7 @@ class BackgroundCache:
         if region is not None:
             return self._cached((key, camera, region), lambda: self._render_empty(camera, region))
         if key not in self._images:
-            self._put(key, self._render_empty_stereo(), self.max_images)
+            _put(self._images, key, self._render_empty_stereo(), self.max_images)
         return self._images[key][camera]
 
     def robot_free(self, camera: str, region: tuple[int, int, int, int] | None = None):
@@ -68,25 +68,17 @@ class BackgroundCache:
         key = ("robot-free",) + head
         if key not in self._images:
             if region is not None and (head, camera) not in self._poses_seen:
-                while len(self._poses_seen) >= 4 * self.max_images:
-                    self._poses_seen.pop(next(iter(self._poses_seen)))
-                self._poses_seen[(head, camera)] = None
+                _put(self._poses_seen, (head, camera), None, 4 * self.max_images)
                 return self._cached((key, camera, region), lambda: self._render_empty(camera, region, True))
-            self._put(key, self._render_empty_stereo(hide_robot=True), self.max_images)
+            _put(self._images, key, self._render_empty_stereo(hide_robot=True), self.max_images)
         full = self._images[key][camera]
         return full if region is None else self._cached((key, camera, region), lambda: window(full, region))
 
     def _cached(self, key, render):
         # One camera's window per entry; a window's entries count as a stereo pair's half.
         if key not in self._images:
-            self._put(key, render(), 2 * self.max_images)
+            _put(self._images, key, render(), 2 * self.max_images)
         return self._images[key]
-
-    def _put(self, key, value, limit: int) -> None:
-        # the oldest entries are forgotten first
-        while len(self._images) >= limit:
-            self._images.pop(next(iter(self._images)))
-        self._images[key] = value
 
     def _render_empty(self, camera: str, region, hide_robot: bool = False):
         return self._hidden(lambda: self.head.render(camera, region), hide_robot, 1)
@@ -113,6 +105,13 @@ class BackgroundCache:
                 pb.changeVisualShape(body, link, rgbaColor=list(rgba), physicsClientId=cid)
         self.renders += images
         return out
+
+
+def _put(store: dict, key, value, limit: int) -> None:
+    """store[key] = value, forgetting the oldest entries first to keep under ``limit``."""
+    while len(store) >= limit:
+        store.pop(next(iter(store)))
+    store[key] = value
 
 
 def window(image, region: tuple[int, int, int, int]):

@@ -119,7 +119,6 @@ class HeldStereoVision(StereoVision):
         self.occluded_frames = 0  # of which the last clean frame was kept instead
         self._clean: dict | None = None
         self._clean_head: tuple | None = None
-        self._robot: dict[str, np.ndarray] = {}  # the robot's pixels in the last fresh views
 
     def _state_key(self):
         t = self.world.time_s
@@ -132,7 +131,7 @@ class HeldStereoVision(StereoVision):
     def occluded(self, views: dict) -> bool:
         """Whether the robot's pixels come near the blob (fresh or last clean) in any camera."""
         for cam, view in views.items():
-            near = dilate(self._robot[cam], self.margin_px)
+            near = dilate(robot_pixels(self.world, view.image), self.margin_px)
             if view.mask is not None and (near & view.mask).any():
                 return True
             clean = self._clean[cam].mask if self._clean is not None else None
@@ -183,10 +182,10 @@ class HeldStereoVision(StereoVision):
         return out
 
     def _view(self, cam: str, region):
-        """One camera's fresh view (only ``region`` of it, if given); keeps its robot pixels."""
+        """One camera's fresh view (only ``region`` of it, if given)."""
         image = self.head.render(cam, region)
-        robot = self._robot[cam] = robot_pixels(self.world, image)
-        background = self_filtered(image, self.background.robot_free(cam, region), robot)
+        table = self.background.robot_free(cam, region)
+        background = self_filtered(image, table, robot_pixels(self.world, image))
         return measure_view(cam, image, background, axis_scale=self.axis_scale)
 
     def features(self, left: str = "cam_l", right: str = "cam_r"):
