@@ -2,7 +2,12 @@
 commit, measured A/B interleaved in the same run (a benchmark, not a timed test).
 
     .venv/bin/python benchmarks/trial_bench.py grasp --rounds 3 --trials 2
-    .venv/bin/python benchmarks/trial_bench.py vision --rounds 3
+    .venv/bin/python benchmarks/trial_bench.py vision --rounds 3 [--workers 2]
+
+``--workers`` is passed to the commands: 1 (the default) runs each trial alone on the machine,
+as the figures the goals start from were taken (``cbl vision trials -n 1``, 27 s; a sequential
+grasp experiment, 5.5 s a trial); 2 runs two trials at once on the two cores, each slower by the
+other's load, the throughput doubled.
 
 The base commit is checked out once with ``git worktree`` (default ``0e6ec6d``, the commit before
 the control-loop work; ``--base 167fea0`` for the one before the servo, load-cell and vision work)
@@ -16,6 +21,7 @@ trials' outcomes (their lines without the wall time) are identical.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import re
 import resource
@@ -36,7 +42,8 @@ TRIAL = {"grasp": re.compile(r"^\[\d+/\d+\] trial \d+:"), "vision": re.compile(r
 
 
 def run_once(tree: Path, kind: str, args: list[str], out: Path) -> tuple[list[float], float, list[str]]:
-    """One command on ``tree``: per-trial wall times [s], CPU time [s], outcome lines."""
+    """One command on ``tree``: per-trial wall times [s] (from the trial records), CPU time [s],
+    outcome lines."""
     env = dict(os.environ, PYTHONPATH=str(tree), MPLBACKEND="Agg")
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.run([sys.executable, "-m", "cbl", *args, "--out", str(out)], cwd=tree, env=env,
@@ -47,7 +54,11 @@ def run_once(tree: Path, kind: str, args: list[str], out: Path) -> tuple[list[fl
     lines = [ln.strip() for ln in (proc.stdout + proc.stderr).splitlines() if TRIAL[kind].match(ln.strip())]
     if not lines:
         raise SystemExit(f"{tree}: no per-trial lines in the output\n{(proc.stdout + proc.stderr)[-2000:]}")
-    walls = [float(WALL[kind].search(ln).group(1)) for ln in lines]
+    # each trial's own record has its wall time unrounded (the vision line rounds to 1 s)
+    records = sorted((out / "trials").glob("[0-9]*.json"))
+    walls = [float(json.loads(f.read_text())["result"]["wall_s"]) for f in records]
+    if len(walls) != len(lines):
+        walls = [float(WALL[kind].search(ln).group(1)) for ln in lines]
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     # the outcome of each trial, by trial: workers finish them in any order ("[k/n] " is the order)
     return walls, cpu, sorted(re.sub(r"^\[\d+/\d+\] ", "", WALL[kind].sub("", ln)) for ln in lines)
@@ -60,9 +71,11 @@ def main() -> None:
     ap.add_argument("--trials", type=int, default=2, help="trials per command run")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--base", default=BASE, help="base commit (default %(default)s)")
+    ap.add_argument("--workers", type=int, default=1,
+                    help="trials at once (default 1: each trial alone on the machine)")
     a = ap.parse_args()
     args = (GRASP + ["--trials", str(a.trials)] if a.kind == "grasp" else ["vision", "trials", "-n", str(a.trials)])
-    args += ["--seed", str(a.seed)]
+    args += ["--seed", str(a.seed), "--workers", str(a.workers)]
     sides = {"base": base_tree(a.base), "this": ROOT}
     walls: dict[str, list[float]] = {k: [] for k in sides}
     cpus: dict[str, list[float]] = {k: [] for k in sides}
@@ -79,7 +92,7 @@ def main() -> None:
     load = os.getloadavg()[0]
     mw = {k: statistics.median(v) for k, v in walls.items()}
     mc = {k: statistics.median(v) for k, v in cpus.items()}
-    print(f"\n{a.kind} trial, {a.rounds} rounds x {a.trials} trial(s), base {a.base}, load average {load:.1f} "
+    print(f"\n{a.kind} trial, {a.rounds} rounds x {a.trials} trial(s), {a.workers} at once, base {a.base}, load average {load:.1f} "
           f"on {os.cpu_count()} cores")
     print(f"  median wall per trial: base {mw['base']:.2f} s, this {mw['this']:.2f} s, "
           f"speed-up {mw['base'] / mw['this']:.2f}x")

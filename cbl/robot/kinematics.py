@@ -122,8 +122,8 @@ class Kinematics:
         return np.array(self._pin.computeGeneralizedGravity(self.model, self.data,
                                                             np.asarray(q, float)))
 
-    def mass_diagonal(self, q: np.ndarray) -> np.ndarray:
+    def mass_diagonal(self, q: np.ndarray, rows: np.ndarray | None = None) -> np.ndarray:
         """Diagonal of the joint-space mass matrix M(q) [kg m^2] (Pinocchio's CRBA), in
-        Pinocchio's joint order."""
+        Pinocchio's joint order, or only its entries at the indices ``rows``."""
         m = self._pin.crba(self.model, self.data, np.asarray(q, float))
-        return np.diagonal(m).copy()
+        return np.diagonal(m).copy() if rows is None else m[rows, rows]

@@ -9,6 +9,7 @@ k x 26 rows costs three times as much): :func:`damped_solve` and :func:`project_
 
 from __future__ import annotations
 
+import bisect
 import math
 
 import numpy as np
@@ -136,12 +137,23 @@ def project_out(rows: np.ndarray, x: np.ndarray, threshold: float) -> np.ndarray
     if rows.size == 0:
         return x
     w, u = eigh(rows @ rows.T)
-    floor = threshold * max(1.0, math.sqrt(max(float(w[-1]), 0.0)))
-    keep = w > floor * floor
-    if not keep.any():
-        return x
-    u = u[:, keep]
-    return x - rows.T @ (u @ ((u.T @ (rows @ x)) / w[keep]))
+    values = w.tolist()
+    floor = threshold * max(1.0, math.sqrt(max(values[-1], 0.0)))
+    floor2 = floor * floor
+    if math.isfinite(sum(values)):
+        # LAPACK's eigenvalues ascend, so the kept ones are the last: u's columns from the
+        # first kept on, copied into the Fortran-ordered array that the boolean selection
+        # u[:, w > floor2] makes (the same products, so the same bits), at less cost
+        first = bisect.bisect_right(values, floor2)
+        if first == len(values):
+            return x
+        u, kept = np.asfortranarray(u[:, first:]), w[first:]
+    else:
+        keep = w > floor2
+        if not keep.any():
+            return x
+        u, kept = u[:, keep], w[keep]
+    return x - rows.T @ (u @ ((u.T @ (rows @ x)) / kept))
 
 
 def skew(v: np.ndarray) -> np.ndarray:

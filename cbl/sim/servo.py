@@ -143,6 +143,22 @@ class JointServo:
         self._dist_rows = np.array([b for _, b in self._fingers.values()], int)
         self._finger_cols = np.array([self._col[d] for d in self._fingers], int)
         self._arm_pin = self._pin_order[self._arm_rows]
+        # each joint's reference: a DOF's own (arm, head, both spread joints), the finger's
+        # proximal value or ratio times it (distal), as indices into [DOFs, proximal, distal]
+        n_dof, n_fingers = len(order), len(self._finger_names)
+        gather = np.full(len(self.world.movable_joints), -1, int)
+        gather[self._direct_rows] = self._direct_cols
+        gather[self._spread_a] = gather[self._spread_b] = self._spread_cols
+        gather[self._prox_rows] = n_dof + np.arange(n_fingers)
+        gather[self._dist_rows] = n_dof + n_fingers + np.arange(n_fingers)
+        if (gather < 0).any():
+            raise SimulationError("a movable joint follows no actuated DOF")
+        self._gather = gather
+        self._kd_arm, self._kp_arm = self.kd[self._arm_rows], self.kp[self._arm_rows]
+        self._neg_effort = -self.effort
+        # a proximal joint off its open stop (the clutch test below)
+        self._prox_off_stop = self.lower[self._prox_rows] + 0.05
+        self._q_pin = np.zeros(self.kin.nq)  # Pinocchio's order; every entry set each step
 
     # -- commands ------------------------------------------------------------------------------
     def _actuated_limits(self) -> dict[str, tuple[float, float]]:
@@ -193,54 +209,60 @@ class JointServo:
         return {d: t.clutch for d, t in self._tracks.items()}
 
     # -- the control law -----------------------------------------------------------------------
-    def _joint_reference(self, q: np.ndarray, broken: np.ndarray, hold: np.ndarray) -> np.ndarray:
-        ref = q.copy()
+    def _joint_reference(self, broken: np.ndarray, hold: np.ndarray, any_broken: bool) -> np.ndarray:
         r = self._ref
-        ref[self._direct_rows] = r[self._direct_cols]
-        ref[self._spread_a] = ref[self._spread_b] = r[self._spread_cols]
         m = r[self._finger_cols]
-        ref[self._prox_rows] = np.where(broken, np.minimum(m, hold), m)
-        ref[self._dist_rows] = self.ratio * m
+        prox = np.where(broken, np.minimum(m, hold), m) if any_broken else m
+        # every joint's reference gathered from the DOFs' (see _index_arrays)
+        ref = np.concatenate((r, prox, self.ratio * m))[self._gather]
         return _clip(ref, self.lower, self.upper)
 
-    def _clutch_arrays(self) -> tuple[list, np.ndarray, np.ndarray]:
-        """The fingers' tracks in the servo's finger order, whether each clutch is broken away
-        and where each holds its proximal joint: remade only after a clutch changes."""
+    def _clutch_arrays(self) -> tuple[list, np.ndarray, np.ndarray, bool]:
+        """The fingers' tracks in the servo's finger order, whether each clutch is broken away,
+        where each holds its proximal joint and whether any is broken: remade only after a
+        clutch changes."""
         cached = self._clutch_cache
         if cached is None or cached[0] != self.clutch_changes:
             tracks = [self._tracks[d] for d in self._finger_names]
-            cached = self._clutch_cache = (self.clutch_changes, tracks,
-                                           np.array([t.clutch.broken for t in tracks]),
-                                           np.array([t.clutch.proximal_hold_rad for t in tracks]))
-        return cached[1], cached[2], cached[3]
+            broken = np.array([t.clutch.broken for t in tracks])
+            cached = self._clutch_cache = (self.clutch_changes, tracks, broken,
+                                           np.array([t.clutch.proximal_hold_rad for t in tracks]),
+                                           bool(broken.any()))
+        return cached[1], cached[2], cached[3], cached[4]
 
     def _apply(self) -> None:
         dt = self.world.timestep_s
         step = self.finger_rate * dt
         lim = self._rate_limited  # fingers and spread move at a bounded speed, the rest at once
         self._ref = np.where(lim, self._ref + _clip(self._tgt - self._ref, -step, step), self._tgt)
-        q, dq = self.world.joint_state()
-        q_pin = np.zeros(self.kin.nq)
+        q, dq = self.world.joint_arrays()  # read-only, not changed here
+        q_pin = self._q_pin
         q_pin[self._pin_order] = q
-        tracks, broken, hold = self._clutch_arrays()
-        ref = self._joint_reference(q, broken, hold)
-        kp, kd, effort = self.kp.copy(), self.kd.copy(), self.effort.copy()
+        tracks, broken, hold, any_broken = self._clutch_arrays()
+        ref = self._joint_reference(broken, hold, any_broken)
+        # the gains are the constant arrays but where the arm's damping or a broken clutch
+        # changes them
+        kp, kd, effort, neg_effort = self.kp, self.kd, self.effort, self._neg_effort
         if self.arm_damping_ratio > 0:
-            rows = self._arm_rows
-            m = self.kin.mass_diagonal(q_pin)[self._arm_pin]
-            kd[rows] = np.maximum(kd[rows], 2 * self.arm_damping_ratio * np.sqrt(kp[rows] * m))
-        if broken.any():
+            kd = kd.copy()
+            m = self.kin.mass_diagonal(q_pin, self._arm_pin)
+            least = 2 * self.arm_damping_ratio * np.sqrt(self._kp_arm * m)
+            kd[self._arm_rows] = np.maximum(self._kd_arm, least)
+        if any_broken:
+            kp, kd, effort = kp.copy(), kd.copy(), effort.copy()
             prox = self._prox_rows[broken]
             kp[prox], kd[prox], effort[prox] = self.hold_gains.kp, self.hold_gains.kd, self.hold_effort
-        tau = _clip(kp * (ref - q) - kd * dq, -effort, effort)
+            neg_effort = -effort
+        tau = _clip(kp * (ref - q) - kd * dq, neg_effort, effort)
         prox = self._prox_rows
         limit = self.breakaway_torque
         pushing = tau[prox].tolist()
+        q_prox_a = q[prox]
         speed = dq[prox].tolist()
-        q_prox = q[prox].tolist()
+        q_prox = q_prox_a.tolist()
         # Blocked while closing, not pushed back onto its open stop: a link held at the stop by
         # something pressing it open is not what breaks the clutch away.
-        off_stop = (q[prox] > self.lower[prox] + 0.05).tolist()
+        off_stop = (q_prox_a > self._prox_off_stop).tolist()
         m_ref = self._ref[self._finger_cols].tolist()
         tau[prox] = np.minimum(tau[prox], limit)
         for k, track in enumerate(tracks):

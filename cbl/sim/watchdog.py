@@ -109,7 +109,7 @@ class Watchdog:
             if speed > b.speed_m_s:
                 self._fault(inst, "speed", speed, b.speed_m_s, time_s)
         q, dq = w.joint_arrays()
-        fastest = float(np.max(np.abs(dq)))
+        fastest = float(np.abs(dq).max())
         if not math.isfinite(fastest + float(q.sum())):
             bad = int(np.flatnonzero(~(np.isfinite(q) & np.isfinite(dq)))[0])
             self._fault(w.movable_joints[bad], "non-finite", math.nan, math.nan, time_s)

@@ -8,6 +8,7 @@ state give bit-identical states; ``seed`` drives the only randomness cbl adds (s
 
 from __future__ import annotations
 
+import operator
 import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -31,6 +32,8 @@ JOINT_SPEED_CEILING_RAD_S = 1000.0
 # too, resisting its rocking under a grasp (it moved the hold test's squeeze error 0.100 ->
 # 0.103 N); not on the objects, so that fingertip contacts keep none.
 FLOOR_ROLLING_FRICTION = 0.003
+# a joint state's position and velocity (getJointStates)
+_POSITION, _VELOCITY = operator.itemgetter(0), operator.itemgetter(1)
 
 
 @dataclass(frozen=True)
@@ -203,7 +206,8 @@ class World:
         if self._joints is None:
             states = self.pb.getJointStates(self.robot_id, self.movable_indices,
                                             physicsClientId=self.cid)
-            q, dq = np.array([s[0] for s in states]), np.array([s[1] for s in states])
+            n = len(states)
+            q, dq = np.fromiter(map(_POSITION, states), float, n), np.fromiter(map(_VELOCITY, states), float, n)
             q.flags.writeable = dq.flags.writeable = False
             self._joints = (q, dq)
         return self._joints

@@ -110,3 +110,25 @@ def test_project_out_keeps_the_svd_truncation_near_the_threshold():
                 v = row_space(rows, 1e-5)
                 assert v.shape[1] == (k if factor > 1 else k - 1)
                 assert np.allclose(project_out(rows, x, 1e-5), x - v @ (v.T @ x), atol=1e-5)
+
+
+def test_project_out_is_the_boolean_selection_form_bit_for_bit():
+    """The kept eigenvectors are taken as the last columns (the eigenvalues ascend), with the
+    layout of the boolean selection u[:, w > floor^2]: the same products, so the same bits as
+    the form that selects them, on full-rank, dependent, zero and badly scaled rows."""
+    rng = np.random.default_rng(3)
+    threshold = 1e-6
+    for k in range(600):
+        rows = rng.normal(size=(int(rng.integers(1, 8)), 26)) * 10.0 ** int(rng.integers(-4, 3))
+        if k % 3 == 0:
+            rows[-1] = 2.0 * rows[0]  # a dependent row: an eigenvalue under the floor
+        if k % 7 == 0:
+            rows[0] = 0.0
+        if k % 50 == 0:
+            rows[:] = 0.0  # nothing kept
+        x = rng.normal(size=26)
+        w, u = np.linalg.eigh(rows @ rows.T)
+        floor = threshold * max(1.0, float(np.sqrt(max(w[-1], 0.0))))
+        keep = w > floor * floor
+        want = x - rows.T @ (u[:, keep] @ ((u[:, keep].T @ (rows @ x)) / w[keep])) if keep.any() else x
+        assert np.array_equal(project_out(rows, x, threshold), want)
