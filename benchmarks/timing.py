@@ -20,9 +20,12 @@ def per_call(fn, n: int) -> float:
 
 
 def base_tree(commit: str) -> Path:
-    """A worktree of ``commit`` under the system's temp folder (made once)."""
-    path = Path(tempfile.gettempdir()) / f"cbl-bench-{commit}"
+    """A worktree of ``commit`` under the system's temp folder, made once per commit: a name
+    such as ``HEAD`` is resolved first, so a later ``HEAD`` gets its own tree, not the last."""
+    sha = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--verify", f"{commit}^{{commit}}"],
+                         check=True, capture_output=True, text=True).stdout.strip()
+    path = Path(tempfile.gettempdir()) / f"cbl-bench-{sha[:12]}"
     if not path.exists():
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(path), commit],
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", str(path), sha],
                        check=True, capture_output=True)
     return path
