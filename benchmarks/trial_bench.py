@@ -13,7 +13,7 @@ The base commit is checked out once with ``git worktree`` (default ``0e6ec6d``, 
 the control-loop work; ``--base 167fea0`` for the one before the servo, load-cell and vision work)
 and run with this venv's packages on ``PYTHONPATH``. Each round runs the base,
 then this checkout, so a shared machine's load falls on both alike. Printed: the median wall
-time per trial of each side (read from the commands' own per-trial lines), the median CPU time
+time per trial of each side (read from each trial's own record), the median CPU time
 per trial (user + sys of the child, which load inflates less), the speed-ups, and whether the
 trials' outcomes (their lines without the wall time) are identical.
 """
