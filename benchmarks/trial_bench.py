@@ -56,9 +56,9 @@ def run_once(tree: Path, kind: str, args: list[str], out: Path) -> tuple[list[fl
         raise SystemExit(f"{tree}: no per-trial lines in the output\n{(proc.stdout + proc.stderr)[-2000:]}")
     # each trial's own record has its wall time unrounded (the vision line rounds to 1 s)
     records = sorted((out / "trials").glob("[0-9]*.json"))
+    if len(records) != len(lines):
+        raise SystemExit(f"{tree}: {len(records)} trial records for {len(lines)} trial lines in {out}")
     walls = [float(json.loads(f.read_text())["result"]["wall_s"]) for f in records]
-    if len(walls) != len(lines):
-        walls = [float(WALL[kind].search(ln).group(1)) for ln in lines]
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     # the outcome of each trial, by trial: workers finish them in any order ("[k/n] " is the order)
     return walls, cpu, sorted(re.sub(r"^\[\d+/\d+\] ", "", WALL[kind].sub("", ln)) for ln in lines)

@@ -42,11 +42,11 @@ class _FingerTrack:
     stuck_s: float = 0.0
 
 
-
 def _clip(x: np.ndarray, lo, hi) -> np.ndarray:
     """np.clip's result (for floats, NaN and signed zeros alike) without its wrapper's cost, a
     few microseconds at every physics step."""
     return np.minimum(np.maximum(x, lo), hi)
+
 
 class JointServo:
     """PD servo on every actuated DOF of a :class:`~cbl.sim.world.World`.
@@ -125,8 +125,9 @@ class JointServo:
         world.add_pre_step(self._apply, stateful=self)
 
     def _index_arrays(self) -> None:
-        """Row and DOF index arrays so that the 1 kHz hook runs as array operations (the same
-        float operations per DOF as a loop, so states stay bit for bit)."""
+        """Row and DOF index arrays, and the gains and limits the 1 kHz hook reads, so that it
+        runs as array operations (the same float operations per DOF as a loop, so states stay
+        bit for bit)."""
         order = list(self.dofs) + [d for d in self._dof_limits if d not in self.dofs]
         self._order = tuple(order)
         self._col = {d: i for i, d in enumerate(order)}

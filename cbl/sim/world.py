@@ -207,7 +207,8 @@ class World:
             states = self.pb.getJointStates(self.robot_id, self.movable_indices,
                                             physicsClientId=self.cid)
             n = len(states)
-            q, dq = np.fromiter(map(_POSITION, states), float, n), np.fromiter(map(_VELOCITY, states), float, n)
+            q = np.fromiter(map(_POSITION, states), float, n)
+            dq = np.fromiter(map(_VELOCITY, states), float, n)
             q.flags.writeable = dq.flags.writeable = False
             self._joints = (q, dq)
         return self._joints
