@@ -158,8 +158,12 @@ schema S_lrght {
 objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))
 const lift_from = [0.53, -0.07, 0.79]
 const up = [0.0, 0.0, 1.0]
-# The transport of eq. 5.9 with the contacts' centroid as its one reference (eq. 7.18).
-def pi_carry|G(x) = phi_p|tau_p({G})^sigma_p({G})(x) <| pi_gf|G
+# The transport of eq. 5.9 toward x for the contacts' centroid (eq. 7.18), each contact moved by
+# the centroid's error so that the pair translates without turning (lrg_lift2.cbl says why).
+def pi_lift(x) =
+    phi_p|tau_p(r1, r23)^sigma_p(r1, r23)(sigma_p(r1) + (x - sigma_p({r1, r23})),
+    sigma_p(r23) + (x - sigma_p({r1, r23})))
+    <| pi_gf|(r1, r23)
 
 schema S_lrght2 {
     classes track, reach, grasp, hold, transport  # R_lrg in bit order (eq. 7.21)
@@ -180,9 +184,9 @@ schema S_lrght2 {
         <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
         until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
     hold <- squeeze2: pi_gf|(r1, r23) for 1
-    transport <- lift2: pi_carry|(r1, r23)(lift_from + 0.015 * up) until converged timeout 3
-        then pi_carry|(r1, r23)(lift_from + h * up) until converged while held timeout 6
-        then pi_carry|(r1, r23)(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
+    transport <- lift2: pi_lift(lift_from + 0.015 * up) until converged timeout 3
+        then pi_lift(lift_from + h * up) until converged while held timeout 6
+        then pi_lift(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
 }
 
 # S_lrgecc (section 7.4.1): S_lrg with the position-only reach beside the position-and-
@@ -235,7 +239,7 @@ schema S_lrght2g {
         <| phi_k|tau_k(right_arm)^sigma_k(right_arm)(sigma_k(right_arm))
         until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
     hold <- squeeze2: pi_gf|(r1, r23) for 1
-    transport <- lift2: pi_carry|(r1, r23)(lift_from + 0.015 * up) until converged timeout 3
-        then pi_carry|(r1, r23)(lift_from + h * up) until converged while held timeout 6
-        then pi_carry|(r1, r23)(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
+    transport <- lift2: pi_lift(lift_from + 0.015 * up) until converged timeout 3
+        then pi_lift(lift_from + h * up) until converged while held timeout 6
+        then pi_lift(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
 }

@@ -119,7 +119,7 @@ LIFTS = {"lrg_lift2": Lift("clear", ("r1", "r23"))}
 # (cbl/experiments/hold.py: lifting needs 2 mu N >= m g per virtual finger pair).
 # The lift starts at half the default position gain (2/s), as cbl experiment hold's transport.
 HOLDING = {"lrg_hold2": {},
-           "lrg_lift2": {"held": Override(low_error=HOLD_THRESHOLD_N), "pi_carry.phi_p": Override(gain=2.0)}}
+           "lrg_lift2": {"held": Override(low_error=HOLD_THRESHOLD_N), "pi_lift.phi_p": Override(gain=2.0)}}
 KAPPA_GF = {"towel_roll": OBJECTS["towel_roll"].kappa_gf_n_per_m,
             "butter_cracker_box": OBJECTS["cracker_box"].kappa_gf_n_per_m}
 # An object without a measured gain is squeezed as the box is: the runtime's default (20 N/m)
