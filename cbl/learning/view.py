@@ -17,7 +17,6 @@ from pathlib import Path
 from typing import Literal, NamedTuple
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from cbl.learning.errors import ExperienceError
 from cbl.learning.experience import EXPERIENCE_FILE, read_experience
@@ -176,6 +175,8 @@ def plot_success_contour(grid: SuccessGrid, path: Path) -> None:
     """A filled contour plot of the grid with the experienced actions as dots (coloured by
     outcome), written atomically as PNG."""
     # A bare Figure renders with the Agg canvas and leaves pyplot's global state alone.
+    from matplotlib.figure import Figure  # imported where a figure is drawn (its import cost)
+
     fig = Figure(figsize=(6.4, 4.8))
     ax = fig.subplots()
     levels = np.linspace(0.0, 1.0, 11)
@@ -207,6 +208,8 @@ def format_success_curve(curve: SuccessCurve, every: int = 1) -> str:
 
 def plot_success_curve(curve: SuccessCurve, path: Path) -> None:
     """The estimate against the parameter, experienced actions as dots, written atomically as PNG."""
+    from matplotlib.figure import Figure
+
     fig = Figure(figsize=(6.4, 4.0))
     ax = fig.subplots()
     ax.plot(curve.xs, curve.values, color="C0")
