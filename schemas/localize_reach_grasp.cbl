@@ -185,8 +185,9 @@ schema S_lrght2 {
         until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
     hold <- squeeze2: pi_gf|(r1, r23) for 1
     transport <- lift2: pi_lift(lift_from + 0.015 * up) until converged timeout 3
-        then pi_lift(lift_from + h * up) until converged while held timeout 6
-        then pi_lift(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
+        then pi_lift(lift_from + 0.015 * up) for 0.5 then pi_lift(lift_from + h * up)
+        until converged while held timeout 6 then pi_lift(lift_from + h * up) while held for 2
+        with h in [0.08, 0.12]
 }
 
 # S_lrgecc (section 7.4.1): S_lrg with the position-only reach beside the position-and-
@@ -240,6 +241,7 @@ schema S_lrght2g {
         until opposed2 timeout 6 then pi_sgx|(r1, r23) until grasped2 timeout 20
     hold <- squeeze2: pi_gf|(r1, r23) for 1
     transport <- lift2: pi_lift(lift_from + 0.015 * up) until converged timeout 3
-        then pi_lift(lift_from + h * up) until converged while held timeout 6
-        then pi_lift(lift_from + h * up) while held for 2 with h in [0.08, 0.12]
+        then pi_lift(lift_from + 0.015 * up) for 0.5 then pi_lift(lift_from + h * up)
+        until converged while held timeout 6 then pi_lift(lift_from + h * up) while held for 2
+        with h in [0.08, 0.12]
 }

@@ -1,8 +1,11 @@
 # The transport action of S_lrght2 (schemas/localize_reach_grasp.cbl, eq. 7.18), as the lift of
 # cbl experiment hold: both contacts translated in the null space of the grasp force controller
 # (eq. 5.9) 1.5 cm up, off the table, not judged by the hold objective (on the table its reaction
-# is part of the contact forces), then h up while the hold objective stays met, then 2 s holding
-# there. A grasp far from the centre of gravity lets the object turn in the grasp and the hold
+# is part of the contact forces), 0.5 s there while the squeeze settles without the table, then
+# h up while the hold objective stays met, then 2 s holding there. Without the 0.5 s the light
+# grocery_20 (0.12 kg) started the lift with its squeeze 0.73 N off, settling over 0.42 s, longer
+# than the hold objective's settling window: dropped in 4 of 4 sweep trials at kappa 0.6 and 0.9
+# (seed 1), lifted in 4 of 4 with it; the box's 8 trials there ended as without it. A grasp far from the centre of gravity lets the object turn in the grasp and the hold
 # objective drops (section 7.4.2): the step ends dropped and the transport fails. The runner binds
 # lift_from to where the centroid of r1 and r23 is when the lift starts
 # (cbl/experiments/lrg_process.py).
@@ -30,5 +33,6 @@ objective clear = phi_p^sigma_p({r1, r23})(lift_from + 0.015 * up)
 objective lifted = phi_p^sigma_p({r1, r23})(lift_from + h * up)
 
 run pi_lift(lift_from + 0.015 * up) until clear timeout 3
+run pi_lift(lift_from + 0.015 * up) for 0.5
 run pi_lift(lift_from + h * up) until lifted while held timeout 6
 run pi_lift(lift_from + h * up) while held for 2
