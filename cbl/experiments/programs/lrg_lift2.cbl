@@ -5,7 +5,8 @@
 # h up while the hold objective stays met, then 2 s holding there. Without the 0.5 s the light
 # grocery_20 (0.12 kg) started the lift with its squeeze 0.73 N off, settling over 0.42 s, longer
 # than the hold objective's settling window: dropped in 4 of 4 sweep trials at kappa 0.6 and 0.9
-# (seed 1), lifted in 4 of 4 with it; the box's 8 trials there ended as without it. A grasp far from the centre of gravity lets the object turn in the grasp and the hold
+# (seed 1), lifted in 4 of 4 with it; the standing box's 4 trials at kappa 0.5 and 0.7 ended as
+# without it. A grasp far from the centre of gravity lets the object turn in the grasp and the hold
 # objective drops (section 7.4.2): the step ends dropped and the transport fails. The runner binds
 # lift_from to where the centroid of r1 and r23 is when the lift starts
 # (cbl/experiments/lrg_process.py).
