@@ -13,13 +13,13 @@ const theta = 1.5707963267948966
 # position along the major axis (fraction of the half-axis above the centroid), kappa in [0, 1]
 const kappa = 0.4
 
-def pi_lift|G =
+def pi_raise|G =
     phi_p|tau_p(G)^sigma_p(G)([0.537, -0.25, 1.08], [0.363, -0.275, 1.08], [0.363, -0.225, 1.08])
 def pi_over|G(t) =
     pi_rmaj2|G(t)
     <| phi_p|tau_p({G})^sigma_p({G})(sigma_cent3(cam_l, cam_r) + 2.0 * sigma_maj3(cam_l, cam_r))
 def pi_reach|G(t, k) = pi_rmaj2|G(t) <| pi_pmaj|({G})(k)
 
-run pi_lift|(r1, r2, r3) <| pi_open|right_hand until converged timeout 8
+run pi_raise|(r1, r2, r3) <| pi_open|right_hand until converged timeout 8
 run pi_over|(r1, r23)(theta) <| pi_open|right_hand until converged timeout 10
 run pi_reach|(r1, r23)(theta, kappa) <| pi_open|right_hand until converged timeout 10

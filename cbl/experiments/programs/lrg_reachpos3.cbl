@@ -13,10 +13,10 @@ use dexter
 const kappa = 0.4
 const above = [0.0, 0.0, 0.2]
 
-def pi_lift|G =
+def pi_raise|G =
     phi_p|tau_p(G)^sigma_p(G)([0.537, -0.25, 1.08], [0.363, -0.275, 1.08], [0.363, -0.225, 1.08])
 def pi_over|G = phi_p|tau_p({G})^sigma_p({G})(sigma_cent3(cam_l, cam_r) + above)
 
-run pi_lift|(r1, r2, r3) <| pi_open|right_hand until converged timeout 8
+run pi_raise|(r1, r2, r3) <| pi_open|right_hand until converged timeout 8
 run pi_over|(r1, r2, r3) <| pi_open|right_hand until converged timeout 10
 run pi_pmaj|({r1, r2, r3})(kappa) <| pi_open|right_hand until converged timeout 10
