@@ -161,9 +161,8 @@ const up = [0.0, 0.0, 1.0]
 # The transport of eq. 5.9 toward x for the contacts' centroid (eq. 7.18), each contact moved by
 # the centroid's error so that the pair translates without turning (lrg_lift2.cbl says why).
 def pi_lift(x) =
-    phi_p|tau_p(r1, r23)^sigma_p(r1, r23)(sigma_p(r1) + (x - sigma_p({r1, r23})),
+    pi_trans|(r1, r23)(sigma_p(r1) + (x - sigma_p({r1, r23})),
     sigma_p(r23) + (x - sigma_p({r1, r23})))
-    <| pi_gf|(r1, r23)
 
 schema S_lrght2 {
     classes track, reach, grasp, hold, transport  # R_lrg in bit order (eq. 7.21)

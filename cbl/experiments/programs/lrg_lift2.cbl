@@ -25,9 +25,8 @@ const up = [0.0, 0.0, 1.0]
 # most 0.30 N and the lying box grasped at its centre 0.30 N; grasped 4 or 8 cm from its centre
 # it still turns about the contact line and reads 0.9-2.2 N.
 def pi_lift(x) =
-    phi_p|tau_p(r1, r23)^sigma_p(r1, r23)(sigma_p(r1) + (x - sigma_p({r1, r23})),
+    pi_trans|(r1, r23)(sigma_p(r1) + (x - sigma_p({r1, r23})),
     sigma_p(r23) + (x - sigma_p({r1, r23})))
-    <| pi_gf|(r1, r23)
 
 objective held = phi_f^sigma_fi(r1, r23)(sigma_c(r1, r23))
 objective clear = phi_p^sigma_p({r1, r23})(lift_from + 0.015 * up)
