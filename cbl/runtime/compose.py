@@ -52,7 +52,8 @@ from cbl.errors import RuntimeFailure
 from cbl.runtime import guarded
 from cbl.runtime import references as R
 from cbl.runtime.effectors.base import kinematic_members
-from cbl.runtime.linalg import damped_solve, norm, project_out
+from cbl.robot.transforms import norm
+from cbl.runtime.linalg import damped_solve, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 from cbl.runtime.sensors.contact import remembered_normal, touching_average
 

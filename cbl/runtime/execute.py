@@ -32,7 +32,7 @@ from cbl.runtime.convergence import Track
 from cbl.runtime.effectors.kinematic import PositionJacobian
 from cbl.runtime.endings import Cycle, Ending, Status, conditions_of, first_ending
 from cbl.runtime.limits import limit_blocked
-from cbl.runtime.linalg import norm
+from cbl.robot.transforms import norm
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 from cbl.runtime.sensors.vision import frames_taken
 

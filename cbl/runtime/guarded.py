@@ -32,7 +32,8 @@ from __future__ import annotations
 import numpy as np
 
 from cbl.runtime.effectors.base import kinematic_members
-from cbl.runtime.linalg import damped_solve, norm, project_out
+from cbl.robot.transforms import norm
+from cbl.runtime.linalg import damped_solve, project_out
 from cbl.runtime.sensors.contact import touching_average
 
 

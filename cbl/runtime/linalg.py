@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from cbl.robot.transforms import cross3, norm
+
 try:
     # numpy's own LAPACK gufuncs, called without np.linalg's argument checks and error-state
     # context (4.6 of a 3 x 3 solve's 6.4 us, 3.5 of a 6 x 6 eigendecomposition's 8.2): the same
@@ -52,27 +54,6 @@ def eigh(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         if math.isfinite(float(w[0]) + float(w[-1])):  # a NaN anywhere is NaN everywhere
             return w, v
     return np.linalg.eigh(a)
-
-
-def norm(v: np.ndarray) -> float:
-    """|v| of a float vector, as ``np.linalg.norm`` computes it (sqrt of v . v), without its
-    argument handling (called several times per primitive per control cycle).
-
-    >>> norm(np.array([3.0, 4.0]))
-    5.0
-    """
-    return math.sqrt(float(v.dot(v)))
-
-
-def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a x b of two 3-vectors, the same products and differences ``np.cross`` takes.
-
-    >>> cross3(np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])).tolist()
-    [0.0, 0.0, 1.0]
-    """
-    a0, a1, a2 = a.tolist()
-    b0, b1, b2 = b.tolist()
-    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
 def damped_pinv(j: np.ndarray, damping: float, threshold: float) -> np.ndarray:

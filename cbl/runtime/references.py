@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cbl.robot.transforms import cross3
+
 
 @dataclass(frozen=True)
 class RefConst:
@@ -84,9 +86,9 @@ class Cone:
     def __init__(self, axis: np.ndarray, angle: float, samples: int = 360):
         a = axis / max(np.linalg.norm(axis), 1e-12)
         helper = np.array([0.0, 0.0, 1.0]) if abs(a[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-        b1 = np.cross(a, helper)
+        b1 = cross3(a, helper)
         b1 /= np.linalg.norm(b1)
-        b2 = np.cross(a, b1)
+        b2 = cross3(a, b1)
         phi = np.linspace(0, 2 * np.pi, samples, endpoint=False)
         self.directions = (np.cos(angle) * a[None, :]
                            + np.sin(angle) * (np.cos(phi)[:, None] * b1 + np.sin(phi)[:, None] * b2))

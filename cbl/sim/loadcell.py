@@ -19,6 +19,7 @@ import numpy as np
 
 from cbl.robot import names
 from cbl.robot.resources import CONTACTS
+from cbl.robot.transforms import cross3, norm
 
 
 @dataclass(frozen=True)
@@ -97,7 +98,7 @@ def estimate_contact(force: np.ndarray, moment: np.ndarray, radius_m: float,
     b = float(m @ m) - r * r * ff
     s = -math.copysign(1.0, fm) / (math.sqrt(2) * r) * math.sqrt(
         max(0.0, b + math.sqrt(b * b + 4 * r * r * fm * fm)))
-    fxm = np.cross(f, m)
+    fxm = cross3(f, m)  # np.cross's products and differences, without its axis handling
     if abs(s) < 1e-7 * math.sqrt(ff):
         x0 = fxm / ff
         p = x0 - f * math.sqrt(max(0.0, r * r - float(x0 @ x0))) / math.sqrt(ff)
@@ -157,7 +158,7 @@ class LoadCells:
             moment = moment + self.world.rng.normal(0, self.noise_n * self.radius_m, 3)
         centre = np.array(position)
         estimate = None
-        if np.linalg.norm(force) >= self.threshold_n:
+        if norm(force) >= self.threshold_n:
             p, torsion = estimate_contact(force, moment, self.radius_m)
             if p[2] >= -self.cap_margin * self.radius_m:
                 n = p / self.radius_m

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cbl.robot.resources import HEAD_JOINTS
+from cbl.robot.transforms import cross3
 from cbl.vision.triangulate import PinholeCamera
 
 
@@ -58,7 +59,7 @@ def image_jacobian(camera: PinholeCamera, point_m, axes: Sequence[JointAxis]) ->
     x, y, z = r_cw @ x_w + camera.world_to_camera[:3, 3]
     fx, fy = camera.intrinsics[0, 0], camera.intrinsics[1, 1]
     d_uv = np.array([[fx / z, 0.0, -fx * x / z ** 2], [0.0, fy / z, -fy * y / z ** 2]])
-    cols = [d_uv @ (r_cw @ -np.cross(ax.axis, x_w - ax.point_m)) for ax in axes]
+    cols = [d_uv @ (r_cw @ -cross3(ax.axis, x_w - ax.point_m)) for ax in axes]
     return np.column_stack(cols)
 
 

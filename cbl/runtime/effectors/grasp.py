@@ -23,7 +23,8 @@ import numpy as np
 
 from cbl.runtime.effectors.base import Effector
 from cbl.runtime.implements import implements
-from cbl.runtime.linalg import cross3, norm, skew, tangent_basis
+from cbl.robot.transforms import cross3, norm
+from cbl.runtime.linalg import skew, tangent_basis
 from cbl.runtime.sensors.contact import touching_average
 
 
@@ -110,4 +111,4 @@ class MomentResidualRotation(_Grasp):
     def blocks(self, cycle, resources):
         points = [touching_average(cycle, r)[0] for r in resources]
         c = np.mean(points, axis=0)
-        return [-sum(skew(np.cross(p - c, _normal(cycle, r))) for p, r in zip(points, resources))]
+        return [-sum(skew(cross3(p - c, _normal(cycle, r))) for p, r in zip(points, resources))]

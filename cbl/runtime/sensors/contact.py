@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from cbl.runtime.implements import implements
-from cbl.runtime.linalg import norm
+from cbl.robot.transforms import norm
 from cbl.runtime.sensors.base import EachSensor
 
 

@@ -18,7 +18,7 @@ import numpy as np
 
 from cbl.errors import RuntimeFailure
 from cbl.runtime.implements import implements
-from cbl.runtime.linalg import cross3
+from cbl.robot.transforms import cross3
 from cbl.runtime.sensors.base import Sensor
 from cbl.runtime.sensors.contact import touching_average
 from cbl.runtime.sensors.kinematic import ContactPosition
