@@ -190,6 +190,14 @@ class Experience:
         if rotation_deg is not None:
             self.rotations[(state, action, outcome.state)].append(rotation_deg)
 
+    def merge(self, other: "Experience") -> None:
+        """Add ``other``'s transitions, rotations and faults after this one's."""
+        for key, nexts in other.counts.items():
+            self.counts[key].update(nexts)
+        for key, rotations in other.rotations.items():
+            self.rotations[key].extend(rotations)
+        self.faults.extend(other.faults)
+
     def successors(self, state: str, action: int) -> Counter:
         """Next states seen after ``action`` from ``state``, with counts."""
         return self.counts.get((state, action), Counter())

@@ -1,9 +1,9 @@
 """``cbl bimanual``: the bimanual case study of thesis section 5.5.
 
 ``run`` runs one bimanual program and prints Table 5.6's eleven bits and the ball's position after
-every step; ``explore`` runs trials of random unmasked actions of the MDP on the simulated Dexter and writes
-their transitions (``experience.json``) and one result per trial (``cbl graph --run DIR`` draws
-them as Fig. 5.4); ``path`` prints the shortest controller sequence between two states by
+every step; ``explore`` runs trials of random unmasked actions of the MDP on the simulated Dexter
+(or on a learned ``experience.json``) through the trial runner and writes their transitions
+(``experience.json``) and one result per trial (``cbl graph --run DIR`` draws them as Fig. 5.4); ``path`` prints the shortest controller sequence between two states by
 breadth-first search (section 5.4) over Table 5.7's known transitions or a learned
 ``experience.json``; ``gait`` runs the rotation-gait learning experiment (section 5.5.3) on such
 a transition model, for Dyna-Q with SARSA(lambda) backups and the model-free baselines, and
@@ -15,9 +15,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
-from cbl.bimanual.explore import explore
+from cbl.bimanual.explore import explore, merged_experience
 from cbl.bimanual.gait import plot_curves, run_experiment, summarise, to_json
 from cbl.bimanual.mdp import ACTION_INDEX, ACTIONS, TABLE_5_7, BimanualEnv, Experience, rotation_text
 from cbl.bimanual.session import SETTINGS, run_session
@@ -25,8 +26,10 @@ from cbl.bimanual.sim_backend import SimBackend
 from cbl.bimanual.search import known_model, shortest_sequence
 from cbl.bimanual.state import BITS, START, holding_of
 from cbl.cli.common import print_diagnostics, read_text
+from cbl.cli.sweep_args import add_sweep_arguments, sweep_backend
 from cbl.compiler.api import check_source
 from cbl.errors import UsageError
+from cbl.experiments.progress import progress_for
 from cbl.fileio import write_atomic
 
 
@@ -41,6 +44,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     e.add_argument("--seed", type=int, default=0)
     e.add_argument("--max-steps", type=int, default=15, help="controllers per trial (section 5.5.3: 15)")
     e.add_argument("--out", default="runs/bimanual_explore", metavar="DIR")
+    e.add_argument("--experience", metavar="FILE",
+                   help="explore this learned transition model (experience.json) instead of the simulator")
+    add_sweep_arguments(e)
     s = sub.add_parser("path", help="the shortest controller sequence between two states (BFS)")
     s.add_argument("--from", dest="start", default=START, metavar="BITS")
     s.add_argument("--to", dest="goal", default=START, metavar="BITS", help="default the start: the shortest cycle")
@@ -65,10 +71,17 @@ def run(args) -> int:
 
         if args.trials < 1 or args.max_steps < 1:
             raise UsageError("--trials and --max-steps are at least 1")
-        env = explore(args.trials, Path(args.out), args.seed, args.max_steps, progress=print)
-        n = sum(sum(c.values()) for c in env.experience.counts.values())
-        print(f"{n} transitions, {len(env.experience.faults)} physics faults; wrote {args.out}/experience.json "
-              f"and {args.trials} trial results (cbl graph --run {args.out} --out fig_5_4.png)")
+        model = None if args.experience is None else Path(args.experience)
+        if model is not None:
+            _load(args.experience)  # a located error before any trial runs
+        done = explore(args.trials, Path(args.out), args.seed, args.max_steps, model=model,
+                       backend=sweep_backend(args), resume=args.resume, progress=progress_for(sys.stderr))
+        exp = merged_experience(done)
+        n = sum(sum(c.values()) for c in exp.counts.values())
+        rewarded = sum(t.rewarded for t in done)
+        drawn = f" and {args.trials} trial results (cbl graph --run {args.out} --out fig_5_4.png)" if model is None else ""
+        print(f"{n} transitions, {len(exp.faults)} physics faults, {rewarded} of {args.trials} trials rewarded; "
+              f"wrote {args.out}/experience.json{drawn}")
         return 0
     if args.action == "run":
         return _run(args)

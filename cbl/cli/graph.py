@@ -30,7 +30,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     what.add_argument("--expr", metavar="CONTROLLER", help="one controller's composition tree")
     what.add_argument("--schema", nargs=2, metavar=("FILE", "NAME"), help="an action schema of a checked file: its "
                       "abstract states and policy (Fig. 6.2)")
-    what.add_argument("--run", nargs="+", metavar="RESULT", help="result.json files (or their folders) of cbl run: "
+    what.add_argument("--run", nargs="+", metavar="RESULT", help="result.json files of cbl run, or their folders (or a folder of such folders): "
                       "the observed controller-state transitions, with counts")
     p.add_argument("--out", metavar="FILE", help=".dot, .png or .svg (default: DOT on stdout)")
     p.add_argument("--layout", choices=("auto", "matplotlib", "dot"), default="auto",
@@ -55,7 +55,7 @@ def run(args) -> int:
             raise UsageError(f"{path}: no schema named {name!r}; it has {', '.join(result.schemas) or 'none'}")
         graph = schema_graph(result.schemas[name])
     elif args.run:
-        graph = transition_graph([_load_result(p) for p in args.run], name="controller-state transitions")
+        graph = transition_graph([r for p in args.run for r in _load_results(p)], name="controller-state transitions")
     else:
         text = read_text(args.program)
         result = check_source(text, args.program)
@@ -81,10 +81,21 @@ def run(args) -> int:
     return 0
 
 
-def _load_result(path: str) -> RunResult:
+def _load_results(path: str) -> list[RunResult]:
+    """A result file; a folder's result.json; else the result.json of each of its subfolders (a
+    run of many trials, as ``cbl bimanual explore`` writes them)."""
     p = Path(path)
-    if p.is_dir():
-        p = p / "result.json"
+    if not p.is_dir():
+        return [_load_result(p)]
+    if (p / "result.json").is_file():
+        return [_load_result(p / "result.json")]
+    found = sorted(p.glob("*/result.json"))
+    if not found:
+        raise UsageError(f"{p}: no result.json in it or in its subfolders")
+    return [_load_result(f) for f in found]
+
+
+def _load_result(p: Path) -> RunResult:
     try:
         return RunResult.model_validate_json(read_text(str(p)))
     except ValidationError as exc:

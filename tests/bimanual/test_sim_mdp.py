@@ -44,21 +44,21 @@ def test_reset_is_exact_and_actions_run_on_the_robot():
 
 @pytest.mark.sim
 def test_explore_writes_results_that_draw_as_fig_5_4(tmp_path):
-    """cbl bimanual explore writes an experience file and trial results over Table 5.6's eleven
-    objectives, which cbl graph --run turns into a picture."""
+    """cbl bimanual explore writes an experience file and one result per trial over Table 5.6's
+    eleven objectives, which cbl graph --run turns into a picture from the run's folder."""
     out = tmp_path / "explore"
     r = subprocess.run([sys.executable, "-m", "cbl", "bimanual", "explore", "--trials", "1", "--max-steps", "2",
-                        "--out", str(out)], capture_output=True, text=True)
+                        "--workers", "1", "--out", str(out)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     exp = Experience.from_json(json.loads((out / "experience.json").read_text()))
     assert sum(sum(c.values()) for c in exp.counts.values()) + len(exp.faults) >= 1
-    run = RunResult.model_validate_json((out / "trial_001.json").read_text())
+    run = RunResult.model_validate_json((out / "trial_001" / "result.json").read_text())
     assert len(run.objectives) == 11 and all(len(s.state_bits) == 11 for s in run.steps)
     assert any(s.state_bits == START for s in run.steps)
     graph = transition_graph([run])
     assert any(n.label.startswith(START) for n in graph.nodes) and graph.edges
     png = tmp_path / "fig.png"
-    g = subprocess.run([sys.executable, "-m", "cbl", "graph", "--run", str(out / "trial_001.json"), "--out", str(png),
+    g = subprocess.run([sys.executable, "-m", "cbl", "graph", "--run", str(out), "--out", str(png),
                         "--layout", "matplotlib"], capture_output=True, text=True)
     assert g.returncode == 0, g.stderr
     assert png.read_bytes()[:4] == b"\x89PNG"

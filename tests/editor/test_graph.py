@@ -97,6 +97,23 @@ def test_cli_writes_png_svg_and_dot_without_graphviz(tmp_path):
     assert p.returncode == 0 and _parse(p.stdout).get_name().strip('"') == "controller-state transitions"
 
 
+def test_cli_reads_a_folder_of_run_folders(tmp_path):
+    """`--run DIR` with no result.json in DIR reads each subfolder's (the trials of cbl bimanual
+    explore): two copies of a run draw with every edge counted twice; a folder with neither is a
+    usage error."""
+    for name in ("trial_001", "trial_002"):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "result.json").write_text(RUN.read_text())
+    (tmp_path / "experience.json").write_text("{}")  # what else such a folder holds is not read
+    p = _cbl("--run", tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert all(e.get_label().strip('"').endswith("(x2)") for e in _parse(p.stdout).get_edges())
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    p = _cbl("--run", empty)
+    assert p.returncode == 2 and "no result.json" in p.stderr and "Traceback" not in p.stderr
+
+
 def test_cli_reports_bad_input_without_a_traceback(tmp_path):
     """An ill-typed controller gives the checker's diagnostic (exit 1); a file that is not a run
     result names its fields (exit 2)."""
