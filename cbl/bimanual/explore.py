@@ -144,7 +144,7 @@ def explore(trials: int, out: Path, seed: int = 0, max_steps: int = 15, *, model
     items = [WorkItem(f"{t:03d}", trial_seed(seed, t), ExploreParams(t, max_steps)) for t in range(1, trials + 1)]
     parameters = {"trials": trials, "seed": seed, "max_steps": max_steps,
                   "model": None if model is None else str(model)}
-    done = run_sweep(ExploreTrials(None if model is None else str(model)), items, backend=backend, out=out,
+    done = run_sweep(ExploreTrials(None if model is None else str(Path(model).resolve())), items, backend=backend, out=out,
                      parameters=parameters, resume=resume, progress=progress)
     for t in done:
         if t.result is not None:
