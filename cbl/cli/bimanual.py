@@ -4,11 +4,12 @@
 every step; ``explore`` runs trials of random unmasked actions of the MDP on the simulated Dexter
 (or on a learned ``experience.json``) through the trial runner and writes their transitions
 (``experience.json``) and one result per trial (``cbl graph --run DIR`` draws them as Fig. 5.4);
-``path`` prints the shortest controller sequence between two states by breadth-first search (section 5.4) over Table 5.7's known transitions or a learned
-``experience.json``; ``gait`` runs the rotation-gait learning experiment (section 5.5.3) on such
-a transition model, for Dyna-Q with SARSA(lambda) backups and the model-free baselines, and
-writes ``gait.json`` and Fig. 5.6; ``execute`` runs Table 5.7's gait (or ``--actions``) on the simulated Dexter for
-some cycles and prints each step's state and the ball's rotation.
+``path`` prints the shortest controller sequence between two states by breadth-first search
+(section 5.4) over Table 5.7's known transitions or a learned ``experience.json``; ``gait`` runs
+the rotation-gait learning experiment (section 5.5.3) on such a transition model, for Dyna-Q with
+SARSA(lambda) backups and the model-free baselines, and writes ``gait.json`` and Fig. 5.6;
+``execute`` runs Table 5.7's gait (or ``--actions``) on the simulated Dexter for some cycles and
+prints each step's state and the ball's rotation.
 """
 
 from __future__ import annotations
