@@ -30,8 +30,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     what.add_argument("--expr", metavar="CONTROLLER", help="one controller's composition tree")
     what.add_argument("--schema", nargs=2, metavar=("FILE", "NAME"), help="an action schema of a checked file: its "
                       "abstract states and policy (Fig. 6.2)")
-    what.add_argument("--run", nargs="+", metavar="RESULT", help="result.json files of cbl run, or their folders (or a folder of such folders): "
-                      "the observed controller-state transitions, with counts")
+    what.add_argument("--run", nargs="+", metavar="RESULT", help="result.json files of cbl run, their folders, "
+                      "or a folder of such folders: the observed controller-state transitions, with counts")
     p.add_argument("--out", metavar="FILE", help=".dot, .png or .svg (default: DOT on stdout)")
     p.add_argument("--layout", choices=("auto", "matplotlib", "dot"), default="auto",
                    help="who lays out a PNG/SVG: Graphviz's dot when installed (auto), or matplotlib")
