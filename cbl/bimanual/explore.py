@@ -49,6 +49,7 @@ class ExploreTrial(BaseModel):
     """One exploration trial.
 
     Attributes:
+        schema_version: this record's format.
         trial: its number, from 1.
         actions: the actions taken, by name, in order (masked ones are never drawn).
         states: the state after the start and after every action.
@@ -60,6 +61,7 @@ class ExploreTrial(BaseModel):
 
     model_config = ConfigDict(frozen=True)
 
+    schema_version: int = 1
     trial: int
     actions: list[str]
     states: list[str]
