@@ -87,14 +87,14 @@ class ExploreTrials(Trials):
         return SimBackend()
 
     def teardown(self, state) -> None:
-        if hasattr(state, "close"):
+        if isinstance(state, SimBackend):
             state.close()
 
     def run(self, item: WorkItem[ExploreParams], backend) -> ExploreTrial:
         t0 = time.perf_counter()
         env = BimanualEnv(backend, max_steps=item.params.max_steps)
-        sessions = getattr(backend, "sessions", None)
-        first = len(sessions) if sessions is not None else 0
+        on_robot = isinstance(backend, SimBackend)
+        first = len(backend.sessions) if on_robot else 0
         rng = np.random.default_rng(item.seed)
         _, info = env.reset(seed=item.seed)
         actions, states, rewarded, fault = [], [info["state"]], False, False
@@ -110,10 +110,10 @@ class ExploreTrials(Trials):
             rewarded, fault = rewarded or reward > 0, fault or info["physics_fault"]
             done = terminated or truncated
         result = None
-        if sessions is not None:
-            result = join_results([backend.start_session.result] + [s.result for s in sessions[first:]],
+        if on_robot:
+            result = join_results([backend.start_session.result] + [s.result for s in backend.sessions[first:]],
                                   f"trial {item.params.trial}")
-            del sessions[first:]  # a worker runs many trials: keep only this one's
+            del backend.sessions[first:]  # a worker runs many trials: keep only this one's
         return ExploreTrial(trial=item.params.trial, actions=actions, states=states, rewarded=rewarded,
                             physics_fault=fault, experience=env.experience.to_json(), result=result,
                             wall_s=time.perf_counter() - t0)
@@ -138,20 +138,28 @@ def merged_experience(trials: list[ExploreTrial]) -> Experience:
     return exp
 
 
+class ExploreRun(NamedTuple):
+    """An exploration's trials in order and their merged transitions."""
+
+    trials: list[ExploreTrial]
+    experience: Experience
+
+
 def explore(trials: int, out: Path, seed: int = 0, max_steps: int = 15, *, model: Path | None = None,
-            backend: TrialBackend | None = None, resume: bool = False, progress=None) -> list[ExploreTrial]:
+            backend: TrialBackend | None = None, resume: bool = False, progress=None) -> ExploreRun:
     """Run ``trials`` trials of uniformly random unmasked actions (at most ``max_steps`` each) on
     the simulator, or on the transition model in ``model``; writes ``out/trials/`` (the
     runner's records), ``out/trial_NNN/result.json`` (simulator only) and ``out/experience.json``."""
     items = [WorkItem(f"{t:03d}", trial_seed(seed, t), ExploreParams(t, max_steps)) for t in range(1, trials + 1)]
     parameters = {"trials": trials, "seed": seed, "max_steps": max_steps,
                   "model": None if model is None else str(model)}
-    done = run_sweep(ExploreTrials(None if model is None else str(Path(model).resolve())), items, backend=backend, out=out,
-                     parameters=parameters, resume=resume, progress=progress)
+    done = run_sweep(ExploreTrials(None if model is None else str(Path(model).resolve())), items,
+                     backend=backend, out=out, parameters=parameters, resume=resume, progress=progress)
     for t in done:
         if t.result is not None:
             folder = out / f"trial_{t.trial:03d}"
             folder.mkdir(exist_ok=True)
             write_atomic(folder / "result.json", t.result.model_dump_json(indent=1))
-    merged_experience(done).save(out / "experience.json")
-    return done
+    exp = merged_experience(done)
+    exp.save(out / "experience.json")
+    return ExploreRun(done, exp)

@@ -19,7 +19,7 @@ import json
 import sys
 from pathlib import Path
 
-from cbl.bimanual.explore import explore, merged_experience
+from cbl.bimanual.explore import explore
 from cbl.bimanual.gait import plot_curves, run_experiment, summarise, to_json
 from cbl.bimanual.mdp import ACTION_INDEX, ACTIONS, TABLE_5_7, BimanualEnv, Experience, rotation_text
 from cbl.bimanual.session import SETTINGS, run_session
@@ -75,9 +75,8 @@ def run(args) -> int:
         model = None if args.experience is None else Path(args.experience)
         if model is not None:
             _load(args.experience)  # a located error before any trial runs
-        done = explore(args.trials, Path(args.out), args.seed, args.max_steps, model=model,
-                       backend=sweep_backend(args), resume=args.resume, progress=progress_for(sys.stderr))
-        exp = merged_experience(done)
+        done, exp = explore(args.trials, Path(args.out), args.seed, args.max_steps, model=model,
+                            backend=sweep_backend(args), resume=args.resume, progress=progress_for(sys.stderr))
         n = sum(sum(c.values()) for c in exp.counts.values())
         rewarded = sum(t.rewarded for t in done)
         drawn = f" and {args.trials} trial results (cbl graph --run {args.out} --out fig_5_4.png)" if model is None else ""

@@ -27,8 +27,8 @@ def test_trials_are_the_same_for_one_and_two_workers(tmp_path):
     """Each trial carries its own seed: one worker and two give the same trials and the same
     experience file, and each trial's transitions are those its actions and states record."""
     model = _model(tmp_path)
-    one = explore(6, tmp_path / "one", seed=3, max_steps=15, model=model)
-    two = explore(6, tmp_path / "two", seed=3, max_steps=15, model=model, backend=ProcessPool(2))
+    one = explore(6, tmp_path / "one", seed=3, max_steps=15, model=model).trials
+    two = explore(6, tmp_path / "two", seed=3, max_steps=15, model=model, backend=ProcessPool(2)).trials
     assert [_untimed(t) for t in one] == [_untimed(t) for t in two]
     assert (tmp_path / "one" / "experience.json").read_text() == (tmp_path / "two" / "experience.json").read_text()
     for t in one:
@@ -46,14 +46,14 @@ def test_a_resumed_run_ends_with_the_uninterrupted_experience(tmp_path):
     trial runs again, and the merged experience equals the uninterrupted run's."""
     model = _model(tmp_path)
     out = tmp_path / "run"
-    full = explore(4, out, seed=0, max_steps=10, model=model)
+    full = explore(4, out, seed=0, max_steps=10, model=model).trials
     expected = (out / "experience.json").read_text()
     (out / "trials" / "004.json").unlink()
     (out / "experience.json").unlink()
     again = explore(4, out, seed=0, max_steps=10, model=model, resume=True)
-    assert [_untimed(t) for t in again] == [_untimed(t) for t in full]
+    assert [_untimed(t) for t in again.trials] == [_untimed(t) for t in full]
     assert (out / "experience.json").read_text() == expected
-    assert merged_experience(again).to_json() == json.loads(expected)
+    assert merged_experience(again.trials).to_json() == json.loads(expected)
 
 
 def test_cli_refuses_a_bad_model_and_a_clashing_run(tmp_path):
