@@ -256,6 +256,18 @@ class Evaluator:
         contact, and once off the surface it was pushed along r2's normal, past the roll."""
         if len(r.leaves) == 1 or item.size != 3:
             return item
+        cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
+        if cache is None:
+            return Evaluator._member_item(cycle, r, name, item)
+        # the force term's outputs and its direction rows ask for the same items each cycle
+        key = ("member_item", r.leaves, name, item.tobytes())
+        found = cache.get(key)
+        if found is None:
+            found = cache[key] = Evaluator._member_item(cycle, r, name, item)
+        return found
+
+    @staticmethod
+    def _member_item(cycle, r, name: str, item: np.ndarray) -> np.ndarray:
         size = norm(item)
         virtual = touching_average(cycle, r)[1]
         own = remembered_normal(cycle, name)
@@ -295,8 +307,8 @@ class Evaluator:
                     j = np.asarray(j, float)
                     if mask is not None and p.actuated:
                         j = j * mask
-                    rows.append(j if guarded else u_l @ j)
-        return np.vstack(rows) if rows else np.zeros((1, cycle.robot.n))
+                    rows.append(j if guarded else (u_l @ j)[None, :])
+        return np.concatenate(rows) if rows else np.zeros((1, cycle.robot.n))  # np.vstack's rows
 
     def guards_tips(self, p: PlanPrimitive) -> bool:
         """Whether ``p`` is a guarded force term (:meth:`held_unit` evaluated its reference) over

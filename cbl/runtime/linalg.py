@@ -176,7 +176,10 @@ def tangent_basis(n: np.ndarray) -> np.ndarray:
     helper = _Z if abs(n[2]) < 0.9 else _X
     a = cross3(helper, n)
     a /= norm(a)
-    return np.column_stack([a, cross3(n, a)])
+    basis = np.empty((3, 2))  # np.column_stack's result, without its argument handling
+    basis[:, 0] = a
+    basis[:, 1] = cross3(n, a)
+    return basis
 
 
 _Z, _X = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0])

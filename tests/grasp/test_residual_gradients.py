@@ -218,3 +218,31 @@ def test_rotation_blocks_match_a_rigid_turn_of_the_contacts():
         # a rigid turn turns every moment about the centroid: dm = w x m (eq. 4.39)
         assert np.allclose((m1 - m0) / (2 * H), bm @ w, atol=1e-6)
     assert np.linalg.norm(fr) > 0.1 and np.linalg.norm(mr) > 1e-3  # a configuration with something to turn
+
+
+def test_blocks_and_residuals_are_the_same_with_the_cycle_cache():
+    """A cycle's cache shares each resource's normal and tangent basis among the grasp
+    effectors, and the residual sensors sum in order instead of through np.sum: the same bits
+    as the uncached cycle (the test's stand-in has no cache) and as np.sum / np.mean, for two
+    and three contacts and a virtual contact."""
+    rng = np.random.default_rng(11)
+    virtual = (RES[0], BoundResource("r23", "contact", None, (("r2", 0.5), ("r3", 0.5))))
+    effectors = (ForceResidualSurface(), MomentResidualSurface(), ForceResidualCartesian(),
+                 MomentResidualCartesian(), ForceResidualRotation(), MomentResidualRotation())
+    for _ in range(200):
+        points, normals = _sphere(rng.normal(size=(3, 3)), radius=float(rng.uniform(0.02, 0.2)))
+        bare = _cycle(points, normals)
+        cached = _cycle(points, normals)
+        cached.cache = {}
+        for resources in (RES[:2], RES, virtual):
+            for eff in effectors:
+                want = eff.jacobian(bare, resources)
+                assert np.array_equal(eff.jacobian(cached, resources), want)
+                assert np.array_equal(eff.jacobian(cached, resources), want)  # from the cache
+        for resources in (RES[:2], RES):
+            n = [np.asarray(v, float) for v in normals[:len(resources)]]
+            p = [np.asarray(v, float) for v in points[:len(resources)]]
+            assert np.array_equal(ForceResidual().read(bare, resources), np.sum(n, axis=0))
+            c = np.mean(p, axis=0)
+            assert np.array_equal(MomentResidual().read(bare, resources),
+                                  np.sum([np.cross(a - c, b) for a, b in zip(p, n)], axis=0))

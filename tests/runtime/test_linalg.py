@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cbl.runtime.linalg import damped_pinv, damped_solve, null_space_projector, project_out, row_space
+from cbl.runtime.linalg import damped_pinv, damped_solve, null_space_projector, project_out, row_space, tangent_basis
 
 
 def compose(gradients: list[np.ndarray], threshold: float = 1e-9) -> np.ndarray:
@@ -132,3 +132,18 @@ def test_project_out_is_the_boolean_selection_form_bit_for_bit():
         keep = w > floor * floor
         want = x - rows.T @ (u[:, keep] @ ((u[:, keep].T @ (rows @ x)) / w[keep])) if keep.any() else x
         assert np.array_equal(project_out(rows, x, threshold), want)
+
+
+def test_tangent_basis_is_the_column_stack_form_bit_for_bit():
+    """The basis is filled column by column instead of by np.column_stack: the same cross
+    products in the same places, on random, axis-aligned and unnormalised normals."""
+    from cbl.robot.transforms import cross3, norm
+    rng = np.random.default_rng(5)
+    normals = [rng.normal(size=3) * 10.0 ** int(rng.integers(-3, 3)) for _ in range(2000)]
+    normals += [np.array(v, float) for v in ((0, 0, 1), (0, 0, -1), (1, 0, 0), (0, 0.95, 0.3))]
+    for n in normals:
+        u = n / norm(n)
+        a = cross3(np.array([0.0, 0.0, 1.0]) if abs(u[2]) < 0.9 else np.array([1.0, 0.0, 0.0]), u)
+        a /= norm(a)
+        assert np.array_equal(tangent_basis(n), np.column_stack([a, cross3(u, a)]))
+    assert np.array_equal(tangent_basis(np.zeros(3)), np.zeros((3, 2)))

@@ -82,4 +82,4 @@ class EachEffector(Effector):
 
     def jacobian(self, cycle, resources):
         blocks = [self.block(cycle, r) for r in resources]
-        return blocks[0] if len(blocks) == 1 else np.vstack(blocks)
+        return blocks[0] if len(blocks) == 1 else np.concatenate(blocks)  # np.vstack of 2-D blocks

@@ -34,6 +34,20 @@ def _normal(cycle, r) -> np.ndarray:
     return n / size if size > 1e-9 else np.zeros(3)
 
 
+def _plane(cycle, r) -> tuple[np.ndarray, np.ndarray]:
+    """A resource's unit normal n and tangent basis T (eq. 4.27), once per cycle: the force and
+    moment terms of a grasp controller (tau_frx and tau_mrx) share them."""
+    cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
+    key = ("plane", r.leaves)
+    found = cache.get(key) if cache is not None else None
+    if found is None:
+        n = _normal(cycle, r)
+        found = (n, tangent_basis(n))
+        if cache is not None:
+            cache[key] = found
+    return found
+
+
 class _Grasp(Effector):
     kinds = frozenset({"contact"})
     inverse, null_space, actuated = "transpose", "gradient", False
@@ -42,7 +56,7 @@ class _Grasp(Effector):
         raise NotImplementedError
 
     def jacobian(self, cycle, resources):
-        return np.hstack(self.blocks(cycle, resources))
+        return np.concatenate(self.blocks(cycle, resources), axis=1)  # np.hstack of 2-D blocks
 
 
 @implements("tau_fr", "4.12")
@@ -51,7 +65,7 @@ class ForceResidualSurface(_Grasp):
 
 
     def blocks(self, cycle, resources):
-        return [-tangent_basis(_normal(cycle, r)) for r in resources]
+        return [-_plane(cycle, r)[1] for r in resources]
 
 
 @implements("tau_mr", "4.16")
@@ -62,9 +76,10 @@ class MomentResidualSurface(_Grasp):
     def blocks(self, cycle, resources):
         out = []
         for r in resources:
-            n = _normal(cycle, r)
-            t = tangent_basis(n)
-            out.append(np.column_stack([cross3(t[:, 0], n), cross3(t[:, 1], n)]))
+            n, t = _plane(cycle, r)
+            block = np.empty((3, 2))
+            block[:, 0], block[:, 1] = cross3(t[:, 0], n), cross3(t[:, 1], n)
+            out.append(block)
         return out
 
 
@@ -76,7 +91,7 @@ class ForceResidualCartesian(_Grasp):
     def blocks(self, cycle, resources):
         out = []
         for r in resources:
-            t = tangent_basis(_normal(cycle, r))
+            t = _plane(cycle, r)[1]
             out.append(-t @ t.T)
         return out
 
@@ -89,8 +104,7 @@ class MomentResidualCartesian(_Grasp):
     def blocks(self, cycle, resources):
         out = []
         for r in resources:
-            n = _normal(cycle, r)
-            t = tangent_basis(n)
+            n, t = _plane(cycle, r)
             out.append(-skew(n) @ t @ t.T)
         return out
 

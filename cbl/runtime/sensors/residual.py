@@ -46,6 +46,15 @@ def held_object_com(cycle, points: list[np.ndarray]) -> np.ndarray:
     return np.array(w.pb.getBasePositionAndOrientation(best.body_id, physicsClientId=w.cid)[0])
 
 
+def vector_sum(vectors: list[np.ndarray]) -> np.ndarray:
+    """``np.sum(vectors, axis=0)`` of a few equal-length vectors, as numpy sums them (in order),
+    without stacking them into an array first (a cost per residual sensor per cycle)."""
+    total = vectors[0] + vectors[1] if len(vectors) > 1 else np.array(vectors[0], float)
+    for v in vectors[2:]:
+        total = total + v
+    return total
+
+
 def points_and_normals(cycle, resources) -> tuple[list[np.ndarray], list[np.ndarray]]:
     """Contact point and unit normal of each resource; gravity's at the object's COM."""
     points, normals, grav = [], [], []
@@ -91,7 +100,7 @@ class ForceResidual(_Residual):
 
     def read(self, cycle, resources):
         _, normals = points_and_normals(cycle, resources)
-        return np.sum(normals, axis=0)
+        return vector_sum(normals)
 
 
 @implements("sigma_mr", "4.15")
@@ -106,8 +115,8 @@ class MomentResidual(_Residual):
 
     def read(self, cycle, resources):
         points, normals = points_and_normals(cycle, resources)
-        c = np.mean(points, axis=0)
-        return np.sum([cross3(p - c, n) for p, n in zip(points, normals)], axis=0)
+        c = vector_sum(points) / len(points)  # np.mean(points, axis=0)
+        return vector_sum([cross3(p - c, n) for p, n in zip(points, normals)])
 
 
 @implements("sigma_c", "5.5")
