@@ -16,8 +16,13 @@ ROOT = Path(__file__).resolve().parents[2]
 PROGRAM = ROOT / "programs" / "sliding_grasp.cbl"
 SCHEMA = ROOT / "schemas" / "localize_reach_grasp.cbl"
 
+# One server for the module's tests, as one editor session serves many requests: starting one
+# (importing the checker and the protocol's types) cost 1-2 s a test. Each test opens its own
+# documents; a test that took the server down fails the tests after it as well.
+pytestmark = pytest.mark.asyncio(loop_scope="module")
 
-@pytest_lsp.fixture(config=ClientServerConfig(server_command=[sys.executable, "-m", "cbl", "lsp"]))
+
+@pytest_lsp.fixture(scope="module", config=ClientServerConfig(server_command=[sys.executable, "-m", "cbl", "lsp"]))
 async def client(lsp_client: LanguageClient):
     await lsp_client.initialize_session(types.InitializeParams(
         capabilities=pytest_lsp.client_capabilities("visual-studio-code"), root_uri=ROOT.as_uri()))
@@ -52,7 +57,6 @@ def _pos(text: str, needle: str, offset: int = 0) -> types.Position:
 BROKEN = "use dexter\nrun phi_p|tau_p(r1)^sigma_f(r1)([0.5, 0.2, 0.1])\n"
 
 
-@pytest.mark.asyncio
 async def test_error_is_published_at_its_range_and_clears_when_fixed(client: LanguageClient, tmp_path):
     """A sensor mismatch is reported with cbl check's code and range, and a fix clears it."""
     path = tmp_path / "broken.cbl"
@@ -74,7 +78,6 @@ async def test_error_is_published_at_its_range_and_clears_when_fixed(client: Lan
     assert list(await _diagnostics(client, uri)) == []
 
 
-@pytest.mark.asyncio
 async def test_hover_definition_and_completion_on_a_shipped_program(client: LanguageClient):
     """On the sliding-grasp program: hover shows a sensor's type and a definition's expansion,
     definition jumps into the vocabulary, completion offers potentials and objectives."""
@@ -117,7 +120,6 @@ async def test_hover_definition_and_completion_on_a_shipped_program(client: Lang
     assert {"grasped", "opposed", "converged"} <= labels and "phi_p" not in labels
 
 
-@pytest.mark.asyncio
 async def test_references_symbols_and_formatting(client: LanguageClient):
     """References find every use of an objective; the outline lists the declarations; formatting
     a canonical file changes nothing."""
@@ -139,7 +141,6 @@ async def test_references_symbols_and_formatting(client: LanguageClient):
     assert not edits
 
 
-@pytest.mark.asyncio
 async def test_class_hover_says_whether_a_step_is_in_it(client: LanguageClient):
     """On the schema file a class name hovers with its pattern."""
     text = SCHEMA.read_text()
@@ -152,7 +153,6 @@ async def test_class_hover_says_whether_a_step_is_in_it(client: LanguageClient):
     assert f"class **{name}**" in h.contents.value
 
 
-@pytest.mark.asyncio
 async def test_step_hover_names_the_classes_it_belongs_to(client: LanguageClient, tmp_path):
     """Hovering a run step says which of the file's classes its controller is in."""
     path = tmp_path / "classes.cbl"
@@ -166,7 +166,6 @@ async def test_step_hover_names_the_classes_it_belongs_to(client: LanguageClient
     assert "in class **reach**" in h.contents.value and "hold" not in h.contents.value
 
 
-@pytest.mark.asyncio
 async def test_schema_hover_and_definition(client: LanguageClient):
     """A schema's name hovers with its classes in bit order and policy, and is its own definition."""
     text = SCHEMA.read_text()
@@ -183,7 +182,6 @@ async def test_schema_hover_and_definition(client: LanguageClient):
     assert d.uri == uri and d.range.start == where
 
 
-@pytest.mark.asyncio
 async def test_garbage_never_takes_the_server_down(client: LanguageClient, tmp_path):
     """Bytes that are not cbl give diagnostics, hover at odd places answers, and the server still
     checks a good file afterwards."""
@@ -201,7 +199,6 @@ async def test_garbage_never_takes_the_server_down(client: LanguageClient, tmp_p
     assert list(await _diagnostics(client, good)) == []
 
 
-@pytest.mark.asyncio
 async def test_definition_and_hover_reach_into_a_used_file(client: LanguageClient):
     """On a bimanual program, a constant and an objective declared in the file it uses
     (use "bimanual_state.cbl") jump to that file and hover with their declaration."""
@@ -219,7 +216,6 @@ async def test_definition_and_hover_reach_into_a_used_file(client: LanguageClien
     assert "phi_f^sigma_fi(left, right)" in h.contents.value
 
 
-@pytest.mark.asyncio
 async def test_a_used_files_errors_are_shown_at_the_use_line_not_in_this_document(client: LanguageClient, tmp_path):
     """The used file's own error is related information of the error at the use line (with
     its file and line), not a diagnostic of this document at the used file's line."""
