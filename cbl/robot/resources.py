@@ -67,8 +67,11 @@ HEAD_JOINTS: tuple[str, ...] = ("head_pan", "head_tilt")
 
 def contact_frame(contact: str) -> str:
     """Model frame of a fingertip contact (its sphere centre), e.g. ``r1`` -> ``right_f3_tip``."""
-    side, finger = CONTACTS[contact]
-    return names.tip_link(side, finger)
+    return _CONTACT_FRAMES[contact]
+
+
+# Every kinematic sensor and effector looks its frame up every control cycle.
+_CONTACT_FRAMES: dict[str, str] = {c: names.tip_link(side, finger) for c, (side, finger) in CONTACTS.items()}
 
 
 def contacts_of(resource: str) -> tuple[str, ...]:

@@ -93,6 +93,8 @@ class Evaluator:
         # the contacts of guarded terms that struck this cycle (first touch since the term
         # started): the executor stops the arm where each struck (Executor.joint_command)
         self.struck: set[str] = set()
+        # id(primitive) -> its plain term's evaluation, decided once per plan (see _plain_term)
+        self._plain: dict = {}
 
     # -- references ----------------------------------------------------------------------------
     def reference(self, p: PlanPrimitive, cycle, x: np.ndarray, records: dict) -> np.ndarray:
@@ -173,6 +175,9 @@ class Evaluator:
     # -- outputs -------------------------------------------------------------------------------
     def primitive(self, p: PlanPrimitive, cycle, mask, records: dict):
         """nabla_y phi = tau^+ nabla_x phi(x_ref - sigma) (eq. 3.5); returns it and tau."""
+        plain = self._plain.get(id(p))
+        if plain is not None and mask is None:
+            return plain(cycle, records)
         x = p.sensor.read(cycle)
         ref = self.reference(p, cycle, x, records)
         e = p.potential.difference(ref, x)
@@ -197,16 +202,46 @@ class Evaluator:
             y = damped_solve(j, grad, s.damping, s.singular_value_threshold)
         n = norm(y)
         if not math.isfinite(n):  # |y| is NaN or infinite exactly when some entry is
-            raise RuntimeFailure(f"controller {p.text} produced a non-finite gradient (objective "
-                                 f"{p.ident})", p.span, code="non-finite",
-                                 hint="a sensor returned NaN or a reference is degenerate")
+            raise non_finite(p)
         error = norm(e) if p.sensor.always_has_value or self._has_value(p, cycle) else math.nan
         records[id(p)] = (p, Record(error, n, n))
         if p.null_space == "direction":
             return y, self.direction_rows(p, cycle, mask, ref)
         if p.null_space == "gradient":
             return y, joint_space_gradient(y, j, grad, shared is None and p.inverse != "transpose")
+        if mask is None and shared is None and p.inverse != "transpose" and p.sensor.always_has_value \
+                and id(p) in self._fixed:
+            self._plain[id(p)] = self._plain_term(p)
         return y, j
+
+    def _plain_term(self, p: PlanPrimitive):
+        """The evaluation of a plain term, with every choice :meth:`primitive` makes by the
+        term's kind made once: a pseudo-inverse (or constant) effector in the task null space,
+        a reference that is the same every cycle, a sensor that always has a value, no member
+        shares. Per cycle it runs :meth:`primitive`'s operations for that kind in the same order
+        (the same bits) without its tests; a cycle with locked DOFs takes the general path.
+        The reach, the chain and the posture terms of every step are plain (eq. 3.5, 3.9)."""
+        read, jacobian = p.sensor.read, p.effector.jacobian
+        difference, gradient, gain = p.potential.difference, p.potential.gradient, p.gain
+        ref = self._fixed[id(p)]
+        damping, threshold = self.settings.damping, self.settings.singular_value_threshold
+        key = id(p)
+        # a constant effector's J^#, which the general path made at the term's first cycle
+        inverse = self.constant_inverse(p, p.effector.jacobian(None)) if p.effector.impl.constant else None
+
+        def run(cycle, records: dict):
+            x = read(cycle)
+            e = difference(ref, x)
+            grad = gradient(e, gain)
+            j = jacobian(cycle)
+            y = inverse @ grad if inverse is not None else damped_solve(j, grad, damping, threshold)
+            n = norm(y)
+            if not math.isfinite(n):
+                raise non_finite(p)
+            records[key] = (p, Record(norm(e), n, n))
+            return y, j
+
+        return run
 
     def constant_inverse(self, p: PlanPrimitive, j: np.ndarray) -> np.ndarray:
         """J^# of an effector whose Jacobian never changes (a joint selection), computed once:
@@ -382,6 +417,9 @@ class Evaluator:
         output and None: lowering flattens nested lists, so a subject-to list is never a term
         whose rows another term is projected off."""
         thr = self.settings.singular_value_threshold
+        plain = self._plain.get(id(node))
+        if plain is not None and mask is None:
+            return self._plain_list(plain, cycle, records, thr), None
         last = len(node.terms) - 1
         total = rows = None
         tips: list[np.ndarray] = []  # the tips of guarded force terms above (guarded.cap_speed)
@@ -400,7 +438,34 @@ class Evaluator:
                 rows = blocked if rows is None else np.concatenate((rows, blocked))
                 if isinstance(term, PlanPrimitive) and self.guards_tips(term):
                     tips += guarded.tip_jacobians(cycle, term, mask)
+        if mask is None and all(id(t) in self._plain for t in node.terms):
+            self._plain[id(node)] = tuple((self._plain[id(t)], id(t)) for t in node.terms)
+            self._keep.append(node)  # keyed by id(): kept alive for the plan's life
         return total, None
+
+    @staticmethod
+    def _plain_list(terms: tuple, cycle, records: dict, thr: float) -> np.ndarray:
+        """eq. 3.30 over plain terms only (:meth:`_plain_term`): :meth:`subject_to`'s
+        operations for them in the same order, without its tests (no guarded term, no
+        speed cap)."""
+        (first, _), *rest = terms
+        y, rows = first(cycle, records)
+        total = y + 0.0
+        last = len(rest) - 1
+        for i, (run, key) in enumerate(rest):
+            y, j = run(cycle, records)
+            c = project_out(rows, y, thr)
+            records[key][1].gradient = norm(c)
+            total = total + c
+            if i < last:
+                rows = np.concatenate((rows, j))
+        return total
+
+
+def non_finite(p: PlanPrimitive) -> RuntimeFailure:
+    """The failure of a primitive whose output is NaN or infinite."""
+    return RuntimeFailure(f"controller {p.text} produced a non-finite gradient (objective {p.ident})",
+                          p.span, code="non-finite", hint="a sensor returned NaN or a reference is degenerate")
 
 
 def joint_space_gradient(y: np.ndarray, j: np.ndarray, grad: np.ndarray, inverted: bool) -> np.ndarray:

@@ -53,8 +53,16 @@ class Posture(Sensor):
 
 def dof_indices(robot, resources) -> np.ndarray:
     """Indices into the actuated DOFs of the joint groups in ``resources`` (read-only: the same
-    array every cycle)."""
-    return _group_indices(tuple(r.name for r in resources), tuple(robot.dofs))
+    array every cycle), kept on the robot by the groups' names (a posture term reads them every
+    cycle)."""
+    names = resources[0].name if len(resources) == 1 else tuple(r.name for r in resources)
+    memo = robot.__dict__.get("_dof_indices")
+    if memo is None:
+        memo = robot._dof_indices = {}
+    idx = memo.get(names)
+    if idx is None:
+        idx = memo[names] = _group_indices(tuple(r.name for r in resources), tuple(robot.dofs))
+    return idx
 
 
 @functools.cache
