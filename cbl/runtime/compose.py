@@ -56,6 +56,7 @@ from cbl.robot.transforms import norm
 from cbl.runtime.linalg import damped_solve, project_out
 from cbl.runtime.plan import PlanPrimitive, PlanSubjectTo
 from cbl.runtime.sensors.contact import remembered_normal, touching_average
+from cbl.runtime.state import once_per_cycle
 
 # A guarded tip's kept normal follows the located one only while the two are within 20 deg
 # (Evaluator.held_unit): a tip sliding on a 5 cm roll at 5 cm/s turns its normal 0.3 deg a
@@ -93,7 +94,8 @@ class Evaluator:
         # the contacts of guarded terms that struck this cycle (first touch since the term
         # started): the executor stops the arm where each struck (Executor.joint_command)
         self.struck: set[str] = set()
-        # id(primitive) -> its plain term's evaluation, decided once per plan (see _plain_term)
+        # id(primitive or subject-to list) -> its plain evaluation, or None if it is not plain,
+        # decided once per plan (see _plain_term, _plain_list)
         self._plain: dict = {}
 
     # -- references ----------------------------------------------------------------------------
@@ -209,9 +211,10 @@ class Evaluator:
             return y, self.direction_rows(p, cycle, mask, ref)
         if p.null_space == "gradient":
             return y, joint_space_gradient(y, j, grad, shared is None and p.inverse != "transpose")
-        if mask is None and shared is None and p.inverse != "transpose" and p.sensor.always_has_value \
-                and id(p) in self._fixed:
-            self._plain[id(p)] = self._plain_term(p)
+        if mask is None and id(p) not in self._plain:  # decided on the first cycle with no DOF locked
+            plain = shared is None and p.inverse != "transpose" and p.sensor.always_has_value and id(p) in self._fixed
+            self._plain[id(p)] = self._plain_term(p) if plain else None
+            self._keep.append(p)  # keyed by id(): kept alive for the plan's life
         return y, j
 
     def _plain_term(self, p: PlanPrimitive):
@@ -291,15 +294,9 @@ class Evaluator:
         contact, and once off the surface it was pushed along r2's normal, past the roll."""
         if len(r.leaves) == 1 or item.size != 3:
             return item
-        cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
-        if cache is None:
-            return Evaluator._member_item(cycle, r, name, item)
         # the force term's outputs and its direction rows ask for the same items each cycle
-        key = ("member_item", r.leaves, name, item.tobytes())
-        found = cache.get(key)
-        if found is None:
-            found = cache[key] = Evaluator._member_item(cycle, r, name, item)
-        return found
+        return once_per_cycle(cycle, ("member_item", r.leaves, name, item.tobytes()),
+                              Evaluator._member_item, r, name, item)
 
     @staticmethod
     def _member_item(cycle, r, name: str, item: np.ndarray) -> np.ndarray:
@@ -438,8 +435,9 @@ class Evaluator:
                 rows = blocked if rows is None else np.concatenate((rows, blocked))
                 if isinstance(term, PlanPrimitive) and self.guards_tips(term):
                     tips += guarded.tip_jacobians(cycle, term, mask)
-        if mask is None and all(id(t) in self._plain for t in node.terms):
-            self._plain[id(node)] = tuple((self._plain[id(t)], id(t)) for t in node.terms)
+        if mask is None and id(node) not in self._plain:  # its terms were decided in this pass
+            plain = all(self._plain.get(id(t)) is not None for t in node.terms)
+            self._plain[id(node)] = tuple((self._plain[id(t)], id(t)) for t in node.terms) if plain else None
             self._keep.append(node)  # keyed by id(): kept alive for the plan's life
         return total, None
 

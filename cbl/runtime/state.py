@@ -152,6 +152,19 @@ class LazyReadings(Mapping):
         return len(CONTACTS)
 
 
+def once_per_cycle(cycle, key, compute, *args):
+    """``compute(cycle, *args)``, worked out once per control cycle and kept in the cycle's
+    cache under ``key`` (terms of one controller share it); a test's stand-in cycle without a
+    cache computes it every time."""
+    cache = getattr(cycle, "cache", None)
+    if cache is None:
+        return compute(cycle, *args)
+    found = cache.get(key)
+    if found is None:
+        found = cache[key] = compute(cycle, *args)
+    return found
+
+
 class Cycle:
     """The robot's state in one control cycle.
 

@@ -26,6 +26,7 @@ from cbl.runtime.implements import implements
 from cbl.robot.transforms import cross3, norm
 from cbl.runtime.linalg import skew, tangent_basis
 from cbl.runtime.sensors.contact import touching_average
+from cbl.runtime.state import once_per_cycle
 
 
 def _normal(cycle, r) -> np.ndarray:
@@ -37,15 +38,12 @@ def _normal(cycle, r) -> np.ndarray:
 def _plane(cycle, r) -> tuple[np.ndarray, np.ndarray]:
     """A resource's unit normal n and tangent basis T (eq. 4.27), once per cycle: the force and
     moment terms of a grasp controller (tau_frx and tau_mrx) share them."""
-    cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
-    key = ("plane", r.leaves)
-    found = cache.get(key) if cache is not None else None
-    if found is None:
-        n = _normal(cycle, r)
-        found = (n, tangent_basis(n))
-        if cache is not None:
-            cache[key] = found
-    return found
+    return once_per_cycle(cycle, ("plane", r.leaves), _normal_and_basis, r)
+
+
+def _normal_and_basis(cycle, r) -> tuple[np.ndarray, np.ndarray]:
+    n = _normal(cycle, r)
+    return n, tangent_basis(n)
 
 
 class _Grasp(Effector):

@@ -22,6 +22,7 @@ import numpy as np
 from cbl.runtime.implements import implements
 from cbl.robot.transforms import norm
 from cbl.runtime.sensors.base import EachSensor
+from cbl.runtime.state import once_per_cycle
 
 
 class _SummedSensor(EachSensor):
@@ -112,14 +113,7 @@ def touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:
     (eq. 4.32), so a member off the surface does not halve the virtual finger's normal and
     leave a force residual no sliding can remove; with no member touching, the tip centres'
     average and a zero normal. Computed once per cycle (force and moment terms share it)."""
-    cache = getattr(cycle, "cache", None)  # a test's stand-in cycle may have none
-    if cache is None:
-        return _touching_average(cycle, r)
-    key = ("touching", r.leaves)
-    found = cache.get(key)
-    if found is None:
-        found = cache[key] = _touching_average(cycle, r)
-    return found
+    return once_per_cycle(cycle, ("touching", r.leaves), _touching_average, r)
 
 
 def _touching_average(cycle, r) -> tuple[np.ndarray, np.ndarray]:

@@ -3,8 +3,6 @@ head looks."""
 
 from __future__ import annotations
 
-import functools
-
 import numpy as np
 
 from cbl.errors import RuntimeFailure
@@ -61,17 +59,10 @@ def dof_indices(robot, resources) -> np.ndarray:
         memo = robot._dof_indices = {}
     idx = memo.get(names)
     if idx is None:
-        idx = memo[names] = _group_indices(tuple(r.name for r in resources), tuple(robot.dofs))
+        index = {d: i for i, d in enumerate(robot.dofs)}
+        idx = memo[names] = np.array([index[d] for r in resources for d in ACTUATED_GROUPS[r.name]])
+        idx.setflags(write=False)
     return idx
-
-
-@functools.cache
-def _group_indices(groups: tuple[str, ...], dofs: tuple[str, ...]) -> np.ndarray:
-    index = {d: i for i, d in enumerate(dofs)}
-    idx = np.array([index[d] for g in groups for d in ACTUATED_GROUPS[g]])
-    idx.setflags(write=False)
-    return idx
-
 
 
 def check_head(resources) -> None:
