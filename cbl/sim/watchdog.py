@@ -156,7 +156,7 @@ class Watchdog:
             return next((n for n, i in w.link_index.items() if i == link), f"robot link {link}")
         if body_id == w.table_id:
             return "table"
-        if body_id == getattr(w, "floor_id", None):
+        if body_id in (getattr(w, "floor_id", None), getattr(w, "robot_floor_id", None)):
             return "floor"
         return next((inst for inst, h in w.objects.items() if h.body_id == body_id),
                     f"body {body_id}")

@@ -32,6 +32,8 @@ JOINT_SPEED_CEILING_RAD_S = 1000.0
 # too, resisting its rocking under a grasp (it moved the hold test's squeeze error 0.100 ->
 # 0.103 N); not on the objects, so that fingertip contacts keep none.
 FLOOR_ROLLING_FRICTION = 0.003
+# Half the side of the robot's own floor (see _build_floor) [m]: far past its reach.
+ROBOT_FLOOR_HALF_M = 5.0
 # a joint state's position and velocity (getJointStates)
 _POSITION, _VELOCITY = operator.itemgetter(0), operator.itemgetter(1)
 
@@ -129,6 +131,21 @@ class World:
         self.floor_id = pb.createMultiBody(0, plane, -1, physicsClientId=cid)
         pb.changeDynamics(self.floor_id, -1, rollingFriction=FLOOR_ROLLING_FRICTION,
                           physicsClientId=cid)
+        # The robot meets a floor of its own, a slab whose top is the plane. Every robot
+        # link's bounding box overlaps the plane's unbounded one, so with the plane the
+        # broadphase paired all 40 links with it and the narrowphase tested each pair every
+        # step (about 15 us of a 200-300 us step in a grasp), though no task brings a hand
+        # near the floor; the slab's box meets a link's only when the link comes down to it.
+        # Its visual is a speck buried in it, so the cameras see the plane alone.
+        n_links = pb.getNumJoints(self.robot_id, physicsClientId=cid)
+        for link in range(-1, n_links):
+            pb.setCollisionFilterPair(self.robot_id, self.floor_id, link, -1, 0, physicsClientId=cid)
+        speck = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[1e-3] * 3, visualFramePosition=[0, 0, -0.4],
+                                     physicsClientId=cid)
+        slab = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[ROBOT_FLOOR_HALF_M, ROBOT_FLOOR_HALF_M, 0.5],
+                                       physicsClientId=cid)
+        self.robot_floor_id = pb.createMultiBody(0, slab, speck, basePosition=[0, 0, -0.5],
+                                                 physicsClientId=cid)
 
     def _load_robot(self) -> None:
         pb, cid = self.pb, self.cid
@@ -173,6 +190,7 @@ class World:
         spec = get_object(kind)
         body = create_body(self, spec, position_m, orientation_xyzw, mass_kg=mass_kg,
                            friction=friction)
+        self.pb.setCollisionFilterPair(body, self.robot_floor_id, -1, -1, 0, physicsClientId=self.cid)
         handle = ObjectHandle(instance, body, kind)
         self.objects[instance] = handle
         return handle

@@ -189,3 +189,32 @@ def test_cli_modules_do_not_import_pybullet():
             "print('pybullet' in sys.modules or 'pinocchio' in sys.modules)")
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert res.stdout.strip() == "False"
+
+
+
+@pytest.mark.sim
+def test_the_robot_and_the_objects_each_meet_their_floor():
+    """Objects rest on the floor plane; the robot's links meet a slab of their own, whose top
+    is the plane, and never the plane (whose unbounded box would pair every link with it every
+    step). The cameras see the plane alone."""
+    from cbl.sim.camera import overview_pose, render_view
+    from cbl.sim.world import World
+
+    with World() as world:
+        pb, cid, rid = world.pb, world.cid, world.robot_id
+        world.add_object("roll", "towel_roll", (0.6, 1.2, 0.4))  # beside the table
+        world.settle(1.0)
+        roll = world.objects["roll"].body_id
+        assert world.object_pose("roll")[0][2] == pytest.approx(0.10, abs=0.005)  # standing, 20 cm
+        assert pb.getContactPoints(roll, world.floor_id, physicsClientId=cid)
+        assert not pb.getContactPoints(roll, world.robot_floor_id, physicsClientId=cid)
+        image = render_view(world, overview_pose(), 160, 120, 45.0)
+        assert (image.segmentation == world.floor_id).any()
+        assert not (image.segmentation == world.robot_floor_id).any()
+
+        # the robot sunk 40 cm into the floor, its right arm reaching down
+        pb.resetBasePositionAndOrientation(rid, [0, 0, -0.4], [0, 0, 0, 1], physicsClientId=cid)
+        world.set_joint_positions({"right_j2": 0.0, "right_j4": 0.0})
+        pb.performCollisionDetection(physicsClientId=cid)
+        assert pb.getContactPoints(rid, world.robot_floor_id, physicsClientId=cid)
+        assert not pb.getContactPoints(rid, world.floor_id, physicsClientId=cid)
