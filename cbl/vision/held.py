@@ -25,6 +25,12 @@ sensors read (:mod:`cbl.runtime.sensors.vision`):
   until the hand leaves; a first frame that is already occluded is used as it is (there is
   nothing cleaner to hold). A hand wholly hidden behind the object leaves the blob whole and
   does not occlude it.
+* **Frame rate while occluded.** While the last clean frame is held, a fresh frame only tells
+  whether the hand still overlaps the object, so one is taken every ``occluded_period_s``
+  (0.5 s) instead of every ``period_s``, unless the head has moved: the sensors report the
+  same held frame either way, and the end of an occlusion is seen at most that late. A grasp
+  occludes the object from its approach to its end (measured in a localize-reach-grasp trial:
+  55 of its 81 frames).
 """
 
 from __future__ import annotations
@@ -38,6 +44,7 @@ from cbl.sim.camera import StereoHead
 from cbl.vision.sensors import NoBlob, StereoVision, measure_view
 
 FRAME_PERIOD_S = 0.1
+OCCLUDED_PERIOD_S = 0.5  # simulated time between frames while the last clean one is held [s]
 MARGIN_PX = 3
 REGION_MARGIN_PX = 24  # window around the last blobs rendered for the next frame [px]
 
@@ -102,16 +109,20 @@ class HeldStereoVision(StereoVision):
     Args:
         world: the simulated world.
         period_s: simulated time between frames [s].
+        occluded_period_s: simulated time between frames while the object is occluded and the
+            last clean frame is held [s].
         margin_px: robot pixels this near a blob make the frame occluded [px].
         window_margin_px: margin of the window around the last blobs that a frame renders
             [px]; None renders the whole images every frame.
     """
 
     def __init__(self, world, period_s: float = FRAME_PERIOD_S, margin_px: int = MARGIN_PX,
-                 window_margin_px: int | None = REGION_MARGIN_PX):
+                 window_margin_px: int | None = REGION_MARGIN_PX,
+                 occluded_period_s: float = OCCLUDED_PERIOD_S):
         head = StereoHead(world)
         super().__init__(world, head, BackgroundCache(head, max_images=8))
         self.period_s = period_s
+        self.occluded_period_s = max(occluded_period_s, period_s)
         self.margin_px = margin_px
         self.window_margin_px = window_margin_px
         self.taken_s: float | None = None
@@ -119,14 +130,29 @@ class HeldStereoVision(StereoVision):
         self.occluded_frames = 0  # of which the last clean frame was kept instead
         self._clean: dict | None = None
         self._clean_head: tuple | None = None
+        self._holding = False  # the last fresh frame was occluded: the clean one is held
+        self._head_at: tuple | None = None  # (time, head key) of the last _head_now
 
     def _state_key(self):
         t = self.world.time_s
-        if self.taken_s is None or t < self.taken_s - 1e-12 or t >= self.taken_s + self.period_s - 1e-9:
-            if self.taken_s is not None and t < self.taken_s - 1e-12:
+        taken = self.taken_s
+        due = taken is None or t < taken - 1e-12 or t >= taken + self.period_s - 1e-9
+        if due and self._holding and taken - 1e-12 <= t < taken + self.occluded_period_s - 1e-9 \
+                and self._head_now() == self._clean_head:
+            due = False  # the clean frame is held: a frame only at the occluded rate
+        if due:
+            if taken is not None and t < taken - 1e-12:
                 self._clean, self._views = None, {}  # a reset: the old frames describe another world state
+                self._holding = False
             self.taken_s = t
         return self.taken_s
+
+    def _head_now(self) -> tuple:
+        """The head's pose key now (read once per simulated instant)."""
+        t = self.world.time_s
+        if self._head_at is None or self._head_at[0] != t:
+            self._head_at = (t, _head_key(self.world))
+        return self._head_at[1]
 
     def occluded(self, views: dict) -> bool:
         """Whether the robot's pixels come near the blob (fresh or last clean) in any camera."""
@@ -149,7 +175,8 @@ class HeldStereoVision(StereoVision):
             head = _head_key(self.world)
             if self._clean is not None and self._clean_head != head:
                 self._clean = None  # image positions of another head pose: nothing to hold
-            if self._clean is not None and self.occluded(fresh):
+            self._holding = self._clean is not None and self.occluded(fresh)
+            if self._holding:
                 self.occluded_frames += 1
                 self._views = self._clean
             else:
