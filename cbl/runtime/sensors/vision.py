@@ -16,7 +16,8 @@ it is still well damped (pole 1 - 4 * 0.1 = 0.6 per frame).
 
 Self-occlusion. While the robot's own hand overlaps the object in an image, the frame is not
 used and the last clean one is held (:class:`cbl.vision.held.HeldStereoVision`): a reach
-would otherwise chase the outline of its own fingers.
+would otherwise chase the outline of its own fingers. While it is held a frame is taken only
+every 0.5 s, to see whether the hand has left.
 
 No blob. When a camera sees no foreground blob (empty scene, object out of view, a blob cut
 by the image border) the sensor raises :class:`cbl.errors.SensorUnavailable` (code ``no-blob``)
