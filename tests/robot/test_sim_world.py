@@ -191,7 +191,6 @@ def test_cli_modules_do_not_import_pybullet():
     assert res.stdout.strip() == "False"
 
 
-
 @pytest.mark.sim
 def test_the_robot_and_the_objects_each_meet_their_floor():
     """Objects rest on the floor plane; the robot's links meet a slab of their own, whose top
