@@ -176,10 +176,15 @@ def tangent_basis(n: np.ndarray) -> np.ndarray:
     helper = _Z if abs(n[2]) < 0.9 else _X
     a = cross3(helper, n)
     a /= norm(a)
-    basis = np.empty((3, 2))  # np.column_stack's result, without its argument handling
-    basis[:, 0] = a
-    basis[:, 1] = cross3(n, a)
-    return basis
+    return column_pair(a, cross3(n, a))
+
+
+def column_pair(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The 3 x 2 matrix [a b] of two 3-vectors: ``np.column_stack``'s result without its
+    argument handling (grasp blocks and tangent bases, every control cycle)."""
+    out = np.empty((3, 2))
+    out[:, 0], out[:, 1] = a, b
+    return out
 
 
 _Z, _X = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0])

@@ -172,7 +172,7 @@ class HeldStereoVision(StereoVision):
         if key != self._key:
             fresh = self._measure()
             self.frames += 1
-            head = _head_key(self.world)
+            head = self._head_now()
             if self._clean is not None and self._clean_head != head:
                 self._clean = None  # image positions of another head pose: nothing to hold
             self._holding = self._clean is not None and self.occluded(fresh)

@@ -24,7 +24,7 @@ import numpy as np
 from cbl.runtime.effectors.base import Effector
 from cbl.runtime.implements import implements
 from cbl.robot.transforms import cross3, norm
-from cbl.runtime.linalg import skew, tangent_basis
+from cbl.runtime.linalg import column_pair, skew, tangent_basis
 from cbl.runtime.sensors.contact import touching_average
 from cbl.runtime.state import once_per_cycle
 
@@ -75,9 +75,7 @@ class MomentResidualSurface(_Grasp):
         out = []
         for r in resources:
             n, t = _plane(cycle, r)
-            block = np.empty((3, 2))
-            block[:, 0], block[:, 1] = cross3(t[:, 0], n), cross3(t[:, 1], n)
-            out.append(block)
+            out.append(column_pair(cross3(t[:, 0], n), cross3(t[:, 1], n)))
         return out
 
 

@@ -54,9 +54,7 @@ def dof_indices(robot, resources) -> np.ndarray:
     array every cycle), kept on the robot by the groups' names (a posture term reads them every
     cycle)."""
     names = resources[0].name if len(resources) == 1 else tuple(r.name for r in resources)
-    memo = robot.__dict__.get("_dof_indices")
-    if memo is None:
-        memo = robot._dof_indices = {}
+    memo = robot.__dict__.setdefault("_dof_indices", {})
     idx = memo.get(names)
     if idx is None:
         index = {d: i for i, d in enumerate(robot.dofs)}
